@@ -1,0 +1,115 @@
+# %% [markdown]
+# # 01 · Kinematics: cage speed and defect frequencies (paper Eqs. 1-3, Section 3.1)
+#
+# The ball set of a bearing with a fixed outer race turns at the cage speed
+# $\omega_c = \tfrac12\omega_s(1 - D\cos\alpha/d_m)$ (Eq. 2), and every ball passes a point of the
+# outer race $Z$ times per cage revolution: the ball-pass frequency of the outer race,
+# BPFO $= Z\,\omega_c/2\pi$, is where an outer-race defect shows in the spectrum. This notebook
+# computes the cage and ball speeds of Eqs. (1)-(3) and the characteristic frequencies FTF, BPFO,
+# BPFI, BSF for the SKF 6205 of Table 1 at 2400 rpm, sets them beside the paper's rounded values
+# (cage 100 rad/s, BPFO 144 Hz) and the multiples CWRU publishes for the same bearing, and shows
+# how they scale with shaft speed.
+
+# %% [markdown]
+# Parameters (papermill): the bearing and rig are rows of `data/bearings.csv` and `data/rigs.csv`.
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # paper Table 1: SKF 6205, 2400 rpm
+speeds_rpm_max = 3600.0  # upper end of the speed sweep [rpm]
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import COLORS, save_figure, save_table, use_style
+
+use_style()
+rig = bm.load_rig(rig_name)
+bearing = rig.bearing
+
+# %% [markdown]
+# ## 1. Speeds at the paper's operating point
+#
+# Eq. (3) of the paper multiplies the shaft speed $n_s$ in rpm into an angular velocity; here every
+# speed is in rad/s, so $\omega_R = \tfrac12 (d_m/D)\,\omega_s\,(1-(D/d_m)^2)$.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+ws = rig.shaft_speed
+f = bm.defect_frequencies(bearing, ws)
+print(f"shaft speed        {rig.shaft_speed_rpm:.0f} rpm = {ws:.3f} rad/s = {f.shaft:.2f} Hz")
+print(f"cage speed (Eq. 2) {bm.cage_speed(bearing, ws):.3f} rad/s   (paper: 100 rad/s)")
+print(f"ball spin (Eq. 3)  {bm.ball_spin_speed(bearing, ws):.2f} rad/s")
+print(f"FTF  {f.ftf:8.3f} Hz")
+print(f"BPFO {f.bpfo:8.3f} Hz   (paper: 144 Hz, {100 * (144 / f.bpfo - 1):+.2f} %)")
+print(f"BPFI {f.bpfi:8.3f} Hz")
+print(f"BSF  {f.bsf:8.3f} Hz, 2xBSF {f.two_bsf:.3f} Hz")
+
+# %% [markdown]
+# ## 2. Orders against CWRU's published multiples
+#
+# CWRU's drive-end bearing is the same 6205 (9 balls, 7.94 mm on 39.04 mm). Its published defect
+# frequencies, as multiples of the shaft speed, are an independent check of Eqs. (1)-(3).
+
+# %%
+# NBVAL_CHECK_OUTPUT
+cwru = {"FTF": 0.39828, "BPFO": 3.5848, "BPFI": 5.4152, "2xBSF": 4.7135}
+orders = f.orders()
+table = pd.DataFrame({"quantity": list(cwru), "model_order": [orders[k] for k in cwru],
+                      "cwru_published": list(cwru.values())})
+table["difference_percent"] = 100 * (table.model_order / table.cwru_published - 1)
+table["model_hz_at_2400rpm"] = table.model_order * f.shaft
+save_table(table, "kinematics_orders")
+for row in table.itertuples():
+    print(f"{row.quantity:6s} model {row.model_order:.5f}  CWRU {row.cwru_published:.5f}  "
+          f"({row.difference_percent:+.3f} %)")
+
+# %% [markdown]
+# ## 3. Frequencies against shaft speed
+#
+# All characteristic frequencies are proportional to the shaft speed (no slip is modelled). The
+# figure marks the paper's 2400 rpm and the CWRU speeds (about 1720-1800 rpm).
+
+# %%
+rpm = np.linspace(0.0, speeds_rpm_max, 73)[1:]
+rows = [bm.defect_frequencies(bearing, bm.rpm_to_rad_s(n)) for n in rpm]
+sweep = pd.DataFrame({"speed_rpm": rpm, "shaft_hz": [r.shaft for r in rows], "ftf_hz": [r.ftf for r in rows],
+                      "bpfo_hz": [r.bpfo for r in rows], "bpfi_hz": [r.bpfi for r in rows],
+                      "two_bsf_hz": [r.two_bsf for r in rows]})
+save_table(sweep, "x01_frequencies_vs_speed")
+
+fig, ax = plt.subplots(figsize=(6.5, 4.0))
+for col, label, color in (("bpfi_hz", "BPFI", "C0"), ("two_bsf_hz", "2×BSF", "C4"), ("bpfo_hz", "BPFO", COLORS["bpfo"]),
+                          ("shaft_hz", "shaft", COLORS["shaft"]), ("ftf_hz", "FTF (cage)", "C1")):
+    ax.plot(sweep.speed_rpm, sweep[col], label=label, color=color)
+ax.axvline(rig.shaft_speed_rpm, color="k", lw=0.8, ls=":")
+ax.annotate(f"paper: {rig.shaft_speed_rpm:.0f} rpm\nBPFO {f.bpfo:.1f} Hz", (rig.shaft_speed_rpm, f.bpfo),
+            xytext=(8, -30), textcoords="offset points", fontsize=8)
+ax.axvspan(1718, 1797, color="0.85", zorder=0, label="CWRU records")
+ax.set_xlabel("shaft speed $n_s$ [rpm]")
+ax.set_ylabel("frequency [Hz]")
+ax.set_title(f"Characteristic frequencies, {bearing.name} (Eqs. 1-3)")
+ax.set_xlim(0, speeds_rpm_max)
+ax.set_ylim(0, None)
+ax.legend(loc="upper left")
+save_figure(fig, "x01_frequencies_vs_speed")
+plt.show()
+
+# %% [markdown]
+# ## Differences from the paper
+#
+# * The paper rounds the cage speed to 100 rad/s and BPFO to 144 Hz; Eqs. (1)-(3) give
+#   100.106 rad/s and 143.39 Hz (0.4 % lower). The model uses the computed values everywhere.
+# * Eq. (3) mixes rpm and rad/s; consistent units are used here.
+#
+# ## Summary
+#
+# The kinematics of Eqs. (1)-(3) reproduce CWRU's published multiples for the same bearing to
+# four significant figures. At 2400 rpm: FTF 15.93 Hz, BPFO 143.39 Hz, BPFI 216.61 Hz,
+# 2×BSF 188.54 Hz.
+#
+# ## References
+# * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 8 (bearing kinematics).
+# * CWRU Bearing Data Center, bearing specifications of the 6205-2RS JEM.

@@ -1,0 +1,64 @@
+"""Input checks shared by the model: every refusal names the parameter, its value and the range."""
+
+from __future__ import annotations
+
+import math
+from numbers import Real
+
+import numpy as np
+
+
+def _is_real(value) -> bool:
+    return isinstance(value, (Real, np.floating, np.integer)) and not isinstance(value, (bool, np.bool_))
+
+
+def check_real(name: str, value, *, lo: float | None = None, hi: float | None = None,
+               lo_open: bool = False, hi_open: bool = False, unit: str = "") -> float:
+    """Return ``value`` as a float if it is a finite real number within [lo, hi] (or open ends).
+
+    Raises ``ValueError`` naming the parameter, the value and the allowed range otherwise.
+    """
+    rng = _range_text(lo, hi, lo_open, hi_open, unit)
+    if not _is_real(value):
+        raise ValueError(f"{name} must be a real number {rng}; got {value!r} of type {type(value).__name__}")
+    v = float(value)
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite {rng}; got {v!r}")
+    if lo is not None and (v < lo or (lo_open and v == lo)):
+        raise ValueError(f"{name} = {v!r}{unit} is out of range: allowed {rng}")
+    if hi is not None and (v > hi or (hi_open and v == hi)):
+        raise ValueError(f"{name} = {v!r}{unit} is out of range: allowed {rng}")
+    return v
+
+
+def check_positive(name: str, value, unit: str = "") -> float:
+    return check_real(name, value, lo=0.0, lo_open=True, unit=unit)
+
+
+def check_int(name: str, value, *, lo: int | None = None, hi: int | None = None) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        if _is_real(value) and float(value).is_integer():
+            value = int(value)
+        else:
+            raise ValueError(f"{name} must be an integer {_range_text(lo, hi, False, False, '')}; "
+                             f"got {value!r} of type {type(value).__name__}")
+    v = int(value)
+    if (lo is not None and v < lo) or (hi is not None and v > hi):
+        raise ValueError(f"{name} = {v} is out of range: allowed {_range_text(lo, hi, False, False, '')}")
+    return v
+
+
+def check_choice(name: str, value, choices) -> str:
+    if value not in choices:
+        raise ValueError(f"{name} = {value!r} is not one of the allowed values {sorted(choices)}")
+    return value
+
+
+def _range_text(lo, hi, lo_open, hi_open, unit) -> str:
+    if lo is None and hi is None:
+        return "(any finite value)"
+    if hi is None:
+        return f"{'>' if lo_open else '>='} {lo:g}{unit}"
+    if lo is None:
+        return f"{'<' if hi_open else '<='} {hi:g}{unit}"
+    return f"in {'(' if lo_open else '['}{lo:g}, {hi:g}{')' if hi_open else ']'}{unit}"

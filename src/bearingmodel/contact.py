@@ -1,0 +1,101 @@
+"""Hertzian point contact of ball and races: the load-deflection constant K (paper Eqs. 6a, 7a-7c).
+
+The paper writes K_i = 3.587e7 (sum rho_i)^(-1/2) (delta*_i)^(-3/2) "N/mm^1.5" (Eqs. 7b-7c). That
+constant is Harris's in English units (lb/in^1.5 with sum rho in 1/in); the same law in SI follows
+from Hertz theory with the elastic constants of the two bodies (Harris, *Rolling Bearing Analysis*,
+ch. 6):
+
+    delta = (delta*/2) * sum_rho^(1/3) * (3 Q eta / 2)^(2/3),  eta = (1-nu_I^2)/E_I + (1-nu_II^2)/E_II
+
+so Q = K delta^(3/2) with K = (2/delta*)^(3/2) * (2/3) / (eta * sum_rho^(1/2)). For steel
+(E = 207.5 GPa, nu = 0.3) this is K = 2.15e5 sum_rho^(-1/2) delta*^(-3/2) N/mm^1.5 (sum_rho in 1/mm),
+Harris's SI constant. The dimensionless deflection delta* comes from the ellipticity kappa, found
+from the curvature difference F(rho) with the complete elliptic integrals (no table lookup).
+
+The paper also states "K = 49582 N/mm" for the 6205 (its Ref. 14). Read as N/mm^1.5 that is
+1.568e9 N/m^1.5, about six times below the Hertz value at any plausible conformity; the units are
+unclear (MODEL_NOTES). Both are offered: ``PAPER_K`` and :func:`bearing_stiffness`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from scipy.optimize import brentq
+from scipy.special import ellipe, ellipk
+
+from .bearing import Bearing
+from ._checks import check_real
+
+#: Load-deflection exponent for ball (point) contact, Eq. (6a).
+EXPONENT = 1.5
+
+#: The paper's stated K for the 6205, "49582 N/mm", read as N/mm^1.5 and converted to N/m^1.5.
+#: 1 N/mm^1.5 = 1000^1.5 N/m^1.5. The unit reading is a choice (MODEL_NOTES, "Hertz constant").
+PAPER_K = 49582.0 * 1000.0 ** 1.5
+
+
+@dataclass(frozen=True)
+class ContactGeometry:
+    """Curvature sum [1/m] and curvature difference [-] of one ball-race contact (Harris ch. 2)."""
+
+    curvature_sum: float
+    curvature_difference: float
+
+
+def contact_geometry(bearing: Bearing, race: str) -> ContactGeometry:
+    """Curvature sum and difference for ``race`` = "inner" or "outer" (contact angle alpha).
+
+    With gamma' = D cos(alpha)/d_m and f = groove radius / D:
+    inner: sum_rho = (4 - 1/f + 2 gamma'/(1 - gamma'))/D, F = (1/f + 2 gamma'/(1 - gamma'))/(D sum_rho);
+    outer: sum_rho = (4 - 1/f - 2 gamma'/(1 + gamma'))/D, F = (1/f - 2 gamma'/(1 + gamma'))/(D sum_rho).
+    """
+    D = bearing.ball_diameter
+    g = D * math.cos(bearing.contact_angle) / bearing.pitch_diameter
+    if race == "inner":
+        f, race_term = bearing.conformity_inner, 2.0 * g / (1.0 - g)
+    elif race == "outer":
+        f, race_term = bearing.conformity_outer, -2.0 * g / (1.0 + g)
+    else:
+        raise ValueError(f"race = {race!r} is not one of the allowed values ['inner', 'outer']")
+    s = 4.0 - 1.0 / f + race_term
+    return ContactGeometry(curvature_sum=s / D, curvature_difference=(1.0 / f + race_term) / s)
+
+
+def _f_of_kappa(kappa: float) -> float:
+    """F(rho) as a function of the ellipticity kappa = a/b (Harris Eq. 6.24)."""
+    m = 1.0 - 1.0 / (kappa * kappa)
+    E, K = ellipe(m), ellipk(m)
+    return ((kappa * kappa + 1.0) * E - 2.0 * K) / ((kappa * kappa - 1.0) * E)
+
+
+def ellipticity(curvature_difference: float) -> float:
+    """Ellipticity kappa = a/b of the contact ellipse, solving F(kappa) = F(rho) by bracketing."""
+    F = check_real("curvature_difference", curvature_difference, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+    return brentq(lambda k: _f_of_kappa(k) - F, 1.0 + 1e-9, 1e3, xtol=1e-14, rtol=1e-15, maxiter=200)
+
+
+def dimensionless_deflection(curvature_difference: float) -> float:
+    """delta* = (2 K(m)/pi) [pi / (2 kappa^2 E(m))]^(1/3), m = 1 - 1/kappa^2 (Harris Eq. 6.43)."""
+    kappa = ellipticity(curvature_difference)
+    m = 1.0 - 1.0 / (kappa * kappa)
+    return 2.0 * ellipk(m) / math.pi * (math.pi / (2.0 * kappa * kappa * ellipe(m))) ** (1.0 / 3.0)
+
+
+def race_stiffness(bearing: Bearing, race: str) -> float:
+    """K_i (Eq. 7b) or K_o (Eq. 7c) in N/m^1.5, from Hertz theory in SI (module docstring)."""
+    geo = contact_geometry(bearing, race)
+    dstar = dimensionless_deflection(geo.curvature_difference)
+    eta = 2.0 * (1.0 - bearing.poisson_ratio ** 2) / bearing.youngs_modulus  # same material both sides
+    return (2.0 / dstar) ** 1.5 * (2.0 / 3.0) / (eta * math.sqrt(geo.curvature_sum))
+
+
+def combine_stiffness(k_inner: float, k_outer: float, n: float = EXPONENT) -> float:
+    """Eq. (7a): the two contacts in series, K = [1 / ((1/K_i)^(1/n) + (1/K_o)^(1/n))]^n."""
+    return (1.0 / ((1.0 / k_inner) ** (1.0 / n) + (1.0 / k_outer) ** (1.0 / n))) ** n
+
+
+def bearing_stiffness(bearing: Bearing) -> float:
+    """The combined ball load-deflection constant K [N/m^1.5] of Eqs. (7a)-(7c)."""
+    return combine_stiffness(race_stiffness(bearing, "inner"), race_stiffness(bearing, "outer"))

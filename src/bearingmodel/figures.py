@@ -1,0 +1,104 @@
+"""Figure style and the one function that saves figures (PNG and PDF, byte-stable)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib as mpl
+import matplotlib.pyplot as plt
+
+from .paths import results_dir
+
+DPI = 150
+#: A study's curves share one colour map, sampled in a fixed order.
+CMAP = "viridis"
+#: Colours with one meaning across every figure.
+COLORS = {"healthy": "0.45", "defect": "C3", "model": "C0", "measured": "C1", "reference": "k",
+          "bpfo": "C3", "shaft": "C2"}
+
+STYLE = {
+    "figure.figsize": (7.0, 4.0),
+    "figure.dpi": 100,
+    "savefig.dpi": DPI,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "font.size": 9,
+    "legend.fontsize": 8,
+    "legend.frameon": False,
+    "svg.hashsalt": "bearingmodel",
+    "pdf.compression": 6,
+}
+
+
+def use_style() -> None:
+    mpl.rcParams.update(STYLE)
+
+
+def study_colors(n: int):
+    """``n`` colours from the study colour map, in a fixed order."""
+    cmap = mpl.colormaps[CMAP]
+    return [cmap(0.1 + 0.8 * i / max(n - 1, 1)) for i in range(n)]
+
+
+def mark_harmonics(ax, fundamental: float, n: int = 4, label: str = "BPFO", color: str | None = None,
+                   fmax: float | None = None) -> None:
+    """Dashed vertical lines at k * ``fundamental`` (k = 1..n), labelled k x ``label``."""
+    color = color or COLORS["bpfo"]
+    lim = fmax if fmax is not None else ax.get_xlim()[1]
+    for k in range(1, n + 1):
+        f = k * fundamental
+        if f > lim:
+            break
+        ax.axvline(f, color=color, lw=0.8, ls="--", alpha=0.7, zorder=0)
+        ax.annotate(f"{k}×{label}" if k > 1 else label, (f, 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(2, -2), textcoords="offset points", ha="left", va="top", fontsize=7, color=color)
+
+
+def save_figure(fig, stem: str, directory: Path | None = None) -> list[Path]:
+    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
+
+    Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; each file is
+    written to a temporary name and moved into place, so an interrupted run never leaves half a file.
+    """
+    out = Path(directory) if directory is not None else results_dir() / "figures"
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for ext, meta in (("png", {"Software": None}),
+                      ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
+        target = out / f"{stem}.{ext}"
+        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{stem}.", suffix=f".{ext}")
+        os.close(fd)
+        try:
+            fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches="tight")
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, target)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+        written.append(target)
+    return written
+
+
+def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> Path:
+    """Write a pandas DataFrame to results/tables/<name>.csv atomically."""
+    out = Path(directory) if directory is not None else results_dir() / "tables"
+    out.mkdir(parents=True, exist_ok=True)
+    target = out / f"{name}.csv"
+    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".csv")
+    os.close(fd)
+    try:
+        df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return target
+
+
+def close(fig) -> None:
+    plt.close(fig)

@@ -1,0 +1,70 @@
+"""Hermite basis and defect pulses (Eqs. 8a-9d)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bearingmodel import Defect, PAPER_DT, cage_speed, geometric_depth, hermite_basis, hermite_pulse, pulse_shape
+from bearingmodel.defects import hermite_basis_derivative, hermite_curve
+
+EPS = 1e-6  # central-difference step; the error of the difference is O(EPS^2) ~ 1e-12
+
+
+def test_hermite_basis_end_values_and_slopes():
+    h0, h1, h2, h3 = hermite_basis([0.0, 1.0])
+    d0, d1, d2, d3 = hermite_basis_derivative([0.0, 1.0])
+    assert list(h0) == [1, 0] and list(h1) == [0, 1] and list(h2) == [0, 0] and list(h3) == [0, 0]
+    assert list(d0) == [0, 0] and list(d1) == [0, 0] and list(d2) == [1, 0] and list(d3) == [0, 1]
+    t = np.linspace(0, 1, 11)
+    h0, h1, _, _ = hermite_basis(t)
+    assert h0 + h1 == pytest.approx(np.ones_like(t), abs=1e-15)  # partition of unity
+
+
+def test_basis_derivatives_match_finite_differences():
+    t = np.linspace(0.05, 0.95, 19)
+    plus, minus = hermite_basis(t + EPS), hermite_basis(t - EPS)
+    for p, m, d in zip(plus, minus, hermite_basis_derivative(t)):
+        assert (p - m) / (2 * EPS) == pytest.approx(d, abs=1e-8)
+
+
+def test_pulse_is_the_hermite_curve_from_minus_one_to_one():
+    t = np.linspace(0, 1, 24)
+    assert hermite_pulse(0.0) == -1.0 and hermite_pulse(1.0) == 1.0
+    assert hermite_pulse(t) == pytest.approx(hermite_curve(t, -1.0, 1.0), abs=1e-15)  # Eq. 9c from 9a
+    assert hermite_pulse(0.5) == pytest.approx(0.0, abs=1e-15)  # odd about the midpoint
+    slope = (hermite_pulse(np.array([EPS, 1.0])) - hermite_pulse(np.array([0.0, 1.0 - EPS]))) / EPS
+    assert np.all(np.abs(slope) < 1e-5)  # flat ends (zero tangents): O(EPS) one-sided difference
+
+
+def test_other_shapes():
+    u = np.array([0.0, 0.25, 0.5, 0.75])
+    assert pulse_shape("rectangular", u) == pytest.approx([1, 1, 1, 1])
+    assert pulse_shape("triangular", u) == pytest.approx([0, 0.5, 1, 0.5])
+    assert pulse_shape("half_sine", u) == pytest.approx([0, math.sqrt(0.5), 1, math.sqrt(0.5)])
+    assert pulse_shape("hermite", np.array([-0.1, 1.0, 1.5])) == pytest.approx([0, 0, 0])  # outside
+
+
+@pytest.mark.parametrize("width_mm,drop_um", [(0.5, 7.9), (1.0, 31.6), (1.5, 71.5)])
+def test_geometric_depth(width_mm, drop_um):
+    # MODEL_NOTES: r - sqrt(r^2 - L^2/4) for r = 3.97 mm, given to 0.1 um
+    assert geometric_depth(7.94e-3, width_mm * 1e-3) * 1e6 == pytest.approx(drop_um, abs=0.05)
+
+
+def test_stay_instants_are_derived(bearing, rig):
+    wc = cage_speed(bearing, rig.shaft_speed)
+    n1 = Defect.from_mm_deg(1.0).stay_instants(bearing, wc, PAPER_DT)
+    # 1 mm on the outer raceway (R_o = 23.49 mm) spans 2.439 deg; at 0.1 deg per step: 24.4 steps.
+    # The paper's Eq. 9d uses 23; this is the derived value.
+    assert n1 == pytest.approx(24.4, abs=0.05)
+    n05 = Defect.from_mm_deg(0.5).stay_instants(bearing, wc, PAPER_DT)
+    assert n05 == pytest.approx(n1 / 2, rel=1e-12)  # linear in size, as Section 2.3 says
+
+
+def test_additional_deflection_follows_the_ball(bearing):
+    d = Defect.from_mm_deg(1.0, position_deg=60.0)
+    phi = d.angular_width(bearing)
+    angles = d.position + np.array([-1e-3, 0.0, 0.5 * phi, phi * (1 - 1e-9), phi + 1e-3]) + 2 * math.pi
+    delta = d.additional_deflection(bearing, angles)
+    h = d.amplitude(bearing)
+    assert delta == pytest.approx([0.0, -h, 0.0, h, 0.0], abs=1e-12 + 1e-6 * h)

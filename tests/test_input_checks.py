@@ -1,0 +1,86 @@
+"""Every bad input is refused with a ValueError naming the parameter, the value and the range."""
+
+import math
+
+import pytest
+
+from bearingmodel import Bearing, Case, Defect, Rig, amplitude_spectrum, load_bearing, simulate
+
+GOOD = dict(ball_diameter=7.94e-3, pitch_diameter=39.04e-3, n_balls=9, clearance=20e-6)
+
+
+@pytest.mark.parametrize("field,value", [
+    ("ball_diameter", 0.0), ("ball_diameter", -1e-3), ("ball_diameter", math.nan), ("ball_diameter", math.inf),
+    ("pitch_diameter", 0.0), ("pitch_diameter", math.nan), ("n_balls", 0), ("n_balls", 2.5),
+    ("n_balls", "9"), ("clearance", -1e-6), ("clearance", math.nan), ("ball_diameter", "7.94"),
+])
+def test_bad_geometry(field, value):
+    with pytest.raises(ValueError, match=field):
+        Bearing(**{**GOOD, field: value})
+
+
+def test_ball_not_smaller_than_pitch_diameter():
+    with pytest.raises(ValueError, match=r"ball_diameter .* smaller than pitch_diameter"):
+        Bearing(**{**GOOD, "ball_diameter": 39.04e-3})
+    with pytest.raises(ValueError, match="n_balls"):
+        Bearing(**{**GOOD, "n_balls": 20})  # 20 balls of 7.94 mm do not fit on 39.04 mm
+
+
+@pytest.mark.parametrize("field,value", [("mass", 0.0), ("mass", -4.0), ("mass", math.nan),
+                                         ("shaft_speed", 0.0), ("shaft_speed", math.inf),
+                                         ("damping", -1.0), ("load", -10.0)])
+def test_bad_rig(bearing, field, value):
+    good = dict(bearing=bearing, mass=4.0, damping=200.0, load=424.0, shaft_speed=251.3)
+    with pytest.raises(ValueError, match=field):
+        Rig(**{**good, field: value})
+
+
+@pytest.mark.parametrize("kwargs,name", [
+    (dict(dt=0.0), "dt"), (dict(dt=-1e-5), "dt"), (dict(dt=math.nan), "dt"), (dict(dt=math.inf), "dt"),
+    (dict(t_end=1e-3), "t_end"), (dict(t_end=math.nan), "t_end"), (dict(stiffness=0.0), "stiffness"),
+    (dict(integrator="euler"), "integrator"), (dict(every=0), "every"), (dict(outputs=("z",)), "outputs"),
+])
+def test_bad_simulation_arguments(rig, kwargs, name):
+    args = dict(t_end=0.05)
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=name):
+        simulate(rig, **args)
+
+
+def test_run_shorter_than_one_ball_pass(rig):
+    with pytest.raises(ValueError, match=r"t_end .*ball pass"):
+        simulate(rig, t_end=0.5 / 143.39)
+
+
+@pytest.mark.parametrize("kwargs,name", [(dict(width=0.0), "width"), (dict(width=-1e-3), "width"),
+                                         (dict(width=math.nan), "width"), (dict(depth=-1e-6), "depth"),
+                                         (dict(shape="square"), "shape"), (dict(position=math.inf), "position")])
+def test_bad_defect(kwargs, name):
+    args = dict(position=0.0, width=1e-3)
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=name):
+        Defect(**args)
+
+
+def test_defect_wider_than_the_ball_spacing_is_refused(rig):
+    wide = Defect(position=0.0, width=17e-3, depth=10e-6)  # ball spacing on the raceway: 16.4 mm
+    with pytest.raises(ValueError, match=r"defect width = 0.017 m .*ball spacing"):
+        simulate(rig, Case(defects=(wide,)), t_end=0.05)
+
+
+def test_bad_case_and_names(rig):
+    with pytest.raises(ValueError, match="load"):
+        Case(load=-1.0)
+    with pytest.raises(ValueError, match="clearance"):
+        Case(clearance=-1e-6)
+    with pytest.raises(ValueError, match="cases"):
+        simulate(rig, [], t_end=0.05)
+    with pytest.raises(ValueError, match="bearing name"):
+        load_bearing("SKF9999")
+
+
+def test_bad_signals():
+    with pytest.raises(ValueError, match="NaN"):
+        amplitude_spectrum([0.0, 1.0, math.nan] * 10, 1000.0)
+    with pytest.raises(ValueError, match="fs"):
+        amplitude_spectrum([0.0, 1.0] * 10, -1.0)

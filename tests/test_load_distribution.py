@@ -1,0 +1,56 @@
+"""Static equilibrium with clearance (Eqs. 4, 5a, 6a)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bearingmodel import PAPER_K, bearing_stiffness, static_equilibrium
+
+
+@pytest.mark.parametrize("load", [212.0, 424.0, 848.0])
+@pytest.mark.parametrize("cage_angle", [0.0, 0.1, math.radians(20)])
+def test_ball_loads_balance_the_radial_load(bearing, load, cage_angle):
+    eq = static_equilibrium(bearing, load, PAPER_K, cage_angle=cage_angle)
+    fx = np.sum(eq.ball_loads * np.cos(eq.ball_angles))
+    fy = np.sum(eq.ball_loads * np.sin(eq.ball_angles))
+    assert fx == pytest.approx(load, rel=1e-9)  # solved to 1e-15; 1e-9 leaves room for the nesting
+    assert abs(fy) < 1e-9 * load
+
+
+def test_zero_clearance_matches_stribeck(bearing):
+    b0 = bearing.with_(clearance=0.0)
+    W, Z = 424.0, b0.n_balls
+    eq = static_equilibrium(b0, W, PAPER_K)
+    # Exact at zero clearance with ball 1 on the load line: Q_max = W / sum cos^2.5(psi_i) over the
+    # loaded half, independent of K
+    psi = 2 * math.pi * np.arange(Z) / Z
+    exact = W / np.sum(np.clip(np.cos(psi), 0, None) ** 2.5)
+    assert eq.q_max == pytest.approx(exact, rel=1e-9)
+    assert eq.q_max == pytest.approx(4.37 * W / Z, rel=0.10)  # Stribeck's rule of thumb, within 10 %
+    assert eq.epsilon == pytest.approx(0.5, abs=1e-12)  # Eq. 4: half the bearing loaded
+
+
+def test_clearance_raises_q_max_and_narrows_the_load_zone(bearing):
+    qs, loaded = [], []
+    for gap in (0.0, 5e-6, 10e-6, 20e-6, 40e-6):
+        eq = static_equilibrium(bearing, 424.0, PAPER_K, clearance=gap)
+        qs.append(eq.q_max)
+        loaded.append(int(np.sum(eq.ball_loads > 0)))
+    assert np.all(np.diff(qs) > 0)
+    assert loaded[0] == 5 and loaded[3] == 3  # MODEL_NOTES: only 2-3 of 9 balls carry 424 N at 20 um
+
+
+@pytest.mark.parametrize("K", [PAPER_K, 9.3e9])
+def test_eq4_reproduces_the_equilibrium(bearing, K):
+    # Eq. 4 with eps = (1 - gamma/delta_r)/2 is the same distribution in closed form: to rounding
+    eq = static_equilibrium(bearing, 424.0, K)
+    assert eq.eq4_loads(eq.ball_angles) == pytest.approx(eq.ball_loads, rel=1e-9, abs=1e-9)
+
+
+def test_deflection_scales_as_load_to_two_thirds_without_clearance(bearing):
+    b0 = bearing.with_(clearance=0.0)
+    x1 = static_equilibrium(b0, 100.0, PAPER_K).x
+    x8 = static_equilibrium(b0, 800.0, PAPER_K).x
+    assert x8 / x1 == pytest.approx(8 ** (2 / 3), rel=1e-9)  # Hertz: delta ~ Q^(2/3), exact at gamma=0
+    assert static_equilibrium(b0, 100.0, bearing_stiffness(b0)).x < x1  # stiffer K, smaller deflection

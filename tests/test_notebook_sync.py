@@ -1,0 +1,38 @@
+"""Each executed notebook in results/notebooks is the current jupytext source, executed.
+
+nbval then re-runs the executed copies and compares their NBVAL_CHECK_OUTPUT cells; together they
+make sure the committed reading copies belong to the committed code.
+"""
+
+from pathlib import Path
+
+import jupytext
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SOURCES = sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.py"))
+
+
+def code_cells(nb):
+    return [c.source.strip() for c in nb.cells if c.cell_type == "code"]
+
+
+def test_there_are_notebooks():
+    assert SOURCES, "no notebooks/NN_*.py sources found"
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=[s.stem for s in SOURCES])
+def test_executed_copy_matches_source(source):
+    executed = ROOT / "results" / "notebooks" / f"{source.stem}.ipynb"
+    assert executed.exists(), f"{executed.relative_to(ROOT)} is missing: run `make figures`"
+    src = jupytext.read(source)
+    run = nbformat.read(executed, as_version=4)
+    assert code_cells(run) == code_cells(src), f"{executed.name} is stale: run `make figures`"
+    assert [c.source.strip() for c in run.cells if c.cell_type == "markdown"] == \
+           [c.source.strip() for c in src.cells if c.cell_type == "markdown"]
+    for cell in run.cells:
+        if cell.cell_type == "code":
+            assert cell.get("execution_count") is not None, f"{executed.name}: a cell was not executed"
+            errors = [o for o in cell.get("outputs", []) if o.get("output_type") == "error"]
+            assert not errors, f"{executed.name}: a cell raised {errors[0].get('ename')}"
