@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from bearingmodel import Defect, PAPER_DT, cage_speed, geometric_depth, hermite_basis, hermite_pulse, pulse_shape
+from bearingmodel import SHAPES, Defect, PAPER_DT, cage_speed, geometric_depth, hermite_basis, hermite_pulse, pulse_shape
 from bearingmodel.defects import hermite_basis_derivative, hermite_curve
 
 EPS = 1e-6  # central-difference step; the error of the difference is O(EPS^2) ~ 1e-12
@@ -42,6 +42,7 @@ def test_other_shapes():
     assert pulse_shape("rectangular", u) == pytest.approx([1, 1, 1, 1])
     assert pulse_shape("triangular", u) == pytest.approx([0, 0.5, 1, 0.5])
     assert pulse_shape("half_sine", u) == pytest.approx([0, math.sqrt(0.5), 1, math.sqrt(0.5)])
+    assert pulse_shape("hermite_flipped", u) == pytest.approx(-hermite_pulse(u))
     assert pulse_shape("hermite", np.array([-0.1, 1.0, 1.5])) == pytest.approx([0, 0, 0])  # outside
 
 
@@ -68,3 +69,13 @@ def test_additional_deflection_follows_the_ball(bearing):
     delta = d.additional_deflection(bearing, angles)
     h = d.amplitude(bearing)
     assert delta == pytest.approx([0.0, -h, 0.0, h, 0.0], abs=1e-12 + 1e-6 * h)
+
+
+@pytest.mark.parametrize("shape", sorted(SHAPES))
+def test_kernel_pulse_equals_the_python_pulse(shape):
+    """The compiled kernel's pulse (dynamics._shape) is the same function as defects.pulse_shape."""
+    from bearingmodel.dynamics import _shape
+
+    code = SHAPES[shape][0]
+    for u in np.linspace(0.0, 0.999, 37):
+        assert _shape(code, u) == pytest.approx(float(pulse_shape(shape, u)), abs=1e-15)

@@ -9,6 +9,8 @@ Shapes, all on u in [0, 1]:
 
 * ``hermite`` (the paper's): S(u) = -4u^3 + 6u^2 - 1 (Eq. 9c), the cubic Hermite blend of
   P0 = -1 at entry and P1 = +1 at exit with zero end tangents (Eq. 9a).
+* ``hermite_flipped``: -S(u), the same blend from +1 to -1: the ball is unloaded at entry ("loss of
+  contact", Section 2.3's narrative) and pressed at exit. The sign variant of notebook 04.
 * ``rectangular``: 1; ``triangular``: 1 - |2u - 1|; ``half_sine``: sin(pi u), the shapes the paper
   argues against (Section 2.3, after Patil et al. 2010 and Tandon & Choudhury 1997).
 
@@ -65,6 +67,7 @@ SHAPES = {
     "rectangular": (1, lambda u: np.ones_like(np.asarray(u, float))),
     "triangular": (2, lambda u: 1.0 - np.abs(2.0 * np.asarray(u, float) - 1.0)),
     "half_sine": (3, lambda u: np.sin(np.pi * np.asarray(u, float))),
+    "hermite_flipped": (4, lambda u: -hermite_pulse(u)),
 }
 
 

@@ -147,7 +147,9 @@ def _shape(code, u):
         return 1.0
     if code == 2:
         return 1.0 - abs(2.0 * u - 1.0)
-    return math.sin(math.pi * u)
+    if code == 3:
+        return math.sin(math.pi * u)
+    return 4.0 * u * u * u - 6.0 * u * u + 1.0
 
 
 @numba.njit(cache=True, inline="always")

@@ -1,0 +1,274 @@
+# %% [markdown]
+# # 04 · Time response of a bearing with a 1 mm outer-race defect (paper Fig. 9, Section 3.1)
+#
+# Eqs. (10)-(11) move the rotor under the radial load $W$ against the nine Hertzian ball
+# contacts; a ball inside the defect sees the clearance changed by the Hermite pulse
+# $\Delta$ (Eq. 5b). This notebook integrates them for the paper's Table 1 (424 N, 2400 rpm) with a
+# 1 mm defect at 0° (its entry edge on the load line), shows the time waveform beside the healthy
+# bearing (Fig. 9), its spectrum with BPFO and its harmonics marked, and the rotor orbit. It then
+# examines the integrator: the paper's "Euler's method" at its step of 1.745e-5 s, in its literal
+# forward form and in the semi-implicit form the model uses, against an RK4 reference.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # paper Table 1
+width_mm = 1.0  # defect size (Fig. 9)
+position_deg = 0.0  # defect position: entry edge on the load line (Section 3.2)
+t_end = 2.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped before spectra [s]
+dt = 1.745e-5  # the paper's step (Section 3.1) [s]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
+
+use_style()
+rig = bm.load_rig(rig_name)
+bearing = rig.bearing
+freqs = bm.defect_frequencies(bearing, rig.shaft_speed)
+bpfo = freqs.bpfo
+K_hertz = bm.bearing_stiffness(bearing)
+defect = bm.Defect.from_mm_deg(width_mm, position_deg)
+
+# %% [markdown]
+# ## 1. Healthy and defective bearing (one batched call)
+#
+# The same call integrates the healthy bearing, the defect, and two variants under the paper's
+# ambiguities: the Hertz constant of Eqs. 7a-7c instead of the stated K, and the Hermite pulse
+# with the opposite sign (unloading the ball at entry).
+
+# %%
+cases = [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="defect"),
+         bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, position_deg, shape="hermite_flipped"),), label="defect, flipped sign"),
+         bm.Case(stiffness=K_hertz, label="healthy, Hertz K"),
+         bm.Case(defects=(defect,), stiffness=K_hertz, label="defect, Hertz K")]
+res = bm.simulate(rig, cases, t_end=t_end, dt=dt)
+steady = res.after(t_discard)
+
+# %% [markdown]
+# The mean deflection settles on the static equilibrium of notebook 02 (49.1 µm at 424 N with
+# the paper's K, ball 1 on the load line); the defect adds a burst each time a ball crosses it,
+# every $1/\mathrm{BPFO}$ = 6.97 ms.
+
+# %%
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True)
+window = (steady.t >= t_discard) & (steady.t < t_discard + 5 / bpfo)
+for i, color in ((0, COLORS["healthy"]), (1, COLORS["defect"])):
+    axes[0].plot((steady.t[window] - t_discard) * 1e3, steady.x[i, window] * 1e6, color=color, lw=1.0, label=cases[i].label)
+    axes[1].plot((steady.t[window] - t_discard) * 1e3, steady.ax[i, window], color=color, lw=0.8, label=cases[i].label)
+for k in range(6):
+    for ax in axes:
+        ax.axvline(k / bpfo * 1e3, color="0.7", lw=0.6, ls=":", zorder=0)
+axes[0].set_ylabel("displacement $x$ [µm]")
+axes[1].set_ylabel("acceleration $\\ddot x$ [m/s²]")
+axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms] (dotted: ball passes, 1/BPFO)")
+axes[0].legend(loc="upper right", ncol=2)
+axes[0].set_title(f"Time waveform, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N (Fig. 9)")
+save_figure(fig, "fig09_time_waveform")
+plt.show()
+save_table(pd.DataFrame({"t_s": steady.t[window], "x_healthy_m": steady.x[0, window], "x_defect_m": steady.x[1, window],
+                         "ax_healthy_m_s2": steady.ax[0, window], "ax_defect_m_s2": steady.ax[1, window]}),
+           "fig09_time_waveform")
+
+# %% [markdown]
+# ## 2. Spectrum: lines at BPFO and its harmonics
+#
+# Amplitude spectra of $x$ after the transient (flat-top window, so a line reads its amplitude;
+# resolution 1 Hz). The healthy bearing already has a line at BPFO: with clearance the stiffness
+# changes as balls pass the load zone (varying compliance, Sunnersjö 1978). The defect raises
+# BPFO and, much more, the harmonic nearest the rotor's natural frequency (392 Hz with the paper's
+# K, notebook 02): 3xBPFO = 430 Hz.
+
+# %%
+spec = bm.amplitude_spectrum(steady.x, steady.sample_rate, window="flattop")
+harm = spec.harmonics(bpfo, n=6, tolerance=3.0)
+fig, ax = plt.subplots(figsize=(7.5, 4.0))
+band = spec.freq <= 1000
+for i, color in ((1, COLORS["defect"]), (0, COLORS["healthy"])):
+    ax.plot(spec.freq[band], spec.amplitude[i, band] * 1e6, color=color, lw=1.0, label=cases[i].label)
+ax.set_xlim(0, 1000)
+ax.set_ylim(0, None)
+mark_harmonics(ax, bpfo, n=6)
+ax.set_xlabel("frequency [Hz]")
+ax.set_ylabel("amplitude of $x$ [µm]")
+ax.set_title(f"Spectrum of the rotor displacement, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N")
+ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88))
+save_figure(fig, "x04_spectrum")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+rows = []
+for i, c in enumerate(cases):
+    rows.append({"case": c.label, **{f"A_{k}xBPFO_um": harm[i, k - 1] * 1e6 for k in range(1, 7)},
+                 "x_mean_um": steady.x[i].mean() * 1e6, "x_rms_um": steady.x[i].std() * 1e6,
+                 "ax_rms_m_s2": steady.ax[i].std()})
+amps = pd.DataFrame(rows)
+save_table(amps, "x04_harmonic_amplitudes")
+print(f"BPFO = {bpfo:.2f} Hz; amplitudes of x at k x BPFO [um]:")
+print(f"{'case':22s}" + "".join(f"{k}xBPFO".rjust(9) for k in range(1, 7)) + "   x rms [um]")
+for r in amps.itertuples(index=False):
+    print(f"{r.case:22s}" + "".join(f"{getattr(r, f'A_{k}xBPFO_um'):9.3f}" for k in range(1, 7)) + f"{r.x_rms_um:10.3f}")
+
+# %% [markdown]
+# ## 3. Rotor orbit
+#
+# The centre of the inner ring moves mostly along the load (X); the defect at 0° drives it along X.
+
+# %%
+fig, ax = plt.subplots(figsize=(4.8, 4.4))
+last = steady.t >= steady.t[-1] - 10 / bpfo
+for i, color in ((0, COLORS["healthy"]), (1, COLORS["defect"])):
+    ax.plot(steady.x[i, last] * 1e6, steady.y[i, last] * 1e6, color=color, lw=0.6, label=cases[i].label)
+ax.set_xlabel("$x$ (along the load) [µm]")
+ax.set_ylabel("$y$ [µm]")
+ax.set_aspect("equal", adjustable="datalim")
+ax.set_title("Orbit of the rotor centre over 10 ball passes")
+ax.legend(loc="upper left")
+save_figure(fig, "x04_orbit")
+plt.show()
+
+# %% [markdown]
+# ## 4. Variants under the paper's ambiguities (`fig09_time_waveform_v2`)
+#
+# With the Hertz constant of Eqs. 7a-7c (9.3e9 N/m^1.5 at f = 0.52) the rotor is six times
+# stiffer, its natural frequency moves to about 700 Hz, and the 31.6 µm pulse throws it off the
+# balls: the response is an order of magnitude larger and no longer dominated by one harmonic. The
+# sign of the pulse matters little with the paper's K (table above).
+
+# %%
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True)
+for ax, (i, j, name) in zip(axes, ((0, 1, "paper K = 1.57e9 N/m$^{1.5}$"), (3, 4, f"Hertz K = {K_hertz / 1e9:.2f}e9 N/m$^{{1.5}}$"))):
+    ax.plot((steady.t[window] - t_discard) * 1e3, steady.x[i, window] * 1e6, color=COLORS["healthy"], lw=1.0, label="healthy")
+    ax.plot((steady.t[window] - t_discard) * 1e3, steady.x[j, window] * 1e6, color=COLORS["defect"], lw=1.0, label="defect")
+    ax.set_ylabel("displacement $x$ [µm]")
+    ax.set_title(name, fontsize=9)
+axes[0].legend(loc="upper right", ncol=2)
+axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms]")
+fig.suptitle(f"Fig. 9 under the two readings of K ({width_mm:g} mm at {position_deg:g}°, {rig.load:g} N)", fontsize=10)
+save_figure(fig, "fig09_time_waveform_v2")
+plt.show()
+
+# %% [markdown]
+# ## 5. The integrator: which "Euler's method"?
+#
+# Linearised about the static equilibrium, the rotor is a damped oscillator with
+# $\omega_n = \sqrt{k/M}$ and $\zeta = C/2M\omega_n$. Per step, forward Euler multiplies the
+# amplitude by $|1 + \lambda\Delta t| = \sqrt{1 - 2\zeta\omega_n\Delta t + \omega_n^2\Delta t^2}$,
+# which exceeds 1 unless $\Delta t < 2\zeta/\omega_n = C/k$; semi-implicit (symplectic) Euler
+# is stable up to $\Delta t < 2/\omega_n$. The paper's step is above the first bound and far below
+# the second.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+k_lin = bm.linear_stiffness(bearing, rig.load, bm.PAPER_K)
+wn = math.sqrt(k_lin / rig.mass)
+zeta = rig.damping / (2 * rig.mass * wn)
+lam = complex(-zeta * wn, wn * math.sqrt(1 - zeta ** 2))
+growth_fe = abs(1 + lam * dt)
+print(f"linearised rotor (paper K, 424 N): f_n = {wn / 2 / math.pi:.0f} Hz, zeta = {zeta:.4f}")
+print(f"forward Euler: amplification per step at dt = {dt:g} s is {growth_fe:.5f} "
+      f"(physical decay per step {math.exp(-zeta * wn * dt):.5f}); x{growth_fe ** round(1 / dt):.2e} per simulated second")
+for name in ("forward", "semi-implicit", "rk4"):
+    print(f"stable step, {name:13s}: {bm.stable_step(rig, name):.3g} s ({bm.stable_step(rig, name) / dt:.2f} x the paper's step)")
+try:
+    bm.simulate(rig, bm.Case(defects=(defect,)), t_end=1.0, dt=dt, integrator="forward")
+except bm.IntegrationDiverged as err:
+    print("forward Euler at the paper's step:", err)
+
+# %% [markdown]
+# The literal forward Euler stops with an error before it overflows; no figure is drawn from a
+# diverged run. Semi-implicit Euler converges to the RK4 reference at first order as the step
+# shrinks (healthy bearing). With the defect, the pulse's jumps at the edges make every fixed-step
+# method first order at best, and the error falls only on average; at the paper's step the error
+# over 20 ms is about 1 % of the displacement.
+
+# %%
+T = 0.02
+ref = {lab: bm.simulate(rig, c, t_end=T, dt=1.25e-7, integrator="rk4", outputs="x").x[0]
+       for lab, c in (("healthy", bm.Case()), ("defect", bm.Case(defects=(defect,))))}
+dts = np.array([8e-6, 4e-6, 2e-6, 1e-6, 5e-7])
+dts = np.append(dts, dt)
+conv = []
+for lab, c in (("healthy", bm.Case()), ("defect", bm.Case(defects=(defect,)))):
+    for h in sorted(dts):
+        r = bm.simulate(rig, c, t_end=T, dt=h, outputs="x")
+        # compare on the reference's grid at the samples both have: the end point
+        conv.append({"case": lab, "dt_s": h, "error_end_m": abs(r.x[0, -1] - ref[lab][-1]),
+                     "relative_error_end": abs(r.x[0, -1] - ref[lab][-1]) / abs(ref[lab][-1])})
+conv = pd.DataFrame(conv)
+save_table(conv, "x04_convergence")
+
+fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.8))
+h = np.logspace(-7, -4, 200)
+def euler_map(s, semi_implicit):
+    """One step of (semi-implicit or forward) Euler on x'' = -wn^2 x - 2 zeta wn x', as a matrix on (x, v)."""
+    a, b = -wn ** 2 * s, 1 - 2 * zeta * wn * s
+    if semi_implicit:  # v first, then x with the new v
+        return np.array([[1 + a * s, s * b], [a, b]])
+    return np.array([[1.0, s], [a, b]])
+
+
+for name, color in (("forward", "C3"), ("semi-implicit", "C0")):
+    g = np.array([max(abs(np.linalg.eigvals(euler_map(s, name == "semi-implicit")))) for s in h])
+    axes[0].semilogx(h, g, color=color, label=name)
+axes[0].axhline(1, color="k", lw=0.8)
+axes[0].axhline(math.exp(-zeta * wn * dt), color="0.5", lw=0.8, ls="--")
+axes[0].axvline(dt, color="k", lw=0.8, ls=":")
+axes[0].annotate("paper's step", (dt, 1.004), xytext=(4, 0), textcoords="offset points", fontsize=8)
+axes[0].set_ylim(0.99, 1.006)
+axes[0].set_xlabel("time step $\\Delta t$ [s]")
+axes[0].set_ylabel("amplitude factor per step [–]")
+axes[0].set_title("Linearised rotor (paper K, 424 N)", fontsize=9)
+axes[0].legend(loc="lower left")
+for lab, color in (("healthy", COLORS["healthy"]), ("defect", COLORS["defect"])):
+    sub = conv[conv.case == lab]
+    axes[1].loglog(sub.dt_s, sub.relative_error_end, "o-", color=color, label=f"semi-implicit Euler, {lab}")
+guide = np.array([5e-7, dt])
+axes[1].loglog(guide, conv[conv.case == "healthy"].sort_values("dt_s").relative_error_end.iloc[0] * guide / guide[0], "k--", lw=0.8,
+               label="slope 1 (first order)")
+axes[1].axvline(dt, color="k", lw=0.8, ls=":")
+axes[1].set_xlabel("time step $\\Delta t$ [s]")
+axes[1].set_ylabel("relative error of $x$ at 20 ms vs RK4 [–]")
+axes[1].set_title("Convergence to the RK4 reference (1.25e-7 s)", fontsize=9)
+axes[1].legend(loc="upper left")
+save_figure(fig, "x04_integrators")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in conv[np.isclose(conv.dt_s, dt)].itertuples():
+    print(f"semi-implicit Euler at the paper's step, {r.case}: relative error at 20 ms {r.relative_error_end:.2e}")
+hv = conv[conv.case == "healthy"].sort_values("dt_s")
+orders = np.log2(hv.error_end_m.values[1:] / hv.error_end_m.values[:-1]) / np.log2(hv.dt_s.values[1:] / hv.dt_s.values[:-1])
+print("observed orders (healthy):", " ".join(f"{o:.2f}" for o in orders))
+
+# %% [markdown]
+# ## Differences from the paper
+#
+# * **Euler's method.** The literal forward Euler is unstable at the paper's step for this rotor
+#   (its bound is C/k ≈ 8e-6 s); the model integrates with semi-implicit Euler, which is what
+#   the paper's method must have been to give bounded results.
+# * **Dominant harmonics.** The paper reports dominant peaks at BPFO and 2xBPFO. With its stated
+#   K the rotor resonates near 3xBPFO and the largest line is 3xBPFO (table above): *not
+#   reproduced*. BPFO and 2xBPFO are present and raised by the defect.
+# * **K.** With the Hertz K the response to the 31.6 µm pulse is violent (the rotor leaves the
+#   balls); see `fig09_time_waveform_v2`.
+#
+# ## Summary
+#
+# A 1 mm defect at 0° under 424 N adds a burst at every ball pass; the spectrum shows BPFO and its
+# harmonics, with the healthy bearing's varying-compliance line at BPFO as the baseline. The
+# paper's step is stable only with the semi-implicit form of Euler's method.
+#
+# ## References
+# * C. S. Sunnersjö, J. Sound Vib. 58 (1978) 363-373 (varying compliance).
+# * E. Hairer, C. Lubich, G. Wanner, *Geometric Numerical Integration*, 2nd ed. (symplectic Euler).
