@@ -1,0 +1,155 @@
+# %% [markdown]
+# # 05 · Effect of the defect's angular position (paper Figs. 10-11, Section 3.2)
+#
+# The paper moves a 1 mm defect around the outer race at 424 N and reports that the vibration is
+# largest with the defect at 0°, "just below the load", and falls as the defect moves away
+# (Figs. 10-11, Conclusion 2). This notebook sweeps the position all the way round in 5° steps in
+# one batched call of Eqs. (10)-(11), shows the spectra at the paper's kind of positions (Fig. 10),
+# and the amplitude against position (Fig. 11) under two definitions of "amplitude", which the
+# paper does not define.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # paper Table 1 (424 N, 2400 rpm)
+width_mm = 1.0  # defect size of Section 3.2
+step_deg = 5.0  # position sweep step (the paper used a few positions)
+spectrum_positions_deg = [0.0, 30.0, 60.0, 90.0, 180.0]  # positions whose spectra Fig. 10 shows
+t_end = 2.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped before every measure [s]
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+
+use_style()
+rig = bm.load_rig(rig_name)
+bpfo = bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
+
+# %% [markdown]
+# ## 1. One batched run over all positions
+#
+# 72 positions plus the healthy bearing as the baseline; the amplitude measures use the second
+# simulated second, after the start-up transient has decayed.
+
+# %%
+positions = np.arange(0.0, 360.0, step_deg)
+cases = [bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, p),), label=f"{p:g} deg") for p in positions]
+cases.append(bm.Case(label="healthy"))
+res = bm.simulate(rig, cases, t_end=t_end, outputs=("x",)).after(t_discard)
+spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
+lines = spec.harmonics(bpfo, n=3, tolerance=3.0)
+rms = res.x.std(axis=1)
+table = pd.DataFrame({"position_deg": positions, "x_rms_um": rms[:-1] * 1e6,
+                      "A_BPFO_um": lines[:-1, 0] * 1e6, "A_2xBPFO_um": lines[:-1, 1] * 1e6,
+                      "A_3xBPFO_um": lines[:-1, 2] * 1e6})
+save_table(table, "fig11_amplitude_vs_position")
+healthy = {"x_rms_um": rms[-1] * 1e6, "A_BPFO_um": lines[-1, 0] * 1e6, "A_2xBPFO_um": lines[-1, 1] * 1e6,
+           "A_3xBPFO_um": lines[-1, 2] * 1e6}
+
+# %% [markdown]
+# ## 2. Spectra for several positions (Fig. 10)
+
+# %%
+fig, axes = plt.subplots(len(spectrum_positions_deg), 1, figsize=(7.0, 1.45 * len(spectrum_positions_deg) + 0.8),
+                         sharex=True, sharey=True)
+band = spec.freq <= 1000
+colors = study_colors(len(spectrum_positions_deg))
+for ax, p, c in zip(axes, spectrum_positions_deg, colors):
+    i = int(np.argmin(np.abs(positions - p)))
+    ax.plot(spec.freq[band], spec.amplitude[-1, band] * 1e6, color=COLORS["healthy"], lw=0.8)
+    ax.plot(spec.freq[band], spec.amplitude[i, band] * 1e6, color=c, lw=1.0)
+    ax.text(1.01, 0.5, f"{positions[i]:g}°", transform=ax.transAxes, ha="left", va="center", fontsize=9)
+    ax.set_xlim(0, 1000)
+    ax.set_ylim(0, None)
+    mark_harmonics(ax, bpfo, n=6, fmax=1000)
+axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
+axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing)")
+axes[0].set_title(f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)", fontsize=9)
+save_figure(fig, "fig10_spectra_by_position")
+plt.show()
+
+# %% [markdown]
+# ## 3. Amplitude against position (Fig. 11)
+#
+# **What "amplitude" means is a choice.** The primary measure here is the RMS of the rotor
+# displacement $x$ about its mean, the overall vibration level, which does not depend on how the
+# spectrum is windowed. The variant (`fig11_amplitude_vs_position_v2`) plots the spectral lines at
+# BPFO, 2xBPFO and 3xBPFO. The two tell different stories: the RMS falls monotonically away from
+# the load line, the BPFO line does not (the defect's BPFO component adds to the healthy bearing's
+# varying-compliance line with a phase that turns with the position).
+
+# %%
+fig, ax = plt.subplots(figsize=(6.8, 3.8))
+signed = np.where(positions > 180, positions - 360, positions)
+order = np.argsort(signed)
+ax.plot(signed[order], table.x_rms_um.values[order], "o-", ms=3, color=COLORS["defect"], label=f"{width_mm:g} mm defect")
+ax.axhline(healthy["x_rms_um"], color=COLORS["healthy"], ls="--", label="healthy bearing")
+ax.set_xlim(-180, 180)
+ax.set_xticks(range(-180, 181, 30))
+ax.set_ylim(0, None)
+ax.set_xlabel("defect position from the load line [deg]")
+ax.set_ylabel("RMS of $x$ about its mean [µm]")
+ax.set_title(f"Vibration level against defect position, {rig.load:g} N (Fig. 11)")
+ax.legend(loc="upper right")
+save_figure(fig, "fig11_amplitude_vs_position")
+plt.show()
+
+fig, ax = plt.subplots(figsize=(6.8, 3.8))
+for col, name, c in (("A_BPFO_um", "BPFO", "C3"), ("A_2xBPFO_um", "2×BPFO", "C0"), ("A_3xBPFO_um", "3×BPFO", "C2")):
+    ax.plot(signed[order], table[col].values[order], "o-", ms=3, color=c, label=f"line at {name}")
+    ax.axhline(healthy[col], color=c, ls=":", lw=0.8)
+ax.set_xlim(-180, 180)
+ax.set_xticks(range(-180, 181, 30))
+ax.set_ylim(0, None)
+ax.set_xlabel("defect position from the load line [deg]")
+ax.set_ylabel("spectral line amplitude of $x$ [µm]")
+ax.set_title("Variant: spectral lines against defect position (dotted: healthy)")
+ax.legend(loc="upper right")
+save_figure(fig, "fig11_amplitude_vs_position_v2")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(f"healthy: x rms {healthy['x_rms_um']:.3f} um, BPFO line {healthy['A_BPFO_um']:.3f} um")
+for p in (0, 15, 30, 45, 60, 75, 90, 180):
+    r = table[np.isclose(table.position_deg, p)].iloc[0]
+    print(f"defect at {p:3d} deg: x rms {r.x_rms_um:.3f} um, lines BPFO {r.A_BPFO_um:.3f}, "
+          f"2xBPFO {r.A_2xBPFO_um:.3f}, 3xBPFO {r.A_3xBPFO_um:.3f} um")
+zone = table[table.x_rms_um > 1.01 * healthy["x_rms_um"]]
+print(f"positions where the defect changes the RMS by more than 1 %: {zone.position_deg.min():g} to "
+      f"{zone[zone.position_deg < 180].position_deg.max():g} deg and {zone[zone.position_deg > 180].position_deg.min():g} "
+      f"to {zone.position_deg.max():g} deg")
+i_max = int(table.x_rms_um.idxmax())
+print(f"largest RMS: {table.x_rms_um[i_max]:.3f} um with the entry edge at {table.position_deg[i_max]:g} deg")
+after = table[(table.position_deg >= table.position_deg[i_max]) & (table.position_deg <= 90)].x_rms_um.values
+before = table[(table.position_deg >= 270)].x_rms_um.values
+print("RMS falls monotonically from its maximum to 90 deg and from 355 to 270 deg:",
+      bool(np.all(np.diff(after) <= 0) and np.all(np.diff(before) >= 0)))
+bp_first = table[(table.position_deg <= 90)].A_BPFO_um.values
+print("BPFO line falls monotonically from 0 to 90 deg:", bool(np.all(np.diff(bp_first) <= 0)))
+
+# %% [markdown]
+# ## Differences from the paper
+#
+# * **Reproduced, for the overall level:** the RMS of the displacement is largest with the defect
+#   on the load line (2.02 µm with its entry edge at 5°, 2.00 µm at 0°: eight times the healthy
+#   0.25 µm) and falls monotonically away from it on both sides.
+# * **Not reproduced, for the BPFO line:** its amplitude is not largest at 0° alone and not
+#   monotonic (0.77 µm at 0°, 0.37 at 15°, 0.69 at 45°, 0.13 at 60°); with the paper's K the
+#   largest line is 3xBPFO at every position in the load zone (notebook 04).
+# * **Outside the load zone** (beyond about ±80° at 424 N and 20 µm clearance) the balls carry no
+#   load and the defect changes nothing: the response equals the healthy bearing's. The paper's
+#   Fig. 11 shows a gradual fall; with clearance the model gives a load zone with a sharp edge.
+# * Positions are those of the defect's entry edge (notebook 03).
+#
+# ## Summary
+#
+# The defect shows only inside the load zone; there the vibration level falls from its maximum on
+# the load line to the healthy level near ±80°. Which spectral line carries the change depends on
+# the rotor's resonance, not on the position.
