@@ -173,6 +173,13 @@ def _force(x, y, th, c, s, K, gap, dpos, dphi, damp, dshape):
 
 
 @numba.njit(cache=True, inline="always")
+def _accel(x, y, vx, vy, th, c, s, W, C, invM, K, gap, dpos, dphi, damp, dshape):
+    """Eqs. (10)-(11) solved for the accelerations of one case."""
+    fx, fy = _force(x, y, th, c, s, K, gap, dpos, dphi, damp, dshape)
+    return (W - C * vx - fx) * invM, (-C * vy - fy) * invM
+
+
+@numba.njit(cache=True, inline="always")
 def _angles(t, wc, base, th, c, s):
     for i in range(base.shape[0]):
         th[i] = wc * t + base[i]
@@ -214,9 +221,8 @@ def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi
             y = state[b, 1]
             vx = state[b, 2]
             vy = state[b, 3]
-            fx, fy = _force(x, y, th, c, s, K[b], gap[b], dpos[b], dphi[b], damp[b], dshape[b])
-            axk = (W[b] - C * vx - fx) * invM
-            ayk = (-C * vy - fy) * invM
+            Kb, gb, pb, wb, hb, sb = K[b], gap[b], dpos[b], dphi[b], damp[b], dshape[b]
+            axk, ayk = _accel(x, y, vx, vy, th, c, s, W[b], C, invM, Kb, gb, pb, wb, hb, sb)
             if rec:
                 if slot[0] >= 0:
                     out[slot[0], b, j] = x
@@ -244,27 +250,15 @@ def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi
                 vy += dt * ayk
             else:
                 h2 = 0.5 * dt
-                x2 = x + h2 * vx
-                y2 = y + h2 * vy
                 vx2 = vx + h2 * axk
                 vy2 = vy + h2 * ayk
-                f2x, f2y = _force(x2, y2, th2, c2, s2, K[b], gap[b], dpos[b], dphi[b], damp[b], dshape[b])
-                ax2 = (W[b] - C * vx2 - f2x) * invM
-                ay2 = (-C * vy2 - f2y) * invM
-                x3 = x + h2 * vx2
-                y3 = y + h2 * vy2
+                ax2, ay2 = _accel(x + h2 * vx, y + h2 * vy, vx2, vy2, th2, c2, s2, W[b], C, invM, Kb, gb, pb, wb, hb, sb)
                 vx3 = vx + h2 * ax2
                 vy3 = vy + h2 * ay2
-                f3x, f3y = _force(x3, y3, th2, c2, s2, K[b], gap[b], dpos[b], dphi[b], damp[b], dshape[b])
-                ax3 = (W[b] - C * vx3 - f3x) * invM
-                ay3 = (-C * vy3 - f3y) * invM
-                x4 = x + dt * vx3
-                y4 = y + dt * vy3
+                ax3, ay3 = _accel(x + h2 * vx2, y + h2 * vy2, vx3, vy3, th2, c2, s2, W[b], C, invM, Kb, gb, pb, wb, hb, sb)
                 vx4 = vx + dt * ax3
                 vy4 = vy + dt * ay3
-                f4x, f4y = _force(x4, y4, th3, c3, s3, K[b], gap[b], dpos[b], dphi[b], damp[b], dshape[b])
-                ax4 = (W[b] - C * vx4 - f4x) * invM
-                ay4 = (-C * vy4 - f4y) * invM
+                ax4, ay4 = _accel(x + dt * vx3, y + dt * vy3, vx4, vy4, th3, c3, s3, W[b], C, invM, Kb, gb, pb, wb, hb, sb)
                 x += dt / 6.0 * (vx + 2.0 * vx2 + 2.0 * vx3 + vx4)
                 y += dt / 6.0 * (vy + 2.0 * vy2 + 2.0 * vy3 + vy4)
                 vx += dt / 6.0 * (axk + 2.0 * ax2 + 2.0 * ax3 + ax4)
