@@ -4,6 +4,7 @@ nbval then re-runs the executed copies and compares their NBVAL_CHECK_OUTPUT cel
 make sure the committed reading copies belong to the committed code.
 """
 
+import re
 from pathlib import Path
 
 import jupytext
@@ -36,3 +37,12 @@ def test_executed_copy_matches_source(source):
             assert cell.get("execution_count") is not None, f"{executed.name}: a cell was not executed"
             errors = [o for o in cell.get("outputs", []) if o.get("output_type") == "error"]
             assert not errors, f"{executed.name}: a cell raised {errors[0].get('ename')}"
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=[s.stem for s in SOURCES])
+def test_executed_copy_holds_no_machine_specific_paths(source):
+    """An absolute path in an output would differ on every machine (and break byte-identical rebuilds)."""
+    executed = ROOT / "results" / "notebooks" / f"{source.stem}.ipynb"
+    text = executed.read_text(encoding="utf-8")
+    hits = re.findall(r"(?:/[\w.-]+)+/(?:results|notebooks|src)/[\w./-]+", text)
+    assert not hits, f"{executed.name} shows absolute paths: {hits[:3]}"

@@ -58,15 +58,15 @@ def mark_harmonics(ax, fundamental: float, n: int = 4, label: str = "BPFO", colo
                     xytext=(2, -2), textcoords="offset points", ha="left", va="top", fontsize=7, color=color)
 
 
-def save_figure(fig, stem: str, directory: Path | None = None) -> list[Path]:
+def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
 
     Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; each file is
     written to a temporary name and moved into place, so an interrupted run never leaves half a file.
+    Returns nothing, so that a notebook cell ending with it displays no machine-specific path.
     """
     out = Path(directory) if directory is not None else results_dir() / "figures"
     out.mkdir(parents=True, exist_ok=True)
-    written = []
     for ext, meta in (("png", {"Software": None}),
                       ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
         target = out / f"{stem}.{ext}"
@@ -79,12 +79,10 @@ def save_figure(fig, stem: str, directory: Path | None = None) -> list[Path]:
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
             raise
-        written.append(target)
-    return written
 
 
-def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> Path:
-    """Write a pandas DataFrame to results/tables/<name>.csv atomically."""
+def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> None:
+    """Write a pandas DataFrame to results/tables/<name>.csv atomically (returns nothing, as save_figure)."""
     out = Path(directory) if directory is not None else results_dir() / "tables"
     out.mkdir(parents=True, exist_ok=True)
     target = out / f"{name}.csv"
@@ -97,7 +95,6 @@ def save_table(df, name: str, directory: Path | None = None, float_format: str =
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-    return target
 
 
 def close(fig) -> None:
