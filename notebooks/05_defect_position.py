@@ -26,6 +26,7 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.measures import amplitude_measures
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -43,14 +44,14 @@ cases = [bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, p),), label=f"{p:g} de
 cases.append(bm.Case(label="healthy"))
 res = bm.simulate(rig, cases, t_end=t_end, outputs=("x",)).after(t_discard)
 spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
-lines = spec.harmonics(bpfo, n=3, tolerance=3.0)
-rms = res.x.std(axis=1)
-table = pd.DataFrame({"position_deg": positions, "x_rms_um": rms[:-1] * 1e6,
-                      "A_BPFO_um": lines[:-1, 0] * 1e6, "A_2xBPFO_um": lines[:-1, 1] * 1e6,
-                      "A_3xBPFO_um": lines[:-1, 2] * 1e6})
+m = amplitude_measures(res, bpfo)
+table = pd.DataFrame({"position_deg": positions, "x_rms_um": m.x_rms[:-1] * 1e6,
+                      "A_BPFO_um": m.line_1[:-1] * 1e6, "A_2xBPFO_um": m.line_2[:-1] * 1e6,
+                      "A_3xBPFO_um": m.line_3[:-1] * 1e6})
 save_table(table, "fig11_amplitude_vs_position")
-healthy = {"x_rms_um": rms[-1] * 1e6, "A_BPFO_um": lines[-1, 0] * 1e6, "A_2xBPFO_um": lines[-1, 1] * 1e6,
-           "A_3xBPFO_um": lines[-1, 2] * 1e6}
+h = m.iloc[-1]
+healthy = {"x_rms_um": h.x_rms * 1e6, "A_BPFO_um": h.line_1 * 1e6, "A_2xBPFO_um": h.line_2 * 1e6,
+           "A_3xBPFO_um": h.line_3 * 1e6}
 
 # %% [markdown]
 # ## 2. Spectra for several positions (Fig. 10)
@@ -60,14 +61,16 @@ fig, axes = plt.subplots(len(spectrum_positions_deg), 1, figsize=(7.0, 1.45 * le
                          sharex=True, sharey=True)
 band = spec.freq <= 1000
 colors = study_colors(len(spectrum_positions_deg))
+ymax = 0.0
 for ax, p, c in zip(axes, spectrum_positions_deg, colors):
     i = int(np.argmin(np.abs(positions - p)))
     ax.plot(spec.freq[band], spec.amplitude[-1, band] * 1e6, color=COLORS["healthy"], lw=0.8)
     ax.plot(spec.freq[band], spec.amplitude[i, band] * 1e6, color=c, lw=1.0)
+    ymax = max(ymax, spec.amplitude[[i, -1]][:, band].max() * 1e6)
     ax.text(1.01, 0.5, f"{positions[i]:g}°", transform=ax.transAxes, ha="left", va="center", fontsize=9)
     ax.set_xlim(0, 1000)
-    ax.set_ylim(0, None)
     mark_harmonics(ax, bpfo, n=6, fmax=1000)
+axes[0].set_ylim(0, 1.15 * ymax)  # shared y: the tallest line of any panel sets it
 axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
 axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing)")
 axes[0].set_title(f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)", fontsize=9)
@@ -77,7 +80,7 @@ plt.show()
 # %% [markdown]
 # ## 3. Amplitude against position (Fig. 11)
 #
-# **What "amplitude" means is a choice.** The primary measure here is the RMS of the rotor
+# **What "amplitude" means is a choice** (`bearingmodel.measures`). The primary measure here is the RMS of the rotor
 # displacement $x$ about its mean, the overall vibration level, which does not depend on how the
 # spectrum is windowed. The variant (`fig11_amplitude_vs_position_v2`) plots the spectral lines at
 # BPFO, 2xBPFO and 3xBPFO. The two tell different stories: the RMS falls monotonically away from

@@ -1,0 +1,154 @@
+# %% [markdown]
+# # 06 · Effect of the radial load (paper Figs. 12-13, Section 3.3)
+#
+# The paper loads the bearing from 212 N to 848 N with a 0.5 mm defect at 60° and reports "a
+# significant increase in the amplitude level" with load (Figs. 12-13). This notebook sweeps the
+# load in 20 N steps in one batched call, for the defective and the healthy bearing, shows the
+# spectra at the paper's four loads (Fig. 12) and the amplitude against load (Fig. 13), with the
+# defect's own contribution (defective minus healthy) beside the totals.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # paper Table 1
+width_mm = 0.5  # defect size of Section 3.3
+position_deg = 60.0  # defect position of Section 3.3
+load_min_n = 212.0  # Section 3.3 [N]
+load_max_n = 848.0  # Section 3.3 [N]
+load_step_n = 20.0  # sweep step (the paper used four loads) [N]
+spectrum_loads_n = [212.0, 424.0, 636.0, 848.0]  # loads whose spectra Fig. 12 shows [N]
+t_end = 2.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped [s]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.measures import amplitude_measures
+
+use_style()
+rig = bm.load_rig(rig_name)
+bpfo = bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
+K_hertz = bm.bearing_stiffness(rig.bearing)
+
+# %% [markdown]
+# ## 1. One batched run: defective and healthy bearing at every load, both readings of K
+
+# %%
+loads = np.unique(np.concatenate([np.arange(load_min_n, load_max_n + 1e-9, load_step_n), spectrum_loads_n]))
+defect = bm.Defect.from_mm_deg(width_mm, position_deg)
+cases = []
+for K, kname in ((bm.PAPER_K, "paper"), (K_hertz, "hertz")):
+    cases += [bm.Case(load=w, defects=(defect,), stiffness=K, label=f"defect|{kname}|{w:g}") for w in loads]
+    cases += [bm.Case(load=w, stiffness=K, label=f"healthy|{kname}|{w:g}") for w in loads]
+res = bm.simulate(rig, cases, t_end=t_end, outputs=("x",)).after(t_discard)
+m = amplitude_measures(res, bpfo)
+m[["condition", "stiffness", "load_N"]] = m.label.str.split("|", expand=True)
+m["load_N"] = m.load_N.astype(float)
+table = m.drop(columns="label")
+save_table(table, "fig13_amplitude_vs_load")
+
+# %% [markdown]
+# ## 2. Spectra at the paper's loads (Fig. 12, paper K)
+
+# %%
+spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
+band = spec.freq <= 1000
+fig, axes = plt.subplots(len(spectrum_loads_n), 1, figsize=(7.0, 1.45 * len(spectrum_loads_n) + 0.8), sharex=True, sharey=True)
+ymax = 0.0
+for ax, w, c in zip(axes, spectrum_loads_n, study_colors(len(spectrum_loads_n))):
+    i_def = [c_.label for c_ in cases].index(f"defect|paper|{w:g}")
+    i_hea = [c_.label for c_ in cases].index(f"healthy|paper|{w:g}")
+    ax.plot(spec.freq[band], spec.amplitude[i_hea, band] * 1e6, color=COLORS["healthy"], lw=0.8)
+    ax.plot(spec.freq[band], spec.amplitude[i_def, band] * 1e6, color=c, lw=1.0)
+    ymax = max(ymax, spec.amplitude[[i_def, i_hea]][:, band].max() * 1e6)
+    ax.text(1.01, 0.5, f"{w:g} N", transform=ax.transAxes, ha="left", va="center", fontsize=9)
+    ax.set_xlim(0, 1000)
+    mark_harmonics(ax, bpfo, n=6, fmax=1000)
+axes[0].set_ylim(0, 1.15 * ymax)  # shared y: the tallest line of any panel sets it
+axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
+axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing at the same load)")
+axes[0].set_title(f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, load on the right (Fig. 12)", fontsize=9)
+save_figure(fig, "fig12_spectra_by_load")
+plt.show()
+
+# %% [markdown]
+# ## 3. Amplitude against load (Fig. 13)
+#
+# Total level (RMS of $x$) of the defective and the healthy bearing, and the defect's share,
+# RMS(defective) − RMS(healthy). The peak near 790 N with the paper's K is a resonance: the
+# rotor's linearised natural frequency rises with load (notebook 02: 420 Hz at 636 N, 441 Hz at
+# 848 N) and crosses 3xBPFO = 430 Hz near 740 N, where the bearing's own varying compliance
+# excites it, defect or not; the nonlinear contact moves the peak of the response a little higher.
+# Near the peak the defect detunes the resonance, so its "share" swings negative. With the Hertz
+# K the rotor is stiffer and the sharp peaks (350 N, 530 N) are other harmonics meeting it.
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.8))
+for ax, kname, title in ((axes[0], "paper", "paper K = 1.57e9 N/m$^{1.5}$"),
+                         (axes[1], "hertz", f"variant: Hertz K = {K_hertz / 1e9:.2f}e9 N/m$^{{1.5}}$")):
+    d = table[(table.condition == "defect") & (table.stiffness == kname)].sort_values("load_N")
+    h = table[(table.condition == "healthy") & (table.stiffness == kname)].sort_values("load_N")
+    ax.plot(d.load_N, d.x_rms * 1e6, "o-", ms=3, color=COLORS["defect"], label="defective bearing")
+    ax.plot(h.load_N, h.x_rms * 1e6, "s--", ms=3, color=COLORS["healthy"], label="healthy bearing")
+    ax.plot(d.load_N, (d.x_rms.values - h.x_rms.values) * 1e6, "^-", ms=3, color="C0", label="defect's share (difference)")
+    ax.axhline(0, color="k", lw=0.6)
+    ax.set_xlabel("radial load $W$ [N]")
+    ax.set_title(title, fontsize=9)
+axes[0].set_ylabel("RMS of $x$ about its mean [µm]")
+axes[0].legend(loc="upper left")
+fig.suptitle(f"Vibration level against radial load, {width_mm:g} mm defect at {position_deg:g}° (Fig. 13)", fontsize=10)
+save_figure(fig, "fig13_amplitude_vs_load")
+plt.show()
+
+# %%
+fig, ax = plt.subplots(figsize=(6.8, 3.8))
+for col, name, c in (("line_1", "BPFO", "C3"), ("line_2", "2×BPFO", "C0"), ("line_3", "3×BPFO", "C2")):
+    d = table[(table.condition == "defect") & (table.stiffness == "paper")].sort_values("load_N")
+    h = table[(table.condition == "healthy") & (table.stiffness == "paper")].sort_values("load_N")
+    ax.plot(d.load_N, d[col] * 1e6, "o-", ms=3, color=c, label=f"line at {name}, defective")
+    ax.plot(h.load_N, h[col] * 1e6, ":", color=c, lw=1.0)
+ax.set_xlabel("radial load $W$ [N]")
+ax.set_ylabel("spectral line amplitude of $x$ [µm]")
+ax.set_ylim(0, None)
+ax.set_title("Variant: spectral lines against load, paper K (dotted: healthy)")
+ax.legend(loc="upper left")
+save_figure(fig, "fig13_amplitude_vs_load_v2")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for kname in ("paper", "hertz"):
+    d = table[(table.condition == "defect") & (table.stiffness == kname)].set_index("load_N")
+    h = table[(table.condition == "healthy") & (table.stiffness == kname)].set_index("load_N")
+    print(f"{kname} K:")
+    for w in spectrum_loads_n:
+        print(f"  W = {w:3.0f} N: x rms defective {d.x_rms[w] * 1e6:.3f} um, healthy {h.x_rms[w] * 1e6:.3f} um, "
+              f"BPFO line {d.line_1[w] * 1e6:.3f} um (healthy {h.line_1[w] * 1e6:.3f})")
+    share = (d.x_rms - h.x_rms) * 1e6
+    print(f"  defect's share of the RMS over {load_min_n:g}-{load_max_n:g} N: {share.min():+.3f} to {share.max():+.3f} um; "
+          f"largest total at {d.x_rms.idxmax():g} N")
+    print(f"  RMS of the defective bearing rises monotonically with load: {bool(np.all(np.diff(d.x_rms.values) > 0))}")
+
+# %% [markdown]
+# ## Differences from the paper
+#
+# * **Partly reproduced.** The vibration level rises with load from 212 N to about 790 N with the
+#   paper's K, but the rise belongs mostly to the healthy bearing (varying compliance) and peaks at
+#   the resonance where the natural frequency crosses 3xBPFO; above it the level falls again.
+# * **The defect's own contribution is small.** A 0.5 mm defect at 60° has a geometric depth of
+#   7.9 µm, and at 60° the ball carries little load; it changes the RMS by -0.57 to +0.27 µm,
+#   the extremes at the resonance, and by less than 0.05 µm below 600 N. The paper's "significant increase" is not the defect's in this model.
+# * **With the Hertz K** the resonance sits near 5xBPFO and the trend differs (right panel).
+#
+# ## Summary
+#
+# Load raises the level mostly through the bearing's varying compliance and the rotor resonance;
+# the 0.5 mm defect at 60° adds little. A model whose natural frequency lies near a harmonic of
+# BPFO shows load trends set by that resonance, which the paper does not discuss.
