@@ -100,7 +100,7 @@ mark_harmonics(ax, bpfo, n=6)
 ax.set_xlabel("frequency [Hz]")
 ax.set_ylabel("amplitude of $x$ [µm]")
 ax.set_title(f"Spectrum of the rotor displacement, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N")
-ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88))
+ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88), frameon=True, framealpha=0.95, edgecolor="none")
 save_figure(fig, "x04_spectrum")
 plt.show()
 

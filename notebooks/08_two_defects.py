@@ -1,0 +1,133 @@
+# %% [markdown]
+# # 08 · Two defects on the outer race (paper Fig. 15, Section 3.5)
+#
+# The paper adds a second 1 mm defect "at 180° to the existing defect" at 424 N and concludes that
+# "the vibration amplitude is almost doubled in case of two defects 180° apart as compared to a
+# single defect" (Fig. 15, Conclusion 2). This notebook runs that configuration beside the single
+# defect, and then asks when two defects do double the vibration, by sweeping their separation
+# in one batched call: the pair placed symmetrically about the load line, and the pair with one
+# defect kept at 0°.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # paper Table 1 (424 N)
+width_mm = 1.0  # defect size of Section 3.5
+first_deg = 0.0  # the existing defect (load line)
+second_deg = 180.0  # the added defect (Section 3.5)
+separation_step_deg = 5.0  # separation sweep step [deg]
+t_end = 2.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped [s]
+
+# %%
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
+from bearingmodel.measures import amplitude_measures
+
+use_style()
+rig = bm.load_rig(rig_name)
+bpfo = bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
+D = lambda deg: bm.Defect.from_mm_deg(width_mm, deg)
+
+# %% [markdown]
+# ## 1. The paper's configuration and the separation sweeps (one batched call)
+
+# %%
+seps = np.arange(separation_step_deg, 180.0 + 1e-9, separation_step_deg)
+cases = [bm.Case(label="healthy"), bm.Case(defects=(D(first_deg),), label="one"),
+         bm.Case(defects=(D(first_deg), D(second_deg)), label="paper pair")]
+cases += [bm.Case(defects=(D(-s / 2), D(s / 2)), label=f"symmetric|{s:g}") for s in seps]
+cases += [bm.Case(defects=(D(first_deg), D(first_deg + s)), label=f"from 0|{s:g}") for s in seps]
+res = bm.simulate(rig, cases, t_end=t_end, outputs=("x",)).after(t_discard)
+m = amplitude_measures(res, bpfo)
+save_table(m.assign(separation_deg=[float(l.split("|")[1]) if "|" in l else np.nan for l in m.label]),
+           "fig15_two_defects")
+one = m[m.label == "one"].iloc[0]
+
+# %% [markdown]
+# ## 2. Spectra: one defect and the paper's pair (Fig. 15)
+
+# %%
+spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
+band = spec.freq <= 1000
+fig, ax = plt.subplots(figsize=(7.5, 3.8))
+ax.plot(spec.freq[band], spec.amplitude[1, band] * 1e6, color=COLORS["defect"], lw=1.6, label=f"one defect at {first_deg:g}°")
+ax.plot(spec.freq[band], spec.amplitude[2, band] * 1e6, color="C0", lw=0.9, ls="--",
+        label=f"two defects, {first_deg:g}° and {second_deg:g}°")
+ax.plot(spec.freq[band], spec.amplitude[0, band] * 1e6, color=COLORS["healthy"], lw=0.8, label="healthy")
+ax.set_xlim(0, 1000)
+ax.set_ylim(0, None)
+mark_harmonics(ax, bpfo, n=6, fmax=1000)
+ax.set_xlabel("frequency [Hz]")
+ax.set_ylabel("amplitude of $x$ [µm]")
+ax.set_title(f"Spectra of $x$, {width_mm:g} mm defects, {rig.load:g} N (Fig. 15)")
+ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88), frameon=True, framealpha=0.95, edgecolor="none")
+save_figure(fig, "fig15_two_defects")
+plt.show()
+
+# %% [markdown]
+# The two spectra coincide: with 20 µm clearance the load zone at 424 N spans about ±80°
+# (notebooks 02, 05), and a defect at 180° is struck by balls that carry no load. In this model a
+# second defect diametrically opposite the load changes nothing.
+#
+# ## 3. When do two defects double the vibration?
+
+# %%
+fig, ax = plt.subplots(figsize=(6.8, 3.8))
+for prefix, color, name in (("symmetric", "C0", "pair at ±s/2 about the load line"),
+                            ("from 0", "C2", "one at 0°, one at s")):
+    d = m[m.label.str.startswith(prefix + "|")]
+    ax.plot(seps, d.x_rms.values / one.x_rms, "o-", ms=3, color=color, label=name)
+ax.axhline(1, color=COLORS["defect"], lw=0.8, label="one defect at 0°")
+ax.axhline(2, color="k", lw=0.8, ls="--", label="double")
+ax.plot([second_deg - first_deg], [m[m.label == "paper pair"].x_rms.iloc[0] / one.x_rms], "s", color="k", ms=7,
+        mfc="none", label="the paper's pair (0°, 180°)")
+spacing = 360 / rig.bearing.n_balls
+for k in range(1, 5):
+    ax.axvline(k * spacing, color="0.8", lw=0.8, zorder=0)
+ax.set_xlabel("separation $s$ of the two defects [deg]   (grey: multiples of the ball spacing, 40°)")
+ax.set_ylabel("RMS of $x$, relative to one defect [–]")
+ax.set_xlim(0, 182)
+ax.set_ylim(0, None)
+ax.set_title(f"Two {width_mm:g} mm defects against their separation, {rig.load:g} N")
+ax.legend(loc="upper right", fontsize=7)
+save_figure(fig, "x08_separation_sweep")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+pair = m[m.label == "paper pair"].iloc[0]
+print(f"one defect at {first_deg:g} deg: x rms {one.x_rms * 1e6:.3f} um, BPFO line {one.line_1 * 1e6:.3f} um")
+print(f"pair at {first_deg:g} and {second_deg:g} deg: x rms {pair.x_rms * 1e6:.3f} um (ratio {pair.x_rms / one.x_rms:.3f}), "
+      f"BPFO line {pair.line_1 * 1e6:.3f} um (ratio {pair.line_1 / one.line_1:.3f})")
+for prefix in ("symmetric", "from 0"):
+    d = m[m.label.str.startswith(prefix + "|")].reset_index(drop=True)
+    r = d.x_rms.values / one.x_rms
+    i = int(np.argmax(r))
+    print(f"{prefix:9s}: largest ratio {r[i]:.2f} at s = {seps[i]:g} deg; ratio at s = 40 deg {r[np.isclose(seps, 40)][0]:.2f}; "
+          f"ratio >= 1.8 for s in {', '.join(f'{s:g}' for s in seps[r >= 1.8]) or 'none'} deg")
+
+# %% [markdown]
+# ## Differences from the paper
+#
+# * **Not reproduced:** two defects 180° apart give the same vibration as one (ratio 1.000); the
+#   paper reports "almost doubled". A defect at 180° lies outside the load zone of a radially
+#   loaded bearing with clearance, where the balls carry no load. The paper's doubling would need
+#   both defects loaded: a load zone of 360° (no clearance and a preload, or a rotating load),
+#   which its model with 20 µm clearance does not have.
+# * Two defects inside the load zone can add up, and far beyond double: placed symmetrically
+#   about the load line 40° apart (one ball spacing, so two loaded balls strike them at the same
+#   instant) or 55° apart, the level is eight times that of one defect, because the coinciding
+#   pulses throw the rotor off the balls. These windows are narrow (the neighbouring separations,
+#   5° away, give 0.7-1.7); a finer sweep would resolve them. With one defect kept at 0° the
+#   ratio stays between 0.7 and 1.7 and never reaches double.
+#
+# ## Summary
+#
+# Whether two defects double the vibration depends on both being inside the load zone and on how
+# their separation compares with the ball spacing; 180° apart, the second defect is silent.
