@@ -61,6 +61,9 @@ results/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 	mv build/$*.run.ipynb $@; \
 	printf "ok      %-28s %6.1f s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')"
 
+# The claims table reads the tables of every other notebook: it runs last.
+results/notebooks/10_paper_claims.ipynb: $(filter-out results/notebooks/10_paper_claims.ipynb,$(EXECUTED))
+
 test: $(STAMP) ## Unit tests, notebook/source sync, nbval over the executed notebooks
 	$(PY) -m pytest -q tests
 	@if ls results/notebooks/*.ipynb >/dev/null 2>&1; then \

@@ -46,3 +46,18 @@ def test_executed_copy_holds_no_machine_specific_paths(source):
     text = executed.read_text(encoding="utf-8")
     hits = re.findall(r"(?:/[\w.-]+)+/(?:results|notebooks|src)/[\w./-]+", text)
     assert not hits, f"{executed.name} shows absolute paths: {hits[:3]}"
+
+
+def test_readme_claims_table_matches_the_csv():
+    """The README's copy of results/tables/paper_claims.csv says the same verdicts."""
+    import csv
+
+    claims = ROOT / "results" / "tables" / "paper_claims.csv"
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split("<!-- claims-table-start -->")[1].split("<!-- claims-table-end -->")[0]
+    rows = [r for r in block.strip().splitlines()[2:]]
+    with open(claims, newline="", encoding="utf-8") as fh:
+        table = list(csv.DictReader(fh))
+    assert len(rows) == len(table), "README claims table and paper_claims.csv differ in length"
+    for row, ref in zip(rows, table):
+        assert ref["paper_says"] in row and f"**{ref['verdict']}**" in row and ref["this_model"] in row, ref["paper_says"]

@@ -1,0 +1,115 @@
+# %% [markdown]
+# # 10 · The paper's claims, one by one
+#
+# Every statement of the paper's results and conclusions, with its words, the number this model
+# gives and a verdict: *reproduced*, *partly* or *not*, with the reason. The numbers are read from
+# the tables the other notebooks wrote (`results/tables/`), so this notebook runs last
+# (`make figures` orders it) and nothing here is typed in by hand except the paper's words.
+
+# %% [markdown]
+# Parameters (papermill): where the tables are read from.
+
+# %% tags=["parameters"]
+tables_dir = ""  # empty: results/tables (or $BEARINGMODEL_RESULTS/tables)
+
+# %%
+from pathlib import Path
+
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.figures import save_table
+from bearingmodel.paths import results_dir
+
+T = Path(tables_dir) if tables_dir else results_dir() / "tables"
+rig = bm.load_rig("kulkarni2014")
+f = bm.defect_frequencies(rig.bearing, rig.shaft_speed)
+wc = bm.cage_speed(rig.bearing, rig.shaft_speed)
+h04 = pd.read_csv(T / "x04_harmonic_amplitudes.csv").set_index("case")
+pos = pd.read_csv(T / "fig11_amplitude_vs_position.csv").set_index("position_deg")
+load = pd.read_csv(T / "fig13_amplitude_vs_load.csv")
+size = pd.read_csv(T / "fig14_amplitude_vs_size.csv")
+two = pd.read_csv(T / "fig15_two_defects.csv").set_index("label")
+conv = pd.read_csv(T / "x04_convergence.csv")
+
+# %%
+claims = []
+
+
+def claim(section, words, ours, verdict, reason, notebook):
+    claims.append({"section": section, "paper_says": words, "this_model": ours, "verdict": verdict,
+                   "reason": reason, "notebook": notebook})
+
+
+claim("3.1", "Cage speed omega_c = 100 rad/sec", f"{wc:.2f} rad/s", "reproduced",
+      "the paper rounds Eq. 2", "01_kinematics")
+claim("3.1", "Ball pass frequency of outer race fod = 144 Hz", f"{f.bpfo:.2f} Hz", "reproduced",
+      f"the paper rounds up ({100 * (144 / f.bpfo - 1):+.1f} %)", "01_kinematics")
+claim("2.2", "The value of K for 6205 bearing is 49582 N/mm",
+      f"Hertz Eqs. 7a-7c: {bm.bearing_stiffness(rig.bearing):.3g} N/m^1.5 at f = 0.52; the paper's value as N/mm^1.5: {bm.PAPER_K:.3g}",
+      "not", "six times below the Hertz value of the paper's own Eqs. 7a-7c, units unclear; the reproduction uses the stated value",
+      "02_stiffness")
+claim("2.3", "23 stay instants for 1 mm defect size",
+      f"{bm.Defect.from_mm_deg(1.0).stay_instants(rig.bearing, wc, bm.PAPER_DT):.1f} stay instants", "partly",
+      "derived from the raceway arc and the step; 23 corresponds to no stated geometry", "03_pulse_shape")
+si = conv[(conv.case == "healthy")].sort_values("dt_s").iloc[-1]
+claim("3.1", "Using Euler's method Eqs. (10) and (11) are solved ... time step of 1.745e-5 sec",
+      f"forward Euler diverges (stable only below {bm.stable_step(rig, 'forward'):.2g} s); semi-implicit Euler is stable, "
+      f"{si.relative_error_end:.1e} relative error at 20 ms", "partly",
+      "only the semi-implicit form of Euler's method is stable at the paper's step", "04_time_response")
+d, hl = h04.loc["defect"], h04.loc["healthy"]
+claim("3.2", "The spectra ... shows dominant peak at this frequency [BPFO] and its second harmonic",
+      f"1 mm at 0 deg: BPFO {d.A_1xBPFO_um:.2f} um, 2xBPFO {d.A_2xBPFO_um:.2f} um, 3xBPFO {d.A_3xBPFO_um:.2f} um",
+      "not", "the rotor's natural frequency (392 Hz with the paper's K) is near 3xBPFO, which dominates", "04_time_response")
+claim("5 (1)", "predicts the presence of fault on the outer race ... by showing peak in the spectrum at the characteristic defect frequency",
+      f"BPFO line {d.A_1xBPFO_um:.3f} um with the defect, {hl.A_1xBPFO_um:.3f} um healthy", "partly",
+      "a healthy bearing with clearance has a BPFO line too (varying compliance); the defect raises it", "04_time_response")
+imax = pos.x_rms_um.idxmax()
+mono = bool((pos.x_rms_um.loc[imax:90].diff().dropna() <= 0).all())
+bp_mono = bool((pos.A_BPFO_um.loc[0:90].diff().dropna() <= 0).all())
+claim("3.2, 5 (2)", "When the defect is at 0 degree, i.e. just below the load, the amplitude of vibration is maximum. "
+      "As the position of the defect is changed away from this reference position ... the amplitude of vibration reduces",
+      f"RMS of x: {pos.x_rms_um.loc[0]:.2f} um at 0 deg (max {pos.x_rms_um.max():.2f} at {imax:g} deg), "
+      f"{pos.x_rms_um.loc[60]:.2f} at 60, {pos.x_rms_um.loc[90]:.2f} at 90; falls monotonically: {mono}; "
+      f"BPFO line monotonic: {bp_mono}", "reproduced" if mono else "not",
+      "true for the overall level; the BPFO line alone is not monotonic; outside the load zone (beyond ~80 deg) the defect changes nothing",
+      "05_defect_position")
+lp = load[(load.stiffness == "paper")]
+dl = lp[lp.condition == "defect"].set_index("load_N")
+hl_ = lp[lp.condition == "healthy"].set_index("load_N")
+share = (dl.x_rms - hl_.x_rms) * 1e6
+claim("3.3", "for the outer race defect, with the increase in load, there is significant increase in the amplitude level",
+      f"0.5 mm at 60 deg, RMS of x: {dl.x_rms[212.0] * 1e6:.2f} um at 212 N, peak {dl.x_rms.max() * 1e6:.2f} um at "
+      f"{dl.x_rms.idxmax():g} N, {dl.x_rms[848.0] * 1e6:.2f} um at 848 N; defect's share {share.min():+.2f} to {share.max():+.2f} um",
+      "partly", "the level rises with load to the 3xBPFO resonance and falls past it; most of it is the healthy bearing's",
+      "06_radial_load")
+sg = size[size.depth_law == "geometric"].set_index("width_mm")
+claim("3.4, 5 (2)", "the amplitude level increases with the increase in defect size",
+      f"RMS of x at 0.5/1.0/1.5 mm: {sg.x_rms[0.5] * 1e6:.2f}/{sg.x_rms[1.0] * 1e6:.2f}/{sg.x_rms[1.5] * 1e6:.2f} um",
+      "reproduced", "steeper than the paper's figure: with the geometric depth the rotor loses contact above ~1.1 mm",
+      "07_defect_size")
+ratio = two.loc["paper pair"].x_rms / two.loc["one"].x_rms
+claim("3.5, 5 (2)", "the vibration amplitude is almost doubled in case of two defects 180 deg apart as compared to a single defect",
+      f"RMS ratio two/one = {ratio:.3f}", "not",
+      "the defect at 180 deg is outside the load zone (20 um clearance): its balls carry no load", "08_two_defects")
+claim("4", "variation of about 4% in the theoretical and experimental values of outer race defect frequency",
+      "pending", "pending", "the experimental comparison (notebook 09) is not written yet", "09_experimental_comparison")
+claim("4, 5 (1)", "with the increase in defect size on outer race, the amplitude of vibration increases as predicted by the theoretical model",
+      "pending", "pending", "the experimental comparison (notebook 09) is not written yet", "09_experimental_comparison")
+table = pd.DataFrame(claims)
+save_table(table, "paper_claims")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in table.itertuples():
+    print(f"[{r.verdict:10s}] ({r.section}) {r.paper_says[:90]}{'...' if len(r.paper_says) > 90 else ''}")
+    print(f"             model: {r.this_model}")
+print(table.verdict.value_counts().to_string())
+
+# %% [markdown]
+# ## Summary
+#
+# The kinematics and the qualitative trends of position and size are reproduced; the dominant
+# harmonics, the load trend's cause and the doubling with two defects 180° apart are not, for
+# reasons the notebooks trace to the paper's stated K (the rotor's resonance near 3xBPFO) and to
+# the load zone that clearance creates.
