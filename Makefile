@@ -30,7 +30,7 @@ EXECUTED := $(patsubst notebooks/%.py,results/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py) $(wildcard data/*.csv)
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures test unit nbval lock clean venv
+.PHONY: help figures test unit lock clean venv readme
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -63,6 +63,13 @@ results/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 
 # The claims table reads the tables of every other notebook: it runs last.
 results/notebooks/10_paper_claims.ipynb: $(filter-out results/notebooks/10_paper_claims.ipynb,$(EXECUTED))
+
+readme: results/tables/paper_claims.md ## Copy the claims table into README.md (between its markers)
+	$(PY) -c "import pathlib; r = pathlib.Path('README.md'); t = pathlib.Path('$<').read_text(); \
+	  s = r.read_text(); a, b = '<!-- claims-table-start -->\n', '<!-- claims-table-end -->'; \
+	  r.write_text(s.split(a)[0] + a + t + b + s.split(b)[1])"
+
+results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
 
 test: $(STAMP) ## Unit tests, notebook/source sync, nbval over the executed notebooks
 	$(PY) -m pytest -q tests

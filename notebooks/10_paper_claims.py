@@ -31,6 +31,7 @@ load = pd.read_csv(T / "fig13_amplitude_vs_load.csv")
 size = pd.read_csv(T / "fig14_amplitude_vs_size.csv")
 two = pd.read_csv(T / "fig15_two_defects.csv").set_index("label")
 conv = pd.read_csv(T / "x04_convergence.csv")
+exp = pd.read_csv(T / "x09_experimental_comparison.csv").set_index("record")
 
 # %%
 claims = []
@@ -92,12 +93,23 @@ ratio = two.loc["paper pair"].x_rms / two.loc["one"].x_rms
 claim("3.5, 5 (2)", "the vibration amplitude is almost doubled in case of two defects 180 deg apart as compared to a single defect",
       f"RMS ratio two/one = {ratio:.3f}", "not",
       "the defect at 180 deg is outside the load zone (20 um clearance): its balls carry no load", "08_two_defects")
+clear = exp[(exp.fault == "outer race") & (exp.env_line_to_median > 20)]
 claim("4", "variation of about 4% in the theoretical and experimental values of outer race defect frequency",
-      "pending", "pending", "the experimental comparison (notebook 09) is not written yet", "09_experimental_comparison")
+      f"CWRU and MFPT records with a clear envelope line: {clear.difference_percent.abs().min():.1f} to "
+      f"{clear.difference_percent.abs().max():.1f} % ({len(clear)} records)", "reproduced",
+      "the kinematic BPFO matches measured lines within 1.4 % (slip), closer than the paper's rig", "09_experimental_comparison")
+sz = exp.loc[["cwru_130", "cwru_197", "cwru_234"]]
 claim("4, 5 (1)", "with the increase in defect size on outer race, the amplitude of vibration increases as predicted by the theoretical model",
-      "pending", "pending", "the experimental comparison (notebook 09) is not written yet", "09_experimental_comparison")
+      "CWRU envelope line at BPFO for 0.18/0.36/0.53 mm: " + "/".join(f"{v:.2g}" for v in sz.env_line_m_s2)
+      + " m/s^2 measured, " + "/".join(f"{v:.2g}" for v in sz.model_env_line_m_s2) + " m/s^2 model",
+      "not", "on CWRU's rig the fault size does not order the signals (Smith & Randall 2015: assembly effects dominate; "
+      "the 0.36 mm records are undiagnosable); the paper's rig data are not public", "09_experimental_comparison")
 table = pd.DataFrame(claims)
 save_table(table, "paper_claims")
+# The README's copy of the table (`make readme` splices it in; a test keeps the two in step)
+md = ["| § | the paper says | this model | verdict |", "|---|---|---|---|"]
+md += [f"| {r.section} | {r.paper_says} | {r.this_model} | **{r.verdict}**: {r.reason} |" for r in table.itertuples()]
+(T / "paper_claims.md").write_text("\n".join(md) + "\n", encoding="utf-8")
 
 # %%
 # NBVAL_CHECK_OUTPUT

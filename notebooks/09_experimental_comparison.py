@@ -1,0 +1,280 @@
+# %% [markdown]
+# # 09 · Comparison with measured outer-race faults (CWRU, MFPT; paper Figs. 17-18, Section 4)
+#
+# The paper checks its model against its own rig (SKF 6205 at 2400 rpm, EDM outer-race defects),
+# whose data are not public: it reports the measured BPFO within about 4 % of the theoretical one
+# and a vibration that grows with the defect size (Figs. 17-18). We check the model against public
+# measurements of seeded outer-race faults instead: CWRU's drive-end bearing is the paper's 6205,
+# with EDM faults of 0.18, 0.36 and 0.53 mm at 6:00 (in the load zone), 3:00 and 12:00; MFPT's
+# rig varies the radial load from 25 to 300 lbf on another bearing. For every record the model's
+# BPFO (at the record's bearing and speed) is set against the line found in the envelope spectrum,
+# and the trends with size, position and load are set beside the model's, with one amplitude
+# measure for both: acceleration, as an accelerometer measures.
+#
+# The records are read through `bearingmodel.data` (checksums verified; `BEARINGMODEL_DATA_MIRROR`
+# names a local mirror, otherwise they are downloaded into `data/cache/`).
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+size_records = ["cwru_130", "cwru_197", "cwru_234"]  # 0.007, 0.014, 0.021 in at 6:00, 0 hp
+position_records = ["cwru_130", "cwru_144", "cwru_156", "cwru_234", "cwru_246", "cwru_258"]  # 6, 3, 12 o'clock
+load_records = [f"mfpt_OuterRaceFault_vload_{i}" for i in range(1, 8)]  # 25-300 lbf
+model_defect_mm_mfpt = 1.0  # MFPT's fault size is not published: assumed [mm]
+cwru_band_hz = (2000.0, 5500.0)  # envelope band, CWRU (as in the data README)
+mfpt_band_hz = (2000.0, 10000.0)  # envelope band, MFPT
+t_end = 2.0  # simulated time of the model runs [s]
+t_discard = 1.0  # start-up transient [s]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel import data as bmdata
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+
+use_style()
+LBF = 4.4482216  # N per lbf
+reg = bmdata.registry()
+records = {n: bmdata.load_record(n) for n in dict.fromkeys(["cwru_97"] + size_records + position_records + load_records)}
+
+
+def band_for(rec):
+    return cwru_band_hz if rec.meta["dataset"] == "CWRU" else mfpt_band_hz
+
+
+def bpfo_of(rec):
+    return bm.defect_frequencies(bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz).bpfo
+
+
+# %% [markdown]
+# ## 1. The defect frequency: model against measurement
+#
+# The envelope spectrum (band-pass, Hilbert envelope; `bearingmodel.spectra`) of each record; the
+# largest line within ±7 % of the model's BPFO is taken as the measured one.
+
+# %%
+rows = []
+for name, rec in records.items():
+    bp = bpfo_of(rec)
+    env = bm.envelope_spectrum(rec.signal, rec.fs, band=band_for(rec))
+    a_env, f_env = env.amplitude_at(bp, tolerance=0.07 * bp)
+    floor = np.median(env.amplitude[(env.freq > 5) & (env.freq < 4 * bp)])
+    rows.append({"record": name, "dataset": rec.meta["dataset"], "fault": rec.meta["fault"],
+                 "size_in": rec.meta["fault_diameter_in"], "position": rec.meta["fault_position"],
+                 "load": f"{rec.meta['load']} {rec.meta['load_unit'].split(' ')[0]}", "shaft_hz": rec.shaft_hz,
+                 "bpfo_model_hz": bp, "bpfo_measured_hz": f_env, "difference_percent": 100 * (f_env / bp - 1),
+                 "env_line_m_s2": a_env, "env_line_to_median": a_env / floor, "acc_rms_m_s2": rec.signal.std()})
+meas = pd.DataFrame(rows)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in meas.itertuples():
+    found = "BPFO line" if r.env_line_to_median > 20 else "no clear line"
+    print(f"{r.record:28s} model {r.bpfo_model_hz:6.2f} Hz, measured {r.bpfo_measured_hz:6.2f} Hz "
+          f"({r.difference_percent:+.2f} %), line/median {r.env_line_to_median:6.1f} ({found})")
+faulty = meas[(meas.fault == "outer race") & (meas.env_line_to_median > 20)]
+print(f"records with a clear BPFO line: {len(faulty)} of {int((meas.fault == 'outer race').sum())} faulty; "
+      f"|difference| {faulty.difference_percent.abs().min():.2f} to {faulty.difference_percent.abs().max():.2f} % "
+      f"(the paper: about 4 %)")
+
+# %% [markdown]
+# ## 2. Measured waveforms and spectra for growing defect size (paper Figs. 17-18 analogues)
+#
+# CWRU drive-end records at 6:00 and 0 hp. The 0.014 in record (197) is one that Smith & Randall
+# (2015) found undiagnosable: it shows almost no outer-race signature.
+
+# %%
+sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
+fig, axes = plt.subplots(len(size_records), 1, figsize=(7.5, 1.6 * len(size_records) + 0.8), sharex=True)
+for ax, n, c in zip(axes, size_records, study_colors(len(size_records))):
+    rec = records[n]
+    k = int(0.1 * rec.fs)
+    ax.plot(np.arange(k) / rec.fs * 1e3, rec.signal[:k], color=c, lw=0.6)
+    for j in range(int(0.1 * bpfo_of(rec)) + 1):
+        ax.axvline(j / bpfo_of(rec) * 1e3, color="0.75", lw=0.6, ls=":", zorder=0)
+    ax.text(1.01, 0.5, f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat)", transform=ax.transAxes, va="center", fontsize=8)
+    ax.set_ylabel("acc. [m/s²]")
+axes[-1].set_xlabel("time [ms]   (dotted: ball passes at the model's BPFO)")
+axes[0].set_title("Measured drive-end acceleration, CWRU 6205, outer-race EDM faults at 6:00, 0 hp (cf. Fig. 17)", fontsize=9)
+save_figure(fig, "fig17_measured_waveforms")
+plt.show()
+
+fig, axes = plt.subplots(len(size_records), 1, figsize=(7.5, 1.6 * len(size_records) + 0.8), sharex=True)
+for ax, n, c in zip(axes, size_records, study_colors(len(size_records))):
+    rec = records[n]
+    env = bm.envelope_spectrum(rec.signal, rec.fs, band=band_for(rec))
+    sel = env.freq <= 600
+    ax.plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.8)
+    ax.set_xlim(0, 600)
+    ax.set_ylim(0, 1.15 * env.amplitude[sel].max())
+    mark_harmonics(ax, bpfo_of(rec), n=5, fmax=600)
+    ax.text(1.01, 0.5, f"{sizes_mm[n]:.2f} mm", transform=ax.transAxes, va="center", fontsize=8)
+    ax.set_ylabel("env. [m/s²]")
+axes[-1].set_xlabel(f"frequency [Hz]   (envelope of the {cwru_band_hz[0]:g}-{cwru_band_hz[1]:g} Hz band; each panel its own scale)")
+axes[0].set_title("Measured envelope spectra for growing defect size, CWRU, 6:00, 0 hp (cf. Fig. 18)", fontsize=9)
+save_figure(fig, "fig18_measured_spectra_by_size")
+plt.show()
+
+# %% [markdown]
+# ## 3. The model at the tests' geometry and speed
+#
+# **CWRU**: the paper's rotor (4 kg, 200 N s/m, 20 µm clearance, K as stated) with the CWRU
+# bearing (the same 6205) at the record's shaft speed. CWRU's "load" is motor torque; the radial
+# load on the bearing is not published (Smith & Randall: in theory only the shaft's weight, at
+# 6:00), so the model keeps the paper's 424 N and only *trends* are compared. Fault sizes are the
+# EDM diameters along the raceway, depth the geometric drop; 6:00 (the load zone) is the model's
+# 0°, 3:00 is 90°, 12:00 is 180°. **MFPT**: the NICE bearing (8 balls) at 25 Hz under each
+# record's load, a 1 mm defect at 0° (size and position are not published), rotor as the paper's
+# (not published either).
+#
+# The same measures for model and measurement, from the acceleration along the load: its RMS, and
+# the line at BPFO in its envelope spectrum (same band as the measurement's).
+
+# %%
+cwru_rig = bm.load_rig("kulkarni2014").with_(shaft_speed=2 * math.pi * records["cwru_130"].shaft_hz)
+pos_deg = {"6:00": 0.0, "3:00": 90.0, "12:00": 180.0}
+cwru_names = list(dict.fromkeys(size_records + position_records))
+cwru_cases = [bm.Case(label="healthy")] + [
+    bm.Case(defects=(bm.Defect.from_mm_deg(float(reg[n]["fault_diameter_in"]) * 25.4, pos_deg[reg[n]["fault_position"]]),),
+            label=n) for n in cwru_names]
+mfpt_rig = bm.load_rig("mfpt_nice")
+mfpt_cases = [bm.Case(load=float(reg[n]["load"]) * LBF, defects=(bm.Defect.from_mm_deg(model_defect_mm_mfpt, 0.0),), label=n)
+              for n in load_records]
+
+
+def model_measures(rig, cases, band):
+    res = bm.simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+    bp = bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
+    env = bm.envelope_spectrum(res.ax, res.sample_rate, band=band)
+    line, _ = env.amplitude_at(bp, tolerance=3.0)
+    return pd.DataFrame({"record": [c.label for c in cases], "model_acc_rms_m_s2": res.ax.std(axis=1),
+                         "model_env_line_m_s2": line})
+
+
+model = pd.concat([model_measures(cwru_rig, cwru_cases, cwru_band_hz), model_measures(mfpt_rig, mfpt_cases, mfpt_band_hz)])
+table = meas.merge(model, on="record", how="left")
+
+# %% [markdown]
+# ## 4. Trends: size, position, load
+
+# %%
+def trend(names):
+    t = table.set_index("record").loc[names]
+    return t
+
+
+size_t = trend(size_records)
+pos_t = trend(position_records)
+load_t = trend(load_records)
+load_lbf = np.array([float(reg[n]["load"]) for n in load_records])
+
+fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6))
+ax = axes[0]
+x = [sizes_mm[n] for n in size_records]
+ax.plot(x, size_t.env_line_m_s2 / size_t.env_line_m_s2.iloc[0], "o-", color=COLORS["measured"], label="measured, envelope line at BPFO")
+ax.plot(x, size_t.acc_rms_m_s2 / size_t.acc_rms_m_s2.iloc[0], "s--", color=COLORS["measured"], label="measured, RMS")
+ax.plot(x, size_t.model_env_line_m_s2 / size_t.model_env_line_m_s2.iloc[0], "o-", color=COLORS["model"], label="model, envelope line at BPFO")
+ax.plot(x, size_t.model_acc_rms_m_s2 / size_t.model_acc_rms_m_s2.iloc[0], "s--", color=COLORS["model"], label="model, RMS")
+ax.set_yscale("log")
+ax.set_xlabel("fault diameter [mm] (CWRU, 6:00, 0 hp)")
+ax.set_ylabel("relative to the smallest fault [–]")
+ax.set_title("defect size", fontsize=9)
+ax.legend(loc="upper left", fontsize=7)
+ax = axes[1]
+for group, marker in ((position_records[:3], "o"), (position_records[3:], "^")):
+    t = trend(group)
+    size_label = f"{float(reg[group[0]]['fault_diameter_in']) * 25.4:.2f} mm"
+    ax.plot([0, 90, 180], t.env_line_m_s2 / t.env_line_m_s2.iloc[0], marker + "-", color=COLORS["measured"],
+            label=f"measured, {size_label}")
+    ax.plot([0, 90, 180], t.model_env_line_m_s2 / t.model_env_line_m_s2.iloc[0], marker + "--", color=COLORS["model"],
+            label=f"model, {size_label}")
+ax.set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
+ax.set_ylabel("envelope line at BPFO, relative to 6:00 [–]")
+ax.set_yscale("log")
+ax.set_title("defect position", fontsize=9)
+ax.legend(loc="lower left", fontsize=7)
+ax = axes[2]
+ax.plot(load_lbf, load_t.env_line_m_s2 / load_t.env_line_m_s2.iloc[0], "o-", color=COLORS["measured"], label="measured, envelope line")
+ax.plot(load_lbf, load_t.acc_rms_m_s2 / load_t.acc_rms_m_s2.iloc[0], "s--", color=COLORS["measured"], label="measured, RMS")
+ax.plot(load_lbf, load_t.model_env_line_m_s2 / load_t.model_env_line_m_s2.iloc[0], "o-", color=COLORS["model"], label="model, envelope line")
+ax.plot(load_lbf, load_t.model_acc_rms_m_s2 / load_t.model_acc_rms_m_s2.iloc[0], "s--", color=COLORS["model"], label="model, RMS")
+ax.set_xlabel("radial load [lbf] (MFPT, 25 Hz)")
+ax.set_ylabel("relative to 25 lbf [–]")
+ax.set_title("radial load", fontsize=9)
+ax.legend(loc="upper left", fontsize=7)
+fig.suptitle("Trends measured beside the model's (each normalised to its first point; acceleration)", fontsize=10)
+fig.subplots_adjust(wspace=0.38)
+save_figure(fig, "x09_trends")
+plt.show()
+
+# %%
+def direction(values, flat=0.01):
+    """rising / falling / mixed; steps within 1 % of the first value count as flat (no change)."""
+    v = np.asarray(values, float)
+    d = np.diff(v)
+    d = np.where(np.abs(d) <= flat * abs(v[0]), 0.0, np.sign(d))
+    if np.all(d >= 0) and np.any(d > 0):
+        return "rising"
+    if np.all(d <= 0) and np.any(d < 0):
+        return "falling"
+    return "flat" if np.all(d == 0) else "mixed"
+
+
+agree = []
+for r in table.itertuples():
+    if r.record in size_records:
+        group, key = size_t, "size"
+    elif r.record in position_records:
+        group, key = trend(position_records[:3] if r.record in position_records[:3] else position_records[3:]), "position"
+    elif r.record in load_records:
+        group, key = load_t, "load"
+    else:
+        agree.append({"record": r.record, "trend": "", "measured_trend": "", "model_trend": "", "trend_agrees": ""})
+        continue
+    mt, pt = direction(group.env_line_m_s2), direction(group.model_env_line_m_s2)
+    agree.append({"record": r.record, "trend": key, "measured_trend": mt, "model_trend": pt, "trend_agrees": mt == pt})
+table = table.merge(pd.DataFrame(agree).drop_duplicates("record"), on="record", how="left")
+save_table(table, "x09_experimental_comparison")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for key, group in (("size (0.18, 0.36, 0.53 mm at 6:00)", size_t), ("load (MFPT 25-300 lbf)", load_t),
+                   ("position 0.18 mm (6, 3, 12 o'clock)", trend(position_records[:3])),
+                   ("position 0.53 mm (6, 3, 12 o'clock)", trend(position_records[3:]))):
+    print(f"{key}: envelope line at BPFO, measured "
+          + " ".join(f"{v:.3g}" for v in group.env_line_m_s2) + " m/s^2, model "
+          + " ".join(f"{v:.3g}" for v in group.model_env_line_m_s2) + " m/s^2; "
+          f"trend measured {direction(group.env_line_m_s2)}, model {direction(group.model_env_line_m_s2)}; last/first "
+          f"measured {group.env_line_m_s2.iloc[-1] / group.env_line_m_s2.iloc[0]:.3g}, "
+          f"model {group.model_env_line_m_s2.iloc[-1] / group.model_env_line_m_s2.iloc[0]:.3g}")
+
+# %% [markdown]
+# ## Differences between model and measurement
+#
+# * **Defect frequency: agrees.** Where a record shows a clear BPFO line, it lies within 0.2-1.4 %
+#   of the model's kinematic BPFO (CWRU about +0.3 %, MFPT about -1 %: slip), closer than the
+#   paper's 4 %. Records 97 (healthy) and 197 (0.014 in, undiagnosable per Smith & Randall 2015)
+#   show no clear line.
+# * **Size: disagrees.** The model's level rises with the fault size; the CWRU records do not
+#   (0.18 mm strong, 0.36 mm almost silent, 0.53 mm strong). Smith & Randall found the 0.014 in
+#   records undiagnosable and concluded that the assembly (looseness, refitting) influences the
+#   CWRU signals more than the fault size does; the paper's own rig showed a rise.
+# * **Position: partly.** Measured, the line is largest at 6:00 for both sizes, and falls from
+#   6:00 to 3:00 to 12:00 for 0.18 mm, as the model's does; but the faults at 3:00 and 12:00 still
+#   show BPFO clearly (and the 0.53 mm fault is stronger at 12:00 than at 3:00), while in the model
+#   a fault outside the load zone is silent (its envelope line is that of the healthy bearing). CWRU's load zone is set by the
+#   shaft's weight only and seems to move (looseness, Smith & Randall); the model's 424 N load zone
+#   is sharp.
+# * **Load (MFPT): partly.** The measured line grows with load overall (4.9x from 25 to 300 lbf)
+#   with two reversals (50 and 250 lbf); the model's grows steadily (2.6x). MFPT's fault size,
+#   position, rotor mass and damping are not published, so the model's numbers rest on assumed
+#   values (1 mm at 0°, the paper's rotor).
+# * **Amplitudes are not compared absolutely.** The model is a rotor on Hertzian contacts; an
+#   accelerometer on a housing sees structural resonances in the kHz range through a transfer
+#   path the model does not have (the paper's Conclusion 3 says the same).

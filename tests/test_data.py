@@ -1,0 +1,103 @@
+"""The experimental-data loader: checksums, quirks, refusal of bad files."""
+
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from bearingmodel import data as bmdata
+from bearingmodel import defect_frequencies, envelope_spectrum, load_bearing
+from bearingmodel.paths import ROOT
+
+MIRROR = Path(os.environ.get(bmdata.MIRROR_ENV) or ROOT.parent / "shared" / "data")
+needs_mirror = pytest.mark.skipif(not (MIRROR / "cwru" / "130.mat").is_file(),
+                                  reason=f"no data mirror (set {bmdata.MIRROR_ENV})")
+
+
+@pytest.fixture
+def mirror(monkeypatch):
+    monkeypatch.setenv(bmdata.MIRROR_ENV, str(MIRROR))
+    return MIRROR
+
+
+@needs_mirror
+def test_every_registry_checksum_matches_the_mirror(mirror):
+    for name, entry in bmdata.registry().items():
+        path = mirror / entry["file"]
+        assert path.stat().st_size == int(entry["bytes"]), name
+        assert bmdata.sha256(path) == entry["sha256"], name
+
+
+@needs_mirror
+def test_cwru_record_length_rate_and_speed(mirror):
+    r = bmdata.load_record("cwru_130")
+    assert r.signal.size == 121991 and r.fs == 12000.0  # data README: 121991 samples at 12 kHz
+    assert r.shaft_hz == pytest.approx(1796 / 60)  # X130RPM = 1796
+    assert bmdata.load_record("cwru_97").fs == 48000.0  # the 48 kHz quirk of 97.mat
+
+
+@needs_mirror
+def test_mfpt_record_length_rate_and_speed(mirror):
+    r = bmdata.load_record("mfpt_OuterRaceFault_vload_3")
+    assert r.signal.size == 146484 and r.fs == 48828.0  # sr stored as uint16
+    assert r.shaft_hz == 25.0
+    assert bmdata.load_record("mfpt_baseline_1").fs == 97656.0  # sr stored as int32
+
+
+@needs_mirror
+def test_envelope_finds_bpfo_within_one_percent_in_130(mirror):
+    r = bmdata.load_record("cwru_130")
+    bpfo = defect_frequencies(load_bearing("SKF6205"), 2 * np.pi * r.shaft_hz).bpfo
+    spec = envelope_spectrum(r.signal, r.fs, band=(2000.0, 5500.0))
+    amp, f = spec.amplitude_at(bpfo, tolerance=0.07 * bpfo)  # search +-7 %, as the data README did
+    assert abs(f / bpfo - 1) < 0.01  # measured 107.6 Hz vs 107.3 Hz: 0.3 % (slip)
+
+
+@needs_mirror
+def test_a_flipped_byte_is_refused(mirror, tmp_path, monkeypatch):
+    (tmp_path / "cwru").mkdir()
+    bad = tmp_path / "cwru" / "130.mat"
+    shutil.copyfile(mirror / "cwru" / "130.mat", bad)
+    with open(bad, "r+b") as fh:
+        fh.seek(5000)
+        b = fh.read(1)
+        fh.seek(5000)
+        fh.write(bytes([b[0] ^ 0x01]))
+    monkeypatch.setenv(bmdata.MIRROR_ENV, str(tmp_path))
+    with pytest.raises(bmdata.DataError, match=r"130.mat does not match its checksum: expected sha256 35a09530"):
+        bmdata.load_record("cwru_130")
+
+
+def test_a_missing_mirror_file_names_the_file_and_the_checksum(tmp_path, monkeypatch):
+    monkeypatch.setenv(bmdata.MIRROR_ENV, str(tmp_path))
+    with pytest.raises(bmdata.DataError, match=r"cwru/130.mat is missing from the mirror .*sha256 35a09530"):
+        bmdata.fetch("cwru_130")
+
+
+def test_an_unreachable_source_gives_one_clear_error_and_leaves_the_cache_clean(tmp_path, monkeypatch):
+    monkeypatch.delenv(bmdata.MIRROR_ENV, raising=False)
+    monkeypatch.setenv(bmdata.CACHE_ENV, str(tmp_path / "cache"))
+    entry = dict(bmdata.registry()["cwru_130"], url="http://127.0.0.1:9/130.mat")  # discard port: refused
+    monkeypatch.setattr(bmdata, "_entry", lambda name: entry)
+    with pytest.raises(bmdata.DataError, match=r"could not download cwru/130.mat from http://127.0.0.1:9/130.mat"):
+        bmdata.fetch("cwru_130")
+    assert list((tmp_path / "cache").rglob("*.mat")) == []  # no partial file left behind
+
+
+def test_a_corrupt_cache_entry_is_not_used(tmp_path, monkeypatch):
+    monkeypatch.delenv(bmdata.MIRROR_ENV, raising=False)
+    monkeypatch.setenv(bmdata.CACHE_ENV, str(tmp_path))
+    (tmp_path / "cwru").mkdir()
+    (tmp_path / "cwru" / "130.mat").write_bytes(b"truncated")
+    entry = dict(bmdata.registry()["cwru_130"], url="http://127.0.0.1:9/130.mat")
+    monkeypatch.setattr(bmdata, "_entry", lambda name: entry)
+    with pytest.raises(bmdata.DataError, match="could not download"):
+        bmdata.fetch("cwru_130")
+    assert not (tmp_path / "cwru" / "130.mat").exists()  # the truncated file was removed, not used
+
+
+def test_unknown_record_name():
+    with pytest.raises(ValueError, match="record name = 'cwru_999'"):
+        bmdata.fetch("cwru_999")
