@@ -30,7 +30,7 @@ EXECUTED := $(patsubst notebooks/%.py,results/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py) $(wildcard data/*.csv)
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures test unit lock clean venv readme
+.PHONY: help figures test unit lock clean venv readme bench
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -80,6 +80,9 @@ test: $(STAMP) ## Unit tests, notebook/source sync, nbval over the executed note
 
 unit: $(STAMP) ## Unit tests only
 	$(PY) -m pytest -q tests
+
+bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench
+	$(PY) bench/bench_solver.py
 
 lock: ## Recompile environment.lock from requirements.in (needs the package index)
 	$(PYTHON) -m venv build/locktools

@@ -156,3 +156,24 @@ def test_acceleration_is_consistent_with_velocity(rig):
     r = simulate(rig, Case(defects=(ONE_MM,)), t_end=0.05)
     # semi-implicit Euler: v_{k+1} = v_k + dt a_k exactly
     assert np.diff(r.vx[0]) == pytest.approx(PAPER_DT * r.ax[0, :-1], rel=1e-9, abs=1e-15)
+
+
+def test_results_do_not_depend_on_the_number_of_threads(rig):
+    import numba
+
+    cs = bench_cases(5)
+    before = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one = simulate(rig, cs, t_end=0.05, outputs="x").x
+        numba.set_num_threads(before)
+        many = simulate(rig, cs, t_end=0.05, outputs="x").x
+    finally:
+        numba.set_num_threads(before)
+    assert np.array_equal(one, many)  # each case's arithmetic is the same in every chunking: to the bit
+
+
+def test_divergence_in_one_case_names_that_case(rig):
+    cs = [Case(load=424.0), Case(load=424.0, stiffness=1e14), Case(load=424.0)]  # case 1: far too stiff for dt
+    with pytest.raises(IntegrationDiverged, match=r"in case 1 "):
+        simulate(rig, cs, t_end=0.05)

@@ -188,15 +188,15 @@ def _angles(t, wc, base, th, c, s):
 
 
 @numba.njit(cache=True)
-def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi, damp, dshape,
-               every, slot, out, limit):
-    """Integrate all cases over n_steps; record every ``every``-th sample into ``out``.
+def _integrate_cases(lo, hi, method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi, damp,
+                     dshape, every, slot, out, limit, bad, stop):
+    """Integrate cases lo..hi-1 over n_steps; record every ``every``-th sample into ``out``.
 
     state: (B, 4) x, y, vx, vy, updated in place. out: (n_kept, B, n_out); slot[q] is the row of
-    output q (x, y, vx, vy, ax, ay) in ``out``, or -1 if it is not kept. Returns (step, case) of
-    the first divergence, or (-1, -1).
+    output q (x, y, vx, vy, ax, ay) in ``out``, or -1 if it is not kept. A case that leaves the
+    physical range gets its step in bad[b] and sets stop[0], which ends every chunk at once.
+    The ball kinematics are computed once per step for the whole chunk.
     """
-    B = state.shape[0]
     Z = base.shape[0]
     th = np.empty(Z)
     c = np.empty(Z)
@@ -209,6 +209,8 @@ def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi
     s3 = np.empty(Z)
     invM = 1.0 / M
     for k in range(n_steps + 1):
+        if stop[0]:
+            return
         t = k * dt
         _angles(t, wc, base, th, c, s)
         if method == 2:
@@ -216,7 +218,7 @@ def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi
             _angles(t + dt, wc, base, th3, c3, s3)
         rec = k % every == 0
         j = k // every
-        for b in range(B):
+        for b in range(lo, hi):
             x = state[b, 0]
             y = state[b, 1]
             vx = state[b, 2]
@@ -264,12 +266,27 @@ def _integrate(method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi
                 vx += dt / 6.0 * (axk + 2.0 * ax2 + 2.0 * ax3 + ax4)
                 vy += dt / 6.0 * (ayk + 2.0 * ay2 + 2.0 * ay3 + ay4)
             if not (abs(x) < limit and abs(y) < limit and abs(vx) < 1e3 * limit / dt):
-                return k + 1, b
+                bad[b] = k + 1
+                stop[0] = 1
+                return
             state[b, 0] = x
             state[b, 1] = y
             state[b, 2] = vx
             state[b, 3] = vy
-    return -1, -1
+
+
+@numba.njit(cache=True, parallel=True)
+def _integrate(n_chunks, method, n_steps, dt, wc, base, state, W, M, C, K, gap, dpos, dphi, damp, dshape,
+               every, slot, out, limit, bad, stop):
+    """The cases split into ``n_chunks`` contiguous chunks, one per thread (numba prange).
+
+    Every case's arithmetic is the same whatever the chunking, so the results do not depend on the
+    number of threads or on how the cases are batched (tested to the bit).
+    """
+    B = state.shape[0]
+    for chunk in numba.prange(n_chunks):
+        _integrate_cases(chunk * B // n_chunks, (chunk + 1) * B // n_chunks, method, n_steps, dt, wc, base,
+                         state, W, M, C, K, gap, dpos, dphi, damp, dshape, every, slot, out, limit, bad, stop)
 
 
 # ----------------------------------------------------------------------------------------------
@@ -368,9 +385,14 @@ def simulate(rig: Rig, cases=None, *, t_end: float, dt: float = PAPER_DT, integr
     wc = cage_speed(bearing, rig.shaft_speed)
     base = theta0 + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
     limit = 0.1 * bearing.ball_diameter
-    step, bad = _integrate(INTEGRATORS[integrator], n_steps, dt, wc, base, state, W, rig.mass, rig.damping,
-                           K, gap, dpos, dphi, damp, dshape, every, slot, store, limit)
-    if step >= 0:
+    bad_steps = np.full(B, -1, dtype=np.int64)
+    stop = np.zeros(1, dtype=np.int64)
+    n_chunks = min(B, numba.get_num_threads())
+    _integrate(n_chunks, INTEGRATORS[integrator], n_steps, dt, wc, base, state, W, rig.mass, rig.damping,
+               K, gap, dpos, dphi, damp, dshape, every, slot, store, limit, bad_steps, stop)
+    if stop[0]:
+        bad = int(np.flatnonzero(bad_steps >= 0)[np.argmin(bad_steps[bad_steps >= 0])])
+        step = int(bad_steps[bad])
         case = cases[bad]
         try:
             bound = stable_step(rig, integrator, float(K[bad]), load=float(W[bad]), clearance=float(gap[bad]))

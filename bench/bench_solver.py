@@ -1,0 +1,164 @@
+"""`make bench`: the solver's speed and memory, against the compiled loops of shared/bench.
+
+Prints, for the model of shared/bench/limit.c (semi-implicit Euler at the paper's step, 9 balls,
+one 1 mm Hermite defect at 0 deg, Table 1, K = 49582 N/mm^1.5), medians of several runs:
+(a) one case over 10 simulated seconds; (b) 64 cases with loads over 212-848 N, 1 s each;
+(c) the cost against the number of cases and the simulated time; (d) the peak memory of (b) and of
+256 cases against the size of the arrays returned; (e) the same work in both compiled loops, when
+gcc and the sources are at hand, with the ratios. Before any time is reported, each workload's
+mean displacement is checked against the compiled loop's checksum (1e-6 relative).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+import numpy as np
+
+import bearingmodel as bm
+from bearingmodel.paths import ROOT
+
+BENCH_SRC = Path(os.environ.get("BEARINGMODEL_BENCH", ROOT.parent / "shared" / "bench"))
+RIG = bm.load_rig("kulkarni2014")
+DEFECT = bm.Defect.from_mm_deg(1.0, 0.0)
+
+
+def cases(n):
+    loads = [424.0] if n == 1 else list(212.0 + (848.0 - 212.0) * np.arange(n) / (n - 1))
+    return [bm.Case(load=w, defects=(DEFECT,)) for w in loads]
+
+
+def solve(n, t_end, outputs=("x",)):
+    return bm.simulate(RIG, cases(n), t_end=t_end, outputs=outputs)
+
+
+def timed(fn, repeats):
+    out, times = None, []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), out
+
+
+def compile_c(tmp):
+    if shutil.which("gcc") is None or not (BENCH_SRC / "limit.c").exists():
+        return {}
+    exes = {}
+    for name, flags in (("limit", ["-O2"]), ("tuned", ["-O3", "-march=native"])):
+        exe = Path(tmp) / name
+        subprocess.run(["gcc", *flags, "-o", str(exe), str(BENCH_SRC / f"{name}.c"), "-lm"], check=True)
+        exes[name] = exe
+    return exes
+
+
+def run_c(exe, n, t_end, repeats):
+    times, checksum = [], None
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        out = subprocess.run([str(exe), str(n), str(t_end)], check=True, capture_output=True, text=True).stdout
+        times.append(time.perf_counter() - t0)
+        checksum = float(re.search(r"checksum ([-+0-9.eE]+)", out).group(1))
+    return statistics.median(times), checksum
+
+
+def check(result, checksum, what):
+    mean = float(result.x[:, 1:].mean())
+    rel = abs(mean / checksum - 1)
+    if rel > 1e-6:
+        sys.exit(f"bench: {what}: mean displacement {mean:.9e} differs from the compiled loop's {checksum:.9e} "
+                 f"by {rel:.1e} (allowed 1e-6): not timing a different computation")
+    return rel
+
+
+def jit_compile_time():
+    """Seconds of the first call in a fresh process with an empty numba cache, minus a warm call."""
+    code = ("import time, bearingmodel as bm; r = bm.load_rig(); c = [bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0),))];"
+            "t0 = time.perf_counter(); bm.simulate(r, c, t_end=0.01); t1 = time.perf_counter();"
+            "bm.simulate(r, c, t_end=0.01); t2 = time.perf_counter(); print(t1 - t0 - (t2 - t1))")
+    with tempfile.TemporaryDirectory() as cache:
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True).stdout
+    return float(out.strip().splitlines()[-1])
+
+
+def peak_memory(n, t_end, outputs=("x",)):
+    tracemalloc.start()
+    res = solve(n, t_end, outputs)
+    peak = tracemalloc.get_traced_memory()[1]
+    tracemalloc.stop()
+    returned = sum(getattr(res, o).nbytes for o in res.outputs()) + res.t.nbytes
+    return peak, returned
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5, help="runs per timing; the median is reported")
+    ap.add_argument("--quick", action="store_true", help="fewer repeats and shorter runs (a smoke test)")
+    args = ap.parse_args(argv)
+    rep = 2 if args.quick else args.repeats
+    t_single = 2.0 if args.quick else 10.0
+
+    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+          f"numpy {np.__version__}, numba {__import__('numba').__version__}")
+    print(f"model: shared/bench (semi-implicit Euler, dt = {bm.PAPER_DT} s, 9 balls, 1 mm Hermite defect at 0 deg)")
+    print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
+    solve(1, 0.01)  # warm: compiled code loaded from the cache
+
+    with tempfile.TemporaryDirectory() as tmp:
+        exes = compile_c(tmp)
+        # (a) one case, 10 s
+        ta, ra = timed(lambda: solve(1, t_single), rep)
+        # (b) 64 cases, 1 s
+        tb, rb = timed(lambda: solve(64, 1.0), rep)
+        tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
+        rows = [("(a) 1 case", 1, t_single, ta, ra), ("(b) 64 cases", 64, 1.0, tb, rb)]
+        print()
+        print(f"{'workload':26s} {'python [s]':>11s} {'plain C [s]':>12s} {'tuned C [s]':>12s} {'py/plain':>9s} {'py/tuned':>9s}  check")
+        for label, n, T, tp, res in rows:
+            line = f"{label + f', {T:g} s simulated':26s} {tp:11.3f}"
+            if exes:
+                tl, cl = run_c(exes["limit"], n, T, rep)
+                tt, ct = run_c(exes["tuned"], n, T, rep)
+                rel = max(check(res, cl, label), check(res, ct, label))
+                line += f" {tl:12.3f} {tt:12.3f} {tp / tl:9.2f} {tp / tt:9.2f}  mean x agrees to {rel:.1e}"
+            else:
+                line += "   (gcc or shared/bench missing: no compiled comparison)"
+            print(line)
+        print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
+
+    # (c) scaling
+    print("\n(c) cost against the number of cases (1 s simulated each) and against simulated time (1 case)")
+    base = None
+    for n in (1, 4, 16, 64, 256):
+        t, _ = timed(lambda: solve(n, 1.0), max(2, rep // 2) if n < 256 else 2)
+        base = base or t
+        print(f"    {n:4d} cases: {t:7.3f} s   {t / n * 1e3:7.2f} ms per case   x{t / base:6.1f} of one case")
+    base = None
+    for T in (0.5, 1.0, 2.0, 4.0, 8.0):
+        t, _ = timed(lambda: solve(1, T), max(2, rep // 2))
+        base = base or t / T
+        print(f"    {T:4.1f} s simulated: {t:7.3f} s   {t / T * 1e3:7.2f} ms per simulated second (x{t / T / base:.2f})")
+
+    # (d) memory
+    print("\n(d) peak memory (tracemalloc) against the arrays returned")
+    for n, outs in ((64, ("x",)), (64, bm.dynamics.OUTPUTS), (256, ("x",))):
+        peak, returned = peak_memory(n, 1.0, outs)
+        limit = 2 * returned + 150e6
+        print(f"    {n:3d} cases, outputs {','.join(outs):16s}: peak {peak / 1e6:7.1f} MB, returned {returned / 1e6:7.1f} MB, "
+              f"target < 2 x returned + 150 MB = {limit / 1e6:.0f} MB: {'ok' if peak < limit else 'OVER'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,16 @@
+"""`make bench` runs end to end (a smoke test: it asserts no timings; the benchmark prints them)."""
+
+from pathlib import Path
+import importlib.util
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_benchmark_quick_run(capsys):
+    spec = importlib.util.spec_from_file_location("bench_solver", ROOT / "bench" / "bench_solver.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.main(["--quick"])
+    out = capsys.readouterr().out
+    assert "(a) 1 case" in out and "(b) 64 cases" in out and "(d) peak memory" in out
+    assert "OVER" not in out  # the memory target (2 x returned + 150 MB) holds
