@@ -25,12 +25,17 @@ export SOURCE_DATE_EPOCH := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
 
+# Where figures, tables and executed notebooks go: results/ (committed). `make reproducible` and the
+# interruption test rebuild into other folders with RESULTS=... .
+RESULTS ?= results
+export BEARINGMODEL_RESULTS := $(abspath $(RESULTS))
+WORK := build/work/$(subst /,_,$(abspath $(RESULTS)))
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
-EXECUTED := $(patsubst notebooks/%.py,results/notebooks/%.ipynb,$(NOTEBOOKS))
+EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py) $(wildcard data/*.csv)
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures test unit lock clean venv readme bench
+.PHONY: help figures test unit lock clean venv readme bench reproducible
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -50,19 +55,19 @@ $(STAMP): environment.lock pyproject.toml
 figures: $(EXECUTED) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
 
 # jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only.
-results/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
-	@mkdir -p build results/notebooks results/figures results/tables
+$(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
+	@mkdir -p $(WORK) $(RESULTS)/notebooks $(RESULTS)/figures $(RESULTS)/tables
 	@start=$${EPOCHREALTIME}; \
-	$(BIN)/jupytext --quiet --to ipynb --set-kernel python3 -o build/$*.src.ipynb $< && \
+	$(BIN)/jupytext --quiet --to ipynb --set-kernel python3 -o $(WORK)/$*.src.ipynb $< && \
 	$(BIN)/papermill --no-progress-bar --log-level WARNING -k python3 --cwd notebooks \
-	  --execution-timeout $(TIMEOUT) build/$*.src.ipynb build/$*.run.ipynb \
-	  > build/$*.log 2>&1 || { echo "FAILED  $* (log: build/$*.log)"; tail -n 30 build/$*.log; exit 1; }; \
-	$(BIN)/nbstripout --keep-output --keep-count --extra-keys "$(STRIP_KEYS)" build/$*.run.ipynb; \
-	mv build/$*.run.ipynb $@; \
+	  --execution-timeout $(TIMEOUT) $(WORK)/$*.src.ipynb $(WORK)/$*.run.ipynb \
+	  > $(WORK)/$*.log 2>&1 || { echo "FAILED  $* (log: $(WORK)/$*.log)"; tail -n 30 $(WORK)/$*.log; exit 1; }; \
+	$(BIN)/nbstripout --keep-output --keep-count --extra-keys "$(STRIP_KEYS)" $(WORK)/$*.run.ipynb; \
+	mv $(WORK)/$*.run.ipynb $@; \
 	printf "ok      %-28s %6.1f s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')"
 
 # The claims table reads the tables of every other notebook: it runs last.
-results/notebooks/10_paper_claims.ipynb: $(filter-out results/notebooks/10_paper_claims.ipynb,$(EXECUTED))
+$(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))
 
 readme: results/tables/paper_claims.md ## Copy the claims table into README.md (between its markers)
 	$(PY) -c "import pathlib; r = pathlib.Path('README.md'); t = pathlib.Path('$<').read_text(); \
@@ -70,6 +75,13 @@ readme: results/tables/paper_claims.md ## Copy the claims table into README.md (
 	  r.write_text(s.split(a)[0] + a + t + b + s.split(b)[1])"
 
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
+
+reproducible: $(STAMP) ## Rebuild results/ twice from clean into build/repro and compare every file byte for byte
+	rm -rf build/repro
+	$(MAKE) --no-print-directory figures RESULTS=build/repro/a
+	$(MAKE) --no-print-directory figures RESULTS=build/repro/b
+	diff -r build/repro/a build/repro/b && echo "reproducible: two clean rebuilds are identical ($$(find build/repro/a -type f | wc -l) files)"
+	diff -r build/repro/a results && echo "reproducible: and identical to the committed results/"
 
 test: $(STAMP) ## Unit tests, notebook/source sync, nbval over the executed notebooks
 	$(PY) -m pytest -q tests

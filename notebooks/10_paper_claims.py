@@ -18,7 +18,7 @@ from pathlib import Path
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.figures import save_table
+from bearingmodel.figures import save_table, save_text
 from bearingmodel.paths import results_dir
 
 T = Path(tables_dir) if tables_dir else results_dir() / "tables"
@@ -109,7 +109,7 @@ save_table(table, "paper_claims")
 # The README's copy of the table (`make readme` splices it in; a test keeps the two in step)
 md = ["| § | the paper says | this model | verdict |", "|---|---|---|---|"]
 md += [f"| {r.section} | {r.paper_says} | {r.this_model} | **{r.verdict}**: {r.reason} |" for r in table.itertuples()]
-(T / "paper_claims.md").write_text("\n".join(md) + "\n", encoding="utf-8")
+save_text("\n".join(md) + "\n", "paper_claims.md", T)
 
 # %%
 # NBVAL_CHECK_OUTPUT

@@ -101,3 +101,15 @@ def test_a_corrupt_cache_entry_is_not_used(tmp_path, monkeypatch):
 def test_unknown_record_name():
     with pytest.raises(ValueError, match="record name = 'cwru_999'"):
         bmdata.fetch("cwru_999")
+
+
+def test_an_unwritable_cache_gives_one_clear_error(tmp_path, monkeypatch):
+    # The tests run as root, for whom chmod does not make a folder read-only; a cache path below a
+    # regular file cannot be created by anyone, which is the same fault seen from the loader.
+    monkeypatch.delenv(bmdata.MIRROR_ENV, raising=False)
+    blocker = tmp_path / "not-a-folder"
+    blocker.write_text("x")
+    monkeypatch.setenv(bmdata.CACHE_ENV, str(blocker / "cache"))
+    with pytest.raises(bmdata.DataError, match=r"cannot create the data cache .*set BEARINGMODEL_DATA_CACHE"):
+        bmdata.fetch("cwru_130")
+    assert blocker.read_text() == "x"

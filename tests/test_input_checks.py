@@ -48,7 +48,7 @@ def test_bad_simulation_arguments(rig, kwargs, name):
 
 
 def test_run_shorter_than_one_ball_pass(rig):
-    with pytest.raises(ValueError, match=r"t_end .*ball pass"):
+    with pytest.raises(ValueError, match=r"t_end = .* shorter than one ball pass"):
         simulate(rig, t_end=0.5 / 143.39)
 
 
@@ -84,3 +84,15 @@ def test_bad_signals():
         amplitude_spectrum([0.0, 1.0, math.nan] * 10, 1000.0)
     with pytest.raises(ValueError, match="fs"):
         amplitude_spectrum([0.0, 1.0] * 10, -1.0)
+
+
+@pytest.mark.parametrize("call,match", [
+    (lambda rig: simulate(rig, t_end=0.05, cage_angle=math.inf), "cage_angle"),
+    (lambda rig: simulate(rig, [424.0], t_end=0.05), "got a float"),
+    (lambda rig: Case(defects=[1.0, 2.0]), "defects must hold Defect objects; got float"),
+    (lambda rig: amplitude_spectrum([1.0, 2.0], 1000.0), "signal length = 2 samples"),
+    (lambda rig: rig.with_(mass=0.0), "mass"),
+])
+def test_more_hostile_inputs_of_the_readme_table(rig, call, match):
+    with pytest.raises(ValueError, match=match):
+        call(rig)

@@ -346,13 +346,18 @@ def simulate(rig: Rig, cases=None, *, t_end: float, dt: float = PAPER_DT, integr
     elif isinstance(cases, Case):
         cases = (cases,)
     cases = tuple(cases)
-    if not cases or not all(isinstance(c, Case) for c in cases):
-        raise ValueError("cases must be a Case or a non-empty sequence of Case objects")
+    if not cases:
+        raise ValueError("cases must be a Case or a non-empty sequence of Case objects; got an empty sequence")
+    for c in cases:
+        if not isinstance(c, Case):
+            raise ValueError(f"cases must be a Case or a non-empty sequence of Case objects; got a {type(c).__name__}")
     check_choice("integrator", integrator, INTEGRATORS)
     dt = check_real("dt", dt, lo=0.0, hi=1e-3, lo_open=True, unit=" s")
     freqs = defect_frequencies(rig.bearing, rig.shaft_speed)
-    t_end = check_real("t_end", t_end, lo=1.0 / freqs.bpfo, hi=3600.0,
-                       unit=" s (at least one ball pass, 1/BPFO)")
+    t_end = check_real("t_end", t_end, lo=0.0, hi=3600.0, lo_open=True, unit=" s")
+    if t_end < 1.0 / freqs.bpfo:
+        raise ValueError(f"t_end = {t_end!r} s is shorter than one ball pass: allowed [1/BPFO = "
+                         f"{1.0 / freqs.bpfo:.6g} s, 3600] s for this bearing and speed")
     if t_end < 2 * dt:
         raise ValueError(f"t_end = {t_end!r} s must cover at least two steps of dt = {dt!r} s")
     K0 = check_positive("stiffness", stiffness, " N/m^1.5")

@@ -58,6 +58,16 @@ def mark_harmonics(ax, fundamental: float, n: int = 4, label: str = "BPFO", colo
                     xytext=(2, -2), textcoords="offset points", ha="left", va="top", fontsize=7, color=color)
 
 
+#: Prefix of the temporary files that save_figure/save_table move into place.
+TMP_PREFIX = ".tmp-"
+
+
+def _remove_leftovers(directory: Path, stem: str) -> None:
+    """Temporary files of ``stem`` left by a run that was killed mid-write (never a final name)."""
+    for left in directory.glob(f"{TMP_PREFIX}{stem}-*"):
+        left.unlink(missing_ok=True)
+
+
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
 
@@ -67,10 +77,11 @@ def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """
     out = Path(directory) if directory is not None else results_dir() / "figures"
     out.mkdir(parents=True, exist_ok=True)
+    _remove_leftovers(out, stem)
     for ext, meta in (("png", {"Software": None}),
                       ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
         target = out / f"{stem}.{ext}"
-        fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{stem}.", suffix=f".{ext}")
+        fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{stem}-", suffix=f".{ext}")
         os.close(fd)
         try:
             fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches="tight")
@@ -86,7 +97,8 @@ def save_table(df, name: str, directory: Path | None = None, float_format: str =
     out = Path(directory) if directory is not None else results_dir() / "tables"
     out.mkdir(parents=True, exist_ok=True)
     target = out / f"{name}.csv"
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{name}.", suffix=".csv")
+    _remove_leftovers(out, name)
+    fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{name}-", suffix=".csv")
     os.close(fd)
     try:
         df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
@@ -99,3 +111,19 @@ def save_table(df, name: str, directory: Path | None = None, float_format: str =
 
 def close(fig) -> None:
     plt.close(fig)
+
+
+def save_text(text: str, filename: str, directory: Path | None = None) -> None:
+    """Write ``text`` to results/tables/<filename> atomically (as save_table)."""
+    out = Path(directory) if directory is not None else results_dir() / "tables"
+    out.mkdir(parents=True, exist_ok=True)
+    _remove_leftovers(out, filename)
+    fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{filename}-")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, out / filename)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,65 @@
+"""A killed `make figures` leaves only complete files; the next run recovers and rebuilds results/
+byte for byte.
+
+One rebuild serves three checks, because it is the expensive part (about a minute):
+* interrupted runs: the run is killed (SIGKILL, no clean-up) in the middle of a notebook; every file
+  in the results folder must then be complete: identical to the committed version, since a rebuild
+  gives the same bytes (old and new versions coincide);
+* recovery: a second `make figures` finishes the work;
+* committed results are current: the rebuilt folder (every notebook re-executed from the current
+  code) must equal the committed results/ file for file, figures and tables included. When it does
+  not, run `make figures` and commit results/.
+`make reproducible` adds a second clean rebuild and compares the two.
+"""
+
+import filecmp
+import os
+import shutil
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "results"
+KILL_AFTER_S = 14.0  # into the third notebook or so: some notebooks done, one half-way
+
+
+def tree(folder):
+    return sorted(p.relative_to(folder) for p in folder.rglob("*") if p.is_file())
+
+
+def differences(a, b):
+    ta, tb = tree(a), tree(b)
+    out = [f"only in one: {p}" for p in sorted(set(ta) ^ set(tb))]
+    out += [f"differs: {p}" for p in sorted(set(ta) & set(tb)) if not filecmp.cmp(a / p, b / p, shallow=False)]
+    return out
+
+
+@pytest.mark.skipif(not (ROOT / ".venv" / ".installed").exists(), reason="needs the built environment (make venv)")
+def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
+    scratch = tmp_path / "results"
+    shutil.copytree(RESULTS, scratch)
+    for p in scratch.rglob("*"):
+        os.utime(p, (0, 0))  # older than every source: make re-executes every notebook
+    cmd = ["make", "-C", str(ROOT), "--no-print-directory", "figures", f"RESULTS={scratch}"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(KILL_AFTER_S)
+    assert proc.poll() is None, "make figures finished before it could be interrupted"
+    os.killpg(proc.pid, signal.SIGKILL)
+    done_before_kill = proc.communicate()[0]
+    assert "ok " in done_before_kill, "the kill came before the first notebook finished: nothing was tested"
+
+    leftovers = [p for p in tree(scratch) if p.name.startswith(".tmp-")]
+    complete = [p for p in differences(scratch, RESULTS) if not any(str(p).endswith(str(l)) for l in leftovers)]
+    assert complete == [], ("after the kill, files are not the old or the new complete version (or the committed "
+                            f"results/ are stale: run `make figures` and commit): {complete}")
+
+    rerun = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    assert rerun.returncode == 0, rerun.stdout[-3000:]
+    assert [p for p in tree(scratch) if p.name.startswith(".tmp-")] == [], "temporary files left after recovery"
+    diff = differences(scratch, RESULTS)
+    assert diff == [], ("the rebuilt results differ from the committed results/ (run `make figures` and "
+                        f"commit results/): {diff}")
