@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures
 
 use_style()
@@ -57,23 +57,11 @@ healthy = {"x_rms_um": h.x_rms * 1e6, "A_BPFO_um": h.line_1 * 1e6, "A_2xBPFO_um"
 # ## 2. Spectra for several positions (Fig. 10)
 
 # %%
-fig, axes = plt.subplots(len(spectrum_positions_deg), 1, figsize=(7.0, 1.45 * len(spectrum_positions_deg) + 0.8),
-                         sharex=True, sharey=True)
-band = spec.freq <= 1000
-colors = study_colors(len(spectrum_positions_deg))
-ymax = 0.0
-for ax, p, c in zip(axes, spectrum_positions_deg, colors):
-    i = int(np.argmin(np.abs(positions - p)))
-    ax.plot(spec.freq[band], spec.amplitude[-1, band] * 1e6, color=COLORS["healthy"], lw=0.8)
-    ax.plot(spec.freq[band], spec.amplitude[i, band] * 1e6, color=c, lw=1.0)
-    ymax = max(ymax, spec.amplitude[[i, -1]][:, band].max() * 1e6)
-    ax.text(1.01, 0.5, f"{positions[i]:g}°", transform=ax.transAxes, ha="left", va="center", fontsize=9)
-    ax.set_xlim(0, 1000)
-    mark_harmonics(ax, bpfo, n=6, fmax=1000)
-axes[0].set_ylim(0, 1.15 * ymax)  # shared y: the tallest line of any panel sets it
-axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
-axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing)")
-axes[0].set_title(f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)", fontsize=9)
+shown = [int(np.argmin(np.abs(positions - p))) for p in spectrum_positions_deg]
+fig, axes = stacked_spectra(spec.freq, spec.amplitude[shown], [f"{positions[i]:g}°" for i in shown], bpfo,
+                            baselines=spec.amplitude[[-1] * len(shown)],
+                            xlabel="frequency [Hz]   (grey: healthy bearing)",
+                            title=f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)")
 save_figure(fig, "fig10_spectra_by_position")
 plt.show()
 

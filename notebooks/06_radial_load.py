@@ -29,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures
 
 use_style()
@@ -59,22 +59,12 @@ save_table(table, "fig13_amplitude_vs_load")
 
 # %%
 spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
-band = spec.freq <= 1000
-fig, axes = plt.subplots(len(spectrum_loads_n), 1, figsize=(7.0, 1.45 * len(spectrum_loads_n) + 0.8), sharex=True, sharey=True)
-ymax = 0.0
-for ax, w, c in zip(axes, spectrum_loads_n, study_colors(len(spectrum_loads_n))):
-    i_def = [c_.label for c_ in cases].index(f"defect|paper|{w:g}")
-    i_hea = [c_.label for c_ in cases].index(f"healthy|paper|{w:g}")
-    ax.plot(spec.freq[band], spec.amplitude[i_hea, band] * 1e6, color=COLORS["healthy"], lw=0.8)
-    ax.plot(spec.freq[band], spec.amplitude[i_def, band] * 1e6, color=c, lw=1.0)
-    ymax = max(ymax, spec.amplitude[[i_def, i_hea]][:, band].max() * 1e6)
-    ax.text(1.01, 0.5, f"{w:g} N", transform=ax.transAxes, ha="left", va="center", fontsize=9)
-    ax.set_xlim(0, 1000)
-    mark_harmonics(ax, bpfo, n=6, fmax=1000)
-axes[0].set_ylim(0, 1.15 * ymax)  # shared y: the tallest line of any panel sets it
-axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
-axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing at the same load)")
-axes[0].set_title(f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, load on the right (Fig. 12)", fontsize=9)
+labels = [c.label for c in cases]
+fig, axes = stacked_spectra(spec.freq, spec.amplitude[[labels.index(f"defect|paper|{w:g}") for w in spectrum_loads_n]],
+                            [f"{w:g} N" for w in spectrum_loads_n], bpfo,
+                            baselines=spec.amplitude[[labels.index(f"healthy|paper|{w:g}") for w in spectrum_loads_n]],
+                            xlabel="frequency [Hz]   (grey: healthy bearing at the same load)",
+                            title=f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, load on the right (Fig. 12)")
 save_figure(fig, "fig12_spectra_by_load")
 plt.show()
 

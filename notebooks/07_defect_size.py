@@ -31,7 +31,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures
 
 use_style()
@@ -62,20 +62,12 @@ healthy = table[table.depth_law == "healthy"].iloc[0]
 
 # %%
 spec = bm.amplitude_spectrum(res.x, res.sample_rate, window="flattop")
-band = spec.freq <= 1000
 labels = [c.label for c in cases]
-fig, axes = plt.subplots(len(paper_widths_mm), 1, figsize=(7.0, 1.6 * len(paper_widths_mm) + 0.8), sharex=True)
-for ax, w, c in zip(axes, paper_widths_mm, study_colors(len(paper_widths_mm))):
-    i = labels.index(f"geometric|{w:g}")
-    ax.plot(spec.freq[band], spec.amplitude[-1, band] * 1e6, color=COLORS["healthy"], lw=0.8)
-    ax.plot(spec.freq[band], spec.amplitude[i, band] * 1e6, color=c, lw=1.0)
-    ax.text(1.01, 0.5, f"{w:g} mm", transform=ax.transAxes, ha="left", va="center", fontsize=9)
-    ax.set_xlim(0, 1000)
-    ax.set_ylim(0, 1.15 * spec.amplitude[i, band].max() * 1e6)
-    mark_harmonics(ax, bpfo, n=6, fmax=1000)
-axes[len(axes) // 2].set_ylabel("amplitude of $x$ [µm]")
-axes[-1].set_xlabel("frequency [Hz]   (grey: healthy bearing; each panel has its own scale)")
-axes[0].set_title(f"Spectra of $x$, defect at {position_deg:g}°, {rig.load:g} N, size on the right (Fig. 14)", fontsize=9)
+fig, axes = stacked_spectra(spec.freq, spec.amplitude[[labels.index(f"geometric|{w:g}") for w in paper_widths_mm]],
+                            [f"{w:g} mm" for w in paper_widths_mm], bpfo,
+                            baselines=spec.amplitude[[-1] * len(paper_widths_mm)], shared_y=False, panel_height=1.6,
+                            xlabel="frequency [Hz]   (grey: healthy bearing; each panel has its own scale)",
+                            title=f"Spectra of $x$, defect at {position_deg:g}°, {rig.load:g} N, size on the right (Fig. 14)")
 save_figure(fig, "fig14_spectra_by_size")
 plt.show()
 

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import matplotlib as mpl
 import matplotlib.pyplot as plt
+import numpy as np
 
 from .paths import results_dir
 
@@ -127,3 +128,40 @@ def save_text(text: str, filename: str, directory: Path | None = None) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def stacked_spectra(freq, rows, side_labels, fundamental, baselines=None, fmax=1000.0, scale=1e6,
+                    shared_y=True, ylabel="amplitude of $x$ [µm]", xlabel="frequency [Hz]", title="",
+                    n_harmonics=6, harmonic_label="BPFO", panel_height=1.45):
+    """One panel per spectrum of ``rows`` (each an amplitude array over ``freq``), stacked.
+
+    ``baselines`` (same shape, optional) are drawn in the healthy grey behind each row; the rows
+    take the study colours in order; ``side_labels`` go to the right of each panel; the harmonics of
+    ``fundamental`` are marked. ``shared_y``: one y scale set by the tallest line of any panel,
+    else each panel its own. Amplitudes are multiplied by ``scale`` (default: m to µm).
+    Returns (fig, axes).
+    """
+    n = len(rows)
+    fig, axes = plt.subplots(n, 1, figsize=(7.0, panel_height * n + 0.8), sharex=True, sharey=shared_y, squeeze=False)
+    axes = axes[:, 0]
+    band = freq <= fmax
+    tallest = []
+    for k, (ax, row, label, color) in enumerate(zip(axes, rows, side_labels, study_colors(n))):
+        lines = [np.asarray(row)[band] * scale]
+        if baselines is not None:
+            base = np.asarray(baselines[k])[band] * scale
+            ax.plot(freq[band], base, color=COLORS["healthy"], lw=0.8)
+            lines.append(base)
+        ax.plot(freq[band], lines[0], color=color, lw=1.0)
+        tallest.append(max(line.max() for line in lines))
+        ax.text(1.01, 0.5, label, transform=ax.transAxes, ha="left", va="center", fontsize=9)
+        ax.set_xlim(0, fmax)
+        if not shared_y:
+            ax.set_ylim(0, 1.15 * tallest[-1])
+        mark_harmonics(ax, fundamental, n=n_harmonics, label=harmonic_label, fmax=fmax)
+    if shared_y:
+        axes[0].set_ylim(0, 1.15 * max(tallest))
+    axes[n // 2].set_ylabel(ylabel)
+    axes[-1].set_xlabel(xlabel)
+    axes[0].set_title(title, fontsize=9)
+    return fig, axes
