@@ -35,7 +35,7 @@ EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py) $(wildcard data/*.csv)
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures test unit lock clean venv readme bench reproducible
+.PHONY: help figures test unit lock clean venv readme bench reproducible quick
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -75,6 +75,14 @@ readme: results/tables/paper_claims.md ## Copy the claims table into README.md (
 	  r.write_text(s.split(a)[0] + a + t + b + s.split(b)[1])"
 
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
+
+quick: $(STAMP) ## One notebook with papermill parameters into build/quick (never committed): make quick NB=05_defect_position P="-p step_deg 30"
+	@test -n "$(NB)" || { echo "usage: make quick NB=<notebook stem> [P=\"-p name value ...\"]"; exit 2; }
+	@mkdir -p build/quick/notebooks
+	$(BIN)/jupytext --quiet --to ipynb --set-kernel python3 -o build/quick/$(NB).src.ipynb notebooks/$(NB).py
+	BEARINGMODEL_RESULTS=$(CURDIR)/build/quick $(BIN)/papermill --no-progress-bar --log-level WARNING -k python3 \
+	  --cwd notebooks $(P) build/quick/$(NB).src.ipynb build/quick/notebooks/$(NB).ipynb
+	@echo "quick: build/quick/notebooks/$(NB).ipynb, figures and tables in build/quick/"
 
 reproducible: $(STAMP) ## Rebuild results/ twice from clean into build/repro and compare every file byte for byte
 	rm -rf build/repro

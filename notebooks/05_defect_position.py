@@ -108,9 +108,9 @@ plt.show()
 # %%
 # NBVAL_CHECK_OUTPUT
 print(f"healthy: x rms {healthy['x_rms_um']:.3f} um, BPFO line {healthy['A_BPFO_um']:.3f} um")
-for p in (0, 15, 30, 45, 60, 75, 90, 180):
-    r = table[np.isclose(table.position_deg, p)].iloc[0]
-    print(f"defect at {p:3d} deg: x rms {r.x_rms_um:.3f} um, lines BPFO {r.A_BPFO_um:.3f}, "
+for p in (0, 15, 30, 45, 60, 75, 90, 180):  # or the nearest position of the sweep
+    r = table.iloc[int(np.argmin(np.abs(table.position_deg - p)))]
+    print(f"defect at {r.position_deg:3.0f} deg: x rms {r.x_rms_um:.3f} um, lines BPFO {r.A_BPFO_um:.3f}, "
           f"2xBPFO {r.A_2xBPFO_um:.3f}, 3xBPFO {r.A_3xBPFO_um:.3f} um")
 zone = table[table.x_rms_um > 1.01 * healthy["x_rms_um"]]
 print(f"positions where the defect changes the RMS by more than 1 %: {zone.position_deg.min():g} to "

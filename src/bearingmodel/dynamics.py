@@ -396,7 +396,7 @@ def simulate(rig: Rig, cases=None, *, t_end: float, dt: float = PAPER_DT, integr
     _integrate(n_chunks, INTEGRATORS[integrator], n_steps, dt, wc, base, state, W, rig.mass, rig.damping,
                K, gap, dpos, dphi, damp, dshape, every, slot, store, limit, bad_steps, stop)
     if stop[0]:
-        bad = int(np.flatnonzero(bad_steps >= 0)[np.argmin(bad_steps[bad_steps >= 0])])
+        bad = int(np.argmin(np.where(bad_steps >= 0, bad_steps, n_steps + 1)))  # the earliest divergence
         step = int(bad_steps[bad])
         case = cases[bad]
         try:
