@@ -144,3 +144,7 @@ print("BPFO line falls monotonically from 0 to 90 deg:", bool(np.all(np.diff(bp_
 # The defect shows only inside the load zone; there the vibration level falls from its maximum on
 # the load line to the healthy level near ±80°. Which spectral line carries the change depends on
 # the rotor's resonance, not on the position.
+#
+# ## References
+# * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 7 (load zone with clearance).
+# * C. S. Sunnersjö, J. Sound Vib. 58 (1978) 363-373 (varying compliance, the healthy BPFO line).

@@ -142,3 +142,7 @@ for kname in ("paper", "hertz"):
 # Load raises the level mostly through the bearing's varying compliance and the rotor resonance;
 # the 0.5 mm defect at 60° adds little. A model whose natural frequency lies near a harmonic of
 # BPFO shows load trends set by that resonance, which the paper does not discuss.
+#
+# ## References
+# * C. S. Sunnersjö, J. Sound Vib. 58 (1978) 363-373 (varying compliance).
+# * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 7 (load distribution).

@@ -130,3 +130,7 @@ for law in ("geometric", "fixed"):
 #
 # Larger defects give larger vibration, steeply so once the pulse depth exceeds the ball's
 # static deflection. How steeply depends on the depth law, which the paper does not state.
+#
+# ## References
+# * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 (defect depth and the
+#   ball's path through a localized fault).

@@ -131,3 +131,6 @@ for prefix in ("symmetric", "from 0"):
 #
 # Whether two defects double the vibration depends on both being inside the load zone and on how
 # their separation compares with the ball spacing; 180° apart, the second defect is silent.
+#
+# ## References
+# * V. N. Patel, N. Tandon, R. K. Pandey, J. Tribol. 132 (2010) 041101 (single and multiple race defects).

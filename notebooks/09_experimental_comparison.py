@@ -278,3 +278,14 @@ for key, group in (("size (0.18, 0.36, 0.53 mm at 6:00)", size_t), ("load (MFPT 
 # * **Amplitudes are not compared absolutely.** The model is a rotor on Hertzian contacts; an
 #   accelerometer on a housing sees structural resonances in the kHz range through a transfer
 #   path the model does not have (the paper's Conclusion 3 says the same).
+#
+# ## Summary
+#
+# The model's kinematics hold on real bearings: every record with a clear outer-race signature
+# shows its line within 1.4 % of the model's BPFO. Its amplitude trends hold only in part: the
+# measured signals depend on the rig (transfer path, looseness, how the load zone is set) more
+# than on the fault size, and faults outside the model's load zone are not silent on the rigs.
+#
+# ## References
+# * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
+# * CWRU Bearing Data Center, seeded fault test data; MFPT Society, bearing fault data (E. Bechhoefer).

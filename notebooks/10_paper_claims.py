@@ -125,3 +125,6 @@ print(table.verdict.value_counts().to_string())
 # harmonics, the load trend's cause and the doubling with two defects 180° apart are not, for
 # reasons the notebooks trace to the paper's stated K (the rotor's resonance near 3xBPFO) and to
 # the load zone that clearance creates.
+#
+# ## References
+# * The paper: `../shared/paper/kulkarni-sahasrabudhe-2014.md`; every row names the notebook behind it.
