@@ -113,3 +113,52 @@ def test_an_unwritable_cache_gives_one_clear_error(tmp_path, monkeypatch):
     with pytest.raises(bmdata.DataError, match=r"cannot create the data cache .*set BEARINGMODEL_DATA_CACHE"):
         bmdata.fetch("cwru_130")
     assert blocker.read_text() == "x"
+
+
+@pytest.fixture
+def local_source(tmp_path):
+    """A web server on loopback serving a copy of the mirror: the download path without the internet."""
+    import functools
+    import http.server
+    import threading
+
+    root = tmp_path / "served"
+    (root / "cwru").mkdir(parents=True)
+    shutil.copyfile(MIRROR / "cwru" / "130.mat", root / "cwru" / "130.mat")
+    handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(root))
+    handler.log_message = lambda *a, **k: None
+    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler)
+    thread = threading.Thread(target=server.serve_forever, daemon=True)
+    thread.start()
+    yield root, f"http://127.0.0.1:{server.server_address[1]}"
+    server.shutdown()
+    server.server_close()
+
+
+@needs_mirror
+def test_download_verifies_caches_and_is_not_repeated(local_source, tmp_path, monkeypatch):
+    root, url = local_source
+    monkeypatch.delenv(bmdata.MIRROR_ENV, raising=False)
+    monkeypatch.setenv(bmdata.CACHE_ENV, str(tmp_path / "cache"))
+    entry = dict(bmdata.registry()["cwru_130"], url=f"{url}/cwru/130.mat")
+    monkeypatch.setattr(bmdata, "_entry", lambda name: entry)
+    path = bmdata.fetch("cwru_130")
+    assert path == tmp_path / "cache" / "cwru" / "130.mat" and bmdata.sha256(path) == entry["sha256"]
+    (root / "cwru" / "130.mat").unlink()  # the source is gone: the cached copy must serve
+    assert bmdata.fetch("cwru_130") == path
+    assert bmdata.load_record("cwru_130").signal.size == 121991
+
+
+@needs_mirror
+def test_a_corrupt_download_is_refused_and_not_kept(local_source, tmp_path, monkeypatch):
+    root, url = local_source
+    with open(root / "cwru" / "130.mat", "r+b") as fh:
+        fh.seek(-10, 2)
+        fh.write(b"0123456789")
+    monkeypatch.delenv(bmdata.MIRROR_ENV, raising=False)
+    monkeypatch.setenv(bmdata.CACHE_ENV, str(tmp_path / "cache"))
+    entry = dict(bmdata.registry()["cwru_130"], url=f"{url}/cwru/130.mat")
+    monkeypatch.setattr(bmdata, "_entry", lambda name: entry)
+    with pytest.raises(bmdata.DataError, match=r"does not match its checksum \(expected sha256 35a09530"):
+        bmdata.fetch("cwru_130")
+    assert list((tmp_path / "cache").rglob("*.mat")) == []
