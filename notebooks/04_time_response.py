@@ -29,6 +29,7 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
+from bearingmodel.measures import amplitude_measures
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -252,6 +253,51 @@ orders = np.log2(hv.error_end_m.values[1:] / hv.error_end_m.values[:-1]) / np.lo
 print("observed orders (healthy):", " ".join(f"{o:.2f}" for o in orders))
 
 # %% [markdown]
+# ## 6. What the pulse shape changes, and whether the paper's step resolves it
+#
+# The paper argues for the Hermite pulse against the rectangular, triangular and half-sine ones.
+# The same 1 mm defect at 0° with each shape (same depth), at the paper's step and at a quarter of
+# it: a 1 mm defect is crossed in only 24 steps (MODEL_NOTES), so the step must be shown adequate.
+# The Hermite pulse is the most step-sensitive (its jumps of ±h at the edges), by about 2 % in RMS.
+
+# %%
+shape_cases = [bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, position_deg, shape=sh),), label=sh)
+               for sh in ("hermite", "hermite_flipped", "half_sine", "triangular", "rectangular")]
+shape_rows = []
+for h in (dt, dt / 4):
+    r = bm.simulate(rig, shape_cases, t_end=t_end, dt=h, outputs=("x",)).after(t_discard)
+    mm = amplitude_measures(r, bpfo)
+    shape_rows += [{"shape": row.label, "dt_s": h, "x_rms_um": row.x_rms * 1e6, "A_BPFO_um": row.line_1 * 1e6,
+                    "A_3xBPFO_um": row.line_3 * 1e6} for row in mm.itertuples()]
+shapes = pd.DataFrame(shape_rows)
+save_table(shapes, "x04_pulse_shapes_response")
+
+fig, axes = plt.subplots(1, 2, figsize=(9.0, 3.6))
+names = [c.label for c in shape_cases]
+xpos = np.arange(len(names))
+for ax, col, ylabel in ((axes[0], "x_rms_um", "RMS of $x$ about its mean [µm]"),
+                        (axes[1], "A_BPFO_um", "line at BPFO in $x$ [µm]")):
+    for k, (h, color, name) in enumerate(((dt, COLORS["defect"], f"dt = {dt:g} s (paper)"),
+                                          (dt / 4, COLORS["model"], f"dt/4 = {dt / 4:.4g} s"))):
+        vals = shapes[np.isclose(shapes.dt_s, h)].set_index("shape").loc[names, col]
+        ax.bar(xpos + (k - 0.5) * 0.38, vals, width=0.38, color=color, label=name)
+    ax.set_xticks(xpos, [n.replace("hermite_flipped", "Hermite, flipped").replace("hermite", "Hermite").replace("_", "-")
+                         for n in names], rotation=25, ha="right")
+    ax.set_ylabel(ylabel)
+axes[0].axhline(amps.set_index("case").loc["healthy", "x_rms_um"], color=COLORS["healthy"], ls="--", label="healthy")
+axes[0].legend(loc="upper left")
+fig.suptitle(f"Response to a {width_mm:g} mm defect at {position_deg:g}° with each pulse shape, {rig.load:g} N", fontsize=10)
+save_figure(fig, "x04_pulse_shapes_response")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+wide = shapes.pivot(index="shape", columns="dt_s", values="x_rms_um").loc[names]
+for name, row in wide.iterrows():
+    coarse, fine = row[dt], row[dt / 4]
+    print(f"{name:16s}: x rms {coarse:.3f} um at the paper's step, {fine:.3f} um at dt/4 ({100 * (coarse / fine - 1):+.1f} %)")
+
+# %% [markdown]
 # ## Differences from the paper
 #
 # * **Euler's method.** The literal forward Euler is unstable at the paper's step for this rotor
@@ -262,6 +308,8 @@ print("observed orders (healthy):", " ".join(f"{o:.2f}" for o in orders))
 #   reproduced*. BPFO and 2xBPFO are present and raised by the defect.
 # * **K.** With the Hertz K the response to the 31.6 µm pulse is violent (the rotor leaves the
 #   balls); see `fig09_time_waveform_v2`.
+# * **Pulse shape.** The shape changes the level by a factor of two at the same depth (rectangular
+#   4.0 µm RMS against Hermite 2.0 µm, section 6); the paper compares the shapes only in words.
 #
 # ## Summary
 #
