@@ -177,3 +177,11 @@ def test_divergence_in_one_case_names_that_case(rig):
     cs = [Case(load=424.0), Case(load=424.0, stiffness=1e14), Case(load=424.0)]  # case 1: far too stiff for dt
     with pytest.raises(IntegrationDiverged, match=r"in case 1 "):
         simulate(rig, cs, t_end=0.05)
+
+
+def test_result_case_selects_one_case_by_index(rig):
+    r = simulate(rig, bench_cases(3), t_end=0.02, outputs="x")
+    assert np.array_equal(r.case(-1).x, r.x[2:3]) and np.array_equal(r.case(0).x, r.x[0:1])
+    assert r.case(-3).cases == (r.cases[0],)
+    with pytest.raises(ValueError, match="case index"):
+        r.case(3)

@@ -13,7 +13,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from bearingmodel import SHAPES, Bearing, Case, Defect, IntegrationDiverged, Rig, simulate
+from bearingmodel import SHAPES, Bearing, Case, Defect, IntegrationDiverged, Rig, defect_frequencies, simulate
 
 SETTINGS = settings(max_examples=60, deadline=None, derandomize=True,
                     suppress_health_check=[HealthCheck.too_slow])
@@ -51,7 +51,7 @@ def rig_and_cases(draw, n_min=1, n_max=4):
 
 
 def ball_pass(rig):
-    return 1.0 / simulate.__globals__["defect_frequencies"](rig.bearing, rig.shaft_speed).bpfo
+    return 1.0 / defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
 
 
 @SETTINGS

@@ -59,3 +59,4 @@ def test_amplitude_measures_of_a_known_signal(rig):
     assert m.x_rms == pytest.approx(np.sqrt((4e-12 + 1e-12) / 2), rel=1e-3)  # whole periods: exact to ~1e-4
     assert m.line_1 == pytest.approx(2e-6, rel=0.005) and m.line_3 == pytest.approx(1e-6, rel=0.005)
     assert m.line_2 < 1e-9
+

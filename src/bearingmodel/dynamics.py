@@ -106,9 +106,8 @@ class Result:
 
     def case(self, i: int) -> "Result":
         """The ``i``-th case alone (arrays of shape (1, samples))."""
-        i = check_int("case index", i, lo=-len(self.cases), hi=len(self.cases) - 1)
-        sl = slice(i, i + 1) if i != -1 else slice(-1, None)
-        arrays = {k: getattr(self, k)[sl] for k in self.outputs()}
+        i = check_int("case index", i, lo=-len(self.cases), hi=len(self.cases) - 1) % len(self.cases)
+        arrays = {k: getattr(self, k)[i:i + 1] for k in self.outputs()}
         return Result(t=self.t, cases=(self.cases[i],), dt=self.dt, integrator=self.integrator,
                       info=self.info, **arrays)
 
@@ -313,6 +312,7 @@ def _pack_defects(rig, cases):
     n_def = max([len(c.defects) for c in cases] + [0])
     B = len(cases)
     shape = (B, max(n_def, 1))
+    # unused slots: zero depth, and a nonzero angular width so the kernel never divides by zero
     dpos, dphi, damp = np.zeros(shape), np.ones(shape), np.zeros(shape)
     dshape = np.zeros(shape, dtype=np.int64)
     for b, case in enumerate(cases):

@@ -59,76 +59,57 @@ def mark_harmonics(ax, fundamental: float, n: int = 4, label: str = "BPFO", colo
                     xytext=(2, -2), textcoords="offset points", ha="left", va="top", fontsize=7, color=color)
 
 
-#: Prefix of the temporary files that save_figure/save_table move into place.
+#: Prefix of the temporary files that every save_* function moves into place.
 TMP_PREFIX = ".tmp-"
 
 
-def _remove_leftovers(directory: Path, stem: str) -> None:
-    """Temporary files of ``stem`` left by a run that was killed mid-write (never a final name)."""
-    for left in directory.glob(f"{TMP_PREFIX}{stem}-*"):
+def _write_atomically(directory: Path, filename: str, write) -> None:
+    """Call ``write(tmp_path)`` on a temporary file in ``directory``, then move it to ``filename``.
+
+    An interrupted run never leaves half a file under a final name; the temporary file of a run that
+    was killed mid-write (SIGKILL skips the clean-up below) is removed by the next save of that name.
+    """
+    directory.mkdir(parents=True, exist_ok=True)
+    for left in directory.glob(f"{TMP_PREFIX}{filename}-*"):
         left.unlink(missing_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f"{TMP_PREFIX}{filename}-")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, directory / filename)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _tables_dir(directory: Path | None) -> Path:
+    return Path(directory) if directory is not None else results_dir() / "tables"
 
 
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
 
-    Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; each file is
-    written to a temporary name and moved into place, so an interrupted run never leaves half a file.
-    Returns nothing, so that a notebook cell ending with it displays no machine-specific path.
+    Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; written
+    atomically. Returns nothing, so that a notebook cell ending with it displays no path.
     """
     out = Path(directory) if directory is not None else results_dir() / "figures"
-    out.mkdir(parents=True, exist_ok=True)
-    _remove_leftovers(out, stem)
     for ext, meta in (("png", {"Software": None}),
                       ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
-        target = out / f"{stem}.{ext}"
-        fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{stem}-", suffix=f".{ext}")
-        os.close(fd)
-        try:
-            fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches="tight")
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, target)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
+        _write_atomically(out, f"{stem}.{ext}",
+                          lambda tmp: fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches="tight"))
 
 
 def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> None:
-    """Write a pandas DataFrame to results/tables/<name>.csv atomically (returns nothing, as save_figure)."""
-    out = Path(directory) if directory is not None else results_dir() / "tables"
-    out.mkdir(parents=True, exist_ok=True)
-    target = out / f"{name}.csv"
-    _remove_leftovers(out, name)
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{name}-", suffix=".csv")
-    os.close(fd)
-    try:
-        df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def close(fig) -> None:
-    plt.close(fig)
+    """Write a pandas DataFrame to results/tables/<name>.csv atomically (returns nothing)."""
+    _write_atomically(_tables_dir(directory), f"{name}.csv",
+                      lambda tmp: df.to_csv(tmp, index=False, float_format=float_format, lineterminator="\n"))
 
 
 def save_text(text: str, filename: str, directory: Path | None = None) -> None:
-    """Write ``text`` to results/tables/<filename> atomically (as save_table)."""
-    out = Path(directory) if directory is not None else results_dir() / "tables"
-    out.mkdir(parents=True, exist_ok=True)
-    _remove_leftovers(out, filename)
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f"{TMP_PREFIX}{filename}-")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, out / filename)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
+    """Write ``text`` to results/tables/<filename> atomically (returns nothing)."""
+    _write_atomically(_tables_dir(directory), filename,
+                      lambda tmp: Path(tmp).write_text(text, encoding="utf-8", newline="\n"))
 
 def stacked_spectra(freq, rows, side_labels, fundamental, baselines=None, fmax=1000.0, scale=1e6,
                     shared_y=True, ylabel="amplitude of $x$ [µm]", xlabel="frequency [Hz]", title="",

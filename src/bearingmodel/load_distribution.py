@@ -83,7 +83,7 @@ def static_equilibrium(bearing: Bearing, load: float, stiffness: float, cage_ang
     def fx_residual(x):
         return _ball_forces(x, y_for(x), angles, gap, K)[1] - W
 
-    x = brentq(fx_residual, gap * 0.0, 2.0 * span, xtol=1e-18, rtol=1e-15, maxiter=500)
+    x = brentq(fx_residual, 0.0, 2.0 * span, xtol=1e-18, rtol=1e-15, maxiter=500)
     y = y_for(x)
     q, _, _ = _ball_forces(x, y, angles, gap, K)
     delta_r = math.hypot(x, y)

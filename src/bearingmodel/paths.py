@@ -8,9 +8,6 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "data"
 RESULTS = ROOT / "results"
-FIGURES = RESULTS / "figures"
-TABLES = RESULTS / "tables"
-BUILD = ROOT / "build"
 
 
 def results_dir() -> Path:
