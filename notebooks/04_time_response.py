@@ -55,9 +55,10 @@ res = bm.simulate(rig, cases, t_end=t_end, dt=dt)
 steady = res.after(t_discard)
 
 # %% [markdown]
-# The mean deflection settles on the static equilibrium of notebook 02 (49.1 µm at 424 N with
-# the paper's K, ball 1 on the load line); the defect adds a burst each time a ball crosses it,
-# every $1/\mathrm{BPFO}$ = 6.97 ms.
+# The mean deflection settles on the static equilibrium of notebook 02: 49.1 µm with ball 1 on the
+# load line, 49.4 µm averaged over the cage angle (the healthy mean printed in section 2;
+# `tests/test_dynamics.py` checks the two agree to 0.5 %). The defect adds a burst each time a
+# ball crosses it, every $1/\mathrm{BPFO}$ = 6.97 ms.
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True)
@@ -115,9 +116,9 @@ for i, c in enumerate(cases):
 amps = pd.DataFrame(rows)
 save_table(amps, "x04_harmonic_amplitudes")
 print(f"BPFO = {bpfo:.2f} Hz; amplitudes of x at k x BPFO [um]:")
-print(f"{'case':22s}" + "".join(f"{k}xBPFO".rjust(9) for k in range(1, 7)) + "   x rms [um]")
+print(f"{'case':22s}" + "".join(f"{k}xBPFO".rjust(9) for k in range(1, 7)) + "   x rms [um]  x mean [um]")
 for r in amps.itertuples(index=False):
-    print(f"{r.case:22s}" + "".join(f"{getattr(r, f'A_{k}xBPFO_um'):9.3f}" for k in range(1, 7)) + f"{r.x_rms_um:10.3f}")
+    print(f"{r.case:22s}" + "".join(f"{getattr(r, f'A_{k}xBPFO_um'):9.3f}" for k in range(1, 7)) + f"{r.x_rms_um:10.3f}{r.x_mean_um:12.2f}")
 
 # %% [markdown]
 # ## 3. Rotor orbit

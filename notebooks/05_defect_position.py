@@ -112,10 +112,11 @@ for p in (0, 15, 30, 45, 60, 75, 90, 180):  # or the nearest position of the swe
     r = table.iloc[int(np.argmin(np.abs(table.position_deg - p)))]
     print(f"defect at {r.position_deg:3.0f} deg: x rms {r.x_rms_um:.3f} um, lines BPFO {r.A_BPFO_um:.3f}, "
           f"2xBPFO {r.A_2xBPFO_um:.3f}, 3xBPFO {r.A_3xBPFO_um:.3f} um")
-zone = table[table.x_rms_um > 1.01 * healthy["x_rms_um"]]
-print(f"positions where the defect changes the RMS by more than 1 %: {zone.position_deg.min():g} to "
-      f"{zone[zone.position_deg < 180].position_deg.max():g} deg and {zone[zone.position_deg > 180].position_deg.min():g} "
-      f"to {zone.position_deg.max():g} deg")
+eq = bm.static_equilibrium(rig.bearing, rig.load, bm.PAPER_K)
+print(f"static load zone (balls loaded where cos psi > gamma/delta_r): +-{np.degrees(np.arccos(rig.bearing.clearance / eq.delta_r)):.0f} deg")
+signed_pos = np.where(table.position_deg > 180, table.position_deg - 360, table.position_deg)
+felt = np.abs(signed_pos[table.x_rms_um.values > 1.01 * healthy["x_rms_um"]])
+print(f"the defect changes the RMS by more than 1 % for positions within +-{felt.max():g} deg")
 i_max = int(table.x_rms_um.idxmax())
 print(f"largest RMS: {table.x_rms_um[i_max]:.3f} um with the entry edge at {table.position_deg[i_max]:g} deg")
 after = table[(table.position_deg >= table.position_deg[i_max]) & (table.position_deg <= 90)].x_rms_um.values
@@ -134,15 +135,17 @@ print("BPFO line falls monotonically from 0 to 90 deg:", bool(np.all(np.diff(bp_
 # * **Not reproduced, for the BPFO line:** its amplitude is not largest at 0° alone and not
 #   monotonic (0.77 µm at 0°, 0.37 at 15°, 0.69 at 45°, 0.13 at 60°); with the paper's K the
 #   largest line is 3xBPFO at every position in the load zone (notebook 04).
-# * **Outside the load zone** (beyond about ±80° at 424 N and 20 µm clearance) the balls carry no
-#   load and the defect changes nothing: the response equals the healthy bearing's. The paper's
-#   Fig. 11 shows a gradual fall; with clearance the model gives a load zone with a sharp edge.
+# * **Outside the load zone** the defect changes nothing: the response equals the healthy
+#   bearing's. At 424 N and 20 µm clearance the static load zone spans ±66°; the rotor's motion
+#   and the pulse (which presses the ball at entry) extend the defect's reach to ±90° (RMS changed
+#   by more than 1 %, printed above). The paper's Fig. 11 shows a gradual fall; with clearance the
+#   model gives a load zone with an edge.
 # * Positions are those of the defect's entry edge (notebook 03).
 #
 # ## Summary
 #
 # The defect shows only inside the load zone; there the vibration level falls from its maximum on
-# the load line to the healthy level near ±80°. Which spectral line carries the change depends on
+# the load line to the healthy level near ±90°. Which spectral line carries the change depends on
 # the rotor's resonance, not on the position.
 #
 # ## References

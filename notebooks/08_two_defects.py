@@ -71,8 +71,8 @@ save_figure(fig, "fig15_two_defects")
 plt.show()
 
 # %% [markdown]
-# The two spectra coincide: with 20 µm clearance the load zone at 424 N spans about ±80°
-# (notebooks 02, 05), and a defect at 180° is struck by balls that carry no load. In this model a
+# The two spectra coincide: with 20 µm clearance the static load zone at 424 N spans ±66°, and a
+# defect is felt out to ±90° (notebook 05), and a defect at 180° is struck by balls that carry no load. In this model a
 # second defect diametrically opposite the load changes nothing.
 #
 # ## 3. When do two defects double the vibration?

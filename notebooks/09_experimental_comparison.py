@@ -164,50 +164,40 @@ table = meas.merge(model, on="record", how="left")
 # ## 4. Trends: size, position, load
 
 # %%
-def trend(names):
-    t = table.set_index("record").loc[names]
-    return t
-
-
-size_t = trend(size_records)
-pos_t = trend(position_records)
-load_t = trend(load_records)
+TRENDS = {"size": size_records, "position 0.18 mm": position_records[:3],
+          "position 0.53 mm": position_records[3:], "load": load_records}
+trend = {key: table.set_index("record").loc[names] for key, names in TRENDS.items()}
 load_lbf = np.array([float(reg[n]["load"]) for n in load_records])
 
+
+def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
+    """Measured and model envelope lines at BPFO (and RMS), each divided by its first value."""
+    for who, color, env, rms in (("measured", COLORS["measured"], "env_line_m_s2", "acc_rms_m_s2"),
+                                 ("model", COLORS["model"], "model_env_line_m_s2", "model_acc_rms_m_s2")):
+        ax.plot(x, t[env] / t[env].iloc[0], marker + "-", color=color, label=f"{who}, {name or 'envelope line at BPFO'}")
+        if with_rms:
+            ax.plot(x, t[rms] / t[rms].iloc[0], "s--", color=color, label=f"{who}, RMS")
+
+
 fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6))
-ax = axes[0]
-x = [sizes_mm[n] for n in size_records]
-ax.plot(x, size_t.env_line_m_s2 / size_t.env_line_m_s2.iloc[0], "o-", color=COLORS["measured"], label="measured, envelope line at BPFO")
-ax.plot(x, size_t.acc_rms_m_s2 / size_t.acc_rms_m_s2.iloc[0], "s--", color=COLORS["measured"], label="measured, RMS")
-ax.plot(x, size_t.model_env_line_m_s2 / size_t.model_env_line_m_s2.iloc[0], "o-", color=COLORS["model"], label="model, envelope line at BPFO")
-ax.plot(x, size_t.model_acc_rms_m_s2 / size_t.model_acc_rms_m_s2.iloc[0], "s--", color=COLORS["model"], label="model, RMS")
-ax.set_yscale("log")
-ax.set_xlabel("fault diameter [mm] (CWRU, 6:00, 0 hp)")
-ax.set_ylabel("relative to the smallest fault [–]")
-ax.set_title("defect size", fontsize=9)
-ax.legend(loc="upper left", fontsize=7)
-ax = axes[1]
-for group, marker in ((position_records[:3], "o"), (position_records[3:], "^")):
-    t = trend(group)
-    size_label = f"{float(reg[group[0]]['fault_diameter_in']) * 25.4:.2f} mm"
-    ax.plot([0, 90, 180], t.env_line_m_s2 / t.env_line_m_s2.iloc[0], marker + "-", color=COLORS["measured"],
-            label=f"measured, {size_label}")
-    ax.plot([0, 90, 180], t.model_env_line_m_s2 / t.model_env_line_m_s2.iloc[0], marker + "--", color=COLORS["model"],
-            label=f"model, {size_label}")
-ax.set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
-ax.set_ylabel("envelope line at BPFO, relative to 6:00 [–]")
-ax.set_yscale("log")
-ax.set_title("defect position", fontsize=9)
-ax.legend(loc="lower left", fontsize=7)
-ax = axes[2]
-ax.plot(load_lbf, load_t.env_line_m_s2 / load_t.env_line_m_s2.iloc[0], "o-", color=COLORS["measured"], label="measured, envelope line")
-ax.plot(load_lbf, load_t.acc_rms_m_s2 / load_t.acc_rms_m_s2.iloc[0], "s--", color=COLORS["measured"], label="measured, RMS")
-ax.plot(load_lbf, load_t.model_env_line_m_s2 / load_t.model_env_line_m_s2.iloc[0], "o-", color=COLORS["model"], label="model, envelope line")
-ax.plot(load_lbf, load_t.model_acc_rms_m_s2 / load_t.model_acc_rms_m_s2.iloc[0], "s--", color=COLORS["model"], label="model, RMS")
-ax.set_xlabel("radial load [lbf] (MFPT, 25 Hz)")
-ax.set_ylabel("relative to 25 lbf [–]")
-ax.set_title("radial load", fontsize=9)
-ax.legend(loc="upper left", fontsize=7)
+plot_trend(axes[0], [sizes_mm[n] for n in size_records], trend["size"])
+axes[0].set_yscale("log")
+axes[0].set_xlabel("fault diameter [mm] (CWRU, 6:00, 0 hp)")
+axes[0].set_ylabel("relative to the smallest fault [–]")
+axes[0].set_title("defect size", fontsize=9)
+axes[0].legend(loc="upper left", fontsize=7)
+for key, marker in (("position 0.18 mm", "o"), ("position 0.53 mm", "^")):
+    plot_trend(axes[1], [0, 90, 180], trend[key], with_rms=False, marker=marker, name=key.split(" ", 1)[1])
+axes[1].set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
+axes[1].set_ylabel("envelope line at BPFO, relative to 6:00 [–]")
+axes[1].set_yscale("log")
+axes[1].set_title("defect position", fontsize=9)
+axes[1].legend(loc="lower left", fontsize=7)
+plot_trend(axes[2], load_lbf, trend["load"])
+axes[2].set_xlabel("radial load [lbf] (MFPT, 25 Hz)")
+axes[2].set_ylabel("relative to 25 lbf [–]")
+axes[2].set_title("radial load", fontsize=9)
+axes[2].legend(loc="upper left", fontsize=7)
 fig.suptitle("Trends measured beside the model's (each normalised to its first point; acceleration)", fontsize=10)
 fig.subplots_adjust(wspace=0.38)
 save_figure(fig, "x09_trends")
@@ -226,32 +216,18 @@ def direction(values, flat=0.01):
     return "flat" if np.all(d == 0) else "mixed"
 
 
-agree = []
-for r in table.itertuples():
-    if r.record in size_records:
-        group, key = size_t, "size"
-    elif r.record in position_records:
-        group, key = trend(position_records[:3] if r.record in position_records[:3] else position_records[3:]), "position"
-    elif r.record in load_records:
-        group, key = load_t, "load"
-    else:
-        agree.append({"record": r.record, "trend": "", "measured_trend": "", "model_trend": "", "trend_agrees": ""})
-        continue
-    mt, pt = direction(group.env_line_m_s2), direction(group.model_env_line_m_s2)
-    agree.append({"record": r.record, "trend": key, "measured_trend": mt, "model_trend": pt, "trend_agrees": mt == pt})
-table = table.merge(pd.DataFrame(agree).drop_duplicates("record"), on="record", how="left")
+verdicts = {key: (direction(t.env_line_m_s2), direction(t.model_env_line_m_s2)) for key, t in trend.items()}
+table["trends"] = ["; ".join(f"{key}: measured {m}, model {p}, {'agree' if m == p else 'disagree'}"
+                             for key, (m, p) in verdicts.items() if r in TRENDS[key]) for r in table.record]
 save_table(table, "x09_experimental_comparison")
 
 # %%
 # NBVAL_CHECK_OUTPUT
-for key, group in (("size (0.18, 0.36, 0.53 mm at 6:00)", size_t), ("load (MFPT 25-300 lbf)", load_t),
-                   ("position 0.18 mm (6, 3, 12 o'clock)", trend(position_records[:3])),
-                   ("position 0.53 mm (6, 3, 12 o'clock)", trend(position_records[3:]))):
-    print(f"{key}: envelope line at BPFO, measured "
-          + " ".join(f"{v:.3g}" for v in group.env_line_m_s2) + " m/s^2, model "
-          + " ".join(f"{v:.3g}" for v in group.model_env_line_m_s2) + " m/s^2; "
-          f"trend measured {direction(group.env_line_m_s2)}, model {direction(group.model_env_line_m_s2)}; last/first "
-          f"measured {group.env_line_m_s2.iloc[-1] / group.env_line_m_s2.iloc[0]:.3g}, "
+for key, group in trend.items():
+    m, p = verdicts[key]
+    print(f"{key}: envelope line at BPFO, measured " + " ".join(f"{v:.3g}" for v in group.env_line_m_s2)
+          + " m/s^2, model " + " ".join(f"{v:.3g}" for v in group.model_env_line_m_s2) + f" m/s^2; trend measured {m}, "
+          f"model {p}; last/first measured {group.env_line_m_s2.iloc[-1] / group.env_line_m_s2.iloc[0]:.3g}, "
           f"model {group.model_env_line_m_s2.iloc[-1] / group.model_env_line_m_s2.iloc[0]:.3g}")
 
 # %% [markdown]

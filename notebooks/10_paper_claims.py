@@ -73,7 +73,8 @@ claim("3.2, 5 (2)", "When the defect is at 0 degree, i.e. just below the load, t
       f"RMS of x: {pos.x_rms_um.loc[0]:.2f} um at 0 deg (max {pos.x_rms_um.max():.2f} at {imax:g} deg), "
       f"{pos.x_rms_um.loc[60]:.2f} at 60, {pos.x_rms_um.loc[90]:.2f} at 90; falls monotonically: {mono}; "
       f"BPFO line monotonic: {bp_mono}", "reproduced" if mono else "not",
-      "true for the overall level; the BPFO line alone is not monotonic; outside the load zone (beyond ~80 deg) the defect changes nothing",
+      "true for the overall level; the BPFO line alone is not monotonic; beyond "
+      f"{pos.index[(pos.x_rms_um > 1.01 * hl.x_rms_um) & (pos.index <= 180)].max():g} deg (outside the load zone) the defect changes nothing",
       "05_defect_position")
 lp = load[(load.stiffness == "paper")]
 dl = lp[lp.condition == "defect"].set_index("load_N")
