@@ -65,3 +65,20 @@ def test_q_max_of_eq4_is_not_the_largest_ball_load(bearing):
     assert eq.largest_ball_load == pytest.approx(float(np.max(eq.ball_loads)), rel=0)
     on_line = static_equilibrium(bearing, 424.0, PAPER_K)  # ball 1 on the load line: the two agree
     assert on_line.largest_ball_load == pytest.approx(on_line.q_max_eq4, rel=1e-9)
+
+
+@pytest.mark.parametrize("gap", [0.0, 10e-6, 20e-6, 40e-6])
+def test_the_load_zone_half_angle_bounds_the_loaded_balls(bearing, gap):
+    """psi_l = arccos(gamma / delta_r): 90 deg at zero clearance (Eq. 4 with eps = 1/2); every ball
+    inside it carries load and none outside, for ball sets turned through a ball spacing. The zone is
+    centred on the ring's displacement, atan2(y, x): off the load line by |y|/x < 1 % here."""
+    for cage in np.linspace(0.0, 2 * math.pi / bearing.n_balls, 7):
+        eq = static_equilibrium(bearing, 424.0, PAPER_K, cage_angle=cage, clearance=gap)
+        psi_l = eq.zone_half_angle
+        assert math.cos(psi_l) == pytest.approx(gap / eq.delta_r, abs=1e-12)
+        wrapped = np.abs(np.angle(np.exp(1j * (eq.ball_angles - math.atan2(eq.y, eq.x)))))
+        inside = wrapped < psi_l - 1e-9
+        outside = wrapped > psi_l + 1e-9
+        assert np.all(eq.ball_loads[inside] > 0) and np.all(eq.ball_loads[outside] == 0)
+    if gap == 0.0:
+        assert psi_l == pytest.approx(math.pi / 2, abs=1e-12)

@@ -28,9 +28,10 @@ def kernel_gaps(rig, defect, t, cage_angle=0.0):
     th = (table[0, 3, 0] + base)[None]
     df = dyn._pack_defects(bearing, [Case(defects=(defect,))])
     gaps = np.empty((1, bearing.n_balls))
-    dyn._gaps(df, 0, table, 0, 0, th, bearing.clearance, np.empty(df.position.shape[1]), gaps)
+    phis = np.empty(df.position.shape[1])  # _gaps sets every slot's angle, the ball defects' included
+    dyn._gaps(df, 0, table, 0, 0, th, bearing.clearance, phis, gaps)
     if df.races[0] < df.position.shape[1]:
-        dyn._ball_defect_gaps(df, 0, 0, df.races[0], np.array([df.position[0, 0] + table[0, 2, 0]]), gaps)
+        dyn._ball_defect_gaps(df, 0, 0, df.races[0], phis, gaps)
     return gaps[0] - bearing.clearance, th[0], table[0, :, 0]
 
 
@@ -100,17 +101,19 @@ def test_the_kernel_applies_a_ball_defect_at_both_races(rig):
     d = Defect.from_mm_deg(1.0, 0.0, location="ball", ball=3)
     wr = rig.shaft_speed * b.pitch_diameter / (2 * b.ball_diameter) * (1 - (b.ball_diameter / b.pitch_diameter) ** 2)
     phi = d.angular_width(b)
-    h = d.amplitude(b)
+    r, R_i, L = b.ball_diameter / 2, b.inner_raceway_radius, d.width
+    h_outer = r - math.sqrt(r * r - L * L / 4)  # the outer race taken as flat
+    h_inner = h_outer + R_i - math.sqrt(R_i * R_i - L * L / 4)  # both convex sags
     for spin, inside in (
-        (0.25 * phi, True),
-        (math.pi + 0.25 * phi, True),
+        (0.25 * phi, h_outer),
+        (math.pi + 0.25 * phi, h_inner),
         (2 * phi, False),
         (math.pi - 0.5 * phi, False),
     ):
         g, _, _ = kernel_gaps(rig, d, spin / wr)
         assert np.all(np.delete(g, 3) == 0.0)  # on its own ball only
         if inside:  # a quarter into the pulse: S(1/4) = -4/64 + 6/16 - 1 = -0.6875 (Eq. 9c)
-            assert g[3] == pytest.approx(-0.6875 * h, rel=1e-9)
+            assert g[3] == pytest.approx(-0.6875 * inside, rel=1e-9)
         else:
             assert g[3] == 0.0
 

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from bearingmodel import amplitude_spectrum, envelope_spectrum
+from bearingmodel import amplitude_spectrum, envelope_spectrum, find_line, sidebands
 
 FS = 20000.0
 N = 20000  # 1 s: bins at whole hertz
@@ -59,3 +59,24 @@ def test_amplitude_measures_of_a_known_signal(rig):
     assert float(m.x_bpfo_line_m) == pytest.approx(2e-6, rel=0.005)
     assert float(m.x_3bpfo_line_m) == pytest.approx(1e-6, rel=0.005)
     assert float(m.x_2bpfo_line_m) < 1e-9
+
+
+def test_find_line_and_sidebands_of_an_amplitude_modulated_pulse_train():
+    """Carrier line fc modulated at fm with index m: the spectrum of (1 + m cos 2 pi fm t) cos 2 pi fc t
+    has fc at amplitude 1 and fc +- fm at m/2 each (the sum-to-carrier ratio m)."""
+    t = np.arange(N) / FS
+    m, fm, fc = 0.6, 30.0, 162.0
+    x = (1 + m * np.cos(2 * np.pi * fm * t)) * np.cos(2 * np.pi * fc * t)
+    x = x + 0.01 * np.random.default_rng(0).standard_normal(N)  # a floor to stand above
+    spec = amplitude_spectrum(x, FS, window="flattop")
+    line = find_line(spec, 161.0, half_width=5.0)  # expected 1 Hz off: found where it is
+    assert line.freq == fc and line.amplitude == pytest.approx(1.0, rel=0.002)
+    assert not line.at_edge and line.clear(100.0)
+    lo, hi = sidebands(spec, line.freq, fm, half_width=3.0)
+    assert (lo.freq, hi.freq) == (fc - fm, fc + fm)
+    assert (lo.amplitude + hi.amplitude) / line.amplitude == pytest.approx(m, rel=0.005)
+    # a window that holds only the skirt of the carrier finds its edge bin, and says so
+    skirt = find_line(spec, fc + 8.0, half_width=5.0)
+    assert skirt.at_edge and not skirt.clear(1.0)
+    with pytest.raises(ValueError, match="half_width = 0.2 Hz is out of range"):
+        find_line(spec, fc, half_width=0.2)

@@ -25,7 +25,7 @@ from .kinematics import (
 )
 from .load_distribution import LinearisedRotor, LoadDistribution, linear_stiffness, linearised_rotor, static_equilibrium
 from .results import Result, cases_from_dataset, grid, sweep
-from .spectra import Spectrum, amplitude_spectrum, envelope, envelope_spectrum
+from .spectra import Line, Spectrum, amplitude_spectrum, envelope, envelope_spectrum, find_line, sidebands
 
 __all__ = [
     "Bearing",
@@ -75,4 +75,7 @@ __all__ = [
     "amplitude_spectrum",
     "envelope",
     "envelope_spectrum",
+    "find_line",
+    "sidebands",
+    "Line",
 ]

@@ -85,6 +85,11 @@ class Bearing:
         return 0.5 * (self.pitch_diameter + self.ball_diameter * math.cos(self.contact_angle))
 
     @property
+    def inner_raceway_radius(self) -> float:
+        """Radius of the inner raceway at the ball contact, (d_m - D cos alpha)/2 [m]."""
+        return 0.5 * (self.pitch_diameter - self.ball_diameter * math.cos(self.contact_angle))
+
+    @property
     def ball_spacing(self) -> float:
         """Angle between neighbouring balls, 2 pi / Z [rad]."""
         return 2.0 * math.pi / self.n_balls

@@ -97,7 +97,8 @@ class Case:
 #            shaft, spin, cage) at t (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3)
 #   Rotor    mass M, damping C, limit of |x|, |y| beyond which the run has diverged
 #   Cases    load W, stiffness K, clearance gamma: (B,)
-#   Defects  (B, J): position, angular width, depth, shape code, frame row, ball (-1: a race defect);
+#   Defects  (B, J): position, angular width, depth, shape code, frame row, ball (-1: a race defect;
+#            a ball defect takes one slot per race contact);
 #            races (B,): how many of a case's defects lie on a race (they come first);
 #            direction (B, J): +1 / -1, the sense in which balls run through a race defect
 #   Record   every, slot (where each of x, y, vx, vy, ax, ay goes, -1: not kept), out (kept, B, n_out)
@@ -117,20 +118,16 @@ _TWO_PI = 2.0 * math.pi
 def _ball_defect_gaps(df, b, st, R, phis, gaps):
     """The ball defects of case b (slots R..J-1) on top of :func:`_gaps`.
 
-    Defect j rides on ball ``df.ball[b, j]``; it meets the outer race while phi_j = position + spin
-    lies in [0, width) and the inner race half a spin turn later, and each time adds its Delta to
-    that ball's gap.
+    Each slot is one contact of a ball defect with a race (``_pack_defects`` gives a ball defect one
+    slot for the outer race and one, half a spin turn on, for the inner): it rides on ball
+    ``df.ball[b, j]`` and adds its Delta to that ball's gap while phi_j = position + spin lies in
+    [0, width) (modulo 2 pi).
     """
     for j in range(R, df.position.shape[1]):
         w = df.width[b, j]
-        i = df.ball[b, j]
         rel = phis[j] - _TWO_PI * math.floor(phis[j] / _TWO_PI)
         if rel < w:
-            gaps[st, i] += df.depth[b, j] * shape_value(df.shape[b, j], rel / w)
-        rel = phis[j] - math.pi
-        rel -= _TWO_PI * math.floor(rel / _TWO_PI)
-        if rel < w:
-            gaps[st, i] += df.depth[b, j] * shape_value(df.shape[b, j], rel / w)
+            gaps[st, df.ball[b, j]] += df.depth[b, j] * shape_value(df.shape[b, j], rel / w)
 
 
 @numba.njit(cache=True, inline="always")
@@ -319,8 +316,17 @@ def stable_step(
 
 
 def _pack_defects(bearing, cases):
-    n_def = max([len(c.defects) for c in cases] + [0])
-    shape = (len(cases), max(n_def, 1))
+    """The (B, J) arrays of the kernel: race defects first (one slot each, in the case's order), then
+    one slot per race contact of each ball defect (:meth:`~bearingmodel.defects.Defect.contacts`)."""
+    slots = []
+    for case in cases:
+        row = []
+        for d in [d for d in case.defects if not d.site.on_ball] + [d for d in case.defects if d.site.on_ball]:
+            d.check_fits(bearing)
+            for offset, depth in d.contacts(bearing):
+                row.append((d, d.position - offset, depth))
+        slots.append(row)
+    shape = (len(cases), max([len(row) for row in slots] + [1]))
     # unused slots: zero width (no ball is ever inside, so nothing divides by it) and zero depth
     pos, width, depth = np.zeros(shape), np.zeros(shape), np.zeros(shape)
     code, frame, ball = (
@@ -330,14 +336,11 @@ def _pack_defects(bearing, cases):
     )
     direction = np.ones(shape)
     races = np.array([sum(not d.site.on_ball for d in c.defects) for c in cases], dtype=np.int64)
-    for b, case in enumerate(cases):
-        # race defects first, in the case's order (the kernel adds them ball by ball), then ball defects
-        ordered = [d for d in case.defects if not d.site.on_ball] + [d for d in case.defects if d.site.on_ball]
-        for j, d in enumerate(ordered):
-            d.check_fits(bearing)
-            pos[b, j] = d.position
+    for b, row in enumerate(slots):
+        for j, (d, position, h) in enumerate(row):
+            pos[b, j] = position
             width[b, j] = d.angular_width(bearing)
-            depth[b, j] = d.amplitude(bearing)
+            depth[b, j] = h
             code[b, j] = SHAPES[d.shape]
             frame[b, j] = d.site.frame_code
             ball[b, j] = d.ball if d.site.on_ball else -1

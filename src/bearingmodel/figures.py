@@ -76,6 +76,25 @@ def mark_harmonics(
         )
 
 
+def mark_sidebands(ax, center: float, spacing: float, n: int = 2, label: str = "f_s", color: str | None = None) -> None:
+    """Dotted vertical lines at ``center`` +- k ``spacing`` (k = 1..n), the outermost pair labelled."""
+    color = color or COLORS["shaft"]
+    for k in range(1, n + 1):
+        for sign in (-1, 1):
+            ax.axvline(center + sign * k * spacing, color=color, lw=0.8, ls=":", alpha=0.9, zorder=0)
+    ax.annotate(
+        f"±{label}" if n == 1 else f"±k·{label}",
+        (center + n * spacing, 0.9),
+        xycoords=("data", "axes fraction"),
+        xytext=(2, -2),
+        textcoords="offset points",
+        ha="left",
+        va="top",
+        fontsize=7,
+        color=color,
+    )
+
+
 #: Prefix of the temporary files that every save_* function moves into place.
 TMP_PREFIX = ".tmp-"
 

@@ -50,6 +50,13 @@ class LoadDistribution:
     def largest_ball_load(self) -> float:
         return float(np.max(self.ball_loads))
 
+    @property
+    def zone_half_angle(self) -> float:
+        """Half-angle psi_l [rad] of the load zone: Eq. (4)'s load vanishes at cos psi_l = 1 - 2 eps
+        = gamma / delta_r (Harris ch. 7), about the ring's displacement (the load line when y = 0);
+        pi/2 at zero clearance."""
+        return float(np.arccos(np.clip(1.0 - 2.0 * self.epsilon, -1.0, 1.0)))
+
     def eq4_loads(self, psi) -> np.ndarray:
         """Q(psi) from Eq. (4) with this equilibrium's Q_max and eps (zero outside the load zone)."""
         base = 1.0 - (1.0 - np.cos(np.asarray(psi, float))) / (2.0 * self.epsilon)

@@ -8,10 +8,16 @@ to use when an amplitude is measured (``amplitude_at``).
 
 Envelope spectrum: band-pass (Butterworth, zero phase), the modulus of the analytic signal
 (Hilbert transform), its mean removed, then the amplitude spectrum as above.
+
+Lines in a spectrum (:func:`find_line`, :func:`sidebands`): the largest bin in a window about the
+expected frequency, with its ratio to the spectrum's median level (the "floor") and whether it
+sits on the window's edge (then the window holds the skirt of something outside it, not a peak).
+The same rule reads simulated and measured spectra (notebooks 09, 11, 12).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,6 +63,54 @@ class Spectrum:
         """Amplitudes at k * ``fundamental``, k = 1..n: shape (..., n)."""
         n = check_int("n", n, lo=1)
         return np.stack([self.amplitude_at(k * fundamental, tolerance)[0] for k in range(1, n + 1)], axis=-1)
+
+
+@dataclass(frozen=True)
+class Line:
+    """A line found in a spectrum: ``freq`` [Hz], ``amplitude`` (units of the spectrum),
+    ``to_floor`` its ratio to the median level of the floor band, ``at_edge`` True if the largest bin
+    of the window is one of its two end bins."""
+
+    freq: float
+    amplitude: float
+    to_floor: float
+    at_edge: bool
+
+    def clear(self, threshold: float) -> bool:
+        """A peak inside its window standing ``threshold`` times above the floor."""
+        return (not self.at_edge) and self.to_floor >= threshold
+
+
+def find_line(spec: Spectrum, expected: float, half_width: float, floor_band: tuple[float, float] | None = None) -> Line:
+    """The largest bin of a 1-D spectrum within ``expected`` +- ``half_width`` [Hz].
+
+    ``floor_band`` [Hz]: where the median level is taken (default 5 Hz to 4 x ``expected``).
+    """
+    f0 = check_positive("expected", expected, " Hz")
+    hw = check_positive("half_width", half_width, " Hz")
+    if np.ndim(spec.amplitude) != 1:
+        raise ValueError(f"find_line takes one spectrum; got amplitudes of shape {np.shape(spec.amplitude)}")
+    lo, hi = floor_band if floor_band is not None else (5.0, 4.0 * f0)
+    window = np.flatnonzero(np.abs(spec.freq - f0) <= hw)
+    if window.size < 3:
+        raise ValueError(
+            f"half_width = {hw!r} Hz is out of range: the window must hold at least 3 bins of "
+            f"{spec.resolution:.4g} Hz (allowed half_width >= {1.5 * spec.resolution:.4g} Hz) inside [0, {spec.freq[-1]:g}] Hz"
+        )
+    floor_bins = (spec.freq >= lo) & (spec.freq <= hi)
+    if not np.any(floor_bins):
+        raise ValueError(f"floor_band = {(lo, hi)!r} Hz holds no bin of the spectrum")
+    floor = float(np.median(spec.amplitude[floor_bins]))
+    k = window[int(np.argmax(spec.amplitude[window]))]
+    amp = float(spec.amplitude[k])
+    return Line(float(spec.freq[k]), amp, amp / floor if floor > 0 else math.inf, k in (window[0], window[-1]))
+
+
+def sidebands(spec: Spectrum, line: float, spacing: float, half_width: float, floor_band=None) -> tuple[Line, Line]:
+    """The lines found at ``line`` - ``spacing`` and ``line`` + ``spacing`` [Hz] (:func:`find_line`)."""
+    d = check_positive("spacing", spacing, " Hz")
+    band = floor_band if floor_band is not None else (5.0, 4.0 * line)
+    return find_line(spec, line - d, half_width, band), find_line(spec, line + d, half_width, band)
 
 
 def amplitude_spectrum(x, fs: float, window: str = "hann", detrend: bool = True) -> Spectrum:

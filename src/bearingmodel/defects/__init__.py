@@ -10,8 +10,10 @@ Each location is one module (:mod:`.outer`, :mod:`.inner`, :mod:`.ball`) behind 
 
 Choices where the paper is silent (shown in notebook 03):
 
-* **Amplitude.** ``depth=None`` takes the geometric drop of the ball into a gap of width L,
-  r - sqrt(r^2 - L^2/4) with r = D/2 (:func:`geometric_depth`).
+* **Amplitude.** ``depth=None`` takes the geometric drop of the ball into a gap of width L
+  (:func:`geometric_depth`): r - sqrt(r^2 - L^2/4) with r = D/2 on the outer race, taken as flat
+  there; plus the inner raceway's own sag on the convex inner race (for an inner-race defect, and
+  for a ball defect where it meets the inner race).
 * **Sign.** Delta adds to the clearance (Eq. 5b), so Delta > 0 unloads the ball. With Eq. (9c) the
   ball is pressed by ``depth`` at entry (S = -1) and unloaded by ``depth`` at exit (S = +1), taken
   literally, as in the compiled speed references of the bench.
@@ -105,9 +107,16 @@ class Defect:
         """Angle the defect spans, L / radius of its surface [rad]."""
         return self.width / self.site.radius(bearing)
 
+    def contacts(self, bearing: Bearing) -> tuple[tuple[float, float], ...]:
+        """(offset [rad], depth [m]) of each race contact (:meth:`~.base.Location.contacts`): the
+        location's geometric drops, or ``depth`` at every contact when it is given."""
+        found = self.site.contacts(bearing, self.width)
+        return found if self.depth is None else tuple((offset, self.depth) for offset, _ in found)
+
     def amplitude(self, bearing: Bearing) -> float:
-        """The depth in metres, the location's geometric drop when ``depth`` is None."""
-        return self.site.geometric_depth(bearing, self.width) if self.depth is None else self.depth
+        """The depth in metres at the first contact (the only one of a race defect, the outer
+        race's for a ball defect); the location's geometric drop when ``depth`` is None."""
+        return self.contacts(bearing)[0][1]
 
     def check_fits(self, bearing: Bearing) -> None:
         """Refuse a defect the model cannot take: too wide, or on a ball the bearing does not have."""
@@ -140,13 +149,14 @@ class Defect:
         """
         a = np.asarray(angle, float)
         phi = self.angular_width(bearing)
-        if self.site.on_ball:
-            rel = a + (self.position + frame_angle)
-            u = np.mod(rel, 2.0 * math.pi) / phi
-            u2 = np.mod(rel - math.pi, 2.0 * math.pi) / phi
-            return self.amplitude(bearing) * (pulse_shape(self.shape, u) + pulse_shape(self.shape, u2))
-        rel = np.mod(self.site.direction * (a - (self.position + frame_angle)), 2.0 * math.pi)
-        return self.amplitude(bearing) * pulse_shape(self.shape, rel / phi)
+        total = np.zeros_like(a)
+        for offset, depth in self.contacts(bearing):
+            if self.site.on_ball:
+                rel = a + (self.position - offset + frame_angle)
+            else:
+                rel = self.site.direction * (a - (self.position - offset + frame_angle))
+            total = total + depth * pulse_shape(self.shape, np.mod(rel, 2.0 * math.pi) / phi)
+        return total
 
 
 __all__ = [

@@ -15,7 +15,8 @@ it only these things:
   backwards). The position is always the edge a ball enters by; the zone extends from it in the
   sense of ``direction``.
 * :meth:`radius`: the radius the width is measured on, so the defect spans L / radius [rad].
-* :meth:`geometric_depth`: the drop of the ball into the defect, the default pulse amplitude.
+* :meth:`contacts`: where on its path the defect meets a race and how deep the ball drops there,
+  the default pulse amplitudes (one contact for a race defect, two for a ball's).
 * :meth:`width_limit`: the widest defect the one-ball-in-a-defect model can take.
 * :meth:`relative_speed` and :meth:`characteristic_frequency`: how fast balls meet it and at which
   frequency (Eqs. 1-3).
@@ -31,15 +32,36 @@ from ..bearing import Bearing
 from ..kinematics import FRAMES, DefectFrequencies
 
 
-def geometric_depth(ball_diameter: float, width: float) -> float:
-    """Drop of a ball of radius r = D/2 into a flat gap of width L: r - sqrt(r^2 - L^2/4) [m].
+def chord_sag(radius: float, chord: float) -> float:
+    """Depth of a circular arc of ``radius`` below a chord of length ``chord``: R - sqrt(R^2 - c^2/4) [m]."""
+    return radius - math.sqrt(radius * radius - 0.25 * chord * chord)
 
-    The paper gives the pulse amplitude only as "+-1"; this is the physical scale chosen here
-    (notebook 03): 7.9, 31.6 and 71.5 um for 0.5, 1.0 and 1.5 mm on a 7.94 mm ball.
+
+def geometric_depth(ball_diameter: float, width: float, race_radius: float = math.inf) -> float:
+    """Drop of a ball of diameter D into a defect of width L [m] on a race of radius R (chord L).
+
+    Flat race (``race_radius`` = inf, the default): r - sqrt(r^2 - L^2/4), r = D/2, the scale chosen
+    for the paper's outer race (notebook 03; the paper gives the pulse amplitude only as "+-1"):
+    7.9, 31.6 and 71.5 um for 0.5, 1.0 and 1.5 mm on a 7.94 mm ball.
+
+    Convex race (``race_radius`` = R > 0, the inner raceway): the ball rests on both edges of the
+    gap, at (+-L/2, sqrt(R^2 - L^2/4)) from the ring's centre, so its centre sits at
+    sqrt(R^2 - L^2/4) + sqrt(r^2 - L^2/4) instead of R + r: the drop is the sum of the two sags,
+    (r - sqrt(r^2 - L^2/4)) + (R - sqrt(R^2 - L^2/4)). A concave race (the outer raceway, R < 0
+    here) gives their difference. Geometry as in Sawalhi & Randall, MSSP 22 (2008) 1924 and Ahmadi
+    et al., MSSP 52-53 (2015) 309; the same holds for a gap on the ball meeting a race, with the
+    roles of the two surfaces exchanged.
     """
-    r = 0.5 * check_positive("ball_diameter", ball_diameter, " m")
-    L = check_real("width", width, lo=0.0, hi=2.0 * r, lo_open=True, hi_open=True, unit=" m")
-    return r - math.sqrt(r * r - 0.25 * L * L)
+    D = check_positive("ball_diameter", ball_diameter, " m")
+    r = 0.5 * D
+    L = check_real("width", width, lo=0.0, hi=D, lo_open=True, hi_open=True, unit=" m")
+    drop = chord_sag(r, L)
+    if math.isinf(race_radius):
+        return drop
+    R = check_real("race_radius", race_radius, unit=" m")
+    if abs(R) <= 0.5 * L:
+        raise ValueError(f"race_radius = {R!r} m is out of range: allowed |race_radius| > width/2 = {0.5 * L:.6g} m")
+    return drop + math.copysign(chord_sag(abs(R), L), R)
 
 
 class Location(ABC):
@@ -60,9 +82,11 @@ class Location(ABC):
     def radius(self, bearing: Bearing) -> float:
         """The radius [m] the defect's width is measured on."""
 
-    def geometric_depth(self, bearing: Bearing, width: float) -> float:
-        """The ball's drop into a defect of ``width`` [m] (default: a flat gap, :func:`geometric_depth`)."""
-        return geometric_depth(bearing.ball_diameter, width)
+    @abstractmethod
+    def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
+        """(offset [rad], drop [m]) of each race contact the defect meets: it meets one while
+        position + frame angle - offset, in the sense of ``direction``, lies in [0, L/radius), and
+        the ball drops by ``drop`` there (the default pulse amplitude, :func:`geometric_depth`)."""
 
     @abstractmethod
     def width_limit(self, bearing: Bearing) -> tuple[float, str]:

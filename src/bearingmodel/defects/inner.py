@@ -3,19 +3,19 @@
 Its position is measured on the inner ring from +X at shaft angle 0; at time t it stands at
 position + theta_s(t). The ring turns faster than the cage, so in the ring's frame the balls run
 backwards (``direction = -1``): a ball enters by the edge at ``position`` and leaves by the one at
-position - L/R_i. The width runs along the inner raceway, radius R_i = (d_m - D cos alpha)/2.
-Because it carries the defect through the load zone once per shaft turn, the impacts are
-modulated at the shaft frequency (Randall & Antoni 2011); that follows here from the ball loads
-without a modulation term. The physics checks of inner-race defects are the next issue's.
+position - L/R_i. The width runs along the inner raceway, radius R_i = (d_m - D cos alpha)/2, and
+the ball drops into it by the sags of both convex surfaces (:func:`.base.geometric_depth` with
+R = R_i): 31.6 + 8.0 = 39.7 um for 1 mm on the 6205. Because the ring carries the defect through
+the load zone once per shaft turn, the impacts are modulated at the shaft frequency (Randall &
+Antoni, MSSP 25 (2011) 485); here that follows from the ball loads of Eqs. 10-11, with no
+modulation term (notebook 11 shows it).
 """
 
 from __future__ import annotations
 
-import math
-
 from ..bearing import Bearing
 from ..kinematics import DefectFrequencies, cage_speed
-from .base import Location
+from .base import Location, geometric_depth
 
 
 class InnerRace(Location):
@@ -25,7 +25,10 @@ class InnerRace(Location):
     direction = -1.0
 
     def radius(self, bearing: Bearing) -> float:
-        return 0.5 * (bearing.pitch_diameter - bearing.ball_diameter * math.cos(bearing.contact_angle))
+        return bearing.inner_raceway_radius
+
+    def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
+        return ((0.0, geometric_depth(bearing.ball_diameter, width, race_radius=self.radius(bearing))),)
 
     def width_limit(self, bearing: Bearing) -> tuple[float, str]:
         spacing = bearing.ball_spacing * self.radius(bearing)

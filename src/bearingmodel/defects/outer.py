@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from ..bearing import Bearing
 from ..kinematics import DefectFrequencies, cage_speed
-from .base import Location
+from .base import Location, geometric_depth
 
 
 class OuterRace(Location):
@@ -17,6 +17,12 @@ class OuterRace(Location):
 
     def radius(self, bearing: Bearing) -> float:
         return bearing.outer_raceway_radius
+
+    def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
+        """One contact; the raceway is taken as flat across the defect (notebook 03's choice for the
+        reproduction). Its concave curvature would lower the drop by R_o - sqrt(R_o^2 - L^2/4),
+        5.3 um (17 %) at 1 mm on the 6205 (notebook 11 prints both)."""
+        return ((0.0, geometric_depth(bearing.ball_diameter, width)),)
 
     def width_limit(self, bearing: Bearing) -> tuple[float, str]:
         spacing = bearing.ball_spacing * self.radius(bearing)
