@@ -2,7 +2,8 @@
 # # 10 · The paper's claims, one by one
 #
 # Every statement of the paper's results and conclusions, with its words, the number this model
-# gives and a verdict: *reproduced*, *partly* or *not*, with the reason. The numbers are read from
+# gives and a verdict: *reproduced*, *partly* or *not*, with the reason; the paper's future work
+# (its Conclusion 5: inner-race and ball defects), done here, is marked *extended*. The numbers are read from
 # the tables the other notebooks wrote (`results/tables/`), so this notebook runs last
 # (`make figures` orders it) and nothing here is typed in by hand except the paper's words.
 
@@ -32,6 +33,11 @@ size = pd.read_csv(T / "fig14_amplitude_vs_size.csv")
 two = pd.read_csv(T / "fig15_two_defects.csv").set_index("configuration")
 conv = pd.read_csv(T / "x04_convergence.csv")
 exp = pd.read_csv(T / "x09_experimental_comparison.csv").set_index("record")
+ir_lines = pd.read_csv(T / "x11_envelope_lines.csv").iloc[0]
+ir_zone = pd.read_csv(T / "x11_load_zone.csv")
+ir_rec = pd.read_csv(T / "x11_inner_race_records.csv").set_index("record")
+ball_lines = pd.read_csv(T / "x12_envelope_lines.csv").iloc[0]
+ball_rec = pd.read_csv(T / "x12_ball_records.csv").set_index("record")
 
 # %%
 claims = []
@@ -182,6 +188,36 @@ claim(
     "the 0.36 mm records are undiagnosable); the paper's rig data are not public",
     "09_experimental_comparison",
 )
+skf = ir_rec[~ir_rec.bearing.str.startswith("NTN")]
+claim(
+    "5 (5)",
+    "This model simulates the defect on outer race only. [...] In the next study, efforts will be made to implement "
+    "the cubic hermite spline for the defective inner race",
+    f"inner-race defect on the same Eqs. 10-11 (one module, no modulation term): envelope line at {ir_lines.line_hz:.2f} Hz "
+    f"(BPFI {ir_lines.bpfi_hz:.2f} Hz, bin {ir_lines.resolution_hz:.2f} Hz), sidebands at {ir_lines.sideband_lower_hz:.2f} and "
+    f"{ir_lines.sideband_upper_hz:.2f} Hz (f_s = {ir_lines.shaft_hz:g} Hz) from the load zone alone; modulation index "
+    f"{ir_zone.modulation_index.iloc[0]:.2f} to {ir_zone.modulation_index.iloc[-1]:.2f} as the clearance grows "
+    f"{ir_zone.clearance_m.iloc[0] * 1e6:g} to {ir_zone.clearance_m.iloc[-1] * 1e6:g} um; CWRU SKF inner-race records: BPFI within "
+    f"{skf.error_pct.abs().min():.2f} to {skf.error_pct.abs().max():.2f} % ({int(skf.diagnosable.sum())} of {len(skf)} with a clear line)",
+    "extended",
+    f"kinematics and modulation hold; the sideband/line ratio does not (model {skf.sideband_ratio_model.min():.2f} to "
+    f"{skf.sideband_ratio_model.max():.2f}, measured {skf.sideband_ratio_measured.min():.2f} to {skf.sideband_ratio_measured.max():.2f}): "
+    "CWRU's radial load, which sets the load zone, is not published",
+    "11_inner_race",
+)
+clear_ball = ball_rec[ball_rec.diagnosable]
+claim(
+    "5 (5)",
+    "[...] and the defective ball",
+    f"ball defect (one module; fixed spin axis): envelope line at {ball_lines.line_hz:.2f} Hz (2 x BSF {ball_lines.two_bsf_hz:.2f} Hz), "
+    f"sidebands {ball_lines.spacing_hz:.2f} Hz apart (FTF {ball_lines.ftf_hz:.2f} Hz); CWRU ball records: a clear 2xBSF line in "
+    f"{len(clear_ball)} of {len(ball_rec)} ({', '.join(clear_ball.index)}), within {clear_ball.error_pct.abs().max():.2f} %; "
+    f"Smith & Randall grade {int(ball_rec.smith_randall_2015.str.startswith('Y').sum())} of {len(ball_rec)} diagnosable",
+    "extended",
+    "the model always shows the line, most records do not: what it leaves out (the ball's wandering spin axis, slip, "
+    "the unknown load) is what hides real ball faults",
+    "12_rolling_element",
+)
 table = pd.DataFrame(claims)
 save_table(table, "paper_claims")
 # The README's copy of the table (`make readme` splices it in; a test keeps the two in step)
@@ -202,7 +238,10 @@ print(table.verdict.value_counts().to_string())
 # The kinematics and the qualitative trends of position and size are reproduced; the dominant
 # harmonics, the load trend's cause and the doubling with two defects 180° apart are not, for
 # reasons the notebooks trace to the paper's stated K (the rotor's resonance near 3xBPFO) and to
-# the load zone that clearance creates.
+# the load zone that clearance creates. The future work of Conclusion 5 is done: inner-race and ball
+# defects run on the same equations, their lines and modulation come out of the load zone, and the
+# inner-race line matches CWRU's records; ball faults, on the model always visible, mostly are not on
+# the rig.
 #
 # ## References
 # * P. G. Kulkarni, A. D. Sahasrabudhe, J. Mech. Sci. Technol. (2014), the paper (README); every row

@@ -121,7 +121,9 @@ def test_an_inner_defect_outside_the_load_zone_leaves_the_rotor_as_the_healthy_o
     for shape in ("half_sine", "rectangular", "triangular"):
         d = Defect.from_mm_deg(1.0, 110.0, location="inner", shape=shape)
         assert np.array_equal(simulate(rig, Case(clearance=0.0, defects=(d,)), t_end=t_end).x, healthy.x), shape
-    pressed = simulate(rig, Case(clearance=0.0, defects=(Defect.from_mm_deg(1.0, 110.0, location="inner"),)), t_end=t_end)
+    pressed = simulate(
+        rig, Case(clearance=0.0, defects=(Defect.from_mm_deg(1.0, 110.0, location="inner"),)), t_end=t_end
+    )
     assert np.max(np.abs(pressed.x - healthy.x)) > 1e-7  # the pressing half makes contact (1.2 um seen)
 
 
@@ -136,6 +138,8 @@ def test_the_shaft_rate_modulation_deepens_as_the_clearance_narrows_the_load_zon
     env = bm.envelope_spectrum(res.ax, res.sample_rate, band=BAND)
     tol = env.resolution
     carrier = env.amplitude_at(f.bpfi, tolerance=tol)[0]
-    m = (env.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]) / carrier
+    m = (
+        env.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]
+    ) / carrier
     assert np.all(np.diff(m) > 0), m
     assert m[1] > 1.1 * m[0], m

@@ -9,7 +9,7 @@ position, 0.1-2 mm wide (below the ball diameter and spacing), 0-50 um deep, any
 import math
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from bearingmodel import PAPER_K, SHAPES, Bearing, Case, Defect, IntegrationDiverged, Rig, defect_frequencies, simulate
@@ -86,6 +86,10 @@ def test_never_nan_or_infinite(rc):
 def test_shifting_the_cage_by_one_ball_spacing_changes_nothing(rc):
     """The balls are identical: theta_0 -> theta_0 + 2 pi / Z relabels them and nothing else."""
     rig, cases = rc
+    # a ball that starts exactly on a defect's edge (position = a multiple of the ball spacing, e.g.
+    # hypothesis' 6e-203 rad) lands on either side of it after the shift by rounding; excluded
+    s = rig.bearing.ball_spacing
+    assume(all(abs(math.remainder(d.position, s)) > 1e-9 for c in cases for d in c.defects))
     T = max(0.03, 1.5 * ball_pass(rig))
     try:
         a = simulate(rig, cases, t_end=T, outputs="x").x

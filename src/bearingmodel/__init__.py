@@ -25,7 +25,16 @@ from .kinematics import (
 )
 from .load_distribution import LinearisedRotor, LoadDistribution, linear_stiffness, linearised_rotor, static_equilibrium
 from .results import Result, cases_from_dataset, grid, sweep
-from .spectra import Line, Spectrum, amplitude_spectrum, envelope, envelope_spectrum, find_line, sidebands
+from .spectra import (
+    Line,
+    Spectrum,
+    amplitude_spectrum,
+    envelope,
+    envelope_spectrum,
+    find_line,
+    line_and_sidebands,
+    sidebands,
+)
 
 __all__ = [
     "Bearing",
@@ -77,5 +86,6 @@ __all__ = [
     "envelope_spectrum",
     "find_line",
     "sidebands",
+    "line_and_sidebands",
     "Line",
 ]

@@ -76,7 +76,9 @@ def mark_harmonics(
         )
 
 
-def mark_sidebands(ax, center: float, spacing: float, n: int = 2, label: str = "f_s", color: str | None = None) -> None:
+def mark_sidebands(
+    ax, center: float, spacing: float, n: int = 2, label: str = "$f_s$", color: str | None = None
+) -> None:
     """Dotted vertical lines at ``center`` +- k ``spacing`` (k = 1..n), the outermost pair labelled."""
     color = color or COLORS["shaft"]
     for k in range(1, n + 1):
@@ -201,4 +203,34 @@ def stacked_spectra(
     axes[n // 2].set_ylabel(ylabel)
     axes[-1].set_xlabel(xlabel)
     axes[0].set_title(title, fontsize=9)
+    return fig, axes
+
+
+def envelope_pairs(rows, band, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$"):
+    """Measured beside model envelope spectra, one row per record (notebooks 11, 12).
+
+    ``rows``: a list of dicts with ``measured`` and ``model`` (each a (signal, fs) pair), ``line``
+    and ``spacing`` [Hz] to mark (the line's first three harmonics, the line +- 1, 2 spacings) and
+    ``label`` for the right margin. ``titles``: the two column titles. Returns (fig, axes).
+    """
+    from .spectra import envelope_spectrum
+
+    fig, axes = plt.subplots(len(rows), 2, figsize=(10.0, 1.75 * len(rows) + 0.9), sharex=True, squeeze=False)
+    for ax_row, row in zip(axes, rows):
+        for ax, key, color in ((ax_row[0], "measured", COLORS["measured"]), (ax_row[1], "model", COLORS["model"])):
+            x, fs = row[key]
+            e = envelope_spectrum(x, fs, band=band)
+            sel = (e.freq > 2) & (e.freq <= fmax)
+            ax.plot(e.freq[sel], e.amplitude[sel], color=color, lw=0.7)
+            ax.set_xlim(0, fmax)
+            ax.set_ylim(0, 1.25 * e.amplitude[sel].max())
+            mark_harmonics(ax, row["line"], n=3, label=line_label, fmax=fmax)
+            mark_sidebands(ax, row["line"], row["spacing"], n=2, label=spacing_label)
+            ax.set_ylabel("env. [m/s²]")
+        ax_row[1].text(1.02, 0.5, row["label"], transform=ax_row[1].transAxes, va="center", fontsize=8)
+    axes[0, 0].set_title(titles[0], fontsize=9)
+    axes[0, 1].set_title(titles[1], fontsize=9)
+    for ax in axes[-1]:
+        ax.set_xlabel("frequency [Hz]   (each panel its own scale)")
+    fig.subplots_adjust(hspace=0.35, wspace=0.25, right=0.9)
     return fig, axes

@@ -81,7 +81,9 @@ class Line:
         return (not self.at_edge) and self.to_floor >= threshold
 
 
-def find_line(spec: Spectrum, expected: float, half_width: float, floor_band: tuple[float, float] | None = None) -> Line:
+def find_line(
+    spec: Spectrum, expected: float, half_width: float, floor_band: tuple[float, float] | None = None
+) -> Line:
     """The largest bin of a 1-D spectrum within ``expected`` +- ``half_width`` [Hz].
 
     ``floor_band`` [Hz]: where the median level is taken (default 5 Hz to 4 x ``expected``).
@@ -151,3 +153,29 @@ def envelope(x, fs: float, band: tuple[float, float], order: int = 4) -> np.ndar
 def envelope_spectrum(x, fs: float, band: tuple[float, float], window: str = "hann", order: int = 4) -> Spectrum:
     """Amplitude spectrum of the band-passed Hilbert envelope (mean removed)."""
     return amplitude_spectrum(envelope(x, fs, band, order), fs, window=window, detrend=True)
+
+
+def line_and_sidebands(
+    x, fs: float, expected: float, spacing: float, band: tuple[float, float], clear_ratio: float = 20.0
+) -> dict:
+    """What the envelope spectrum of one signal ``x`` shows at a fault line (notebooks 11, 12).
+
+    The largest line within ``expected`` +- ``spacing``/2 [Hz] (a window that cannot reach the
+    sidebands); its first sidebands, looked for within +-0.2 ``spacing`` of that line +- ``spacing``.
+    Returns the found frequency ``line_hz``, its ``line_to_median`` ratio and ``clear`` (a peak
+    inside its window at least ``clear_ratio`` times the median level), ``lower_hz``, ``upper_hz``,
+    their ``spacing_hz`` = (upper - lower)/2 and ``sideband_ratio`` = (lower + upper)/line amplitudes.
+    """
+    env = envelope_spectrum(np.asarray(x, float), fs, band=band)
+    s = check_positive("spacing", spacing, " Hz")
+    line = find_line(env, expected, 0.5 * s)
+    lo, hi = sidebands(env, line.freq, s, 0.2 * s)
+    return {
+        "line_hz": line.freq,
+        "line_to_median": line.to_floor,
+        "clear": line.clear(check_positive("clear_ratio", clear_ratio)),
+        "lower_hz": lo.freq,
+        "upper_hz": hi.freq,
+        "spacing_hz": 0.5 * (hi.freq - lo.freq),
+        "sideband_ratio": (lo.amplitude + hi.amplitude) / line.amplitude,
+    }

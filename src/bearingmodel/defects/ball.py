@@ -35,7 +35,10 @@ class RollingElement(Location):
 
     def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
         D = bearing.ball_diameter
-        return ((0.0, geometric_depth(D, width)), (math.pi, geometric_depth(D, width, race_radius=bearing.inner_raceway_radius)))
+        return (
+            (0.0, geometric_depth(D, width)),
+            (math.pi, geometric_depth(D, width, race_radius=bearing.inner_raceway_radius)),
+        )
 
     def width_limit(self, bearing: Bearing) -> tuple[float, str]:
         half = 0.5 * math.pi * bearing.ball_diameter

@@ -1,0 +1,497 @@
+# %% [markdown]
+# # 11 · An inner-race defect (the paper's future work), checked against CWRU's inner-race records
+#
+# The paper models an outer-race defect and names other locations as future work (Section 5).
+# Here the same model carries a defect on the inner raceway: the ring turns with the shaft, so the
+# defect stands at omega_s t + position and a ball meets it at BPFI. Nothing else changes: the
+# defect opens a gap in the ball's contact of Eq. (5b) while a ball is in it, and Eqs. (10)-(11)
+# do the rest. In particular there is **no modulation term**: whatever shaft-rate modulation the
+# response shows comes from the defect moving through the load zone, where the balls carry load,
+# and out of it, where they do not.
+#
+# The defect is one small module (`bearingmodel/defects/inner.py`): its frame (the shaft), the
+# sense in which balls cross it (backwards: the ring overtakes the cage), the radius its width is
+# measured on (the inner raceway, R_i = (d_m - D)/2) and the drop of a ball into it. That drop
+# takes both curvatures (section 1). The notebook follows 04-08: the pulse, the response and its
+# spectra with the characteristic lines, the load-zone physics, position and size, then the
+# measured CWRU inner-race records.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # data/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
+width_mm = 1.0  # defect width along the inner raceway [mm]
+position_deg = 0.0  # entry edge on the inner ring at t = 0 [deg from +X]
+t_end = 3.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped [s]
+band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebook 09)
+clearances_um = [0.0, 5.0, 10.0, 20.0, 40.0, 80.0]  # load-zone study [um]
+positions_deg = list(range(0, 360, 30))  # position study [deg]
+widths_mm = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]  # size study [mm]
+clear_line_ratio = 20.0  # a line "clear" if it stands this many times above the median envelope level (as in 09)
+records = [f"cwru_{n}" for n in (105, 106, 107, 108, 169, 170, 171, 172, 209, 210, 211, 212, 3001, 3002, 3003, 3004)]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel import data as bmdata
+from bearingmodel.figures import (
+    COLORS,
+    envelope_pairs,
+    mark_harmonics,
+    mark_sidebands,
+    save_figure,
+    save_table,
+    use_style,
+)
+from bearingmodel.measures import amplitude_measures, measures_table
+
+use_style()
+rig = bm.load_rig(rig_name)
+b = rig.bearing
+f = bm.defect_frequencies(b, rig.shaft_speed)
+defect = bm.Defect.from_mm_deg(width_mm, position_deg, location="inner")
+eq = bm.static_equilibrium(b, rig.load)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"{b.name} at {f.shaft:g} Hz: BPFI = {f.bpfi:.3f} Hz = {f.bpfi / f.shaft:.4f} f_s (CWRU: 5.4152), "
+    f"BPFO = {f.bpfo:.3f} Hz, FTF = {f.ftf:.3f} Hz"
+)
+print(
+    f"static load zone at {rig.load:g} N, {b.clearance * 1e6:g} um clearance: +-{math.degrees(eq.zone_half_angle):.1f} deg; "
+    f"a ball crosses the {width_mm:g} mm defect in {defect.angular_width(b) / defect.site.relative_speed(b, rig.shaft_speed) * 1e3:.3f} ms "
+    f"({defect.stay_instants(b, defect.site.relative_speed(b, rig.shaft_speed), bm.PAPER_DT):.1f} steps of {bm.PAPER_DT:g} s)"
+)
+
+# %% [markdown]
+# ## 1. The depth of the defect: a ball on a convex race
+#
+# A ball resting across a gap of chord L touches both edges. On the inner ring the edges lie at
+# sqrt(R_i² - L²/4) from the ring's centre and the ball's centre a further sqrt(r² - L²/4) out,
+# instead of R_i + r: it drops by the sum of the two sags, (r - sqrt(r² - L²/4)) + (R_i - sqrt(R_i² - L²/4))
+# (the geometry of Sawalhi & Randall 2008 and Ahmadi et al. 2015; `bm.geometric_depth` with
+# `race_radius=R_i`). On the concave outer ring the two sags subtract. The reproduction of the paper
+# (notebook 03) took the outer race as flat, the ball's sag alone, and keeps it; the table shows what
+# each choice gives. A defect on a ball (notebook 12) meets both races and drops by the same rules.
+
+# %%
+R_i, R_o = b.inner_raceway_radius, b.outer_raceway_radius
+depths = pd.DataFrame(
+    {
+        "width_m": [w * 1e-3 for w in (0.5, 1.0, 1.5, 2.0)],
+    }
+)
+depths["outer_flat_m"] = [bm.geometric_depth(b.ball_diameter, w) for w in depths.width_m]
+depths["outer_curved_m"] = [bm.geometric_depth(b.ball_diameter, w, race_radius=-R_o) for w in depths.width_m]
+depths["inner_m"] = [bm.geometric_depth(b.ball_diameter, w, race_radius=R_i) for w in depths.width_m]
+depths["inner_default_m"] = [bm.Defect(0.0, w, location="inner").amplitude(b) for w in depths.width_m]
+save_table(depths, "x11_geometric_depth")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(f"R_i = {R_i * 1e3:.3f} mm, R_o = {R_o * 1e3:.3f} mm, ball radius {b.ball_diameter / 2 * 1e3:.3f} mm")
+for r in depths.itertuples():
+    print(
+        f"L = {r.width_m * 1e3:.1f} mm: outer race flat {r.outer_flat_m * 1e6:6.2f} um (used), with its curvature "
+        f"{r.outer_curved_m * 1e6:6.2f} um ({100 * (r.outer_curved_m / r.outer_flat_m - 1):+.0f} %); inner race "
+        f"{r.inner_m * 1e6:6.2f} um ({100 * (r.inner_m / r.outer_flat_m - 1):+.0f} % over the flat drop)"
+    )
+assert np.allclose(depths.inner_default_m, depths.inner_m, rtol=0, atol=0)
+
+# %% [markdown]
+# ## 2. The pulse on its own race, and what the rotor does with it
+#
+# Top: the additional deflection Delta of Eq. (5b) of every ball over two shaft turns (the paper's
+# Hermite pulse: pressed by the depth at entry, unloaded by it at exit). A ball meets the defect
+# every 1/BPFI; the shading marks the times the defect stands inside the static load zone. Bottom:
+# the acceleration along the load, with the defect and without.
+
+# %%
+res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="inner")], t_end=t_end)
+steady = res.after(t_discard)
+t = steady.t
+theta_s = rig.shaft_speed * t
+theta = bm.cage_speed(b, rig.shaft_speed) * t[:, None] + 2 * math.pi * np.arange(b.n_balls) / b.n_balls
+show = t < t[0] + 2.0 / f.shaft
+delta = np.array([defect.additional_deflection(b, theta[k], theta_s[k]) for k in np.flatnonzero(show)])
+defect_angle = np.angle(np.exp(1j * (defect.position + theta_s[show])))
+in_zone = np.abs(defect_angle) < eq.zone_half_angle
+
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+tm = (t[show] - t[0]) * 1e3
+for ax in axes:
+    ax.fill_between(tm, 0, 1, where=in_zone, color="C2", alpha=0.12, lw=0, transform=ax.get_xaxis_transform())
+axes[0].plot(tm, delta * 1e6, color=COLORS["defect"], lw=0.8)
+axes[0].set_ylabel("Δ of the balls [µm]")
+axes[0].set_title(
+    f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI "
+    f"(shaded: defect inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
+    fontsize=9,
+)
+axes[1].plot(tm, steady.ax[0][show], color=COLORS["healthy"], lw=0.8, label="healthy")
+axes[1].plot(tm, steady.ax[1][show], color=COLORS["defect"], lw=0.7, label="inner-race defect")
+axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
+axes[1].set_xlabel(f"time after {t_discard:g} s [ms]   (one shaft turn = {1e3 / f.shaft:g} ms)")
+axes[1].legend(loc="upper right", ncol=2)
+axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
+save_figure(fig, "x11_defect_pulse")
+plt.show()
+
+# %% [markdown]
+# ## 3. Spectrum and envelope spectrum: BPFI and its sidebands at the shaft rate
+
+# %%
+spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
+env = bm.envelope_spectrum(steady.ax, steady.sample_rate, band=band_hz)
+env_one = bm.Spectrum(env.freq, env.amplitude[1], env.window)
+line = bm.find_line(env_one, f.bpfi, 0.5 * f.shaft)
+lo, hi = bm.sidebands(env_one, line.freq, f.shaft, 0.2 * f.shaft)
+shaft_line = bm.find_line(env_one, f.shaft, 0.2 * f.shaft)
+
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
+axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, label="healthy")
+axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label="inner-race defect")
+axes[0].set_xlim(0, 1200)
+axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < 1200].max())
+mark_harmonics(axes[0], f.bpfi, n=5, label="BPFI", fmax=1200)
+mark_sidebands(axes[0], f.bpfi, f.shaft, n=2)
+axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
+axes[0].set_xlabel("frequency [Hz]")
+axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
+axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
+axes[1].set_xlim(0, 700)
+axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 700)].max())
+mark_harmonics(axes[1], f.bpfi, n=3, label="BPFI", fmax=700)
+mark_sidebands(axes[1], f.bpfi, f.shaft, n=2)
+mark_harmonics(axes[1], f.shaft, n=3, label="$f_s$", color=COLORS["shaft"], fmax=130)
+axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
+axes[1].set_xlabel("frequency [Hz]")
+fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, inner-race defect", fontsize=10)
+fig.subplots_adjust(hspace=0.5, top=0.86)
+save_figure(fig, "x11_spectra")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"envelope: line at {line.freq:.2f} Hz (BPFI {f.bpfi:.2f} Hz, bin {env.resolution:.2f} Hz), {line.to_floor:.0f}x the median level; "
+    f"sidebands at {lo.freq:.2f} and {hi.freq:.2f} Hz (spacing {(hi.freq - lo.freq) / 2:.2f} Hz, f_s = {f.shaft:g} Hz), "
+    f"(lower + upper)/line = {(lo.amplitude + hi.amplitude) / line.amplitude:.2f}; line at f_s: {shaft_line.freq:.2f} Hz, "
+    f"{shaft_line.amplitude / line.amplitude:.2f} of the BPFI line"
+)
+assert abs(line.freq - f.bpfi) <= env.resolution and abs((hi.freq - lo.freq) / 2 - f.shaft) <= env.resolution
+save_table(
+    pd.DataFrame(
+        [
+            {
+                "bpfi_hz": f.bpfi,
+                "shaft_hz": f.shaft,
+                "resolution_hz": env.resolution,
+                "line_hz": line.freq,
+                "line_to_median": line.to_floor,
+                "sideband_lower_hz": lo.freq,
+                "sideband_upper_hz": hi.freq,
+                "sideband_ratio": (lo.amplitude + hi.amplitude) / line.amplitude,
+                "shaft_line_hz": shaft_line.freq,
+                "shaft_line_to_bpfi_line": shaft_line.amplitude / line.amplitude,
+            }
+        ]
+    ),
+    "x11_envelope_lines",
+)
+
+# %% [markdown]
+# ## 4. The load zone makes the modulation
+#
+# **Outside the zone nothing happens.** With zero clearance the load zone is exactly the loaded
+# half (±90°). A defect that stays between 110° and 218° during a 7.5 ms run is crossed by balls
+# that carry no load: if the pulse only opens a gap, the response is the healthy one to the bit.
+# The paper's Hermite pulse also *presses* the ball at entry (Delta = -depth, Eq. 9c, taken
+# literally, notebook 03): that half reaches balls out of the zone wherever the depth exceeds their
+# gap. The numbers below say how much.
+#
+# **The narrower the zone, the deeper the modulation.** The clearance narrows the static zone
+# (±90° at zero clearance, ±66° at the paper's 20 µm); the defect then spends more of each shaft
+# turn unloaded. The modulation index m = (A(BPFI - f_s) + A(BPFI + f_s)) / A(BPFI) of the
+# envelope spectrum is read for every clearance in one batched run.
+
+# %%
+short = 7.5e-3
+zero = bm.Case(clearance=0.0)
+out_cases = [zero] + [
+    bm.Case(clearance=0.0, defects=(bm.Defect.from_mm_deg(width_mm, 110.0, location="inner", shape=s),), label=s)
+    for s in ("half_sine", "rectangular", "hermite")
+]
+out = bm.simulate(rig, out_cases, t_end=short)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+swept = np.degrees(np.radians(110.0) + rig.shaft_speed * np.array([0.0, short]))
+print(f"defect swept from {swept[0]:.0f} to {swept[1]:.0f} deg in {short * 1e3:g} ms, zero clearance (zone +-90 deg):")
+for k, c in enumerate(out_cases[1:], start=1):
+    diff = np.abs(out.x[k] - out.x[0]).max()
+    print(f"  {c.label:12s} max |x - x_healthy| = {diff:.3g} m ({'identical to the bit' if diff == 0 else 'differs'})")
+
+# %%
+lz = bm.sweep(
+    rig,
+    t_end=5.0,
+    t_discard=t_discard,
+    defect=defect,
+    clearance=np.array(clearances_um) * 1e-6,
+    simulate_kwargs=dict(outputs=("ax",)),
+)
+env_lz = bm.envelope_spectrum(lz["ax"].values, lz.attrs["sample_rate_Hz"], band=band_hz)
+tol = env_lz.resolution
+carrier = env_lz.amplitude_at(f.bpfi, tolerance=tol)[0]
+m_index = (
+    env_lz.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env_lz.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]
+) / carrier
+zone = [math.degrees(bm.static_equilibrium(b, rig.load, clearance=c * 1e-6).zone_half_angle) for c in clearances_um]
+lz_table = pd.DataFrame(
+    {
+        "clearance_m": np.array(clearances_um) * 1e-6,
+        "zone_half_angle_deg": zone,
+        "env_bpfi_line_m_s2": carrier,
+        "modulation_index": m_index,
+    }
+)
+save_table(lz_table, "x11_load_zone")
+
+fig, ax = plt.subplots(figsize=(6.5, 3.6))
+ax.plot(clearances_um, m_index, "o-", color=COLORS["defect"], label="modulation index $m$ (envelope)")
+ax.set_xlabel("radial clearance γ [µm]")
+ax.set_ylabel("$m$ = (A(BPFI−f$_s$) + A(BPFI+f$_s$)) / A(BPFI) [–]")
+ax2 = ax.twinx()
+ax2.plot(clearances_um, zone, "s--", color=COLORS["shaft"], label="static load zone half-angle")
+ax2.set_ylabel("load zone half-angle ψ$_l$ [deg]", color=COLORS["shaft"])
+ax2.spines["right"].set_visible(True)
+ax2.grid(False)
+fig.legend(loc="lower center", ncol=2, bbox_to_anchor=(0.5, -0.02))
+ax.set_title(f"Shaft-rate modulation of an inner-race defect against clearance, {rig.load:g} N", fontsize=9)
+fig.subplots_adjust(bottom=0.27, right=0.86)
+save_figure(fig, "x11_load_zone")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in lz_table.itertuples():
+    print(
+        f"clearance {r.clearance_m * 1e6:4.0f} um: zone +-{r.zone_half_angle_deg:4.1f} deg, m = {r.modulation_index:.2f}"
+    )
+print(f"m rises with clearance at every step: {bool(np.all(np.diff(m_index) > 0))}")
+
+# %% [markdown]
+# ## 5. Position and size, batched
+#
+# The position is where the defect stands at t = 0; the ring carries it through every angle, so
+# after the transient the position changes the phase of the response, not its level (a check).
+# The size study runs the widths of 07 on the inner ring (depth: the inner race's geometric drop).
+
+# %%
+pos_ds = bm.sweep(
+    rig,
+    t_end=t_end,
+    t_discard=t_discard,
+    defect=defect,
+    position=np.radians(positions_deg),
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+size_ds = bm.sweep(
+    rig,
+    t_end=t_end,
+    t_discard=t_discard,
+    defect=defect,
+    width=np.array(widths_mm) * 1e-3,
+    healthy=True,
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+pos_m = amplitude_measures(pos_ds, f.bpfi, name="bpfi")
+size_m = amplitude_measures(size_ds, f.bpfi, name="bpfi")
+cols = ["x_rms_m", "x_bpfi_line_m", "ax_rms_m_s2", "ax_bpfi_line_m_s2"]
+pos_table = measures_table(pos_m, ["position"] + cols).rename(columns={"position": "position_rad"})
+pos_table.insert(0, "position_deg", positions_deg)
+size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
+size_table["depth_m"] = size_ds.sel(defective=True)["defect_amplitude"].values[:, 0]
+save_table(pos_table, "x11_amplitude_vs_position")
+save_table(size_table, "x11_amplitude_vs_size")
+healthy_m = size_m.sel(defective=False).squeeze()
+
+fig, axes = plt.subplots(1, 2, figsize=(10.0, 3.7))
+axes[0].semilogy(pos_table.position_deg, pos_table.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
+axes[0].semilogy(pos_table.position_deg, pos_table.ax_bpfi_line_m_s2, "s-", color="C0", label="line at BPFI in $a_x$")
+axes[0].set_xlabel("defect position on the inner ring at t = 0 [deg]")
+axes[0].set_ylabel("acceleration [m/s²]")
+axes[0].set_ylim(1e-3, 3e2)  # the scale of the size panel
+axes[0].set_xticks(range(0, 361, 60))
+axes[0].legend(loc="lower right")
+axes[0].set_title("position (the ring carries it round)", fontsize=9)
+axes[1].semilogy(size_table.width_m * 1e3, size_table.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
+axes[1].semilogy(
+    size_table.width_m * 1e3, size_table.ax_bpfi_line_m_s2, "s-", color="C0", label="line at BPFI in $a_x$"
+)
+axes[1].axhline(float(healthy_m["ax_rms_m_s2"]), color=COLORS["healthy"], ls="--", label="healthy, RMS")
+axes[1].set_xlabel("defect width $L$ on the inner raceway [mm]")
+axes[1].set_ylabel("acceleration [m/s²]")
+axes[1].legend(loc="lower right")
+axes[1].set_ylim(1e-3, 3e2)
+axes[1].set_title("size", fontsize=9)
+fig.suptitle(
+    f"Inner-race defect: vibration against position and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
+)
+fig.subplots_adjust(wspace=0.3, top=0.85)
+save_figure(fig, "x11_position_and_size")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+spread = pos_table.ax_rms_m_s2.max() / pos_table.ax_rms_m_s2.min() - 1
+print(
+    f"position: RMS of a_x {pos_table.ax_rms_m_s2.min():.3g} to {pos_table.ax_rms_m_s2.max():.3g} m/s^2 "
+    f"({100 * spread:.1f} % spread over {len(positions_deg)} positions)"
+)
+print(
+    "size: RMS of a_x "
+    + ", ".join(f"{w * 1e3:g} mm {v:.3g}" for w, v in zip(size_table.width_m, size_table.ax_rms_m_s2))
+    + f" m/s^2 (healthy {float(healthy_m['ax_rms_m_s2']):.3g})"
+)
+
+# %% [markdown]
+# ## 6. Against measurement: CWRU's inner-race records
+#
+# For each record (12 kHz, drive end): the model's BPFI at the record's speed (the 6205's
+# kinematics, Eqs. 1-3), the largest line of the record's envelope spectrum within ±f_s/2 of it
+# (a window that cannot reach the sidebands), its ratio to the median envelope level, and the
+# first sidebands, looked for within ±0.2 f_s of the found line ± f_s. A record is called
+# diagnosable here if its line stands at least `clear_line_ratio` times above the median inside its
+# window (the rough rule of notebook 09). The model runs at every record's speed with a defect of
+# the record's EDM diameter on the inner raceway (depth: its geometric drop), at the paper's 424 N:
+# CWRU's radial load is not published (its "hp" are motor torque, Smith & Randall 2015, §4), so
+# only the kinematics and the sideband ratio are set side by side, not amplitudes.
+#
+# Records 3001-3004 (0.028 in) were made on **NTN** bearings whose geometry CWRU does not publish;
+# the 6205's kinematics are assumed for them, and their files store no speed (the nominal one is
+# used). A mismatch there says nothing about the model.
+
+# %%
+reg = bmdata.registry()
+grades = pd.read_csv(bmdata.DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
+recs = {n: bmdata.load_record(n) for n in records}
+fault_in = {n: float(reg[n]["fault_diameter_in"]) for n in records}
+# the model at each record's speed and fault size: one batched run (cases grouped by speed)
+model_cases = [
+    bm.Case(
+        defects=(bm.Defect(position=0.0, width=fault_in[n] * 0.0254, location="inner"),),
+        speed=2 * math.pi * recs[n].shaft_hz,
+        label=n,
+    )
+    for n in records
+]
+model = bm.simulate(rig, model_cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+rows = []
+for k, n in enumerate(records):
+    rec = recs[n]
+    fr = bm.defect_frequencies(b, 2 * math.pi * rec.shaft_hz)
+    meas = bm.line_and_sidebands(rec.signal, rec.fs, fr.bpfi, fr.shaft, band_hz, clear_line_ratio)
+    sim = bm.line_and_sidebands(model.ax[k], model.sample_rate, fr.bpfi, fr.shaft, band_hz, clear_line_ratio)
+    rows.append(
+        {
+            "record": n,
+            "fault_size_m": fault_in[n] * 0.0254,
+            "motor_load_hp": float(reg[n]["load"]),
+            "bearing": "NTN, geometry unpublished (6205 assumed)" if reg[n]["note"] else "SKF 6205",
+            "shaft_hz": rec.shaft_hz,
+            "fault_line": "BPFI",
+            "model_hz": fr.bpfi,
+            "measured_hz": meas["line_hz"],
+            "error_pct": 100 * (meas["line_hz"] / fr.bpfi - 1),
+            "line_to_median": meas["line_to_median"],
+            "diagnosable": meas["clear"],
+            "smith_randall_2015": grades.loc[n, "overall"],
+            "model_line_hz": sim["line_hz"],
+            "sideband_lower_hz": meas["lower_hz"],
+            "sideband_upper_hz": meas["upper_hz"],
+            "sideband_spacing_measured_hz": meas["spacing_hz"],
+            "sideband_spacing_model_hz": sim["spacing_hz"],
+            "sideband_ratio_measured": meas["sideband_ratio"],
+            "sideband_ratio_model": sim["sideband_ratio"],
+        }
+    )
+table = pd.DataFrame(rows)
+save_table(table, "x11_inner_race_records")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in table.itertuples():
+    print(
+        f"{r.record:9s} {r.fault_size_m * 1e3:4.2f} mm {r.motor_load_hp:.0f} hp  BPFI model {r.model_hz:6.2f} Hz, "
+        f"measured {r.measured_hz:6.2f} Hz ({r.error_pct:+5.2f} %), line/median {r.line_to_median:5.0f} "
+        f"({'clear' if r.diagnosable else 'no clear line'}; S&R {r.smith_randall_2015}); sideband spacing "
+        f"{r.sideband_spacing_measured_hz:5.2f} Hz (f_s {r.shaft_hz:5.2f}), ratio measured {r.sideband_ratio_measured:4.2f}, "
+        f"model {r.sideband_ratio_model:4.2f}"
+    )
+skf = table[~table.bearing.str.startswith("NTN")]
+print(
+    f"SKF records: |BPFI error| {skf.error_pct.abs().min():.2f} to {skf.error_pct.abs().max():.2f} % "
+    f"(all within 1 %: {bool((skf.error_pct.abs() < 1).all())}); clear lines {int(skf.diagnosable.sum())} of {len(skf)}; "
+    f"sideband spacing within one bin (0.1 Hz) of f_s: {int((abs(skf.sideband_spacing_measured_hz - skf.shaft_hz) <= 0.1).sum())} of {len(skf)}"
+)
+assert (skf.error_pct.abs() < 1).all(), "the model's BPFI must lie within 1 % of every SKF inner-race record's line"
+
+# %%
+zero_hp = [n for n in records if reg[n]["load"] == "0"]
+pairs = [
+    {
+        "measured": (recs[n].signal, recs[n].fs),
+        "model": (model.ax[records.index(n)], model.sample_rate),
+        "line": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).bpfi,
+        "spacing": recs[n].shaft_hz,
+        "label": f"{n.split('_')[1]}.mat\n{fault_in[n] * 25.4:.2f} mm",
+    }
+    for n in zero_hp
+]
+fig, axes = envelope_pairs(
+    pairs,
+    band_hz,
+    (
+        f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
+        f"model at the record's speed and fault size ({rig.load:g} N assumed)",
+    ),
+)
+fig.suptitle("Inner-race faults: envelope spectra, BPFI ± k·$f_s$ marked", fontsize=10)
+save_figure(fig, "x11_cwru_envelopes")
+plt.show()
+
+# %% [markdown]
+# ## Summary
+#
+# * The defect on the inner ring needs no term of its own for the modulation: the envelope of the
+#   model's response has its line at BPFI (within a bin of Eqs. 1-3), sidebands at BPFI ± f_s and a
+#   line at f_s, all from the defect moving in and out of the load zone (sections 3-4). A pure gap
+#   outside the zone leaves the rotor as the healthy one to the bit; the Hermite pulse's pressing
+#   half does not, and the numbers of section 4 say by how much.
+# * The modulation deepens as the clearance narrows the load zone (section 4): the trend a rig
+#   with a looser fit should show.
+# * On CWRU's SKF inner-race records the measured line lies within the percentages printed in
+#   section 6 of the model's BPFI, and the sideband spacing equals the shaft speed within a bin. The
+#   ratio of the sidebands to the line differs between model and records: the model's load zone is
+#   set by an assumed 424 N, CWRU's by a load that is not published (and, for 169-172, by the
+#   looseness Smith & Randall describe), so it is reported, not fitted.
+# * The NTN records 3001-3004 show no clear line near the 6205's BPFI, as Smith & Randall found
+#   them undiagnosable; with their geometry unknown nothing more can be said about the model there.
+#
+# ## References
+# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).
+# * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 (defect geometry).
+# * A. M. Ahmadi, D. Petersen, C. Howard, Mech. Syst. Signal Process. 52-53 (2015) 309-326.
+# * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (envelope analysis).
+# * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
+# * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 7 (load zone with clearance).

@@ -1,0 +1,376 @@
+# %% [markdown]
+# # 12 · A rolling-element defect (the paper's future work), checked against CWRU's ball records
+#
+# The third location: a defect on one ball. The ball spins about its own axis at omega_b
+# relative to the cage and is carried round by the cage at omega_c, so the defect meets the outer
+# race once per spin turn and the inner race half a turn later: impacts at 2 x BSF (CWRU's
+# "rolling element" multiple 4.7135 f_s is 2 x BSF). Which ball carries it is a parameter; that
+# ball goes round with the cage, so the impacts grow and fade at the cage frequency FTF as it
+# passes through the load zone, and the envelope shows sidebands at 2 x BSF ± FTF. As for the inner
+# race (notebook 11), nothing imposes that modulation: it comes from Eqs. (10)-(11).
+#
+# **How each contact is modelled** (`bearingmodel/defects/ball.py`). The ball's two contacts, with
+# the outer and the inner race, lie on one radial line, in series; the contact law of Eq. (6b)
+# acts on the ball's total deflection. While the defect faces a race, it opens a gap Delta in the
+# ball's deflection of Eq. (5b), with the pulse shape of the race defects (the paper's Hermite
+# pulse by default). The gap's depth is the geometric drop of that race into the defect
+# (`bm.geometric_depth`): against the outer race taken as flat (as for an outer-race defect in the
+# reproduction), against the convex inner race the two sags add. **Left out:** the ball's spin axis
+# is fixed (on a real ball it wanders, and the defect may leave the contact track for a while:
+# one reason Smith & Randall 2015 found many ball records undiagnosable); no slip of the ball or
+# the cage; no mass or inertia of the ball itself (it is where the cage puts it); no cage contact.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+rig_name = "kulkarni2014"  # data/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
+width_mm = 1.0  # defect width along the ball's great circle [mm]
+position_deg = 0.0  # angle on the ball facing the outer race at t = 0 [deg]
+ball = 0  # the ball that carries the defect (0: the ball at the cage angle, on the load line at t = 0)
+t_end = 3.0  # simulated time [s]
+t_discard = 1.0  # start-up transient dropped [s]
+band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebooks 09, 11)
+positions_deg = list(range(0, 360, 30))  # position on the ball [deg]
+widths_mm = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]  # size study [mm]
+clear_line_ratio = 20.0  # a line "clear" if it stands this many times above the median envelope level (as in 09, 11)
+records = [f"cwru_{n}" for n in (118, 119, 120, 121, 185, 186, 187, 188, 222, 223, 224, 225, 3005, 3006, 3007, 3008)]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel import data as bmdata
+from bearingmodel.figures import (
+    COLORS,
+    envelope_pairs,
+    mark_harmonics,
+    mark_sidebands,
+    save_figure,
+    save_table,
+    use_style,
+)
+from bearingmodel.measures import amplitude_measures, measures_table
+
+use_style()
+rig = bm.load_rig(rig_name)
+b = rig.bearing
+f = bm.defect_frequencies(b, rig.shaft_speed)
+defect = bm.Defect.from_mm_deg(width_mm, position_deg, location="ball", ball=ball)
+eq = bm.static_equilibrium(b, rig.load)
+w_spin = defect.site.relative_speed(b, rig.shaft_speed)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"{b.name} at {f.shaft:g} Hz: BSF = {f.bsf:.3f} Hz, 2 x BSF = {f.two_bsf:.3f} Hz = {f.two_bsf / f.shaft:.4f} f_s "
+    f"(CWRU: 4.7135), FTF = {f.ftf:.3f} Hz = {f.ftf / f.shaft:.5f} f_s (CWRU: 0.39828)"
+)
+(off_o, h_o), (off_i, h_i) = defect.contacts(b)
+print(
+    f"{width_mm:g} mm on the ball spans {math.degrees(defect.angular_width(b)):.2f} deg of it; depth against the outer race "
+    f"{h_o * 1e6:.2f} um, against the inner {h_i * 1e6:.2f} um (half a spin turn later); each contact lasts "
+    f"{defect.angular_width(b) / w_spin * 1e3:.3f} ms ({defect.stay_instants(b, w_spin, bm.PAPER_DT):.1f} steps)"
+)
+
+# %% [markdown]
+# ## 1. The pulse on its ball, and what the rotor does with it
+#
+# Top: Delta of the ball that carries the defect over one cage turn (1/FTF): a pulse every
+# 1/(2 BSF), alternately at the outer and the inner race, the inner one deeper. The shading marks
+# the times that ball is inside the static load zone. Bottom: the acceleration along the load.
+
+# %%
+res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="ball")], t_end=t_end)
+steady = res.after(t_discard)
+t = steady.t
+spin = w_spin * t
+ball_angle = bm.cage_speed(b, rig.shaft_speed) * t + 2 * math.pi * ball / b.n_balls
+show = t < t[0] + 1.0 / f.ftf
+delta = defect.additional_deflection(b, spin[show])
+in_zone = np.abs(np.angle(np.exp(1j * ball_angle[show]))) < eq.zone_half_angle
+
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+tm = (t[show] - t[0]) * 1e3
+for ax in axes:
+    ax.fill_between(tm, 0, 1, where=in_zone, color="C2", alpha=0.12, lw=0, transform=ax.get_xaxis_transform())
+axes[0].plot(tm, delta * 1e6, color=COLORS["defect"], lw=0.8)
+axes[0].set_ylabel(f"Δ of ball {ball} [µm]")
+axes[0].set_title(
+    f"Ball defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: pulses every 1/(2·BSF), outer and inner race in turn\n"
+    f"(shaded: its ball inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
+    fontsize=9,
+)
+axes[1].plot(tm, steady.ax[0][show], color=COLORS["healthy"], lw=0.8, label="healthy")
+axes[1].plot(tm, steady.ax[1][show], color=COLORS["defect"], lw=0.6, label="ball defect")
+axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
+axes[1].set_xlabel(f"time after {t_discard:g} s [ms]   (one cage turn = {1e3 / f.ftf:.1f} ms)")
+axes[1].legend(loc="upper right", ncol=2)
+axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
+fig.subplots_adjust(top=0.88)
+save_figure(fig, "x12_defect_pulse")
+plt.show()
+
+# %% [markdown]
+# ## 2. Spectrum and envelope spectrum: 2 x BSF and its sidebands at the cage frequency
+
+# %%
+spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
+env = bm.envelope_spectrum(steady.ax, steady.sample_rate, band=band_hz)
+found = bm.line_and_sidebands(steady.ax[1], steady.sample_rate, f.two_bsf, f.ftf, band_hz, clear_line_ratio)
+ftf_line = bm.find_line(bm.Spectrum(env.freq, env.amplitude[1], env.window), f.ftf, 0.2 * f.ftf)
+
+fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
+axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, label="healthy")
+axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label="ball defect")
+axes[0].set_xlim(0, 1200)
+axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < 1200].max())
+mark_harmonics(axes[0], f.two_bsf, n=6, label="2BSF", fmax=1200)
+axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
+axes[0].set_xlabel("frequency [Hz]")
+axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
+axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
+axes[1].set_xlim(0, 600)
+axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 600)].max())
+mark_harmonics(axes[1], f.two_bsf, n=3, label="2BSF", fmax=600)
+mark_sidebands(axes[1], f.two_bsf, f.ftf, n=2, label="FTF")
+mark_harmonics(axes[1], f.ftf, n=1, label="FTF", color=COLORS["shaft"], fmax=40)
+axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
+axes[1].set_xlabel("frequency [Hz]")
+fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, ball defect", fontsize=10)
+fig.subplots_adjust(hspace=0.5, top=0.86)
+save_figure(fig, "x12_spectra")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"envelope: line at {found['line_hz']:.2f} Hz (2 x BSF {f.two_bsf:.2f} Hz, bin {env.resolution:.2f} Hz), "
+    f"{found['line_to_median']:.0f}x the median level; sidebands at {found['lower_hz']:.2f} and {found['upper_hz']:.2f} Hz "
+    f"(spacing {found['spacing_hz']:.2f} Hz, FTF {f.ftf:.2f} Hz), (lower + upper)/line = {found['sideband_ratio']:.2f}; "
+    f"line at FTF: {ftf_line.freq:.2f} Hz, {ftf_line.to_floor:.0f}x the median level"
+)
+assert abs(found["line_hz"] - f.two_bsf) <= env.resolution and abs(found["spacing_hz"] - f.ftf) <= env.resolution
+save_table(
+    pd.DataFrame(
+        [
+            {
+                "two_bsf_hz": f.two_bsf,
+                "ftf_hz": f.ftf,
+                "resolution_hz": env.resolution,
+                **{k: v for k, v in found.items() if k != "clear"},
+                "ftf_line_hz": ftf_line.freq,
+                "ftf_line_to_median": ftf_line.to_floor,
+            }
+        ]
+    ),
+    "x12_envelope_lines",
+)
+
+# %% [markdown]
+# ## 3. Position on the ball, which ball, and size, batched
+#
+# The position on the ball and the ball's index only set the phases of the spin and of the cage
+# at t = 0; after the transient the level should not depend on them (a check). The size study runs
+# the widths of 07 on the ball.
+
+# %%
+pos_ds = bm.sweep(
+    rig,
+    t_end=t_end,
+    t_discard=t_discard,
+    defect=defect,
+    position=np.radians(positions_deg),
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+ball_ds = bm.sweep(
+    rig,
+    t_end=t_end,
+    t_discard=t_discard,
+    defect=defect,
+    ball=list(range(b.n_balls)),
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+size_ds = bm.sweep(
+    rig,
+    t_end=t_end,
+    t_discard=t_discard,
+    defect=defect,
+    width=np.array(widths_mm) * 1e-3,
+    healthy=True,
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+cols = ["x_rms_m", "x_2bsf_line_m", "ax_rms_m_s2", "ax_2bsf_line_m_s2"]
+pos_table = measures_table(amplitude_measures(pos_ds, f.two_bsf, name="2bsf"), ["position"] + cols)
+pos_table = pos_table.rename(columns={"position": "position_rad"})
+pos_table.insert(0, "position_deg", positions_deg)
+ball_table = measures_table(amplitude_measures(ball_ds, f.two_bsf, name="2bsf"), ["ball"] + cols)
+size_m = amplitude_measures(size_ds, f.two_bsf, name="2bsf")
+size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
+size_table["depth_outer_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[0][1] for w in size_table.width_m]
+size_table["depth_inner_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[1][1] for w in size_table.width_m]
+save_table(pos_table, "x12_amplitude_vs_position")
+save_table(ball_table, "x12_amplitude_vs_ball")
+save_table(size_table, "x12_amplitude_vs_size")
+healthy_m = size_m.sel(defective=False).squeeze()
+
+fig, axes = plt.subplots(1, 3, figsize=(11.5, 3.7), sharey=True)
+for ax, x, tab, xlabel in (
+    (axes[0], pos_table.position_deg, pos_table, "defect position on the ball at t = 0 [deg]"),
+    (axes[1], ball_table.ball, ball_table, "ball carrying the defect [index]"),
+    (axes[2], size_table.width_m * 1e3, size_table, "defect width $L$ on the ball [mm]"),
+):
+    ax.semilogy(x, tab.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
+    ax.semilogy(x, tab.ax_2bsf_line_m_s2, "s-", color="C0", label="line at 2×BSF in $a_x$")
+    ax.set_xlabel(xlabel)
+axes[2].axhline(float(healthy_m["ax_rms_m_s2"]), color=COLORS["healthy"], ls="--", label="healthy, RMS")
+axes[0].set_xticks(range(0, 361, 90))
+axes[0].set_ylabel("acceleration [m/s²]")
+axes[0].set_ylim(1e-4, 1e3)
+axes[2].legend(loc="lower right")
+fig.suptitle(
+    f"Ball defect: vibration against position, ball and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
+)
+fig.subplots_adjust(wspace=0.12, top=0.88)
+save_figure(fig, "x12_position_ball_and_size")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for name, tab in (("position on the ball", pos_table), ("ball index", ball_table)):
+    v = tab.ax_rms_m_s2
+    print(f"{name}: RMS of a_x {v.min():.3g} to {v.max():.3g} m/s^2 ({100 * (v.max() / v.min() - 1):.1f} % spread)")
+print(
+    "size: RMS of a_x "
+    + ", ".join(f"{w * 1e3:g} mm {v:.3g}" for w, v in zip(size_table.width_m, size_table.ax_rms_m_s2))
+    + f" m/s^2 (healthy {float(healthy_m['ax_rms_m_s2']):.3g})"
+)
+
+# %% [markdown]
+# ## 4. Against measurement: CWRU's ball records
+#
+# The same reading as for the inner race (notebook 11): the model's 2 x BSF at each record's speed,
+# the largest line of the record's envelope spectrum within ±FTF/2 of it, its ratio to the median
+# level, and the sidebands at ±FTF; the model at the record's speed with a defect of the record's
+# EDM diameter on ball 0, at the paper's 424 N (CWRU's radial load is not published). Records
+# 3005-3008 (0.028 in) were made on NTN bearings of unpublished geometry: the 6205's kinematics
+# are assumed for them.
+
+# %%
+reg = bmdata.registry()
+grades = pd.read_csv(bmdata.DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
+recs = {n: bmdata.load_record(n) for n in records}
+fault_in = {n: float(reg[n]["fault_diameter_in"]) for n in records}
+model_cases = [
+    bm.Case(
+        defects=(bm.Defect(position=0.0, width=fault_in[n] * 0.0254, location="ball"),),
+        speed=2 * math.pi * recs[n].shaft_hz,
+        label=n,
+    )
+    for n in records
+]
+model = bm.simulate(rig, model_cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+rows = []
+for k, n in enumerate(records):
+    rec = recs[n]
+    fr = bm.defect_frequencies(b, 2 * math.pi * rec.shaft_hz)
+    meas = bm.line_and_sidebands(rec.signal, rec.fs, fr.two_bsf, fr.ftf, band_hz, clear_line_ratio)
+    sim = bm.line_and_sidebands(model.ax[k], model.sample_rate, fr.two_bsf, fr.ftf, band_hz, clear_line_ratio)
+    rows.append(
+        {
+            "record": n,
+            "fault_size_m": fault_in[n] * 0.0254,
+            "motor_load_hp": float(reg[n]["load"]),
+            "bearing": "NTN, geometry unpublished (6205 assumed)" if reg[n]["note"] else "SKF 6205",
+            "shaft_hz": rec.shaft_hz,
+            "fault_line": "2xBSF",
+            "model_hz": fr.two_bsf,
+            "measured_hz": meas["line_hz"],
+            "error_pct": 100 * (meas["line_hz"] / fr.two_bsf - 1),
+            "line_to_median": meas["line_to_median"],
+            "diagnosable": meas["clear"],
+            "smith_randall_2015": grades.loc[n, "overall"],
+            "model_line_hz": sim["line_hz"],
+            "model_line_to_median": sim["line_to_median"],
+            "sideband_spacing_measured_hz": meas["spacing_hz"],
+            "sideband_spacing_model_hz": sim["spacing_hz"],
+            "sideband_ratio_measured": meas["sideband_ratio"],
+            "sideband_ratio_model": sim["sideband_ratio"],
+        }
+    )
+table = pd.DataFrame(rows)
+save_table(table, "x12_ball_records")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in table.itertuples():
+    print(
+        f"{r.record:9s} {r.fault_size_m * 1e3:4.2f} mm {r.motor_load_hp:.0f} hp  2xBSF model {r.model_hz:6.2f} Hz, "
+        f"measured {r.measured_hz:6.2f} Hz ({r.error_pct:+5.2f} %), line/median {r.line_to_median:5.1f} "
+        f"({'clear' if r.diagnosable else 'no clear line'}; S&R {r.smith_randall_2015}); model line {r.model_line_hz:6.2f} Hz, "
+        f"line/median {r.model_line_to_median:5.0f}"
+    )
+clear = table[table.diagnosable]
+print(
+    f"clear 2xBSF lines: {len(clear)} of {len(table)} records ({', '.join(clear.record) or 'none'}); "
+    f"their |error| {clear.error_pct.abs().min():.2f} to {clear.error_pct.abs().max():.2f} %; "
+    f"records Smith & Randall grade Y: {', '.join(table.record[table.smith_randall_2015.str.startswith('Y')])}"
+)
+print(
+    f"model: clear line in {int(table.model_line_to_median.ge(clear_line_ratio).sum())} of {len(table)}, "
+    f"|model line - 2xBSF| <= {np.max(np.abs(table.model_line_hz - table.model_hz)):.2f} Hz"
+)
+
+# %%
+zero_hp = [n for n in records if reg[n]["load"] == "0"]
+pairs = [
+    {
+        "measured": (recs[n].signal, recs[n].fs),
+        "model": (model.ax[records.index(n)], model.sample_rate),
+        "line": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).two_bsf,
+        "spacing": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).ftf,
+        "label": f"{n.split('_')[1]}.mat\n{fault_in[n] * 25.4:.2f} mm",
+    }
+    for n in zero_hp
+]
+fig, axes = envelope_pairs(
+    pairs,
+    band_hz,
+    (
+        f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
+        f"model at the record's speed and fault size ({rig.load:g} N assumed)",
+    ),
+    line_label="2BSF",
+    spacing_label="FTF",
+)
+fig.suptitle("Ball faults: envelope spectra, 2×BSF ± k·FTF marked", fontsize=10)
+save_figure(fig, "x12_cwru_envelopes")
+plt.show()
+
+# %% [markdown]
+# ## Summary
+#
+# * A defect on one ball gives what the kinematics say it should: its envelope line at 2 x BSF
+#   within a bin, sidebands at ± FTF and a line at FTF, because its ball carries it in and out of
+#   the load zone once per cage turn (sections 1-2). The position on the ball and the choice of
+#   ball change only phases (section 3, spreads printed).
+# * On CWRU's ball records the line is rarely clear: the counts and the records are printed in
+#   section 4, beside Smith & Randall's grades (as transcribed: `data/smith_randall_2015_de_grades.csv`).
+#   Where a clear line is found it lies close to the model's 2 x BSF; elsewhere the largest line in
+#   the window is off by several per cent, i.e. no line. The model, with a fixed spin axis and a
+#   load zone set by an assumed 424 N, always shows a clear line: what it leaves out (the ball's
+#   wandering axis, slip, the unknown load) is what makes real ball faults hard to see.
+# * 3005-3008 (NTN, 0.028 in) show lines near the 6205's 2 x BSF although their geometry is not
+#   published: agreement there says that the NTN bearing's geometry is close to the 6205's, not
+#   more.
+#
+# ## References
+# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).
+# * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 8 (ball spin; defect frequencies).
+# * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (envelope analysis).
+# * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
+# * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 (defect geometry).
