@@ -188,7 +188,7 @@ claim(
     "the 0.36 mm records are undiagnosable); the paper's rig data are not public",
     "09_experimental_comparison",
 )
-skf = ir_rec[~ir_rec.bearing.str.startswith("NTN")]
+skf = ir_rec[ir_rec.geometry_published]
 claim(
     "5 (5)",
     "This model simulates the defect on outer race only. [...] In the next study, efforts will be made to implement "

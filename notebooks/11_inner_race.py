@@ -40,7 +40,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import data as bmdata
+from bearingmodel.comparison import compare_with_records, envelope_rows
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
@@ -382,50 +382,31 @@ print(
 # used). A mismatch there says nothing about the model.
 
 # %%
-reg = bmdata.registry()
-grades = pd.read_csv(bmdata.DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
-recs = {n: bmdata.load_record(n) for n in records}
-fault_in = {n: float(reg[n]["fault_diameter_in"]) for n in records}
-# the model at each record's speed and fault size: one batched run (cases grouped by speed)
-model_cases = [
-    bm.Case(
-        defects=(bm.Defect(position=0.0, width=fault_in[n] * 0.0254, location="inner"),),
-        speed=2 * math.pi * recs[n].shaft_hz,
-        label=n,
-    )
-    for n in records
+table, model, recs = compare_with_records(rig, records, "inner", band_hz, clear_line_ratio, t_end, t_discard)
+columns = [
+    "record",
+    "fault_size_m",
+    "motor_load_hp",
+    "bearing",
+    "geometry_published",
+    "shaft_hz",
+    "fault_line",
+    "model_hz",
+    "measured_hz",
+    "error_pct",
+    "line_to_median",
+    "diagnosable",
+    "smith_randall_2015",
+    "model_line_hz",
+    "sideband_hz",
+    "sideband_lower_hz",
+    "sideband_upper_hz",
+    "sideband_spacing_measured_hz",
+    "sideband_spacing_model_hz",
+    "sideband_ratio_measured",
+    "sideband_ratio_model",
 ]
-model = bm.simulate(rig, model_cases, t_end=t_end, outputs=("ax",)).after(t_discard)
-rows = []
-for k, n in enumerate(records):
-    rec = recs[n]
-    fr = bm.defect_frequencies(b, 2 * math.pi * rec.shaft_hz)
-    meas = bm.line_and_sidebands(rec.signal, rec.fs, fr.bpfi, fr.shaft, band_hz, clear_line_ratio)
-    sim = bm.line_and_sidebands(model.ax[k], model.sample_rate, fr.bpfi, fr.shaft, band_hz, clear_line_ratio)
-    rows.append(
-        {
-            "record": n,
-            "fault_size_m": fault_in[n] * 0.0254,
-            "motor_load_hp": float(reg[n]["load"]),
-            "bearing": "NTN, geometry unpublished (6205 assumed)" if reg[n]["note"] else "SKF 6205",
-            "shaft_hz": rec.shaft_hz,
-            "fault_line": "BPFI",
-            "model_hz": fr.bpfi,
-            "measured_hz": meas["line_hz"],
-            "error_pct": 100 * (meas["line_hz"] / fr.bpfi - 1),
-            "line_to_median": meas["line_to_median"],
-            "diagnosable": meas["clear"],
-            "smith_randall_2015": grades.loc[n, "overall"],
-            "model_line_hz": sim["line_hz"],
-            "sideband_lower_hz": meas["lower_hz"],
-            "sideband_upper_hz": meas["upper_hz"],
-            "sideband_spacing_measured_hz": meas["spacing_hz"],
-            "sideband_spacing_model_hz": sim["spacing_hz"],
-            "sideband_ratio_measured": meas["sideband_ratio"],
-            "sideband_ratio_model": sim["sideband_ratio"],
-        }
-    )
-table = pd.DataFrame(rows)
+table = table[columns]
 save_table(table, "x11_inner_race_records")
 
 # %%
@@ -438,7 +419,7 @@ for r in table.itertuples():
         f"{r.sideband_spacing_measured_hz:5.2f} Hz (f_s {r.shaft_hz:5.2f}), ratio measured {r.sideband_ratio_measured:4.2f}, "
         f"model {r.sideband_ratio_model:4.2f}"
     )
-skf = table[~table.bearing.str.startswith("NTN")]
+skf = table[table.geometry_published]
 print(
     f"SKF records: |BPFI error| {skf.error_pct.abs().min():.2f} to {skf.error_pct.abs().max():.2f} % "
     f"(all within 1 %: {bool((skf.error_pct.abs() < 1).all())}); clear lines {int(skf.diagnosable.sum())} of {len(skf)}; "
@@ -447,17 +428,8 @@ print(
 assert (skf.error_pct.abs() < 1).all(), "the model's BPFI must lie within 1 % of every SKF inner-race record's line"
 
 # %%
-zero_hp = [n for n in records if reg[n]["load"] == "0"]
-pairs = [
-    {
-        "measured": (recs[n].signal, recs[n].fs),
-        "model": (model.ax[records.index(n)], model.sample_rate),
-        "line": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).bpfi,
-        "spacing": recs[n].shaft_hz,
-        "label": f"{n.split('_')[1]}.mat\n{fault_in[n] * 25.4:.2f} mm",
-    }
-    for n in zero_hp
-]
+zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
+pairs = envelope_rows(table, model, recs, zero_hp)
 fig, axes = envelope_pairs(
     pairs,
     band_hz,

@@ -44,7 +44,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import data as bmdata
+from bearingmodel.comparison import compare_with_records, envelope_rows
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
@@ -179,21 +179,9 @@ save_table(
 # the widths of 07 on the ball.
 
 # %%
-pos_ds = bm.sweep(
-    rig,
-    t_end=t_end,
-    t_discard=t_discard,
-    defect=defect,
-    position=np.radians(positions_deg),
-    simulate_kwargs=dict(outputs=("x", "ax")),
-)
-ball_ds = bm.sweep(
-    rig,
-    t_end=t_end,
-    t_discard=t_discard,
-    defect=defect,
-    ball=list(range(b.n_balls)),
-    simulate_kwargs=dict(outputs=("x", "ax")),
+pos_ds, ball_ds = (
+    bm.sweep(rig, t_end=t_end, t_discard=t_discard, defect=defect, simulate_kwargs=dict(outputs=("x", "ax")), **axis)
+    for axis in ({"position": np.radians(positions_deg)}, {"ball": list(range(b.n_balls))})
 )
 size_ds = bm.sweep(
     rig,
@@ -261,48 +249,30 @@ print(
 # are assumed for them.
 
 # %%
-reg = bmdata.registry()
-grades = pd.read_csv(bmdata.DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
-recs = {n: bmdata.load_record(n) for n in records}
-fault_in = {n: float(reg[n]["fault_diameter_in"]) for n in records}
-model_cases = [
-    bm.Case(
-        defects=(bm.Defect(position=0.0, width=fault_in[n] * 0.0254, location="ball"),),
-        speed=2 * math.pi * recs[n].shaft_hz,
-        label=n,
-    )
-    for n in records
+table, model, recs = compare_with_records(rig, records, "ball", band_hz, clear_line_ratio, t_end, t_discard)
+columns = [
+    "record",
+    "fault_size_m",
+    "motor_load_hp",
+    "bearing",
+    "geometry_published",
+    "shaft_hz",
+    "fault_line",
+    "model_hz",
+    "measured_hz",
+    "error_pct",
+    "line_to_median",
+    "diagnosable",
+    "smith_randall_2015",
+    "model_line_hz",
+    "model_line_to_median",
+    "sideband_hz",
+    "sideband_spacing_measured_hz",
+    "sideband_spacing_model_hz",
+    "sideband_ratio_measured",
+    "sideband_ratio_model",
 ]
-model = bm.simulate(rig, model_cases, t_end=t_end, outputs=("ax",)).after(t_discard)
-rows = []
-for k, n in enumerate(records):
-    rec = recs[n]
-    fr = bm.defect_frequencies(b, 2 * math.pi * rec.shaft_hz)
-    meas = bm.line_and_sidebands(rec.signal, rec.fs, fr.two_bsf, fr.ftf, band_hz, clear_line_ratio)
-    sim = bm.line_and_sidebands(model.ax[k], model.sample_rate, fr.two_bsf, fr.ftf, band_hz, clear_line_ratio)
-    rows.append(
-        {
-            "record": n,
-            "fault_size_m": fault_in[n] * 0.0254,
-            "motor_load_hp": float(reg[n]["load"]),
-            "bearing": "NTN, geometry unpublished (6205 assumed)" if reg[n]["note"] else "SKF 6205",
-            "shaft_hz": rec.shaft_hz,
-            "fault_line": "2xBSF",
-            "model_hz": fr.two_bsf,
-            "measured_hz": meas["line_hz"],
-            "error_pct": 100 * (meas["line_hz"] / fr.two_bsf - 1),
-            "line_to_median": meas["line_to_median"],
-            "diagnosable": meas["clear"],
-            "smith_randall_2015": grades.loc[n, "overall"],
-            "model_line_hz": sim["line_hz"],
-            "model_line_to_median": sim["line_to_median"],
-            "sideband_spacing_measured_hz": meas["spacing_hz"],
-            "sideband_spacing_model_hz": sim["spacing_hz"],
-            "sideband_ratio_measured": meas["sideband_ratio"],
-            "sideband_ratio_model": sim["sideband_ratio"],
-        }
-    )
-table = pd.DataFrame(rows)
+table = table[columns]
 save_table(table, "x12_ball_records")
 
 # %%
@@ -326,17 +296,8 @@ print(
 )
 
 # %%
-zero_hp = [n for n in records if reg[n]["load"] == "0"]
-pairs = [
-    {
-        "measured": (recs[n].signal, recs[n].fs),
-        "model": (model.ax[records.index(n)], model.sample_rate),
-        "line": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).two_bsf,
-        "spacing": bm.defect_frequencies(b, 2 * math.pi * recs[n].shaft_hz).ftf,
-        "label": f"{n.split('_')[1]}.mat\n{fault_in[n] * 25.4:.2f} mm",
-    }
-    for n in zero_hp
-]
+zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
+pairs = envelope_rows(table, model, recs, zero_hp)
 fig, axes = envelope_pairs(
     pairs,
     band_hz,

@@ -163,3 +163,28 @@ def test_a_corrupt_download_is_refused_and_not_kept(local_source, tmp_path, monk
     with pytest.raises(bmdata.DataError, match=r"does not match its checksum \(expected sha256 35a09530"):
         bmdata.fetch("cwru_130")
     assert list((tmp_path / "cache").rglob("*.mat")) == []
+
+
+@needs_mirror
+def test_records_without_an_rpm_variable_take_the_nominal_speed_and_their_own_channel_name(mirror):
+    """3001-3008 (0.028 in, NTN) store only X048..X059_DE_time and no RPM (data README, section 1b)."""
+    r = bmdata.load_record("cwru_3001")
+    assert r.meta["channel"] == "X056_DE_time" and r.shaft_hz == pytest.approx(1797 / 60)
+    assert r.signal.size == 120801
+
+
+@needs_mirror
+def test_the_model_s_bpfi_lies_within_one_percent_of_every_skf_inner_race_record(mirror, rig):
+    """Issue 11's measurement check: the line the envelope reading finds in each SKF inner-race record
+    (105-108, 169-172, 209-212) is within 1 % of the kinematic BPFI at the record's speed (seen: 0.04
+    to 0.30 %), and its first sidebands are f_s apart within one 0.1 Hz bin of the 10 s record."""
+    from bearingmodel.comparison import compare_with_records
+
+    names = [f"cwru_{n}" for n in (105, 106, 107, 108, 169, 170, 171, 172, 209, 210, 211, 212)]
+    table, _, _ = compare_with_records(rig, names, "inner", (2000.0, 5500.0), t_end=0.5, t_discard=0.1)
+    assert table.geometry_published.all()
+    assert (table.error_pct.abs() < 1.0).all(), table[["record", "error_pct"]]
+    assert table.diagnosable.all()
+    assert ((table.sideband_spacing_measured_hz - table.shaft_hz).abs() <= 0.1).all()
+    # the model, read the same way, finds its own line at BPFI within its 2.5 Hz bin (0.4 s kept)
+    assert ((table.model_line_hz - table.model_hz).abs() <= 2.5).all()

@@ -63,17 +63,22 @@ def mark_harmonics(
         if f > lim:
             break
         ax.axvline(f, color=color, lw=0.8, ls="--", alpha=0.7, zorder=0)
-        ax.annotate(
-            f"{k}×{label}" if k > 1 else label,
-            (f, 1.0),
-            xycoords=("data", "axes fraction"),
-            xytext=(2, -2),
-            textcoords="offset points",
-            ha="left",
-            va="top",
-            fontsize=7,
-            color=color,
-        )
+        _label_line(ax, f, 1.0, f"{k}×{label}" if k > 1 else label, color)
+
+
+def _label_line(ax, f: float, height: float, text: str, color: str) -> None:
+    """``text`` just right of the vertical line at ``f`` [Hz], at ``height`` (axes fraction), top-aligned."""
+    ax.annotate(
+        text,
+        (f, height),
+        xycoords=("data", "axes fraction"),
+        xytext=(2, -2),
+        textcoords="offset points",
+        ha="left",
+        va="top",
+        fontsize=7,
+        color=color,
+    )
 
 
 def mark_sidebands(
@@ -84,17 +89,7 @@ def mark_sidebands(
     for k in range(1, n + 1):
         for sign in (-1, 1):
             ax.axvline(center + sign * k * spacing, color=color, lw=0.8, ls=":", alpha=0.9, zorder=0)
-    ax.annotate(
-        f"±{label}" if n == 1 else f"±k·{label}",
-        (center + n * spacing, 0.9),
-        xycoords=("data", "axes fraction"),
-        xytext=(2, -2),
-        textcoords="offset points",
-        ha="left",
-        va="top",
-        fontsize=7,
-        color=color,
-    )
+    _label_line(ax, center + n * spacing, 0.9, f"±{label}" if n == 1 else f"±k·{label}", color)
 
 
 #: Prefix of the temporary files that every save_* function moves into place.

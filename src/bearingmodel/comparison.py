@@ -1,0 +1,115 @@
+"""The model beside measured fault records: the same envelope reading of both (notebooks 11, 12).
+
+For each record of ``data/records.csv``: the location's characteristic frequency at the record's
+shaft speed (Eqs. 1-3 with the record's bearing), the line that :func:`~.spectra.line_and_sidebands`
+finds in its envelope spectrum and its sidebands at the location's modulation frequency (the shaft
+rate f_s for an inner-race defect, the cage rate FTF for a ball defect), and the same reading of
+the model run at that speed with a defect of the record's fault diameter. The model's load and
+rotor are the rig's: CWRU does not publish the radial load on its bearings, so amplitudes are not
+compared, only frequencies and ratios.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from ._checks import check_choice
+from .bearing import load_bearing
+from .data import DATA, load_record, registry
+from .defects import LOCATIONS, Defect
+from .dynamics import Case, simulate
+from .kinematics import defect_frequencies
+from .spectra import line_and_sidebands
+
+INCH = 0.0254  # m
+#: Per location: the name of its line, and the attribute of DefectFrequencies its sidebands are spaced by.
+LINES = {"outer": ("BPFO", "shaft"), "inner": ("BPFI", "shaft"), "ball": ("2xBSF", "ftf")}
+
+
+def smith_randall_grades():
+    """Smith & Randall's (2015) drive-end grades by record name, as transcribed (data/ file's header)."""
+    return pd.read_csv(DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
+
+
+def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0, t_discard=1.0):
+    """Read every record of ``names`` and the model beside it; returns (table, model Result, records).
+
+    ``table`` has one row per record: record, fault_size_m, motor_load_hp, bearing,
+    geometry_published, shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
+    diagnosable (a clear line, ``clear_ratio`` times the median), smith_randall_2015, the model's
+    own line (model_line_hz, model_line_to_median) and the sidebands: their kinematic spacing
+    sideband_hz (f_s or FTF), measured and modelled (sideband_lower_hz,
+    sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}).
+    The model case of each record carries one defect of the record's fault diameter at position 0
+    (depth: the location's geometric drop) and runs at the record's speed for ``t_end`` [s], of
+    which ``t_discard`` is dropped.
+    """
+    check_choice("location", location, LOCATIONS)
+    reg = registry()
+    grades = smith_randall_grades()
+    records = {n: load_record(n) for n in names}
+    line_name, spacing_attr = LINES[location]
+    cases = [
+        Case(
+            defects=(Defect(position=0.0, width=float(reg[n]["fault_diameter_in"]) * INCH, location=location),),
+            speed=2.0 * math.pi * records[n].shaft_hz,
+            label=n,
+        )
+        for n in names
+    ]
+    model = simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+    rows = []
+    for k, n in enumerate(names):
+        rec, entry = records[n], reg[n]
+        fr = defect_frequencies(load_bearing(entry["bearing"]), 2.0 * math.pi * rec.shaft_hz)
+        expected = LOCATIONS[location].characteristic_frequency(fr)
+        spacing = getattr(fr, spacing_attr)
+        meas = line_and_sidebands(rec.signal, rec.fs, expected, spacing, band, clear_ratio)
+        sim = line_and_sidebands(model.ax[k], model.sample_rate, expected, spacing, band, clear_ratio)
+        rows.append(
+            {
+                "record": n,
+                "fault_size_m": float(entry["fault_diameter_in"]) * INCH,
+                "motor_load_hp": float(entry["load"]),
+                "bearing": entry["bearing"],
+                "geometry_published": not entry.get("note"),  # False: NTN bearings, the 6205's geometry assumed
+                "shaft_hz": rec.shaft_hz,
+                "fault_line": line_name,
+                "model_hz": expected,
+                "measured_hz": meas["line_hz"],
+                "error_pct": 100.0 * (meas["line_hz"] / expected - 1.0),
+                "line_to_median": meas["line_to_median"],
+                "diagnosable": meas["clear"],
+                "smith_randall_2015": grades.loc[n, "overall"] if n in grades.index else "",
+                "model_line_hz": sim["line_hz"],
+                "model_line_to_median": sim["line_to_median"],
+                "sideband_hz": spacing,
+                "sideband_lower_hz": meas["lower_hz"],
+                "sideband_upper_hz": meas["upper_hz"],
+                "sideband_spacing_measured_hz": meas["spacing_hz"],
+                "sideband_spacing_model_hz": sim["spacing_hz"],
+                "sideband_ratio_measured": meas["sideband_ratio"],
+                "sideband_ratio_model": sim["sideband_ratio"],
+            }
+        )
+    return pd.DataFrame(rows), model, records
+
+
+def envelope_rows(table, model, records, which):
+    """The rows of :func:`~bearingmodel.figures.envelope_pairs` for the records ``which`` of a comparison."""
+    names = list(table.record)
+    rows = []
+    for n in which:
+        r = table.iloc[names.index(n)]
+        rows.append(
+            {
+                "measured": (records[n].signal, records[n].fs),
+                "model": (model.ax[names.index(n)], model.sample_rate),
+                "line": float(r.model_hz),
+                "spacing": float(r.sideband_hz),
+                "label": f"{n.split('_')[1]}.mat\n{r.fault_size_m * 1e3:.2f} mm",
+            }
+        )
+    return rows
