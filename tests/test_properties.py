@@ -49,12 +49,12 @@ def defect_for(draw, bearing):
 
 
 @st.composite
-def rig_and_cases(draw, n_min=1, n_max=4):
-    rig = draw(rigs())
+def rig_and_cases(draw, n_min=1, n_max=4, z_min=5, load_min=50.0):
+    rig = draw(rigs(z_min, load_min))
     n = draw(st.integers(n_min, n_max))
     cases = [
         Case(
-            load=draw(st.floats(50.0, 2000.0)),
+            load=draw(st.floats(load_min, 2000.0)),
             stiffness=draw(st.floats(1e9, 2e10)),
             defects=tuple(draw(st.lists(defect_for(rig.bearing), max_size=2))),
         )
@@ -82,9 +82,14 @@ def test_never_nan_or_infinite(rc):
 
 
 @SETTINGS
-@given(rig_and_cases(n_max=2))
+@given(rig_and_cases(n_max=2, z_min=8, load_min=200.0))
 def test_shifting_the_cage_by_one_ball_spacing_changes_nothing(rc):
-    """The balls are identical: theta_0 -> theta_0 + 2 pi / Z relabels them and nothing else."""
+    """The balls are identical: theta_0 -> theta_0 + 2 pi / Z relabels them and nothing else.
+
+    The shifted angles differ from the unshifted ones by rounding (1e-16 rad). Where the rotor
+    rattles in the clearance (5 balls, 50 N, 40 um, healthy: found by this test) the response is
+    chaotic and that rounding grows to 1.4e-6 of the swing in 0.18 s; the property is checked where
+    the healthy response settles (8-20 balls, 200-2000 N, as for the periodicity property below)."""
     rig, cases = rc
     # a ball that starts exactly on a defect's edge (position = a multiple of the ball spacing, e.g.
     # hypothesis' 6e-203 rad) lands on either side of it after the shift by rounding; excluded
