@@ -195,27 +195,34 @@ claim(
     "the cubic hermite spline for the defective inner race",
     f"inner-race defect on the same Eqs. 10-11 (one module, no modulation term): envelope line at {ir_lines.line_hz:.2f} Hz "
     f"(BPFI {ir_lines.bpfi_hz:.2f} Hz, bin {ir_lines.resolution_hz:.2f} Hz), sidebands at {ir_lines.sideband_lower_hz:.2f} and "
-    f"{ir_lines.sideband_upper_hz:.2f} Hz (f_s = {ir_lines.shaft_hz:g} Hz) from the load zone alone; modulation index "
-    f"{ir_zone.modulation_index.iloc[0]:.2f} to {ir_zone.modulation_index.iloc[-1]:.2f} as the clearance grows "
-    f"{ir_zone.clearance_m.iloc[0] * 1e6:g} to {ir_zone.clearance_m.iloc[-1] * 1e6:g} um; CWRU SKF inner-race records: BPFI within "
+    f"{ir_lines.sideband_upper_hz:.2f} Hz (f_s = {ir_lines.shaft_hz:g} Hz) from the load zone alone; modulation index, "
+    f"clearance {ir_zone.clearance_m.min() * 1e6:g} to {ir_zone.clearance_m.max() * 1e6:g} um: "
+    + ", ".join(
+        f"{sh} {g.modulation_index.iloc[0]:.2f} to {g.modulation_index.iloc[-1]:.2f}"
+        for sh, g in ir_zone.sort_values("clearance_m").groupby("shape", sort=False)
+    )
+    + "; CWRU SKF inner-race records: BPFI within "
     f"{skf.error_pct.abs().min():.2f} to {skf.error_pct.abs().max():.2f} % ({int(skf.diagnosable.sum())} of {len(skf)} with a clear line)",
     "extended",
-    f"kinematics and modulation hold; the sideband/line ratio does not (model {skf.sideband_ratio_model.min():.2f} to "
+    "kinematics and modulation hold (the modulation's growth with clearance is mostly the Hermite pulse's pressing half, "
+    f"which reaches balls outside the load zone); the sideband/line ratio does not (model {skf.sideband_ratio_model.min():.2f} to "
     f"{skf.sideband_ratio_model.max():.2f}, measured {skf.sideband_ratio_measured.min():.2f} to {skf.sideband_ratio_measured.max():.2f}): "
     "CWRU's radial load, which sets the load zone, is not published",
     "11_inner_race",
 )
 clear_ball = ball_rec[ball_rec.diagnosable]
+skf_ball = ball_rec[ball_rec.geometry_published]
 claim(
     "5 (5)",
     "[...] and the defective ball",
     f"ball defect (one module; fixed spin axis): envelope line at {ball_lines.line_hz:.2f} Hz (2 x BSF {ball_lines.two_bsf_hz:.2f} Hz), "
-    f"sidebands {ball_lines.spacing_hz:.2f} Hz apart (FTF {ball_lines.ftf_hz:.2f} Hz); CWRU ball records: a clear 2xBSF line in "
-    f"{len(clear_ball)} of {len(ball_rec)} ({', '.join(clear_ball.index)}), within {clear_ball.error_pct.abs().max():.2f} %; "
-    f"Smith & Randall grade {int(ball_rec.smith_randall_2015.str.startswith('Y').sum())} of {len(ball_rec)} diagnosable",
+    f"sidebands {ball_lines.spacing_hz:.2f} Hz apart (FTF {ball_lines.ftf_hz:.2f} Hz); CWRU ball records, a clear 2xBSF line by the "
+    f"notebook's rough rule: {int(skf_ball.diagnosable.sum())} of {len(skf_ball)} SKF records, "
+    f"{len(clear_ball) - int(skf_ball.diagnosable.sum())} of {len(ball_rec) - len(skf_ball)} NTN records (geometry unpublished); "
+    f"Smith & Randall grade {int(skf_ball.smith_randall_2015.str.startswith('Y').sum())} of the {len(skf_ball)} SKF records diagnosable",
     "extended",
-    "the model always shows the line, most records do not: what it leaves out (the ball's wandering spin axis, slip, "
-    "the unknown load) is what hides real ball faults",
+    "the model always shows the line, most records do not; what it leaves out (the ball's wandering spin axis, slip, "
+    "the unknown load) may be what hides real ball faults, a hypothesis the model cannot test",
     "12_rolling_element",
 )
 table = pd.DataFrame(claims)

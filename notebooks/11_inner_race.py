@@ -27,8 +27,13 @@ t_end = 3.0  # simulated time [s]
 t_discard = 1.0  # start-up transient dropped [s]
 band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebook 09)
 clearances_um = [0.0, 5.0, 10.0, 20.0, 40.0, 80.0]  # load-zone study [um]
+lz_t_kept = 4.0  # simulated time kept in the clearance study [s] (0.25 Hz bins)
+turns_impacts = 40  # shaft turns followed encounter by encounter
+out_of_zone_start_deg = 110.0  # the short zero-clearance check: defect position at t = 0 [deg]
+out_of_zone_t = 7.5e-3  # and its length [s]
 positions_deg = list(range(0, 360, 30))  # position study [deg]
 widths_mm = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]  # size study [mm]
+record_t_kept = 10.0  # model time kept beside each record [s]: 0.1 Hz bins, as the 10 s records
 clear_line_ratio = 20.0  # a line "clear" if it stands this many times above the median envelope level (as in 09)
 records = [f"cwru_{n}" for n in (105, 106, 107, 108, 169, 170, 171, 172, 209, 210, 211, 212, 3001, 3002, 3003, 3004)]
 
@@ -40,16 +45,18 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.comparison import compare_with_records, envelope_rows
+from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
+    label_line,
     mark_harmonics,
     mark_sidebands,
     save_figure,
     save_table,
     use_style,
 )
+from bearingmodel.impacts import defect_impacts
 from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
@@ -111,8 +118,11 @@ assert np.allclose(depths.inner_default_m, depths.inner_m, rtol=0, atol=0)
 #
 # Top: the additional deflection Delta of Eq. (5b) of every ball over two shaft turns (the paper's
 # Hermite pulse: pressed by the depth at entry, unloaded by it at exit). A ball meets the defect
-# every 1/BPFI; the shading marks the times the defect stands inside the static load zone. Bottom:
-# the acceleration along the load, with the defect and without.
+# every 1/BPFI; the shading marks the times the defect stands inside the static load zone (with the
+# paper's stated K; the Hertz K of Eqs. 7a-7c makes the zone narrower, section 4 prints by how
+# much). Bottom: the acceleration along the load, with the defect and without: each crossing in
+# the zone starts a ringing of the rotor's own mode (its frequency is printed in section 3), and
+# the Hermite pulse also kicks balls just outside the zone (section 4).
 
 # %%
 res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="inner")], t_end=t_end)
@@ -132,7 +142,7 @@ for ax in axes:
 axes[0].plot(tm, delta * 1e6, color=COLORS["defect"], lw=0.8)
 axes[0].set_ylabel("Δ of the balls [µm]")
 axes[0].set_title(
-    f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI "
+    f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI\n"
     f"(shaded: defect inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
     fontsize=9,
 )
@@ -142,11 +152,24 @@ axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
 axes[1].set_xlabel(f"time after {t_discard:g} s [ms]   (one shaft turn = {1e3 / f.shaft:g} ms)")
 axes[1].legend(loc="upper right", ncol=2)
 axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
+fig.subplots_adjust(top=0.88)
 save_figure(fig, "x11_defect_pulse")
+pulse_table = pd.DataFrame({"t_s": t[show], "defect_in_zone": in_zone})
+for i in range(b.n_balls):
+    pulse_table[f"delta_ball{i}_m"] = delta[:, i]
+pulse_table["ax_healthy_m_s2"] = steady.ax[0][show]
+pulse_table["ax_defect_m_s2"] = steady.ax[1][show]
+save_table(pulse_table, "x11_defect_pulse")
 plt.show()
 
 # %% [markdown]
 # ## 3. Spectrum and envelope spectrum: BPFI and its sidebands at the shaft rate
+#
+# In the spectrum (top) the healthy bearing's lines (grey) sit at multiples of BPFO = Z x FTF: the
+# ball set's stiffness varies as the balls pass the load line (varying compliance, Sunnersjö 1978).
+# The hump of the defective bearing's spectrum is the rotor's own mode on its contacts (frequency
+# printed below), which every impact excites. The envelope spectrum (bottom) of the band the
+# CWRU records are read in shows BPFI, its sidebands BPFI ± k f_s and the shaft rate itself.
 
 # %%
 spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
@@ -171,7 +194,7 @@ axes[1].set_xlim(0, 700)
 axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 700)].max())
 mark_harmonics(axes[1], f.bpfi, n=3, label="BPFI", fmax=700)
 mark_sidebands(axes[1], f.bpfi, f.shaft, n=2)
-mark_harmonics(axes[1], f.shaft, n=3, label="$f_s$", color=COLORS["shaft"], fmax=130)
+mark_harmonics(axes[1], f.shaft, n=2, label="$f_s$", color=COLORS["shaft"], fmax=90)
 axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
 axes[1].set_xlabel("frequency [Hz]")
 fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, inner-race defect", fontsize=10)
@@ -181,6 +204,10 @@ plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
+print(
+    f"the rotor's mode on the linearised contacts at {rig.load:g} N: "
+    f"{bm.linearised_rotor(rig, rig.load).omega_n / (2 * math.pi):.0f} Hz"
+)
 print(
     f"envelope: line at {line.freq:.2f} Hz (BPFI {f.bpfi:.2f} Hz, bin {env.resolution:.2f} Hz), {line.to_floor:.0f}x the median level; "
     f"sidebands at {lo.freq:.2f} and {hi.freq:.2f} Hz (spacing {(hi.freq - lo.freq) / 2:.2f} Hz, f_s = {f.shaft:g} Hz), "
@@ -211,41 +238,91 @@ save_table(
 # %% [markdown]
 # ## 4. The load zone makes the modulation
 #
-# **Outside the zone nothing happens.** With zero clearance the load zone is exactly the loaded
-# half (±90°). A defect that stays between 110° and 218° during a 7.5 ms run is crossed by balls
-# that carry no load: if the pulse only opens a gap, the response is the healthy one to the bit.
-# The paper's Hermite pulse also *presses* the ball at entry (Delta = -depth, Eq. 9c, taken
-# literally, notebook 03): that half reaches balls out of the zone wherever the depth exceeds their
-# gap. The numbers below say how much.
+# **Where the defect acts.** `bm.impacts.defect_impacts` follows every encounter of a ball with the
+# defect and the change dQ it makes to that ball's load (Eq. 6a from the run's x, y, with and
+# without Delta). Over many shaft turns the defect meets balls at every angle; a ball outside the
+# load zone carries no load, so a defect that only opens a gap (Delta >= 0: `half_sine`,
+# `rectangular`) cannot change it. The paper's Hermite pulse also *presses* the ball, by the full
+# depth at entry (Delta = -depth, Eq. 9c taken literally, notebook 03); that half reaches every
+# ball whose gap is smaller than the depth, out to cos psi = (gamma - depth)/delta_r in the static
+# equilibrium. Both are run for `turns_impacts` shaft turns after the transient.
+#
+# **A check to the bit.** With zero clearance the static zone is exactly the loaded half (±90°). A
+# defect that stays between `out_of_zone_start_deg` and the angle printed below during a short run
+# is crossed by unloaded balls only: with a gap-only pulse the response is the healthy one to the
+# bit; with the Hermite pulse it is not.
 #
 # **The narrower the zone, the deeper the modulation.** The clearance narrows the static zone
-# (±90° at zero clearance, ±66° at the paper's 20 µm); the defect then spends more of each shaft
-# turn unloaded. The modulation index m = (A(BPFI - f_s) + A(BPFI + f_s)) / A(BPFI) of the
-# envelope spectrum is read for every clearance in one batched run.
+# (±90° at zero clearance, ±66° at the paper's 20 µm). The modulation index of the envelope,
+# m = (A(BPFI - f_s) + A(BPFI + f_s)) / A(BPFI), sums both sidebands: 100 % sinusoidal amplitude
+# modulation gives m = 1, an on/off gate of shrinking duty tends to m = 2. It is read for every
+# clearance and both pulses in one batched run.
 
 # %%
-short = 7.5e-3
-zero = bm.Case(clearance=0.0)
-out_cases = [zero] + [
-    bm.Case(clearance=0.0, defects=(bm.Defect.from_mm_deg(width_mm, 110.0, location="inner", shape=s),), label=s)
-    for s in ("half_sine", "rectangular", "hermite")
-]
-out = bm.simulate(rig, out_cases, t_end=short)
+pulses = {"hermite": "Hermite (paper, pressing then opening)", "half_sine": "half-sine (gap only)"}
+impact_runs = bm.simulate(
+    rig,
+    [bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, position_deg, location="inner", shape=sh),)) for sh in pulses],
+    t_end=t_discard + turns_impacts / f.shaft,
+    outputs=("x", "y"),
+).after(t_discard)
+impacts = pd.concat([defect_impacts(impact_runs, k).assign(shape=sh) for k, sh in enumerate(pulses)], ignore_index=True)
+save_table(impacts, "x11_impacts")
+h_inner = defect.amplitude(b)
+reach = math.degrees(math.acos(max(-1.0, (b.clearance - h_inner) / eq.delta_r)))
+eq_hertz = bm.static_equilibrium(b, rig.load, stiffness=bm.bearing_stiffness(b))
 
 # %%
 # NBVAL_CHECK_OUTPUT
-swept = np.degrees(np.radians(110.0) + rig.shaft_speed * np.array([0.0, short]))
-print(f"defect swept from {swept[0]:.0f} to {swept[1]:.0f} deg in {short * 1e3:g} ms, zero clearance (zone +-90 deg):")
+for sh in pulses:
+    got = impacts[impacts["shape"] == sh]
+    hit = got[got.impact_n > 0]
+    print(
+        f"{sh:9s}: {len(got)} encounters in {turns_impacts:g} turns, {len(hit)} change a ball's load, all within "
+        f"+-{hit.ball_angle_deg.abs().max():.1f} deg of the load line; largest change {hit.impact_n.max():.3g} N"
+    )
+print(
+    f"static zone +-{math.degrees(eq.zone_half_angle):.1f} deg (K = {b.load_deflection_constant:.3g} N/m^1.5, the paper's); "
+    f"the Hermite pulse's static reach +-{reach:.1f} deg (depth {h_inner * 1e6:.2f} um, delta_r {eq.delta_r * 1e6:.2f} um); "
+    f"with the Hertz K ({bm.bearing_stiffness(b):.3g} N/m^1.5) the static zone would be +-{math.degrees(eq_hertz.zone_half_angle):.1f} deg"
+)
+
+# %%
+out_cases = [bm.Case(clearance=0.0)] + [
+    bm.Case(
+        clearance=0.0,
+        defects=(bm.Defect.from_mm_deg(width_mm, out_of_zone_start_deg, location="inner", shape=s),),
+        label=s,
+    )
+    for s in ("half_sine", "rectangular", "hermite")
+]
+out = bm.simulate(rig, out_cases, t_end=out_of_zone_t, outputs=("x", "y"))
+crossings = defect_impacts(out, 1)
+swept = out_of_zone_start_deg + math.degrees(rig.shaft_speed * out_of_zone_t)
+in_zone_swing = np.abs(steady.x[1] - steady.x[1].mean()).max()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"defect swept from {out_of_zone_start_deg:g} to {swept:.0f} deg in {out_of_zone_t * 1e3:g} ms, zero clearance (zone +-90 deg): "
+    f"{len(crossings)} crossings by balls at {', '.join(f'{v:.0f}' for v in crossings.ball_angle_deg)} deg"
+)
 for k, c in enumerate(out_cases[1:], start=1):
     diff = np.abs(out.x[k] - out.x[0]).max()
-    print(f"  {c.label:12s} max |x - x_healthy| = {diff:.3g} m ({'identical to the bit' if diff == 0 else 'differs'})")
+    note = (
+        "identical to the bit"
+        if diff == 0
+        else f"differs: {diff / in_zone_swing:.2g} of the swing an in-zone defect makes"
+    )
+    print(f"  {c.label:12s} max |x - x_healthy| = {diff:.3g} m ({note})")
 
 # %%
 lz = bm.sweep(
     rig,
-    t_end=5.0,
+    t_end=t_discard + lz_t_kept,
     t_discard=t_discard,
     defect=defect,
+    shape=list(pulses),
     clearance=np.array(clearances_um) * 1e-6,
     simulate_kwargs=dict(outputs=("ax",)),
 )
@@ -255,46 +332,75 @@ carrier = env_lz.amplitude_at(f.bpfi, tolerance=tol)[0]
 m_index = (
     env_lz.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env_lz.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]
 ) / carrier
-zone = [math.degrees(bm.static_equilibrium(b, rig.load, clearance=c * 1e-6).zone_half_angle) for c in clearances_um]
+zone = {c: math.degrees(bm.static_equilibrium(b, rig.load, clearance=c * 1e-6).zone_half_angle) for c in clearances_um}
 lz_table = pd.DataFrame(
     {
-        "clearance_m": np.array(clearances_um) * 1e-6,
-        "zone_half_angle_deg": zone,
+        "shape": lz["shape"].values,
+        "clearance_m": lz["clearance"].values,
+        "zone_half_angle_deg": [zone[round(c * 1e6, 9)] for c in lz["clearance"].values],
         "env_bpfi_line_m_s2": carrier,
         "modulation_index": m_index,
     }
 )
 save_table(lz_table, "x11_load_zone")
 
-fig, ax = plt.subplots(figsize=(6.5, 3.6))
-ax.plot(clearances_um, m_index, "o-", color=COLORS["defect"], label="modulation index $m$ (envelope)")
-ax.set_xlabel("radial clearance γ [µm]")
-ax.set_ylabel("$m$ = (A(BPFI−f$_s$) + A(BPFI+f$_s$)) / A(BPFI) [–]")
-ax2 = ax.twinx()
-ax2.plot(clearances_um, zone, "s--", color=COLORS["shaft"], label="static load zone half-angle")
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 4.6))
+for (sh, name), color, marker in zip(pulses.items(), (COLORS["defect"], "C0"), ("o", "s")):
+    got = impacts[(impacts["shape"] == sh) & (impacts.impact_n > 0)]
+    axes[0].semilogy(got.ball_angle_deg, got.impact_n, marker, ms=3, color=color, alpha=0.7, label=name)
+    t = lz_table[lz_table["shape"] == sh]
+    axes[1].plot(t.clearance_m * 1e6, t.modulation_index, marker + "-", color=color, label=f"$m$, {name}")
+for sign in (-1, 1):
+    axes[0].axvline(sign * math.degrees(eq.zone_half_angle), color=COLORS["shaft"], ls="--", lw=1)
+    axes[0].axvline(sign * reach, color=COLORS["defect"], ls=":", lw=1)
+label_line(axes[0], math.degrees(eq.zone_half_angle), 0.98, "static zone", COLORS["shaft"])
+label_line(axes[0], reach, 0.9, "Hermite reach", COLORS["defect"])
+axes[0].set_xlim(-180, 180)
+axes[0].set_xticks(range(-180, 181, 60))
+axes[0].set_xlabel("angle of the ball at the encounter, from the load line [deg]")
+axes[0].set_ylabel("change of that ball's load |dQ| [N]")
+axes[0].set_title(f"where the defect acts ({turns_impacts:g} shaft turns, {b.clearance * 1e6:g} µm)", fontsize=9)
+axes[0].set_ylim(0.1, 3 * impacts.impact_n.max())
+axes[0].legend(loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=2)
+axes[1].set_xlabel("radial clearance γ [µm]")
+axes[1].set_ylabel("modulation index $m$ [–]")
+axes[1].set_ylim(0, 2.1)
+axes[1].axhline(2.0, color="0.6", lw=0.8, ls=":")
+ax2 = axes[1].twinx()
+ax2.plot(clearances_um, list(zone.values()), "^--", color=COLORS["shaft"], label="static zone half-angle ψ$_l$")
 ax2.set_ylabel("load zone half-angle ψ$_l$ [deg]", color=COLORS["shaft"])
 ax2.spines["right"].set_visible(True)
 ax2.grid(False)
-fig.legend(loc="lower center", ncol=2, bbox_to_anchor=(0.5, -0.02))
-ax.set_title(f"Shaft-rate modulation of an inner-race defect against clearance, {rig.load:g} N", fontsize=9)
-fig.subplots_adjust(bottom=0.27, right=0.86)
+h1, l1 = axes[1].get_legend_handles_labels()
+h2, l2 = ax2.get_legend_handles_labels()
+axes[1].legend(h1 + h2, l1 + l2, loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=2)
+axes[1].set_title("shaft-rate modulation against clearance", fontsize=9)
+fig.subplots_adjust(wspace=0.45, bottom=0.3, right=0.9)
 save_figure(fig, "x11_load_zone")
 plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
-for r in lz_table.itertuples():
+for sh in pulses:
+    t = lz_table[lz_table["shape"] == sh]
     print(
-        f"clearance {r.clearance_m * 1e6:4.0f} um: zone +-{r.zone_half_angle_deg:4.1f} deg, m = {r.modulation_index:.2f}"
+        f"{sh:9s}: m = "
+        + ", ".join(f"{m:.2f}" for m in t.modulation_index)
+        + f" at {', '.join(f'{c * 1e6:g}' for c in t.clearance_m)} um (zones "
+        + ", ".join(f"{z:.0f}" for z in t.zone_half_angle_deg)
+        + f" deg); rises at every step: {bool(np.all(np.diff(t.modulation_index) > 0))}; "
+        f"last/first {t.modulation_index.iloc[-1] / t.modulation_index.iloc[0]:.2f}"
     )
-print(f"m rises with clearance at every step: {bool(np.all(np.diff(m_index) > 0))}")
 
 # %% [markdown]
 # ## 5. Position and size, batched
 #
 # The position is where the defect stands at t = 0; the ring carries it through every angle, so
 # after the transient the position changes the phase of the response, not its level (a check).
-# The size study runs the widths of 07 on the inner ring (depth: the inner race's geometric drop).
+# The size study runs the widths of 07 on the inner ring (depth: the inner race's geometric drop,
+# which grows as L²): the RMS grows steadily; the line at BPFI in the acceleration grows and then
+# falls again at the largest widths (printed below), where the response turns irregular and its
+# energy leaves the BPFI line, as for the outer race in 07.
 
 # %%
 pos_ds = bm.sweep(
@@ -363,6 +469,11 @@ print(
     + ", ".join(f"{w * 1e3:g} mm {v:.3g}" for w, v in zip(size_table.width_m, size_table.ax_rms_m_s2))
     + f" m/s^2 (healthy {float(healthy_m['ax_rms_m_s2']):.3g})"
 )
+top = size_table.loc[size_table.ax_bpfi_line_m_s2.idxmax()]
+print(
+    f"line at BPFI in a_x largest at {top.width_m * 1e3:g} mm ({top.ax_bpfi_line_m_s2:.3g} m/s^2); at "
+    f"{size_table.width_m.iloc[-1] * 1e3:g} mm {size_table.ax_bpfi_line_m_s2.iloc[-1]:.3g} m/s^2"
+)
 
 # %% [markdown]
 # ## 6. Against measurement: CWRU's inner-race records
@@ -372,17 +483,24 @@ print(
 # (a window that cannot reach the sidebands), its ratio to the median envelope level, and the
 # first sidebands, looked for within ±0.2 f_s of the found line ± f_s. A record is called
 # diagnosable here if its line stands at least `clear_line_ratio` times above the median inside its
-# window (the rough rule of notebook 09). The model runs at every record's speed with a defect of
+# window (the rough rule of notebook 09: a fixed band and a threshold, much weaker than Smith &
+# Randall's methods, whose grades are printed beside it). The model runs at every record's speed with a defect of
 # the record's EDM diameter on the inner raceway (depth: its geometric drop), at the paper's 424 N:
 # CWRU's radial load is not published (its "hp" are motor torque, Smith & Randall 2015, §4), so
-# only the kinematics and the sideband ratio are set side by side, not amplitudes.
+# only the kinematics and the sideband ratio are set side by side, not amplitudes. The model's run
+# is as long as a record, so both spectra have 0.1 Hz bins. One more limit of the comparison: the
+# geometric drop takes the defect as a groove across the whole contact, while CWRU's faults are
+# round EDM pits of the diameters above; a ball whose contact is wider than the pit drops less.
 #
 # Records 3001-3004 (0.028 in) were made on **NTN** bearings whose geometry CWRU does not publish;
 # the 6205's kinematics are assumed for them, and their files store no speed (the nominal one is
 # used). A mismatch there says nothing about the model.
 
 # %%
-table, model, recs = compare_with_records(rig, records, "inner", band_hz, clear_line_ratio, t_end, t_discard)
+table, model, recs = compare_with_records(
+    rig, records, "inner", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
+)
+record_bin = 1.0 / min(r.duration for r in recs.values())  # the coarsest record's bin [Hz]
 columns = [
     "record",
     "fault_size_m",
@@ -423,14 +541,15 @@ skf = table[table.geometry_published]
 print(
     f"SKF records: |BPFI error| {skf.error_pct.abs().min():.2f} to {skf.error_pct.abs().max():.2f} % "
     f"(all within 1 %: {bool((skf.error_pct.abs() < 1).all())}); clear lines {int(skf.diagnosable.sum())} of {len(skf)}; "
-    f"sideband spacing within one bin (0.1 Hz) of f_s: {int((abs(skf.sideband_spacing_measured_hz - skf.shaft_hz) <= 0.1).sum())} of {len(skf)}"
+    f"sideband spacing within one bin ({record_bin:.3f} Hz) of f_s: "
+    f"{int((abs(skf.sideband_spacing_measured_hz - skf.shaft_hz) <= record_bin).sum())} of {len(skf)}"
 )
 assert (skf.error_pct.abs() < 1).all(), "the model's BPFI must lie within 1 % of every SKF inner-race record's line"
 
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
 pairs = envelope_rows(table, model, recs, zero_hp)
-fig, axes = envelope_pairs(
+fig, axes, spectra = envelope_pairs(
     pairs,
     band_hz,
     (
@@ -440,25 +559,38 @@ fig, axes = envelope_pairs(
 )
 fig.suptitle("Inner-race faults: envelope spectra, BPFI ± k·$f_s$ marked", fontsize=10)
 save_figure(fig, "x11_cwru_envelopes")
+save_table(marked_lines(spectra, pairs, (1, 2, 3), "BPFI", "fs"), "x11_cwru_envelopes")
 plt.show()
 
 # %% [markdown]
 # ## Summary
 #
-# * The defect on the inner ring needs no term of its own for the modulation: the envelope of the
-#   model's response has its line at BPFI (within a bin of Eqs. 1-3), sidebands at BPFI ± f_s and a
-#   line at f_s, all from the defect moving in and out of the load zone (sections 3-4). A pure gap
-#   outside the zone leaves the rotor as the healthy one to the bit; the Hermite pulse's pressing
-#   half does not, and the numbers of section 4 say by how much.
-# * The modulation deepens as the clearance narrows the load zone (section 4): the trend a rig
-#   with a looser fit should show.
+# * The defect on the inner ring needs no modulation term: the envelope of the model's response has
+#   its line at BPFI (within a bin of Eqs. 1-3), sidebands at BPFI ± f_s and a line at f_s, all from
+#   the defect moving in and out of the load zone (sections 3-4).
+# * Where the defect acts is set by the pulse. A gap-only pulse changes balls' loads only in the
+#   dynamic load zone, a few degrees wider than the static one, and a pure gap outside the zone
+#   leaves the rotor as the healthy one to the bit. The paper's Hermite pulse presses the ball by
+#   the full depth at entry and so reaches balls well outside the zone, out to about its static
+#   reach (section 4 prints both angles). The numbers of this notebook use the Hermite pulse, the
+#   paper's stated intention for the inner race (its Conclusion 5); the gap-only pulse is the
+#   alternative a user can pick (`shape="half_sine"`).
+# * The modulation index rises with the clearance for both pulses, but very differently: strongly
+#   for the Hermite pulse, whose pressing half acts round most of the bearing at small clearance,
+#   and only slightly (and not at every step) for the gap-only pulse, which is near the on/off
+#   limit of m = 2 at every clearance (section 4). The issue's "modulation deepens as the zone
+#   narrows" holds, but its size here is mostly the pulse's doing.
 # * On CWRU's SKF inner-race records the measured line lies within the percentages printed in
 #   section 6 of the model's BPFI, and the sideband spacing equals the shaft speed within a bin. The
 #   ratio of the sidebands to the line differs between model and records: the model's load zone is
 #   set by an assumed 424 N, CWRU's by a load that is not published (and, for 169-172, by the
 #   looseness Smith & Randall describe), so it is reported, not fitted.
-# * The NTN records 3001-3004 show no clear line near the 6205's BPFI, as Smith & Randall found
+# * The NTN records 3001-3004 show no clear line near the 6205's BPFI, and Smith & Randall found
 #   them undiagnosable; with their geometry unknown nothing more can be said about the model there.
+# * Checked in `tests/test_inner_and_ball.py` rather than here: the lines of a second bearing (the
+#   6203, at its own multiples), a defect of zero depth equal to the healthy bearing to the bit at
+#   every location, and defects of all three locations in one case and in mixed batches
+#   (`tests/test_locations.py`; notebook 12 runs such a case).
 #
 # ## References
 # * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).

@@ -14,8 +14,12 @@
 # acts on the ball's total deflection. While the defect faces a race, it opens a gap Delta in the
 # ball's deflection of Eq. (5b), with the pulse shape of the race defects (the paper's Hermite
 # pulse by default). The gap's depth is the geometric drop of that race into the defect
-# (`bm.geometric_depth`): against the outer race taken as flat (as for an outer-race defect in the
-# reproduction), against the convex inner race the two sags add. **Left out:** the ball's spin axis
+# (`bm.geometric_depth`): against the convex inner race the two sags add; against the outer race
+# the race is taken as flat. The drop of a gap of chord L between a ball and the outer race is the
+# same whether the gap is on the ball or on the race (the two sags enter symmetrically), so a ball
+# defect meets the outer race with the same depth as an outer-race defect of its width; the
+# reproduction takes the outer race as flat (notebook 03), and so does this. With its curvature
+# both would drop 17 % less (notebook 11, section 1). **Left out:** the ball's spin axis
 # is fixed (on a real ball it wanders, and the defect may leave the contact track for a while:
 # one reason Smith & Randall 2015 found many ball records undiagnosable); no slip of the ball or
 # the cage; no mass or inertia of the ball itself (it is where the cage puts it); no cage contact.
@@ -33,6 +37,8 @@ t_discard = 1.0  # start-up transient dropped [s]
 band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebooks 09, 11)
 positions_deg = list(range(0, 360, 30))  # position on the ball [deg]
 widths_mm = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]  # size study [mm]
+record_t_kept = 10.0  # model time kept beside each record [s]: 0.1 Hz bins, as the 10 s records
+turns_impacts = 3  # cage turns followed encounter by encounter
 clear_line_ratio = 20.0  # a line "clear" if it stands this many times above the median envelope level (as in 09, 11)
 records = [f"cwru_{n}" for n in (118, 119, 120, 121, 185, 186, 187, 188, 222, 223, 224, 225, 3005, 3006, 3007, 3008)]
 
@@ -44,7 +50,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.comparison import compare_with_records, envelope_rows
+from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
@@ -54,6 +60,7 @@ from bearingmodel.figures import (
     save_table,
     use_style,
 )
+from bearingmodel.impacts import defect_impacts
 from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
@@ -113,10 +120,26 @@ axes[1].legend(loc="upper right", ncol=2)
 axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
 fig.subplots_adjust(top=0.88)
 save_figure(fig, "x12_defect_pulse")
+save_table(
+    pd.DataFrame(
+        {
+            "t_s": t[show],
+            "ball_in_zone": in_zone,
+            "delta_m": delta,
+            "ax_healthy_m_s2": steady.ax[0][show],
+            "ax_defect_m_s2": steady.ax[1][show],
+        }
+    ),
+    "x12_defect_pulse",
+)
 plt.show()
 
 # %% [markdown]
 # ## 2. Spectrum and envelope spectrum: 2 x BSF and its sidebands at the cage frequency
+#
+# As in notebook 11, the healthy lines (grey) are the varying compliance at multiples of BPFO and
+# the hump is the rotor's own mode, which every impact excites; it rings on after the defect's ball
+# has left the load zone (section 1, bottom).
 
 # %%
 spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
@@ -129,14 +152,15 @@ axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, 
 axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label="ball defect")
 axes[0].set_xlim(0, 1200)
 axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < 1200].max())
-mark_harmonics(axes[0], f.two_bsf, n=6, label="2BSF", fmax=1200)
+mark_harmonics(axes[0], f.bsf, label="BSF", fmax=1200, orders=(2, 4, 6, 8, 10, 12))
+mark_sidebands(axes[0], f.two_bsf, f.ftf, n=2, label="FTF")
 axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
 axes[0].set_xlabel("frequency [Hz]")
 axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
 axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
 axes[1].set_xlim(0, 600)
 axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 600)].max())
-mark_harmonics(axes[1], f.two_bsf, n=3, label="2BSF", fmax=600)
+mark_harmonics(axes[1], f.bsf, label="BSF", fmax=600, orders=(2, 4, 6))
 mark_sidebands(axes[1], f.two_bsf, f.ftf, n=2, label="FTF")
 mark_harmonics(axes[1], f.ftf, n=1, label="FTF", color=COLORS["shaft"], fmax=40)
 axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
@@ -176,7 +200,9 @@ save_table(
 #
 # The position on the ball and the ball's index only set the phases of the spin and of the cage
 # at t = 0; after the transient the level should not depend on them (a check). The size study runs
-# the widths of 07 on the ball.
+# the widths of 07 on the ball: the RMS grows with the depth (as L²); the line at 2 x BSF grows and
+# then falls at the largest widths, where the response turns irregular (printed below), and the
+# pressing half of the Hermite pulse, as deep as the defect, makes the RMS jump at the largest one.
 
 # %%
 pos_ds, ball_ds = (
@@ -238,18 +264,116 @@ print(
     + f" m/s^2 (healthy {float(healthy_m['ax_rms_m_s2']):.3g})"
 )
 
+# %%
+# NBVAL_CHECK_OUTPUT
+top = size_table.loc[size_table.ax_2bsf_line_m_s2.idxmax()]
+print(
+    f"line at 2xBSF in a_x largest at {top.width_m * 1e3:g} mm ({top.ax_2bsf_line_m_s2:.3g} m/s^2); at "
+    f"{size_table.width_m.iloc[-1] * 1e3:g} mm {size_table.ax_2bsf_line_m_s2.iloc[-1]:.3g} m/s^2, depth against the inner race "
+    f"{size_table.depth_inner_m.iloc[-1] * 1e6:.0f} um"
+)
+
 # %% [markdown]
-# ## 4. Against measurement: CWRU's ball records
+# ## 4. Where the defect acts, and all three locations at once
+#
+# As for the inner race (notebook 11, section 4): the change each encounter makes to the load of
+# the defect's ball, over `turns_impacts` cage turns, for the Hermite pulse and a gap-only one. Then
+# one case that carries an outer-race, an inner-race and a ball defect together, run in one batch
+# with each alone: the envelope of the combined case shows all three lines.
+
+# %%
+pulses = {"hermite": "Hermite (paper)", "half_sine": "half-sine (gap only)"}
+impact_runs = bm.simulate(
+    rig,
+    [
+        bm.Case(defects=(bm.Defect.from_mm_deg(width_mm, position_deg, location="ball", ball=ball, shape=sh),))
+        for sh in pulses
+    ],
+    t_end=t_discard + turns_impacts / f.ftf,
+    outputs=("x", "y"),
+).after(t_discard)
+impacts = pd.concat([defect_impacts(impact_runs, k).assign(shape=sh) for k, sh in enumerate(pulses)], ignore_index=True)
+save_table(impacts, "x12_impacts")
+trio = {loc: bm.Defect.from_mm_deg(width_mm, 0.0, location=loc) for loc in ("outer", "inner", "ball")}
+mixed = bm.simulate(
+    rig,
+    [bm.Case(defects=(d,), label=loc) for loc, d in trio.items()]
+    + [bm.Case(defects=tuple(trio.values()), label="all three")],
+    t_end=t_end,
+    outputs=("ax",),
+).after(t_discard)
+mixed_rows = []
+for k, c in enumerate(mixed.cases):
+    for loc, d in trio.items():
+        fl = d.site.characteristic_frequency(f)
+        got = bm.line_and_sidebands(mixed.ax[k], mixed.sample_rate, fl, f.ftf, band_hz, clear_line_ratio)
+        mixed_rows.append(
+            {
+                "case": c.label,
+                "line": loc,
+                "expected_hz": fl,
+                "found_hz": got["line_hz"],
+                "line_to_median": got["line_to_median"],
+                "clear": got["clear"],
+            }
+        )
+mixed_table = pd.DataFrame(mixed_rows)
+save_table(mixed_table, "x12_all_locations")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for sh in pulses:
+    got = impacts[impacts["shape"] == sh]
+    hit = got[got.impact_n > 0]
+    print(
+        f"{sh:9s}: {len(got)} encounters in {turns_impacts:g} cage turns, {len(hit)} change the ball's load, all within "
+        f"+-{hit.ball_angle_deg.abs().max():.1f} deg of the load line (static zone +-{math.degrees(eq.zone_half_angle):.1f} deg)"
+    )
+for r in mixed_table.itertuples():
+    if r.case == "all three" or r.case == r.line:
+        print(
+            f"{r.case:9s} {r.line:5s} line: expected {r.expected_hz:7.2f} Hz, found {r.found_hz:7.2f} Hz, "
+            f"{r.line_to_median:6.0f}x the median ({'clear' if r.clear else 'not clear'})"
+        )
+
+# %% [markdown]
+# ## 5. Against measurement: CWRU's ball records
 #
 # The same reading as for the inner race (notebook 11): the model's 2 x BSF at each record's speed,
 # the largest line of the record's envelope spectrum within ±FTF/2 of it, its ratio to the median
 # level, and the sidebands at ±FTF; the model at the record's speed with a defect of the record's
-# EDM diameter on ball 0, at the paper's 424 N (CWRU's radial load is not published). Records
-# 3005-3008 (0.028 in) were made on NTN bearings of unpublished geometry: the 6205's kinematics
-# are assumed for them.
+# EDM diameter on ball 0, at the paper's 424 N (CWRU's radial load is not published), run as long
+# as a record (0.1 Hz bins). `diagnosable` is this notebook's rough rule (a fixed band, a line 20
+# times the median inside a window of ±FTF/2), much weaker than Smith & Randall's methods; their
+# grades (as transcribed) stand beside it, and `what_it_shows` says which of the two found what.
+# Where the rule finds no clear line, the largest bin of the window is floor, and its frequency
+# (and "error") means nothing. Records 3005-3008 (0.028 in) were made on NTN bearings of
+# unpublished geometry: the 6205's kinematics are assumed for them; a line at the 6205's 2 x BSF
+# there says only that the NTN bearing has about the 6205's ratio of ball to pitch diameter, which
+# is all 2 x BSF / f_s depends on. As in notebook 11, the geometric drop takes the EDM pit as a
+# groove across the whole contact.
 
 # %%
-table, model, recs = compare_with_records(rig, records, "ball", band_hz, clear_line_ratio, t_end, t_discard)
+table, model, recs = compare_with_records(
+    rig, records, "ball", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
+)
+
+
+def why(r):
+    """What the record shows, read from this notebook's rule and Smith & Randall's grade."""
+    sr = str(r.smith_randall_2015)
+    if r.diagnosable:
+        return "clear line here" + (
+            "; Smith & Randall also find it" if sr.startswith("Y") else f"; Smith & Randall: {sr}"
+        )
+    if sr.startswith("Y"):
+        return "no clear line with this fixed-band rule; Smith & Randall's methods find it (graded Y)"
+    if sr.startswith("P"):
+        return "no clear line; Smith & Randall: partly diagnosable"
+    return "no clear line; Smith & Randall: not diagnosable by any of their methods"
+
+
+table["what_it_shows"] = [why(r) for r in table.itertuples()]
 columns = [
     "record",
     "fault_size_m",
@@ -271,6 +395,7 @@ columns = [
     "sideband_spacing_model_hz",
     "sideband_ratio_measured",
     "sideband_ratio_model",
+    "what_it_shows",
 ]
 table = table[columns]
 save_table(table, "x12_ball_records")
@@ -281,10 +406,16 @@ for r in table.itertuples():
     print(
         f"{r.record:9s} {r.fault_size_m * 1e3:4.2f} mm {r.motor_load_hp:.0f} hp  2xBSF model {r.model_hz:6.2f} Hz, "
         f"measured {r.measured_hz:6.2f} Hz ({r.error_pct:+5.2f} %), line/median {r.line_to_median:5.1f} "
-        f"({'clear' if r.diagnosable else 'no clear line'}; S&R {r.smith_randall_2015}); model line {r.model_line_hz:6.2f} Hz, "
-        f"line/median {r.model_line_to_median:5.0f}"
+        f"({'clear' if r.diagnosable else 'no clear line'}; S&R {r.smith_randall_2015}); FTF sidebands "
+        f"{r.sideband_spacing_measured_hz:5.2f} Hz apart (FTF {r.sideband_hz:5.2f}); model line {r.model_line_hz:6.2f} Hz, "
+        f"line/median {r.model_line_to_median:5.0f}: {r.what_it_shows}"
     )
 clear = table[table.diagnosable]
+skf = table[table.geometry_published]
+print(
+    f"SKF ball records with a clear line: {int(skf.diagnosable.sum())} of {len(skf)}; "
+    f"graded Y by Smith & Randall: {', '.join(skf.record[skf.smith_randall_2015.str.startswith('Y')])}"
+)
 print(
     f"clear 2xBSF lines: {len(clear)} of {len(table)} records ({', '.join(clear.record) or 'none'}); "
     f"their |error| {clear.error_pct.abs().min():.2f} to {clear.error_pct.abs().max():.2f} %; "
@@ -297,19 +428,22 @@ print(
 
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
-pairs = envelope_rows(table, model, recs, zero_hp)
-fig, axes = envelope_pairs(
+pairs = envelope_rows(table, model, recs, zero_hp, line_divisor=2.0)
+fig, axes, spectra = envelope_pairs(
     pairs,
     band_hz,
     (
         f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
         f"model at the record's speed and fault size ({rig.load:g} N assumed)",
     ),
-    line_label="2BSF",
+    fmax=320.0,
+    line_label="BSF",
     spacing_label="FTF",
+    orders=(2, 4),
 )
 fig.suptitle("Ball faults: envelope spectra, 2×BSF ± k·FTF marked", fontsize=10)
 save_figure(fig, "x12_cwru_envelopes")
+save_table(marked_lines(spectra, pairs, (2, 4), "BSF", "FTF"), "x12_cwru_envelopes")
 plt.show()
 
 # %% [markdown]
@@ -318,16 +452,21 @@ plt.show()
 # * A defect on one ball gives what the kinematics say it should: its envelope line at 2 x BSF
 #   within a bin, sidebands at ± FTF and a line at FTF, because its ball carries it in and out of
 #   the load zone once per cage turn (sections 1-2). The position on the ball and the choice of
-#   ball change only phases (section 3, spreads printed).
-# * On CWRU's ball records the line is rarely clear: the counts and the records are printed in
-#   section 4, beside Smith & Randall's grades (as transcribed: `data/smith_randall_2015_de_grades.csv`).
-#   Where a clear line is found it lies close to the model's 2 x BSF; elsewhere the largest line in
-#   the window is off by several per cent, i.e. no line. The model, with a fixed spin axis and a
-#   load zone set by an assumed 424 N, always shows a clear line: what it leaves out (the ball's
-#   wandering axis, slip, the unknown load) is what makes real ball faults hard to see.
-# * 3005-3008 (NTN, 0.028 in) show lines near the 6205's 2 x BSF although their geometry is not
-#   published: agreement there says that the NTN bearing's geometry is close to the 6205's, not
-#   more.
+#   ball change only phases (section 3, spreads printed). As on the inner race, a gap-only pulse
+#   acts only near the load zone, the Hermite pulse well beyond it (section 4, angles printed).
+# * Defects of all three locations in one case give all three lines in one envelope spectrum
+#   (section 4).
+# * On CWRU's ball records this notebook's rough rule finds a clear line in none of the SKF records,
+#   not even in those Smith & Randall grade diagnosable with their more advanced methods (section
+#   5 prints which). The only clear lines are in three of the NTN records, whose geometry is not
+#   published; there a line at the 6205's 2 x BSF says only that the two bearings have about the
+#   same ratio of ball to pitch diameter, and their sidebands are not spaced at the FTF (printed).
+#   Where the rule finds no clear line, the frequency of the largest bin in its window is floor and
+#   means nothing.
+# * The model, with its fixed spin axis, no slip and a load zone set by an assumed 424 N, shows a
+#   clear line for every record. What it leaves out may be what hides real ball faults (a ball's
+#   spin axis wanders, so the defect leaves the contact track for a while; the ball and cage slip):
+#   a hypothesis this model cannot test, since it has none of them.
 #
 # ## References
 # * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).

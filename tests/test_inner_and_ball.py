@@ -130,16 +130,54 @@ def test_an_inner_defect_outside_the_load_zone_leaves_the_rotor_as_the_healthy_o
 def test_the_shaft_rate_modulation_deepens_as_the_clearance_narrows_the_load_zone(rig):
     """Modulation index m = (A(BPFI - f_s) + A(BPFI + f_s)) / A(BPFI) of the envelope: the larger the
     clearance, the narrower the load zone (the static zone shrinks from +-90 deg at zero clearance),
-    the larger the part of each shaft turn the defect spends unloaded. Seen: 0.99, 1.63, 1.72 at 0,
-    10 and 40 um; required: strictly rising, by more than 10 % from 0 to 10 um."""
+    the larger the part of each shaft turn the defect spends unloaded. With the paper's Hermite pulse
+    (seen: 0.99, 1.63, 1.72 at 0, 10 and 40 um) strictly rising, by more than 10 % from 0 to 10 um:
+    its pressing half acts round most of the bearing at zero clearance. With a gap-only pulse the
+    defect is already an on/off gate (m near its limit 2: 1.74 and 1.88 seen at 0 and 80 um): rising
+    by more than 5 % from 0 to 80 um, and below 2.05 (the gate's limit plus the reading's spread)."""
     f = bm.defect_frequencies(rig.bearing, rig.shaft_speed)
-    cases = [Case(clearance=c, defects=(Defect.from_mm_deg(1.0, 0.0, location="inner"),)) for c in (0.0, 10e-6, 40e-6)]
+    clearances = (0.0, 10e-6, 40e-6, 0.0, 80e-6)
+    shapes = ("hermite",) * 3 + ("half_sine",) * 2
+    cases = [
+        Case(clearance=c, defects=(Defect.from_mm_deg(1.0, 0.0, location="inner", shape=sh),))
+        for c, sh in zip(clearances, shapes)
+    ]
     res = simulate(rig, cases, t_end=5.0, outputs=("ax",)).after(1.0)
     env = bm.envelope_spectrum(res.ax, res.sample_rate, band=BAND)
     tol = env.resolution
     carrier = env.amplitude_at(f.bpfi, tolerance=tol)[0]
-    m = (
-        env.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]
-    ) / carrier
-    assert np.all(np.diff(m) > 0), m
+    lower = env.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0]
+    m = (lower + env.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]) / carrier
+    assert np.all(np.diff(m[:3]) > 0), m
     assert m[1] > 1.1 * m[0], m
+    assert m[4] > 1.05 * m[3] and np.all(m[3:] < 2.05), m
+
+
+@pytest.mark.parametrize("location", ["inner", "ball"])
+def test_a_gap_only_defect_acts_inside_the_load_zone_the_hermite_pulse_beyond_it(rig, location):
+    """Over 40 shaft turns (inner) or 3 cage turns (ball), every encounter of a ball with the defect:
+    the count is the kinematic one (BPFI or 2 x BSF times the time, +- 1); with a gap-only pulse a
+    ball's load changes only within the dynamic zone (the static +-66 deg plus what the rotor's motion
+    adds: 68 deg seen for the inner race, 81 deg for the ball, whose ball rides the whole swing);
+    with the Hermite pulse, which presses by the depth, out to its static reach
+    arccos((gamma - depth)/delta_r) = 113.6 deg, plus the same few degrees (117 deg seen)."""
+    from bearingmodel.impacts import defect_impacts
+
+    b = rig.bearing
+    f = bm.defect_frequencies(b, rig.shaft_speed)
+    eq = bm.static_equilibrium(b, rig.load)
+    zone = math.degrees(eq.zone_half_angle)
+    T = 40 / f.shaft if location == "inner" else 3 / f.ftf
+    cases = [
+        Case(defects=(Defect.from_mm_deg(1.0, 0.0, location=location, shape=sh),)) for sh in ("half_sine", "hermite")
+    ]
+    res = simulate(rig, cases, t_end=1.0 + T, outputs=("x", "y")).after(1.0)
+    gap, hermite = defect_impacts(res, 0), defect_impacts(res, 1)
+    rate = f.bpfi if location == "inner" else f.two_bsf
+    assert abs(len(gap) - rate * T) <= 1.5 and len(hermite) == len(gap)
+    reach = math.degrees(math.acos((b.clearance - Defect.from_mm_deg(1.0, location="inner").amplitude(b)) / eq.delta_r))
+    gap_hit = gap[gap.impact_n > 0].ball_angle_deg.abs()
+    hermite_hit = hermite[hermite.impact_n > 0].ball_angle_deg.abs()
+    assert gap_hit.max() < zone + 20.0 and len(gap_hit) > 0
+    assert reach < hermite_hit.max() < reach + 10.0
+    assert not gap.pressed.any() and hermite.pressed.all()

@@ -40,7 +40,7 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
     geometry_published, shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
     diagnosable (a clear line, ``clear_ratio`` times the median), smith_randall_2015, the model's
     own line (model_line_hz, model_line_to_median) and the sidebands: their kinematic spacing
-    sideband_hz (f_s or FTF), measured and modelled (sideband_lower_hz,
+    sideband_hz (f_s or FTF), measured (empty where the record shows no clear line) and modelled (sideband_lower_hz,
     sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}).
     The model case of each record carries one defect of the record's fault diameter at position 0
     (depth: the location's geometric drop) and runs at the record's speed for ``t_end`` [s], of
@@ -68,12 +68,16 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         spacing = getattr(fr, spacing_attr)
         meas = line_and_sidebands(rec.signal, rec.fs, expected, spacing, band, clear_ratio)
         sim = line_and_sidebands(model.ax[k], model.sample_rate, expected, spacing, band, clear_ratio)
+        if not meas["clear"]:  # no line, no sidebands to speak of: left empty
+            meas.update(lower_hz=math.nan, upper_hz=math.nan, spacing_hz=math.nan, sideband_ratio=math.nan)
         rows.append(
             {
                 "record": n,
                 "fault_size_m": float(entry["fault_diameter_in"]) * INCH,
                 "motor_load_hp": float(entry["load"]),
-                "bearing": entry["bearing"],
+                "bearing": entry["bearing"]
+                if not entry.get("note")
+                else f"{entry['note'].split(' bearing')[0]} ({entry['bearing']} geometry assumed)",
                 "geometry_published": not entry.get("note"),  # False: NTN bearings, the 6205's geometry assumed
                 "shaft_hz": rec.shaft_hz,
                 "fault_line": line_name,
@@ -97,19 +101,52 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
     return pd.DataFrame(rows), model, records
 
 
-def envelope_rows(table, model, records, which):
-    """The rows of :func:`~bearingmodel.figures.envelope_pairs` for the records ``which`` of a comparison."""
+def envelope_rows(table, model, records, which, line_divisor=1.0):
+    """The rows of :func:`~bearingmodel.figures.envelope_pairs` for the records ``which`` of a
+    comparison; ``line`` is the fault line divided by ``line_divisor`` (2 for a ball: BSF, marked at
+    its multiples 2, 4, 6)."""
     names = list(table.record)
     rows = []
     for n in which:
         r = table.iloc[names.index(n)]
         rows.append(
             {
+                "record": n,
                 "measured": (records[n].signal, records[n].fs),
                 "model": (model.ax[names.index(n)], model.sample_rate),
-                "line": float(r.model_hz),
+                "line": float(r.model_hz) / line_divisor,
                 "spacing": float(r.sideband_hz),
                 "label": f"{n.split('_')[1]}.mat\n{r.fault_size_m * 1e3:.2f} mm",
             }
         )
     return rows
+
+
+def marked_lines(spectra, rows, orders, line_label, spacing_label):
+    """The numbers behind :func:`~bearingmodel.figures.envelope_pairs`: for every panel, the
+    amplitude read (largest bin within two bins) at each marked frequency: the fault line's
+    ``orders``, its first marked line +- 1, 2 spacings, and the spacing itself."""
+    out = []
+    for row in rows:
+        center = orders[0] * row["line"]
+        marks = [(f"{k}x{line_label}", k * row["line"]) for k in orders]
+        marks += [
+            (f"{orders[0]}x{line_label}{'+' if j > 0 else '-'}{abs(j)}x{spacing_label}", center + j * row["spacing"])
+            for j in (-2, -1, 1, 2)
+        ]
+        marks += [(f"1x{spacing_label}", row["spacing"])]
+        for who in ("measured", "model"):
+            spec = spectra[row["label"], who]
+            for name, freq in marks:
+                amp, found = spec.amplitude_at(freq, tolerance=2.0 * spec.resolution)
+                out.append(
+                    {
+                        "record": row["record"],
+                        "source": who,
+                        "mark": name,
+                        "mark_hz": freq,
+                        "found_hz": float(found),
+                        "envelope_m_s2": float(amp),
+                    }
+                )
+    return pd.DataFrame(out)

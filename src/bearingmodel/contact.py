@@ -115,6 +115,12 @@ def ball_load(K, d):
     return 0.0
 
 
+@numba.vectorize(["float64(float64, float64)"], cache=True)
+def ball_load_array(K, d):
+    """:func:`ball_load` element by element over numpy arrays (the same compiled law)."""
+    return ball_load(K, d)
+
+
 @numba.njit(cache=True, inline="always")
 def ball_forces(x, y, c, s, K, gaps, row):
     """Eqs. (5b), (6b)-(6d): the resultant of the ball loads on the inner ring.

@@ -53,20 +53,27 @@ def study_colors(n: int):
 
 
 def mark_harmonics(
-    ax, fundamental: float, n: int = 4, label: str = "BPFO", color: str | None = None, fmax: float | None = None
+    ax,
+    fundamental: float,
+    n: int = 4,
+    label: str = "BPFO",
+    color: str | None = None,
+    fmax: float | None = None,
+    orders=None,
 ) -> None:
-    """Dashed vertical lines at k * ``fundamental`` (k = 1..n), labelled k x ``label``."""
+    """Dashed vertical lines at k * ``fundamental``, labelled k x ``label``: k = 1..n, or the
+    multiples ``orders`` (e.g. (2, 4, 6) of BSF for a ball defect's lines)."""
     color = color or COLORS["bpfo"]
     lim = fmax if fmax is not None else ax.get_xlim()[1]
-    for k in range(1, n + 1):
+    for k in orders if orders is not None else range(1, n + 1):
         f = k * fundamental
         if f > lim:
             break
         ax.axvline(f, color=color, lw=0.8, ls="--", alpha=0.7, zorder=0)
-        _label_line(ax, f, 1.0, f"{k}×{label}" if k > 1 else label, color)
+        label_line(ax, f, 1.0, f"{k}×{label}" if k > 1 else label, color)
 
 
-def _label_line(ax, f: float, height: float, text: str, color: str) -> None:
+def label_line(ax, f: float, height: float, text: str, color: str) -> None:
     """``text`` just right of the vertical line at ``f`` [Hz], at ``height`` (axes fraction), top-aligned."""
     ax.annotate(
         text,
@@ -89,7 +96,7 @@ def mark_sidebands(
     for k in range(1, n + 1):
         for sign in (-1, 1):
             ax.axvline(center + sign * k * spacing, color=color, lw=0.8, ls=":", alpha=0.9, zorder=0)
-    _label_line(ax, center + n * spacing, 0.9, f"±{label}" if n == 1 else f"±k·{label}", color)
+    label_line(ax, center + n * spacing, 0.85, f"±{label}" if n == 1 else f"±k·{label}", color)
 
 
 #: Prefix of the temporary files that every save_* function moves into place.
@@ -201,26 +208,31 @@ def stacked_spectra(
     return fig, axes
 
 
-def envelope_pairs(rows, band, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$"):
+def envelope_pairs(rows, band, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$", orders=(1, 2, 3)):
     """Measured beside model envelope spectra, one row per record (notebooks 11, 12).
 
     ``rows``: a list of dicts with ``measured`` and ``model`` (each a (signal, fs) pair), ``line``
-    and ``spacing`` [Hz] to mark (the line's first three harmonics, the line +- 1, 2 spacings) and
-    ``label`` for the right margin. ``titles``: the two column titles. Returns (fig, axes).
+    (the fundamental [Hz] whose multiples ``orders`` are marked, e.g. BSF with (2, 4, 6)) and
+    ``spacing`` [Hz] (its own line and the sidebands of the first marked line, +- 1, 2
+    spacings) and ``label`` for the right margin. ``titles``: the two column titles. Returns
+    (fig, axes, spectra), spectra a dict (row label, "measured"/"model") -> Spectrum.
     """
     from .spectra import envelope_spectrum
 
     fig, axes = plt.subplots(len(rows), 2, figsize=(10.0, 1.75 * len(rows) + 0.9), sharex=True, squeeze=False)
+    spectra = {}
     for ax_row, row in zip(axes, rows):
         for ax, key, color in ((ax_row[0], "measured", COLORS["measured"]), (ax_row[1], "model", COLORS["model"])):
             x, fs = row[key]
             e = envelope_spectrum(x, fs, band=band)
+            spectra[row["label"], key] = e
             sel = (e.freq > 2) & (e.freq <= fmax)
             ax.plot(e.freq[sel], e.amplitude[sel], color=color, lw=0.7)
             ax.set_xlim(0, fmax)
-            ax.set_ylim(0, 1.25 * e.amplitude[sel].max())
-            mark_harmonics(ax, row["line"], n=3, label=line_label, fmax=fmax)
-            mark_sidebands(ax, row["line"], row["spacing"], n=2, label=spacing_label)
+            ax.set_ylim(0, 1.3 * e.amplitude[sel].max())
+            mark_harmonics(ax, row["line"], label=line_label, fmax=fmax, orders=orders)
+            mark_sidebands(ax, orders[0] * row["line"], row["spacing"], n=2, label=spacing_label)
+            mark_harmonics(ax, row["spacing"], n=1, label=spacing_label, color=COLORS["shaft"], fmax=fmax)
             ax.set_ylabel("env. [m/s²]")
         ax_row[1].text(1.02, 0.5, row["label"], transform=ax_row[1].transAxes, va="center", fontsize=8)
     axes[0, 0].set_title(titles[0], fontsize=9)
@@ -228,4 +240,4 @@ def envelope_pairs(rows, band, titles, fmax=600.0, line_label="BPFI", spacing_la
     for ax in axes[-1]:
         ax.set_xlabel("frequency [Hz]   (each panel its own scale)")
     fig.subplots_adjust(hspace=0.35, wspace=0.25, right=0.9)
-    return fig, axes
+    return fig, axes, spectra

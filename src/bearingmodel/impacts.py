@@ -1,0 +1,71 @@
+"""Where a defect acts: the change of each ball's load while it is in a defect (notebooks 11, 12).
+
+For one case of a run, at every kept sample: the ball angles of the case's speed profile (Eq. 1
+with the run's cage angle), the additional deflection Delta_i of each ball from every defect of
+the case (the kernel's arithmetic, :meth:`~bearingmodel.defects.Defect.additional_deflection`),
+and the ball loads of Eq. (6a) from the run's x, y with and without it:
+
+    dQ_i(t) = K <x cos th_i + y sin th_i - gamma - Delta_i>_+^(3/2) - K <x cos th_i + y sin th_i - gamma>_+^(3/2).
+
+An *encounter* is a run of samples in which one ball has Delta != 0 (it is inside a defect); its
+*impact* is the largest |dQ| during it. A ball outside the load zone carries no load; a defect that
+only opens a gap (Delta >= 0) changes nothing there, while the pressing half of the paper's Hermite
+pulse (Delta < 0) can bring an unloaded ball into contact. The table says which happened where.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from ._checks import check_int
+from .contact import ball_load_array
+from .kinematics import CAGE, FRAMES
+from .results import case_parameters
+
+
+def defect_impacts(result, case: int = 0) -> pd.DataFrame:
+    """One row per encounter of a ball with a defect of case ``case`` of ``result`` (x and y kept).
+
+    Columns: ``t_s`` (entry), ``ball``, ``ball_angle_deg`` (the ball's angle from the load line +X
+    at entry, in (-180, 180]), ``impact_n`` (largest |dQ| [N] during the encounter) and
+    ``pressed`` (whether Delta < 0 anywhere in it). Samples are those the run kept (``every``).
+    """
+    if result.x is None or result.y is None:
+        raise ValueError("result must keep x and y (simulate with outputs including 'x' and 'y')")
+    k = check_int("case", case, lo=0, hi=len(result.cases) - 1)
+    rig, c = result.rig, result.cases[k]
+    b = rig.bearing
+    p = case_parameters(rig, [c], result.info["stiffness"])
+    K, gamma = float(p["stiffness"][0]), float(p["clearance"][0])
+    t = result.t
+    ang = result.info["speed_profiles"][k].angles(b, t)  # (4, T): fixed, shaft, spin, cage
+    theta = ang[CAGE][:, None] + result.info["cage_angle"] + 2.0 * math.pi * np.arange(b.n_balls) / b.n_balls
+    delta = np.zeros_like(theta)
+    for d in c.defects:
+        frame = ang[FRAMES[d.site.frame]]
+        if d.site.on_ball:
+            delta[:, d.ball] += d.additional_deflection(b, frame)
+        else:
+            delta += d.additional_deflection(b, theta, frame[:, None])
+    free = result.x[k][:, None] * np.cos(theta) + result.y[k][:, None] * np.sin(theta) - gamma
+    dq = ball_load_array(K, free - delta) - ball_load_array(K, free)
+    rows = []
+    for i in range(b.n_balls):
+        inside = delta[:, i] != 0.0
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], inside.astype(np.int8), [0]))))
+        for start, stop in zip(edges[::2], edges[1::2]):
+            rows.append(
+                {
+                    "t_s": t[start],
+                    "ball": i,
+                    "ball_angle_deg": math.degrees(math.remainder(theta[start, i], 2.0 * math.pi)),
+                    "impact_n": float(np.max(np.abs(dq[start:stop, i]))),
+                    "pressed": bool(np.any(delta[start:stop, i] < 0.0)),
+                }
+            )
+    return pd.DataFrame(rows, columns=["t_s", "ball", "ball_angle_deg", "impact_n", "pressed"]).sort_values(
+        "t_s", ignore_index=True
+    )
