@@ -1,12 +1,16 @@
 """`make bench`: the solver's speed and memory, against the compiled loops of shared/bench.
 
 Prints, for the model of shared/bench/limit.c (semi-implicit Euler at the paper's step, 9 balls,
-one 1 mm Hermite defect at 0 deg, Table 1, K = 49582 N/mm^1.5), medians of several runs:
-(a) one case over 10 simulated seconds; (b) 64 cases with loads over 212-848 N, 1 s each;
-(c) the cost against the number of cases and the simulated time; (d) the peak memory of (b) and of
-256 cases against the size of the arrays returned; (e) the same work in both compiled loops, when
-gcc and the sources are at hand, with the ratios. Before any time is reported, each workload's
-mean displacement is checked against the compiled loop's checksum (1e-6 relative).
+one 1 mm Hermite defect at 0 deg, Table 1, K = 49582 N/mm^1.5), medians of several runs, the
+solver on ONE thread against the compiled loops (which run on one core: the per-core ratio, the
+figure that counts) and, separately, its scaling to every core: (a) one case over 10 simulated
+seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops are plain.c's
+(-O2), tuned.c's (-O3 -march=native) and tuned.c's limit build (also -fno-math-errno, which lets
+gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
+the number of cases and the simulated time; (d) the cost of each defect location and speed profile
+against the outer-race constant-speed case; (e) the peak memory against the arrays returned.
+Before any time is reported, each workload's mean displacement is checked against the compiled
+loop's checksum (1e-6 relative).
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ import time
 import tracemalloc
 from pathlib import Path
 
+import numba
 import numpy as np
 
 import bearingmodel as bm
@@ -56,9 +61,13 @@ def compile_c(tmp):
     if shutil.which("gcc") is None or not (BENCH_SRC / "limit.c").exists():
         return {}
     exes = {}
-    for name, flags in (("limit", ["-O2"]), ("tuned", ["-O3", "-march=native"])):
+    for name, src, flags in (
+        ("plain", "limit", ["-O2"]),
+        ("tuned", "tuned", ["-O3", "-march=native"]),
+        ("limit", "tuned", ["-O3", "-march=native", "-fno-math-errno"]),
+    ):
         exe = Path(tmp) / name
-        subprocess.run(["gcc", *flags, "-o", str(exe), str(BENCH_SRC / f"{name}.c"), "-lm"], check=True)
+        subprocess.run(["gcc", *flags, "-o", str(exe), str(BENCH_SRC / f"{src}.c"), "-lm"], check=True)
         exes[name] = exe
     return exes
 
@@ -122,32 +131,43 @@ def main(argv=None):
     print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
     solve(1, 0.01)  # warm: compiled code loaded from the cache
 
+    cores = numba.config.NUMBA_NUM_THREADS
     with tempfile.TemporaryDirectory() as tmp:
         exes = compile_c(tmp)
-        # (a) one case, 10 s
+        numba.set_num_threads(1)
+        timed(lambda: solve(64, 0.2), 2)  # warm the 1-thread runs (thread pool, caches, clocks)
         ta, ra = timed(lambda: solve(1, t_single), rep)
-        # (b) 64 cases, 1 s
         tb, rb = timed(lambda: solve(64, 1.0), rep)
         tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
+        numba.set_num_threads(cores)
+        tb_cores, _ = timed(lambda: solve(64, 1.0), rep)
         rows = [("(a) 1 case", 1, t_single, ta, ra), ("(b) 64 cases", 64, 1.0, tb, rb)]
-        print()
+        print("\nper core: the solver on 1 thread, the compiled loops on 1 core (medians of", rep, "runs)")
         print(
-            f"{'workload':26s} {'python [s]':>11s} {'plain C [s]':>12s} {'tuned C [s]':>12s} {'py/plain':>9s} {'py/tuned':>9s}  check"
+            f"{'workload':26s} {'python [s]':>11s} {'plain C':>9s} {'tuned C':>9s} {'limit C':>9s} "
+            f"{'py/plain':>9s} {'py/tuned':>9s} {'py/limit':>9s}  check"
         )
         for label, n, T, tp, res in rows:
             line = f"{label + f', {T:g} s simulated':26s} {tp:11.3f}"
             if exes:
-                tl, cl = run_c(exes["limit"], n, T, rep)
-                tt, ct = run_c(exes["tuned"], n, T, rep)
-                rel = max(check(res, cl, label), check(res, ct, label))
-                line += f" {tl:12.3f} {tt:12.3f} {tp / tl:9.2f} {tp / tt:9.2f}  mean x agrees to {rel:.1e}"
+                tc = {k: run_c(exes[k], n, T, rep) for k in ("plain", "tuned", "limit")}
+                rel = max(check(res, c, label) for _, c in tc.values())
+                line += "".join(f" {tc[k][0]:9.3f}" for k in ("plain", "tuned", "limit"))
+                line += "".join(f" {tp / tc[k][0]:9.2f}" for k in ("plain", "tuned", "limit"))
+                line += f"  mean x agrees to {rel:.1e}"
             else:
                 line += "   (gcc or shared/bench missing: no compiled comparison)"
             print(line)
         print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
+        print(
+            f"scaling: (b) on {cores} threads {tb_cores:.3f} s, {tb / tb_cores:.2f}x the 1-thread time "
+            f"({tb / tb_cores / cores:.0%} of linear)"
+        )
 
     # (c) scaling
-    print("\n(c) cost against the number of cases (1 s simulated each) and against simulated time (1 case)")
+    print(
+        f"\n(c) cost against the number of cases (1 s simulated each) and against simulated time (1 case), {cores} threads"
+    )
     base = None
     for n in (1, 4, 16, 64, 256):
         t, _ = timed(lambda n=n: solve(n, 1.0), max(2, rep // 2) if n < 256 else 2)
@@ -161,8 +181,35 @@ def main(argv=None):
             f"    {T:4.1f} s simulated: {t:7.3f} s   {t / T * 1e3:7.2f} ms per simulated second (x{t / T / base:.2f})"
         )
 
-    # (d) memory
-    print("\n(d) peak memory (tracemalloc) against the arrays returned")
+    # (d) what each location and speed profile costs (64 cases x 1 s, one thread)
+    print("\n(d) cost of each defect location and speed profile, 64 cases x 1 s on 1 thread, against the outer race")
+    numba.set_num_threads(1)
+    ramp = bm.LinearRamp(start=bm.rpm_to_rad_s(1200), end=bm.rpm_to_rad_s(2400), duration=1.0)
+    loads = 212.0 + (848.0 - 212.0) * np.arange(64) / 63
+    variants = {
+        "outer race, constant speed": dict(loc="outer", speed=None, same=True),
+        "inner race, constant speed": dict(loc="inner", speed=None, same=True),
+        "ball, constant speed": dict(loc="ball", speed=None, same=True),
+        "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
+        "outer race, 64 positions": dict(loc="outer", speed=None, same=False),
+    }
+    base = None
+    for name, v in variants.items():
+        cs = [
+            bm.Case(
+                load=w,
+                defects=(bm.Defect.from_mm_deg(1.0, 0.0 if v["same"] else 5.0 * k, location=v["loc"]),),
+                speed=v["speed"],
+            )
+            for k, w in enumerate(loads)
+        ]
+        t, _ = timed(lambda cs=cs: bm.simulate(RIG, cs, t_end=1.0, outputs=("x",)), rep)
+        base = base or t
+        print(f"    {name:28s} {t:7.3f} s   x{t / base:5.2f}")
+    numba.set_num_threads(cores)
+
+    # (e) memory
+    print("\n(e) peak memory (tracemalloc) against the arrays returned")
     for n, outs in ((64, ("x",)), (64, bm.dynamics.OUTPUTS), (256, ("x",))):
         peak, returned = peak_memory(n, 1.0, outs)
         limit = 2 * returned + 150e6

@@ -12,5 +12,5 @@ def test_benchmark_quick_run(capsys):
     spec.loader.exec_module(mod)
     mod.main(["--quick"])
     out = capsys.readouterr().out
-    assert "(a) 1 case" in out and "(b) 64 cases" in out and "(d) peak memory" in out
+    assert "(a) 1 case" in out and "(b) 64 cases" in out and "(e) peak memory" in out and "scaling:" in out
     assert "OVER" not in out  # the memory target (2 x returned + 150 MB) holds

@@ -2,6 +2,7 @@
 
 import math
 
+import numba
 import numpy as np
 import pytest
 
@@ -28,10 +29,10 @@ def kernel_gaps(rig, defect, t, cage_angle=0.0):
     th = (table[0, 3, 0] + base)[None]
     df = dyn._pack_defects(bearing, [Case(defects=(defect,))])
     gaps = np.empty((1, bearing.n_balls))
-    phis = np.empty(df.position.shape[1])  # _gaps sets every slot's angle, the ball defects' included
+    phis = np.empty(df.position.shape[1])  # _gaps sets every slot's angle, the ball slots' included
     dyn._gaps(df, 0, table, 0, 0, th, bearing.clearance, phis, gaps)
     if df.races[0] < df.position.shape[1]:
-        dyn._ball_defect_gaps(df, 0, 0, df.races[0], phis, gaps)
+        dyn._ball_defect_gaps(df, 0, 0, df.races[0], phis, np.empty(bearing.n_balls), gaps)
     return gaps[0] - bearing.clearance, th[0], table[0, :, 0]
 
 
@@ -193,3 +194,39 @@ def test_hertz_stiffness_of_a_bearing_that_states_none(rig):
 def test_a_too_wide_defect_is_refused_naming_its_location(rig, location, words):
     with pytest.raises(ValueError, match=rf"\({words} defect\): allowed 0 < width < "):
         Defect(position=0.0, width=9e-3, location=location).check_fits(rig.bearing)
+
+
+@pytest.mark.parametrize("integrator", ["semi-implicit", "rk4"])
+@pytest.mark.parametrize("shared", [True, False])
+def test_the_case_innermost_kernel_equals_the_case_by_case_one_to_the_bit(rig, integrator, shared):
+    """Chunks of BATCH_MIN cases or more run case innermost (vectorised), smaller ones case by case:
+    the same arithmetic. A batch of 2 x BATCH_MIN cases (so that each of two threads gets a full
+    chunk) against every case run alone: one defect set shared by all (the Deltas computed once per
+    step) or a different mix per case (outer, inner, ball, two at once), loads and clearances varied."""
+    n = 2 * dyn.BATCH_MIN
+    mixes = [
+        (Defect.from_mm_deg(1.0, 10.0),),
+        (Defect.from_mm_deg(1.0, 0.0, location="inner"),),
+        (Defect.from_mm_deg(0.8, 30.0, location="ball", ball=2),),
+        (Defect.from_mm_deg(1.0, 0.0), Defect.from_mm_deg(0.5, 0.0, location="ball", shape="half_sine")),
+    ]
+    shared_set = (Defect.from_mm_deg(1.0, 0.0), Defect.from_mm_deg(0.7, 40.0, location="ball", ball=1))
+    cases = [
+        Case(
+            load=300.0 + 40.0 * k,
+            clearance=(10 + k) * 1e-6,
+            defects=shared_set if shared else mixes[k % len(mixes)],
+        )
+        for k in range(n)
+    ]
+    t_end = 0.02 if integrator == "rk4" else 0.05
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)  # one chunk of all the cases: the case-innermost kernel, whatever the machine
+    try:
+        batch = simulate(rig, cases, t_end=t_end, integrator=integrator, outputs=("x", "y", "ax"))
+    finally:
+        numba.set_num_threads(threads)
+    for k in (0, 1, 2, 3, n - 1):
+        alone = simulate(rig, cases[k], t_end=t_end, integrator=integrator, outputs=("x", "y", "ax"))
+        for name in ("x", "y", "ax"):
+            assert np.array_equal(getattr(batch, name)[k], getattr(alone, name)[0]), (k, name)

@@ -143,6 +143,29 @@ def ball_forces(x, y, c, s, K, gaps, row):
 
 
 @numba.njit(cache=True)
+def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
+    """:func:`ball_forces` for a batch of n cases at once, case innermost (the kernel's layout).
+
+    ``x``, ``y``, ``K``, ``fx``, ``fy``: (n,) arrays; ``gaps``: (stages, Z, n), ``c``, ``s``:
+    (stages, Z). For every case the same arithmetic in the same order as :func:`ball_forces` (a ball
+    in the clearance adds a load of +0.0, which changes no sum), so the results agree to the bit; the
+    loop over cases has no branch the compiler cannot turn into a select, so it vectorises.
+    """
+    n = x.shape[0]
+    for b in range(n):
+        fx[b] = 0.0
+        fy[b] = 0.0
+    for i in range(c.shape[1]):
+        ci = c[row, i]
+        si = s[row, i]
+        g = gaps[row, i]
+        for b in range(n):
+            f = ball_load(K[b], x[b] * ci + y[b] * si - g[b])
+            fx[b] += f * ci
+            fy[b] += f * si
+
+
+@numba.njit(cache=True)
 def ball_loads(x, y, c, s, K, gaps, q):
     """The load Q_i of every ball of row 0 (:func:`ball_load` of its deflection) into ``q``."""
     for i in range(c.shape[1]):

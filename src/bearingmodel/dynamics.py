@@ -38,7 +38,7 @@ import numpy as np
 
 from ._checks import check_choice, check_int, check_positive, check_real
 from .bearing import Rig
-from .contact import ball_forces
+from .contact import ball_forces, ball_forces_batch
 from .defects import SHAPES, Defect, shape_value
 from .kinematics import CAGE, SpeedProfile, as_profile, cage_speed, defect_frequencies
 from .load_distribution import linearised_rotor
@@ -97,61 +97,74 @@ class Case:
 #            shaft, spin, cage) at t (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3)
 #   Rotor    mass M, damping C, limit of |x|, |y| beyond which the run has diverged
 #   Cases    load W, stiffness K, clearance gamma: (B,)
-#   Defects  (B, J): position, angular width, depth, shape code, frame row, ball (-1: a race defect;
-#            a ball defect takes one slot per race contact);
-#            races (B,): how many of a case's defects lie on a race (they come first);
-#            direction (B, J): +1 / -1, the sense in which balls run through a race defect
+#   Defects  one row per distinct defect set of the batch (cases with the same defects share a row):
+#            (G, J) position, angular width, depth, shape code, frame row, ball (-1: a race defect;
+#            a ball defect takes one slot per race contact); races (G,): how many of a set's slots
+#            lie on a race (they come first); direction (G, J): +1 / -1, the sense in which balls run
+#            through a race defect; group (B,): each case's row
 #   Record   every, slot (where each of x, y, vx, vy, ax, ay goes, -1: not kept), out (kept, B, n_out)
 #   Status   bad (B,) the step a case diverged at, stop (1,) set when any did
 # ----------------------------------------------------------------------------------------------
 Angles = namedtuple("Angles", "base table")
 Rotor = namedtuple("Rotor", "mass damping limit")
 Cases = namedtuple("Cases", "load stiffness clearance")
-Defects = namedtuple("Defects", "position width depth shape frame ball races direction")
+Defects = namedtuple("Defects", "position width depth shape frame ball races direction group")
 Record = namedtuple("Record", "every slot out")
 Status = namedtuple("Status", "bad stop")
 
 _TWO_PI = 2.0 * math.pi
 
 
-@numba.njit(cache=True)
-def _ball_defect_gaps(df, b, st, R, phis, gaps):
-    """The ball defects of case b (slots R..J-1) on top of :func:`_gaps`.
+#: Chunks of at least this many cases run case-innermost (vectorised over cases); smaller ones case
+#: by case, where the state stays in registers. Both do the same arithmetic (tested to the bit).
+BATCH_MIN = 8
 
-    Each slot is one contact of a ball defect with a race (``_pack_defects`` gives a ball defect one
-    slot for the outer race and one, half a spin turn on, for the inner): it rides on ball
-    ``df.ball[b, j]`` and adds its Delta to that ball's gap while phi_j = position + spin lies in
-    [0, width) (modulo 2 pi).
+
+@numba.njit(cache=True)
+def _ball_defect_gaps(df, g, st, R, phis, bacc, gaps):
+    """The ball defects of defect set g (slots R..J-1) on top of :func:`_gaps`.
+
+    Each slot is one race contact of a ball defect (``_pack_defects`` gives a ball defect one slot
+    for the outer race and one, half a spin turn on, for the inner): it rides on ball
+    ``df.ball[g, j]`` and counts while phi_j = position + spin lies in [0, width) (modulo 2 pi).
+    Their Deltas are summed per ball from 0.0 into ``bacc``, then added to the gaps: a ball's gap is
+    (gamma + its race Deltas) + its ball Deltas. A call of its own, not inlined: inlined, its code
+    keeps the compiler from vectorising :func:`_gaps`, which costs 20 % on every case.
     """
+    for i in range(bacc.shape[0]):
+        bacc[i] = 0.0
     for j in range(R, df.position.shape[1]):
-        w = df.width[b, j]
+        w = df.width[g, j]
         rel = phis[j] - _TWO_PI * math.floor(phis[j] / _TWO_PI)
         if rel < w:
-            gaps[st, df.ball[b, j]] += df.depth[b, j] * shape_value(df.shape[b, j], rel / w)
+            bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
+    for i in range(bacc.shape[0]):
+        gaps[st, i] += bacc[i]
 
 
 @numba.njit(cache=True, inline="always")
-def _gaps(df, b, table, st, r, th, clearance, phis, gaps):
-    """gaps[st, i] = gamma + the Delta of every race defect ball i is in (Eq. 5b); case b, stage st, step r.
+def _gaps(df, g, table, st, r, th, clearance, phis, gaps):
+    """gaps[st, i] = gamma + the Deltas of every race defect of set g that ball i is in (Eq. 5b).
 
-    Defect j stands at phi_j = position + table[st, frame, r] (also kept for the ball defects, see
+    Slot j stands at phi_j = position + table[st, frame, r] (also kept for the ball defects, see
     :func:`_ball_defect_gaps`). Ball i is in a race defect while direction (th_i - phi_j) lies in
     [0, width) (modulo 2 pi): direction -1 for a defect the balls run through backwards (inner ring).
-    A case's race defects come first (``df.races[b]`` of them), its ball defects after; empty slots
-    have zero width and depth, so no ball is ever inside them.
+    A set's race slots come first (``df.races[g]`` of them), its ball slots after; empty slots have
+    zero width and depth, so no ball is ever inside them. The Deltas are summed from 0.0 in slot
+    order and then added to gamma, so gamma = 0 gives the Deltas alone (the batched kernel's use).
     """
     J = df.position.shape[1]
-    R = df.races[b]
+    R = df.races[g]
     for j in range(J):
-        phis[j] = df.position[b, j] + table[st, df.frame[b, j], r]
+        phis[j] = df.position[g, j] + table[st, df.frame[g, j], r]
     for i in range(th.shape[1]):
-        g = clearance
+        acc = 0.0
         for j in range(R):
-            rel = df.direction[b, j] * (th[st, i] - phis[j])
+            rel = df.direction[g, j] * (th[st, i] - phis[j])
             rel -= _TWO_PI * math.floor(rel / _TWO_PI)
-            if rel < df.width[b, j]:
-                g += df.depth[b, j] * shape_value(df.shape[b, j], rel / df.width[b, j])
-        gaps[st, i] = g
+            if rel < df.width[g, j]:
+                acc += df.depth[g, j] * shape_value(df.shape[g, j], rel / df.width[g, j])
+        gaps[st, i] = clearance + acc
 
 
 @numba.njit(cache=True, inline="always")
@@ -162,12 +175,23 @@ def _accel(x, y, vx, vy, c, s, gaps, st, W, C, invM, K):
 
 
 @numba.njit(cache=True)
-def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
-    """Integrate cases lo..hi-1 over the steps k0..k1-1 (recording sample k, then stepping if k < n_steps).
+def _angles(table, base, r, th, c, s):
+    """The ball angles of every stage at step r, their cosines and sines (shared by all cases)."""
+    for st in range(table.shape[0]):
+        cage = table[st, CAGE, r]
+        for i in range(base.shape[0]):
+            th[st, i] = cage + base[i]
+            c[st, i] = math.cos(th[st, i])
+            s[st, i] = math.sin(th[st, i])
 
-    state: (B, 4) x, y, vx, vy, updated in place. A case that leaves the physical range gets its step
-    in status.bad[b] and sets status.stop[0], which ends every chunk at once. The ball kinematics are
-    computed once per step for the whole chunk.
+
+@numba.njit(cache=True)
+def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+    """Cases lo..hi-1 over the steps k0..k1-1, case by case within each step (small chunks).
+
+    Records sample k, then steps if k < n_steps. state: (B, 4) x, y, vx, vy, updated in place. A
+    case that leaves the physical range gets its step in status.bad[b] and sets status.stop[0],
+    which ends every chunk at once.
     """
     base = ang.base
     table = ang.table
@@ -177,6 +201,7 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
     c = np.empty((S, Z))
     s = np.empty((S, Z))
     gaps = np.empty((S, Z))
+    bacc = np.empty(Z)
     J = df.position.shape[1]
     phis = np.empty(J)
     invM = 1.0 / rotor.mass
@@ -191,12 +216,7 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
         if stop[0]:
             return
         r = k - k0
-        for st in range(S):
-            cage = table[st, CAGE, r]
-            for i in range(Z):
-                th[st, i] = cage + base[i]
-                c[st, i] = math.cos(th[st, i])
-                s[st, i] = math.sin(th[st, i])
+        _angles(table, base, r, th, c, s)
         record = k % every == 0
         j = k // every
         for b in range(lo, hi):
@@ -207,12 +227,11 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
             Wb = W[b]
             Kb = K[b]
             gb = gap[b]
-            # ball defects (if the case has any) in a call of their own: inlined, their code keeps the
-            # compiler from vectorising the race-defect loop, which costs 20 % on every case
-            R = df.races[b]
-            _gaps(df, b, table, 0, r, th, gb, phis, gaps)
+            g = df.group[b]
+            R = df.races[g]
+            _gaps(df, g, table, 0, r, th, gb, phis, gaps)
             if R < J:
-                _ball_defect_gaps(df, b, 0, R, phis, gaps)
+                _ball_defect_gaps(df, g, 0, R, phis, bacc, gaps)
             axk, ayk = _accel(x, y, vx, vy, c, s, gaps, 0, Wb, C, invM, Kb)
             if record:
                 if slot[0] >= 0:
@@ -241,9 +260,9 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
                 vy += dt * ayk
             else:
                 for st in (1, 2):
-                    _gaps(df, b, table, st, r, th, gb, phis, gaps)
+                    _gaps(df, g, table, st, r, th, gb, phis, gaps)
                     if R < J:
-                        _ball_defect_gaps(df, b, st, R, phis, gaps)
+                        _ball_defect_gaps(df, g, st, R, phis, bacc, gaps)
                 h2 = 0.5 * dt
                 vx2 = vx + h2 * axk
                 vy2 = vy + h2 * ayk
@@ -266,6 +285,187 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
             state[b, 1] = y
             state[b, 2] = vx
             state[b, 3] = vy
+
+
+@numba.njit(cache=True)
+def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
+    """Eqs. (10)-(11) solved for the accelerations of every case of a batch: (W - C v - F) / M."""
+    for b in range(W.shape[0]):
+        ax[b] = (W[b] - C * vx[b] - fx[b]) * invM
+        ay[b] = (-C * vy[b] - fy[b]) * invM
+
+
+@numba.njit(cache=True)
+def _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
+    """G[st, i, b] = (gamma_b + race Deltas) + ball Deltas for every case b of the chunk.
+
+    When every case of the chunk has the same defects (``one_set``), the Deltas are computed once
+    (:func:`_gaps` with gamma = 0, then :func:`_ball_defect_gaps` on zeros) and spread over the
+    cases; otherwise case by case, as :func:`_integrate_one_by_one` does.
+    """
+    J = df.position.shape[1]
+    Z = G.shape[1]
+    n = G.shape[2]
+    if one_set:
+        g = grp[0]
+        _gaps(df, g, table, st, r, th, 0.0, phis, scratch)  # the race Deltas alone
+        for i in range(Z):
+            dr[i] = scratch[st, i]
+            bacc[i] = 0.0
+        if df.races[g] < J:  # leaves the ball Deltas in bacc
+            _ball_defect_gaps(df, g, st, df.races[g], phis, bacc, scratch)
+        for i in range(Z):
+            dr_i = dr[i]
+            db_i = bacc[i]
+            for b in range(n):
+                G[st, i, b] = (clearance[b] + dr_i) + db_i
+    else:
+        for b in range(n):
+            g = grp[b]
+            _gaps(df, g, table, st, r, th, clearance[b], phis, scratch)
+            if df.races[g] < J:
+                _ball_defect_gaps(df, g, st, df.races[g], phis, bacc, scratch)
+            for i in range(Z):
+                G[st, i, b] = scratch[st, i]
+
+
+@numba.njit(cache=True)
+def _record(out, row, lo, j, v):
+    """out[row, lo + b, j] = v[b] for the chunk's cases, if this output is kept (row >= 0)."""
+    if row >= 0:
+        for b in range(v.shape[0]):
+            out[row, lo + b, j] = v[b]
+
+
+@numba.njit(cache=True)
+def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+    """Cases lo..hi-1 over the steps k0..k1-1, case innermost (:func:`_integrate_one_by_one`'s work).
+
+    Each step runs in passes over the chunk: the Delta of each distinct defect set (they depend on
+    time, not on the state: cases with the same defects share them), the contact forces of every
+    case (:func:`~bearingmodel.contact.ball_forces_batch`, vectorised over cases), the accelerations,
+    the update. Every case's arithmetic is that of :func:`_integrate_one_by_one`.
+    """
+    base = ang.base
+    table = ang.table
+    Z = base.shape[0]
+    S = table.shape[0]
+    n = hi - lo
+    th = np.empty((S, Z))
+    c = np.empty((S, Z))
+    s = np.empty((S, Z))
+    G = np.empty((S, Z, n))
+    scratch = np.empty((S, Z))
+    dr = np.empty(Z)
+    bacc = np.empty(Z)
+    grp = df.group[lo:hi].copy()
+    one_set = True  # every case of the chunk has the same defects
+    for b in range(n):
+        one_set = one_set and grp[b] == grp[0]
+    phis = np.empty(df.position.shape[1])
+    invM = 1.0 / rotor.mass
+    C = rotor.damping
+    limit = rotor.limit
+    slot = rec.slot
+    out = rec.out
+    every = rec.every
+    bad, stop = status.bad, status.stop
+    v_limit = 1e3 * limit / dt
+    W = cs.load[lo:hi].copy()
+    K = cs.stiffness[lo:hi].copy()
+    gap = cs.clearance[lo:hi].copy()
+    x = state[lo:hi, 0].copy()
+    y = state[lo:hi, 1].copy()
+    vx = state[lo:hi, 2].copy()
+    vy = state[lo:hi, 3].copy()
+    fx, fy, ax, ay = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    m = n if method == 2 else 0  # the Runge-Kutta stages
+    xs, ys = np.empty(m), np.empty(m)
+    ax2, ay2, ax3, ay3, ax4, ay4 = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    vx2, vy2, vx3, vy3, vx4, vy4 = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    for k in range(k0, k1):
+        if stop[0]:
+            return
+        r = k - k0
+        _angles(table, base, r, th, c, s)
+        _batch_gaps(df, one_set, grp, table, 0, r, th, phis, dr, bacc, scratch, gap, G)
+        ball_forces_batch(x, y, c, s, K, G, 0, fx, fy)
+        _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay)
+        if k % every == 0:
+            j = k // every
+            _record(out, slot[0], lo, j, x)
+            _record(out, slot[1], lo, j, y)
+            _record(out, slot[2], lo, j, vx)
+            _record(out, slot[3], lo, j, vy)
+            _record(out, slot[4], lo, j, ax)
+            _record(out, slot[5], lo, j, ay)
+        if k == n_steps:
+            continue
+        if method == 0:
+            for b in range(n):
+                vx[b] += dt * ax[b]
+                vy[b] += dt * ay[b]
+                x[b] += dt * vx[b]
+                y[b] += dt * vy[b]
+        elif method == 1:
+            for b in range(n):
+                x[b] += dt * vx[b]
+                y[b] += dt * vy[b]
+                vx[b] += dt * ax[b]
+                vy[b] += dt * ay[b]
+        else:
+            for st in (1, 2):
+                _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, gap, G)
+            h2 = 0.5 * dt
+            for b in range(n):
+                vx2[b] = vx[b] + h2 * ax[b]
+                vy2[b] = vy[b] + h2 * ay[b]
+                xs[b] = x[b] + h2 * vx[b]
+                ys[b] = y[b] + h2 * vy[b]
+            ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
+            _accelerations(W, C, invM, vx2, vy2, fx, fy, ax2, ay2)
+            for b in range(n):
+                vx3[b] = vx[b] + h2 * ax2[b]
+                vy3[b] = vy[b] + h2 * ay2[b]
+                xs[b] = x[b] + h2 * vx2[b]
+                ys[b] = y[b] + h2 * vy2[b]
+            ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
+            _accelerations(W, C, invM, vx3, vy3, fx, fy, ax3, ay3)
+            for b in range(n):
+                vx4[b] = vx[b] + dt * ax3[b]
+                vy4[b] = vy[b] + dt * ay3[b]
+                xs[b] = x[b] + dt * vx3[b]
+                ys[b] = y[b] + dt * vy3[b]
+            ball_forces_batch(xs, ys, c, s, K, G, 2, fx, fy)
+            _accelerations(W, C, invM, vx4, vy4, fx, fy, ax4, ay4)
+            for b in range(n):
+                x[b] += dt / 6.0 * (vx[b] + 2.0 * vx2[b] + 2.0 * vx3[b] + vx4[b])
+                y[b] += dt / 6.0 * (vy[b] + 2.0 * vy2[b] + 2.0 * vy3[b] + vy4[b])
+                vx[b] += dt / 6.0 * (ax[b] + 2.0 * ax2[b] + 2.0 * ax3[b] + ax4[b])
+                vy[b] += dt / 6.0 * (ay[b] + 2.0 * ay2[b] + 2.0 * ay3[b] + ay4[b])
+        n_out = 0  # counted without a branch, so that the loop vectorises; found one by one if any
+        for b in range(n):
+            n_out += 0 if (abs(x[b]) < limit) & (abs(y[b]) < limit) & (abs(vx[b]) < v_limit) else 1
+        if n_out:
+            for b in range(n):
+                if not (abs(x[b]) < limit and abs(y[b]) < limit and abs(vx[b]) < v_limit):
+                    bad[lo + b] = k + 1
+            stop[0] = 1
+            return  # the run is over: simulate raises IntegrationDiverged, the state is not used again
+    for b in range(n):
+        state[lo + b, 0] = x[b]
+        state[lo + b, 1] = y[b]
+        state[lo + b, 2] = vx[b]
+        state[lo + b, 3] = vy[b]
+
+
+@numba.njit(cache=True)
+def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+    """Cases lo..hi-1 over steps k0..k1-1: case innermost for chunks of BATCH_MIN cases or more."""
+    if hi - lo >= BATCH_MIN:
+        _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+    else:
+        _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
 
 
 @numba.njit(cache=True, parallel=True)
@@ -326,7 +526,23 @@ def _pack_defects(bearing, cases):
             for offset, depth in d.contacts(bearing):
                 row.append((d, d.position - offset, depth))
         slots.append(row)
-    shape = (len(cases), max([len(row) for row in slots] + [1]))
+    keys, group = {}, np.empty(len(cases), dtype=np.int64)
+    for b, row in enumerate(slots):
+        key = tuple(
+            (
+                position,
+                d.angular_width(bearing),
+                h,
+                SHAPES[d.shape],
+                d.site.frame_code,
+                d.ball if d.site.on_ball else -1,
+                d.site.direction,
+            )
+            for d, position, h in row
+        ) + (sum(not d.site.on_ball for d, _, _ in row),)
+        group[b] = keys.setdefault(key, len(keys))
+    sets = list(keys)
+    shape = (len(sets), max([len(row) for row in slots] + [1]))
     # unused slots: zero width (no ball is ever inside, so nothing divides by it) and zero depth
     pos, width, depth = np.zeros(shape), np.zeros(shape), np.zeros(shape)
     code, frame, ball = (
@@ -335,17 +551,12 @@ def _pack_defects(bearing, cases):
         np.full(shape, -1, dtype=np.int64),
     )
     direction = np.ones(shape)
-    races = np.array([sum(not d.site.on_ball for d in c.defects) for c in cases], dtype=np.int64)
-    for b, row in enumerate(slots):
-        for j, (d, position, h) in enumerate(row):
-            pos[b, j] = position
-            width[b, j] = d.angular_width(bearing)
-            depth[b, j] = h
-            code[b, j] = SHAPES[d.shape]
-            frame[b, j] = d.site.frame_code
-            ball[b, j] = d.ball if d.site.on_ball else -1
-            direction[b, j] = d.site.direction
-    return Defects(pos, width, depth, code, frame, ball, races, direction)
+    races = np.array([key[-1] for key in sets], dtype=np.int64)
+    for g, key in enumerate(sets):
+        for j, (position, w, h, c, f, i, sense) in enumerate(key[:-1]):
+            pos[g, j], width[g, j], depth[g, j] = position, w, h
+            code[g, j], frame[g, j], ball[g, j], direction[g, j] = c, f, i, sense
+    return Defects(pos, width, depth, code, frame, ball, races, direction, group)
 
 
 def _check_cases(cases):
