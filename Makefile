@@ -38,10 +38,10 @@ export BEARINGMODEL_RESULTS := $(abspath $(RESULTS))
 WORK := build/work/$(subst /,_,$(abspath $(RESULTS)))
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
 EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
-SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py
+SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures test unit lock lint clean venv readme bench reproducible quick
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -62,18 +62,26 @@ $(STAMP): $(wildcard $(LOCK)) pyproject.toml
 	$(PY) -c "import matplotlib.pyplot"  # warm the font cache outside the notebooks
 	touch $@
 
-figures: $(EXECUTED) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
+# Notebooks run JOBS at a time (default: one per core): each writes only its own files, and the
+# claims notebook waits for the others. JOBS=1 runs them one by one.
+JOBS ?= $(shell nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || echo 1)
 
-# jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only.
+# With several notebooks at once, each runs its compiled kernel on one thread (the results do not
+# depend on the number of threads: tested to the bit); JOBS=1 keeps numba's default.
+figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
+	@$(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) notebooks
+
+# The slowest first, so that the last to finish are short ones.
+FIRST := 11_inner_race 12_rolling_element 09_experimental_comparison 04_time_response 06_radial_load
+notebooks: $(foreach n,$(FIRST),$(filter %/$(n).ipynb,$(EXECUTED))) $(filter-out $(foreach n,$(FIRST),%/$(n).ipynb),$(EXECUTED))
+
+# jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only
+# (tools/run_notebook.py: the three steps in one process).
 $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 	@mkdir -p $(WORK) $(RESULTS)/notebooks $(RESULTS)/figures $(RESULTS)/tables
 	@start=$${EPOCHREALTIME}; \
-	$(BIN)/jupytext --quiet --to ipynb --set-kernel python3 -o $(WORK)/$*.src.ipynb $< && \
-	$(BIN)/papermill --no-progress-bar --log-level WARNING -k python3 --cwd notebooks \
-	  --execution-timeout $(TIMEOUT) $(WORK)/$*.src.ipynb $(WORK)/$*.run.ipynb \
+	$(PY) tools/run_notebook.py $< $(WORK)/$*.run.ipynb $(TIMEOUT) "$(STRIP_KEYS)" \
 	  > $(WORK)/$*.log 2>&1 || { echo "FAILED  $* (log: $(WORK)/$*.log)"; tail -n 30 $(WORK)/$*.log; exit 1; }; \
-	$(BIN)/nbstripout --keep-output --keep-count --extra-keys "$(STRIP_KEYS)" $(WORK)/$*.run.ipynb; \
-	$(PY) tools/coalesce_streams.py $(WORK)/$*.run.ipynb; \
 	mv $(WORK)/$*.run.ipynb $@; \
 	printf "ok      %-28s %6.1f s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')"
 

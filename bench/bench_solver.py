@@ -115,34 +115,18 @@ def peak_memory(n, t_end, outputs=("x",)):
     return peak, returned
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeats", type=int, default=5, help="runs per timing; the median is reported")
-    ap.add_argument("--quick", action="store_true", help="fewer repeats and shorter runs (a smoke test)")
-    args = ap.parse_args(argv)
-    rep = 2 if args.quick else args.repeats
-    t_single = 2.0 if args.quick else 10.0
-
-    print(
-        f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-        f"numpy {np.__version__}, numba {__import__('numba').__version__}"
-    )
-    print(f"model: shared/bench (semi-implicit Euler, dt = {bm.PAPER_DT} s, 9 balls, 1 mm Hermite defect at 0 deg)")
-    print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
-    solve(1, 0.01)  # warm: compiled code loaded from the cache
-
-    cores = numba.config.NUMBA_NUM_THREADS
+def per_core(rep, t_single):
+    """The per-core part, run in a process of its own with NUMBA_NUM_THREADS=1 (an idle worker
+    thread of a multi-threaded process can share the core and slow a one-thread run): prints the
+    table and a last line 'per-core (b) <seconds>' for the parent."""
+    solve(64, 0.2)  # warm: compiled code from the cache, caches, clocks
     with tempfile.TemporaryDirectory() as tmp:
         exes = compile_c(tmp)
-        numba.set_num_threads(1)
-        timed(lambda: solve(64, 0.2), 2)  # warm the 1-thread runs (thread pool, caches, clocks)
         ta, ra = timed(lambda: solve(1, t_single), rep)
         tb, rb = timed(lambda: solve(64, 1.0), rep)
         tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
-        numba.set_num_threads(cores)
-        tb_cores, _ = timed(lambda: solve(64, 1.0), rep)
         rows = [("(a) 1 case", 1, t_single, ta, ra), ("(b) 64 cases", 64, 1.0, tb, rb)]
-        print("\nper core: the solver on 1 thread, the compiled loops on 1 core (medians of", rep, "runs)")
+        print(f"\nper core: the solver on 1 thread, the compiled loops on 1 core (medians of {rep} runs)")
         print(
             f"{'workload':26s} {'python [s]':>11s} {'plain C':>9s} {'tuned C':>9s} {'limit C':>9s} "
             f"{'py/plain':>9s} {'py/tuned':>9s} {'py/limit':>9s}  check"
@@ -159,31 +143,8 @@ def main(argv=None):
                 line += "   (gcc or shared/bench missing: no compiled comparison)"
             print(line)
         print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
-        print(
-            f"scaling: (b) on {cores} threads {tb_cores:.3f} s, {tb / tb_cores:.2f}x the 1-thread time "
-            f"({tb / tb_cores / cores:.0%} of linear)"
-        )
 
-    # (c) scaling
-    print(
-        f"\n(c) cost against the number of cases (1 s simulated each) and against simulated time (1 case), {cores} threads"
-    )
-    base = None
-    for n in (1, 4, 16, 64, 256):
-        t, _ = timed(lambda n=n: solve(n, 1.0), max(2, rep // 2) if n < 256 else 2)
-        base = base or t
-        print(f"    {n:4d} cases: {t:7.3f} s   {t / n * 1e3:7.2f} ms per case   x{t / base:6.1f} of one case")
-    base = None
-    for T in (0.5, 1.0, 2.0, 4.0, 8.0):
-        t, _ = timed(lambda T=T: solve(1, T), max(2, rep // 2))
-        base = base or t / T
-        print(
-            f"    {T:4.1f} s simulated: {t:7.3f} s   {t / T * 1e3:7.2f} ms per simulated second (x{t / T / base:.2f})"
-        )
-
-    # (d) what each location and speed profile costs (64 cases x 1 s, one thread)
     print("\n(d) cost of each defect location and speed profile, 64 cases x 1 s on 1 thread, against the outer race")
-    numba.set_num_threads(1)
     ramp = bm.LinearRamp(start=bm.rpm_to_rad_s(1200), end=bm.rpm_to_rad_s(2400), duration=1.0)
     loads = 212.0 + (848.0 - 212.0) * np.arange(64) / 63
     variants = {
@@ -206,7 +167,59 @@ def main(argv=None):
         t, _ = timed(lambda cs=cs: bm.simulate(RIG, cs, t_end=1.0, outputs=("x",)), rep)
         base = base or t
         print(f"    {name:28s} {t:7.3f} s   x{t / base:5.2f}")
-    numba.set_num_threads(cores)
+    print(f"per-core (b) {tb!r}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=5, help="runs per timing; the median is reported")
+    ap.add_argument("--quick", action="store_true", help="fewer repeats and shorter runs (a smoke test)")
+    ap.add_argument("--per-core", action="store_true", help=argparse.SUPPRESS)  # the child process
+    args = ap.parse_args(argv)
+    rep = 2 if args.quick else args.repeats
+    t_single = 2.0 if args.quick else 10.0
+    if args.per_core:
+        per_core(rep, t_single)
+        return
+
+    print(
+        f"machine: {platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+        f"numpy {np.__version__}, numba {__import__('numba').__version__}"
+    )
+    print(f"model: shared/bench (semi-implicit Euler, dt = {bm.PAPER_DT} s, 9 balls, 1 mm Hermite defect at 0 deg)")
+    print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
+    child = [sys.executable, str(Path(__file__).resolve()), "--per-core", "--repeats", str(args.repeats)]
+    child += ["--quick"] if args.quick else []
+    out = subprocess.run(
+        child, env=dict(os.environ, NUMBA_NUM_THREADS="1"), check=True, capture_output=True, text=True
+    ).stdout
+    *table, last = out.rstrip("\n").split("\n")
+    print("\n".join(table))
+    tb = float(last.split()[-1])
+    cores = numba.config.NUMBA_NUM_THREADS
+    solve(64, 0.2)  # warm
+    tb_cores, _ = timed(lambda: solve(64, 1.0), rep)
+    print(
+        f"\nscaling: (b) on {cores} threads {tb_cores:.3f} s, {tb / tb_cores:.2f}x the 1-thread time "
+        f"({tb / tb_cores / cores:.0%} of linear)"
+    )
+
+    # (c) scaling
+    print(
+        f"\n(c) cost against the number of cases (1 s simulated each) and against simulated time (1 case), {cores} threads"
+    )
+    base = None
+    for n in (1, 4, 16, 64, 256):
+        t, _ = timed(lambda n=n: solve(n, 1.0), max(2, rep // 2) if n < 256 else 2)
+        base = base or t
+        print(f"    {n:4d} cases: {t:7.3f} s   {t / n * 1e3:7.2f} ms per case   x{t / base:6.1f} of one case")
+    base = None
+    for T in (0.5, 1.0, 2.0, 4.0, 8.0):
+        t, _ = timed(lambda T=T: solve(1, T), max(2, rep // 2))
+        base = base or t / T
+        print(
+            f"    {T:4.1f} s simulated: {t:7.3f} s   {t / T * 1e3:7.2f} ms per simulated second (x{t / T / base:.2f})"
+        )
 
     # (e) memory
     print("\n(e) peak memory (tracemalloc) against the arrays returned")

@@ -497,7 +497,7 @@ print(
 # used). A mismatch there says nothing about the model.
 
 # %%
-table, model, recs = compare_with_records(
+table, model, recs, envelopes = compare_with_records(
     rig, records, "inner", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
 )
 record_bin = 1.0 / min(r.duration for r in recs.values())  # the coarsest record's bin [Hz]
@@ -548,10 +548,9 @@ assert (skf.error_pct.abs() < 1).all(), "the model's BPFI must lie within 1 % of
 
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
-pairs = envelope_rows(table, model, recs, zero_hp)
+pairs = envelope_rows(table, envelopes, zero_hp)
 fig, axes, spectra = envelope_pairs(
     pairs,
-    band_hz,
     (
         f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
         f"model at the record's speed and fault size ({rig.load:g} N assumed)",

@@ -354,7 +354,7 @@ for r in mixed_table.itertuples():
 # groove across the whole contact.
 
 # %%
-table, model, recs = compare_with_records(
+table, model, recs, envelopes = compare_with_records(
     rig, records, "ball", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
 )
 
@@ -428,10 +428,9 @@ print(
 
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
-pairs = envelope_rows(table, model, recs, zero_hp, line_divisor=2.0)
+pairs = envelope_rows(table, envelopes, zero_hp, line_divisor=2.0)
 fig, axes, spectra = envelope_pairs(
     pairs,
-    band_hz,
     (
         f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
         f"model at the record's speed and fault size ({rig.load:g} N assumed)",

@@ -24,7 +24,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-KILL_AFTER_S = 14.0  # into the third notebook or so: some notebooks done, one half-way
+KILL_AFTER_S = 24.0  # past the two slowest notebooks (they run first), others half-way
 
 
 def tree(folder, temporary=False):

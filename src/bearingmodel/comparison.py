@@ -21,7 +21,7 @@ from .data import DATA, load_record, registry
 from .defects import LOCATIONS, Defect
 from .dynamics import Case, simulate
 from .kinematics import defect_frequencies
-from .spectra import line_and_sidebands
+from .spectra import envelope_spectrum, read_line_and_sidebands
 
 INCH = 0.0254  # m
 #: Per location: the name of its line, and the attribute of DefectFrequencies its sidebands are spaced by.
@@ -34,7 +34,8 @@ def smith_randall_grades():
 
 
 def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0, t_discard=1.0):
-    """Read every record of ``names`` and the model beside it; returns (table, model Result, records).
+    """Read every record of ``names`` and the model beside it; returns (table, model Result, records,
+    spectra), spectra the envelope spectra by (record, "measured" or "model").
 
     ``table`` has one row per record: record, fault_size_m, motor_load_hp, bearing,
     geometry_published, shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
@@ -60,14 +61,16 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         for n in names
     ]
     model = simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
-    rows = []
+    rows, spectra = [], {}
     for k, n in enumerate(names):
         rec, entry = records[n], reg[n]
         fr = defect_frequencies(load_bearing(entry["bearing"]), 2.0 * math.pi * rec.shaft_hz)
         expected = LOCATIONS[location].characteristic_frequency(fr)
         spacing = getattr(fr, spacing_attr)
-        meas = line_and_sidebands(rec.signal, rec.fs, expected, spacing, band, clear_ratio)
-        sim = line_and_sidebands(model.ax[k], model.sample_rate, expected, spacing, band, clear_ratio)
+        spectra[n, "measured"] = envelope_spectrum(rec.signal, rec.fs, band=band)
+        spectra[n, "model"] = envelope_spectrum(model.ax[k], model.sample_rate, band=band)
+        meas = read_line_and_sidebands(spectra[n, "measured"], expected, spacing, clear_ratio)
+        sim = read_line_and_sidebands(spectra[n, "model"], expected, spacing, clear_ratio)
         if not meas["clear"]:  # no line, no sidebands to speak of: left empty
             meas.update(lower_hz=math.nan, upper_hz=math.nan, spacing_hz=math.nan, sideband_ratio=math.nan)
         rows.append(
@@ -98,10 +101,10 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
                 "sideband_ratio_model": sim["sideband_ratio"],
             }
         )
-    return pd.DataFrame(rows), model, records
+    return pd.DataFrame(rows), model, records, spectra
 
 
-def envelope_rows(table, model, records, which, line_divisor=1.0):
+def envelope_rows(table, spectra, which, line_divisor=1.0):
     """The rows of :func:`~bearingmodel.figures.envelope_pairs` for the records ``which`` of a
     comparison; ``line`` is the fault line divided by ``line_divisor`` (2 for a ball: BSF, marked at
     its multiples 2, 4, 6)."""
@@ -112,8 +115,8 @@ def envelope_rows(table, model, records, which, line_divisor=1.0):
         rows.append(
             {
                 "record": n,
-                "measured": (records[n].signal, records[n].fs),
-                "model": (model.ax[names.index(n)], model.sample_rate),
+                "measured": spectra[n, "measured"],
+                "model": spectra[n, "model"],
                 "line": float(r.model_hz) / line_divisor,
                 "spacing": float(r.sideband_hz),
                 "label": f"{n.split('_')[1]}.mat\n{r.fault_size_m * 1e3:.2f} mm",

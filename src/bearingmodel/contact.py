@@ -115,9 +115,10 @@ def ball_load(K, d):
     return 0.0
 
 
-@numba.vectorize(["float64(float64, float64)"], cache=True)
+@numba.vectorize(cache=True)
 def ball_load_array(K, d):
-    """:func:`ball_load` element by element over numpy arrays (the same compiled law)."""
+    """:func:`ball_load` element by element over numpy arrays (the same compiled law; compiled on
+    first use, not at import)."""
     return ball_load(K, d)
 
 

@@ -208,23 +208,20 @@ def stacked_spectra(
     return fig, axes
 
 
-def envelope_pairs(rows, band, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$", orders=(1, 2, 3)):
+def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$", orders=(1, 2, 3)):
     """Measured beside model envelope spectra, one row per record (notebooks 11, 12).
 
-    ``rows``: a list of dicts with ``measured`` and ``model`` (each a (signal, fs) pair), ``line``
+    ``rows``: a list of dicts with ``measured`` and ``model`` (each an envelope Spectrum), ``line``
     (the fundamental [Hz] whose multiples ``orders`` are marked, e.g. BSF with (2, 4, 6)) and
     ``spacing`` [Hz] (its own line and the sidebands of the first marked line, +- 1, 2
     spacings) and ``label`` for the right margin. ``titles``: the two column titles. Returns
     (fig, axes, spectra), spectra a dict (row label, "measured"/"model") -> Spectrum.
     """
-    from .spectra import envelope_spectrum
-
     fig, axes = plt.subplots(len(rows), 2, figsize=(10.0, 1.75 * len(rows) + 0.9), sharex=True, squeeze=False)
     spectra = {}
     for ax_row, row in zip(axes, rows):
         for ax, key, color in ((ax_row[0], "measured", COLORS["measured"]), (ax_row[1], "model", COLORS["model"])):
-            x, fs = row[key]
-            e = envelope_spectrum(x, fs, band=band)
+            e = row[key]
             spectra[row["label"], key] = e
             sel = (e.freq > 2) & (e.freq <= fmax)
             ax.plot(e.freq[sel], e.amplitude[sel], color=color, lw=0.7)

@@ -21,7 +21,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal
 
 from ._checks import check_choice, check_int, check_positive, check_real
 
@@ -121,6 +120,10 @@ def amplitude_spectrum(x, fs: float, window: str = "hann", detrend: bool = True)
     ``detrend`` removes the mean first (the static deflection would otherwise leak into the lowest
     bins through the window).
     """
+    from scipy import (
+        signal,
+    )  # imported here: scipy.signal costs 0.35 s at import, and every notebook imports this module
+
     fs = check_positive("fs", fs, " Hz")
     check_choice("window", window, WINDOWS)
     x = np.asarray(x, float)
@@ -142,6 +145,10 @@ def amplitude_spectrum(x, fs: float, window: str = "hann", detrend: bool = True)
 
 def envelope(x, fs: float, band: tuple[float, float], order: int = 4) -> np.ndarray:
     """Hilbert envelope of ``x`` after a zero-phase Butterworth band-pass ``band`` [Hz]."""
+    from scipy import (
+        signal,
+    )  # imported here: scipy.signal costs 0.35 s at import, and every notebook imports this module
+
     fs = check_positive("fs", fs, " Hz")
     lo = check_positive("band[0]", band[0], " Hz")
     hi = check_real("band[1]", band[1], lo=lo, hi=fs / 2, lo_open=True, hi_open=True, unit=" Hz")
@@ -158,7 +165,15 @@ def envelope_spectrum(x, fs: float, band: tuple[float, float], window: str = "ha
 def line_and_sidebands(
     x, fs: float, expected: float, spacing: float, band: tuple[float, float], clear_ratio: float = 20.0
 ) -> dict:
-    """What the envelope spectrum of one signal ``x`` shows at a fault line (notebooks 11, 12).
+    """What the envelope spectrum of one signal ``x`` shows at a fault line (notebooks 11, 12):
+    :func:`read_line_and_sidebands` of :func:`envelope_spectrum` (``band`` [Hz])."""
+    return read_line_and_sidebands(
+        envelope_spectrum(np.asarray(x, float), fs, band=band), expected, spacing, clear_ratio
+    )
+
+
+def read_line_and_sidebands(env: Spectrum, expected: float, spacing: float, clear_ratio: float = 20.0) -> dict:
+    """A fault line and its first sidebands in the (envelope) spectrum ``env``.
 
     The largest line within ``expected`` +- ``spacing``/2 [Hz] (a window that cannot reach the
     sidebands); its first sidebands, looked for within +-0.2 ``spacing`` of that line +- ``spacing``.
@@ -166,7 +181,6 @@ def line_and_sidebands(
     inside its window at least ``clear_ratio`` times the median level), ``lower_hz``, ``upper_hz``,
     their ``spacing_hz`` = (upper - lower)/2 and ``sideband_ratio`` = (lower + upper)/line amplitudes.
     """
-    env = envelope_spectrum(np.asarray(x, float), fs, band=band)
     s = check_positive("spacing", spacing, " Hz")
     line = find_line(env, expected, 0.5 * s)
     lo, hi = sidebands(env, line.freq, s, 0.2 * s)
