@@ -61,6 +61,13 @@ from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
 rig = bm.load_rig(rig_name)
+
+
+def fast(ds):
+    """The sweep cut to a length that FFTs fast (bm.fast_length: a few per cent shorter)."""
+    return ds.isel(time=slice(0, bm.fast_length(ds.sizes["time"])))
+
+
 b = rig.bearing
 f = bm.defect_frequencies(b, rig.shaft_speed)
 defect = bm.Defect.from_mm_deg(width_mm, position_deg, location="inner")
@@ -172,8 +179,9 @@ plt.show()
 # CWRU records are read in shows BPFI, its sidebands BPFI ± k f_s and the shaft rate itself.
 
 # %%
-spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
-env = bm.envelope_spectrum(steady.ax, steady.sample_rate, band=band_hz)
+n_fft = bm.fast_length(steady.t.size)  # cut to a length that FFTs fast (a few per cent shorter)
+spec = bm.amplitude_spectrum(steady.ax[:, :n_fft], steady.sample_rate, window="hann")
+env = bm.envelope_spectrum(steady.ax[:, :n_fft], steady.sample_rate, band=band_hz)
 env_one = bm.Spectrum(env.freq, env.amplitude[1], env.window)
 line = bm.find_line(env_one, f.bpfi, 0.5 * f.shaft)
 lo, hi = bm.sidebands(env_one, line.freq, f.shaft, 0.2 * f.shaft)
@@ -326,7 +334,8 @@ lz = bm.sweep(
     clearance=np.array(clearances_um) * 1e-6,
     simulate_kwargs=dict(outputs=("ax",)),
 )
-env_lz = bm.envelope_spectrum(lz["ax"].values, lz.attrs["sample_rate_Hz"], band=band_hz)
+n_lz = bm.fast_length(lz.sizes["time"])
+env_lz = bm.envelope_spectrum(lz["ax"].values[:, :n_lz], lz.attrs["sample_rate_Hz"], band=band_hz)
 tol = env_lz.resolution
 carrier = env_lz.amplitude_at(f.bpfi, tolerance=tol)[0]
 m_index = (
@@ -420,8 +429,8 @@ size_ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
-pos_m = amplitude_measures(pos_ds, f.bpfi, name="bpfi")
-size_m = amplitude_measures(size_ds, f.bpfi, name="bpfi")
+pos_m = amplitude_measures(fast(pos_ds), f.bpfi, name="bpfi")
+size_m = amplitude_measures(fast(size_ds), f.bpfi, name="bpfi")
 cols = ["x_rms_m", "x_bpfi_line_m", "ax_rms_m_s2", "ax_bpfi_line_m_s2"]
 pos_table = measures_table(pos_m, ["position"] + cols).rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)

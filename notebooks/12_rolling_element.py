@@ -65,6 +65,13 @@ from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
 rig = bm.load_rig(rig_name)
+
+
+def fast(ds):
+    """The sweep cut to a length that FFTs fast (bm.fast_length: a few per cent shorter)."""
+    return ds.isel(time=slice(0, bm.fast_length(ds.sizes["time"])))
+
+
 b = rig.bearing
 f = bm.defect_frequencies(b, rig.shaft_speed)
 defect = bm.Defect.from_mm_deg(width_mm, position_deg, location="ball", ball=ball)
@@ -142,9 +149,12 @@ plt.show()
 # has left the load zone (section 1, bottom).
 
 # %%
-spec = bm.amplitude_spectrum(steady.ax, steady.sample_rate, window="hann")
-env = bm.envelope_spectrum(steady.ax, steady.sample_rate, band=band_hz)
-found = bm.line_and_sidebands(steady.ax[1], steady.sample_rate, f.two_bsf, f.ftf, band_hz, clear_line_ratio)
+n_fft = bm.fast_length(steady.t.size)  # cut to a length that FFTs fast (a few per cent shorter)
+spec = bm.amplitude_spectrum(steady.ax[:, :n_fft], steady.sample_rate, window="hann")
+env = bm.envelope_spectrum(steady.ax[:, :n_fft], steady.sample_rate, band=band_hz)
+found = bm.read_line_and_sidebands(
+    bm.Spectrum(env.freq, env.amplitude[1], env.window), f.two_bsf, f.ftf, clear_line_ratio
+)
 ftf_line = bm.find_line(bm.Spectrum(env.freq, env.amplitude[1], env.window), f.ftf, 0.2 * f.ftf)
 
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
@@ -219,11 +229,11 @@ size_ds = bm.sweep(
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
 cols = ["x_rms_m", "x_2bsf_line_m", "ax_rms_m_s2", "ax_2bsf_line_m_s2"]
-pos_table = measures_table(amplitude_measures(pos_ds, f.two_bsf, name="2bsf"), ["position"] + cols)
+pos_table = measures_table(amplitude_measures(fast(pos_ds), f.two_bsf, name="2bsf"), ["position"] + cols)
 pos_table = pos_table.rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)
-ball_table = measures_table(amplitude_measures(ball_ds, f.two_bsf, name="2bsf"), ["ball"] + cols)
-size_m = amplitude_measures(size_ds, f.two_bsf, name="2bsf")
+ball_table = measures_table(amplitude_measures(fast(ball_ds), f.two_bsf, name="2bsf"), ["ball"] + cols)
+size_m = amplitude_measures(fast(size_ds), f.two_bsf, name="2bsf")
 size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
 size_table["depth_outer_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[0][1] for w in size_table.width_m]
 size_table["depth_inner_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[1][1] for w in size_table.width_m]
@@ -303,10 +313,13 @@ mixed = bm.simulate(
     outputs=("ax",),
 ).after(t_discard)
 mixed_rows = []
+n_mixed = bm.fast_length(mixed.t.size)
+mixed_env = bm.envelope_spectrum(mixed.ax[:, :n_mixed], mixed.sample_rate, band=band_hz)
 for k, c in enumerate(mixed.cases):
     for loc, d in trio.items():
         fl = d.site.characteristic_frequency(f)
-        got = bm.line_and_sidebands(mixed.ax[k], mixed.sample_rate, fl, f.ftf, band_hz, clear_line_ratio)
+        one = bm.Spectrum(mixed_env.freq, mixed_env.amplitude[k], mixed_env.window)
+        got = bm.read_line_and_sidebands(one, fl, f.ftf, clear_line_ratio)
         mixed_rows.append(
             {
                 "case": c.label,

@@ -31,8 +31,10 @@ from .spectra import (
     amplitude_spectrum,
     envelope,
     envelope_spectrum,
+    fast_length,
     find_line,
     line_and_sidebands,
+    read_line_and_sidebands,
     sidebands,
 )
 
@@ -85,7 +87,9 @@ __all__ = [
     "envelope",
     "envelope_spectrum",
     "find_line",
+    "fast_length",
     "sidebands",
     "line_and_sidebands",
+    "read_line_and_sidebands",
     "Line",
 ]

@@ -21,7 +21,7 @@ from .data import DATA, load_record, registry
 from .defects import LOCATIONS, Defect
 from .dynamics import Case, simulate
 from .kinematics import defect_frequencies
-from .spectra import envelope_spectrum, read_line_and_sidebands
+from .spectra import envelope_spectrum, fast_length, read_line_and_sidebands
 
 INCH = 0.0254  # m
 #: Per location: the name of its line, and the attribute of DefectFrequencies its sidebands are spaced by.
@@ -45,7 +45,7 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
     sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}).
     The model case of each record carries one defect of the record's fault diameter at position 0
     (depth: the location's geometric drop) and runs at the record's speed for ``t_end`` [s], of
-    which ``t_discard`` is dropped.
+    which ``t_discard`` is dropped (and the end cut to :func:`~bearingmodel.spectra.fast_length`).
     """
     check_choice("location", location, LOCATIONS)
     reg = registry()
@@ -61,6 +61,7 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         for n in names
     ]
     model = simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+    n_fast = fast_length(model.t.size)  # the model's kept signal, cut to a length that FFTs fast
     rows, spectra = [], {}
     for k, n in enumerate(names):
         rec, entry = records[n], reg[n]
@@ -68,7 +69,7 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         expected = LOCATIONS[location].characteristic_frequency(fr)
         spacing = getattr(fr, spacing_attr)
         spectra[n, "measured"] = envelope_spectrum(rec.signal, rec.fs, band=band)
-        spectra[n, "model"] = envelope_spectrum(model.ax[k], model.sample_rate, band=band)
+        spectra[n, "model"] = envelope_spectrum(model.ax[k, :n_fast], model.sample_rate, band=band)
         meas = read_line_and_sidebands(spectra[n, "measured"], expected, spacing, clear_ratio)
         sim = read_line_and_sidebands(spectra[n, "model"], expected, spacing, clear_ratio)
         if not meas["clear"]:  # no line, no sidebands to speak of: left empty

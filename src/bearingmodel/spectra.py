@@ -114,6 +114,19 @@ def sidebands(spec: Spectrum, line: float, spacing: float, half_width: float, fl
     return find_line(spec, line - d, half_width, band), find_line(spec, line + d, half_width, band)
 
 
+def fast_length(n: int) -> int:
+    """The largest signal length <= ``n`` whose FFT is fast (5-smooth: scipy.fft.prev_fast_len).
+
+    A simulated run of t seconds has round(t / dt) + 1 samples, often a length with a large prime
+    factor, whose FFT takes several times longer (the envelope of 573066 samples: 0.55 s, of 562500:
+    0.08 s). Cutting a signal to this length costs at most a few per cent of it, and changes the
+    bin spacing by as much.
+    """
+    from scipy.fft import prev_fast_len
+
+    return int(prev_fast_len(check_int("n", n, lo=1), real=True))
+
+
 def amplitude_spectrum(x, fs: float, window: str = "hann", detrend: bool = True) -> Spectrum:
     """One-sided amplitude spectrum of ``x`` (last axis is time) sampled at ``fs`` [Hz].
 
