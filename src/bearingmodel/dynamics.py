@@ -329,12 +329,21 @@ def _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, cle
                 G[st, i, b] = scratch[st, i]
 
 
+#: Samples a chunk gathers per case before writing them out: one output row per case is far
+#: from the next (a run's length apart), so writing sample by sample touches a memory page per
+#: case and step; a tile of samples is written as one contiguous piece per case.
+TILE = 32
+
+
 @numba.njit(cache=True)
-def _record(out, row, lo, j, v):
-    """out[row, lo + b, j] = v[b] for the chunk's cases, if this output is kept (row >= 0)."""
-    if row >= 0:
-        for b in range(v.shape[0]):
-            out[row, lo + b, j] = v[b]
+def _flush(out, slot, lo, j0, count, tile):
+    """out[slot[q], lo + b, j0 : j0 + count] = tile[q, b, :count] for every kept output q."""
+    for q in range(6):
+        row = slot[q]
+        if row >= 0:
+            for b in range(tile.shape[1]):
+                for t in range(count):
+                    out[row, lo + b, j0 + t] = tile[q, b, t]
 
 
 @numba.njit(cache=True)
@@ -371,6 +380,9 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
     every = rec.every
     bad, stop = status.bad, status.stop
     v_limit = 1e3 * limit / dt
+    tile = np.empty((6, hi - lo, TILE))
+    n_tile = 0
+    j0 = 0
     W = cs.load[lo:hi].copy()
     K = cs.stiffness[lo:hi].copy()
     gap = cs.clearance[lo:hi].copy()
@@ -392,13 +404,18 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
         ball_forces_batch(x, y, c, s, K, G, 0, fx, fy)
         _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay)
         if k % every == 0:
-            j = k // every
-            _record(out, slot[0], lo, j, x)
-            _record(out, slot[1], lo, j, y)
-            _record(out, slot[2], lo, j, vx)
-            _record(out, slot[3], lo, j, vy)
-            _record(out, slot[4], lo, j, ax)
-            _record(out, slot[5], lo, j, ay)
+            if n_tile == 0:
+                j0 = k // every
+            vals = (x, y, vx, vy, ax, ay)
+            for q in range(6):
+                if slot[q] >= 0:
+                    v = vals[q]
+                    for b in range(n):
+                        tile[q, b, n_tile] = v[b]
+            n_tile += 1
+            if n_tile == TILE:
+                _flush(out, slot, lo, j0, n_tile, tile)
+                n_tile = 0
         if k == n_steps:
             continue
         if method == 0:
@@ -452,6 +469,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
                     bad[lo + b] = k + 1
             stop[0] = 1
             return  # the run is over: simulate raises IntegrationDiverged, the state is not used again
+    _flush(out, slot, lo, j0, n_tile, tile)
     for b in range(n):
         state[lo + b, 0] = x[b]
         state[lo + b, 1] = y[b]
