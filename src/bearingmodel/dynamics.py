@@ -329,6 +329,16 @@ def _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, cle
                 G[st, i, b] = scratch[st, i]
 
 
+@numba.njit(cache=True)
+def _rk_stage(h, x, y, vx, vy, vx_prev, vy_prev, ax_prev, ay_prev, xs, ys, vx_new, vy_new):
+    """One Runge-Kutta stage's state for every case: position x + h v_prev, velocity v + h a_prev."""
+    for b in range(x.shape[0]):
+        vx_new[b] = vx[b] + h * ax_prev[b]
+        vy_new[b] = vy[b] + h * ay_prev[b]
+        xs[b] = x[b] + h * vx_prev[b]
+        ys[b] = y[b] + h * vy_prev[b]
+
+
 #: Samples a chunk gathers per case before writing them out: one output row per case is far
 #: from the next (a run's length apart), so writing sample by sample touches a memory page per
 #: case and step; a tile of samples is written as one contiguous piece per case.
@@ -434,25 +444,13 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
             for st in (1, 2):
                 _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, gap, G)
             h2 = 0.5 * dt
-            for b in range(n):
-                vx2[b] = vx[b] + h2 * ax[b]
-                vy2[b] = vy[b] + h2 * ay[b]
-                xs[b] = x[b] + h2 * vx[b]
-                ys[b] = y[b] + h2 * vy[b]
+            _rk_stage(h2, x, y, vx, vy, vx, vy, ax, ay, xs, ys, vx2, vy2)
             ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
             _accelerations(W, C, invM, vx2, vy2, fx, fy, ax2, ay2)
-            for b in range(n):
-                vx3[b] = vx[b] + h2 * ax2[b]
-                vy3[b] = vy[b] + h2 * ay2[b]
-                xs[b] = x[b] + h2 * vx2[b]
-                ys[b] = y[b] + h2 * vy2[b]
+            _rk_stage(h2, x, y, vx, vy, vx2, vy2, ax2, ay2, xs, ys, vx3, vy3)
             ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
             _accelerations(W, C, invM, vx3, vy3, fx, fy, ax3, ay3)
-            for b in range(n):
-                vx4[b] = vx[b] + dt * ax3[b]
-                vy4[b] = vy[b] + dt * ay3[b]
-                xs[b] = x[b] + dt * vx3[b]
-                ys[b] = y[b] + dt * vy3[b]
+            _rk_stage(dt, x, y, vx, vy, vx3, vy3, ax3, ay3, xs, ys, vx4, vy4)
             ball_forces_batch(xs, ys, c, s, K, G, 2, fx, fy)
             _accelerations(W, C, invM, vx4, vy4, fx, fy, ax4, ay4)
             for b in range(n):
