@@ -57,15 +57,10 @@ from bearingmodel.figures import (
     use_style,
 )
 from bearingmodel.impacts import defect_impacts
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.measures import amplitude_measures, cut_to_fast_length, measures_table
 
 use_style()
 rig = bm.load_rig(rig_name)
-
-
-def fast(ds):
-    """The sweep cut to a length that FFTs fast (bm.fast_length: a few per cent shorter)."""
-    return ds.isel(time=slice(0, bm.fast_length(ds.sizes["time"])))
 
 
 b = rig.bearing
@@ -429,8 +424,8 @@ size_ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
-pos_m = amplitude_measures(fast(pos_ds), f.bpfi, name="bpfi")
-size_m = amplitude_measures(fast(size_ds), f.bpfi, name="bpfi")
+pos_m = amplitude_measures(cut_to_fast_length(pos_ds), f.bpfi, name="bpfi")
+size_m = amplitude_measures(cut_to_fast_length(size_ds), f.bpfi, name="bpfi")
 cols = ["x_rms_m", "x_bpfi_line_m", "ax_rms_m_s2", "ax_bpfi_line_m_s2"]
 pos_table = measures_table(pos_m, ["position"] + cols).rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)
@@ -506,34 +501,10 @@ print(
 # used). A mismatch there says nothing about the model.
 
 # %%
-table, model, recs, envelopes = compare_with_records(
+table, recs, envelopes = compare_with_records(
     rig, records, "inner", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
 )
 record_bin = 1.0 / min(r.duration for r in recs.values())  # the coarsest record's bin [Hz]
-columns = [
-    "record",
-    "fault_size_m",
-    "motor_load_hp",
-    "bearing",
-    "geometry_published",
-    "shaft_hz",
-    "fault_line",
-    "model_hz",
-    "measured_hz",
-    "error_pct",
-    "line_to_median",
-    "diagnosable",
-    "smith_randall_2015",
-    "model_line_hz",
-    "sideband_hz",
-    "sideband_lower_hz",
-    "sideband_upper_hz",
-    "sideband_spacing_measured_hz",
-    "sideband_spacing_model_hz",
-    "sideband_ratio_measured",
-    "sideband_ratio_model",
-]
-table = table[columns]
 save_table(table, "x11_inner_race_records")
 
 # %%
@@ -558,7 +529,7 @@ assert (skf.error_pct.abs() < 1).all(), "the model's BPFI must lie within 1 % of
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
 pairs = envelope_rows(table, envelopes, zero_hp)
-fig, axes, spectra = envelope_pairs(
+fig, axes = envelope_pairs(
     pairs,
     (
         f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
@@ -567,7 +538,7 @@ fig, axes, spectra = envelope_pairs(
 )
 fig.suptitle("Inner-race faults: envelope spectra, BPFI ± k·$f_s$ marked", fontsize=10)
 save_figure(fig, "x11_cwru_envelopes")
-save_table(marked_lines(spectra, pairs, (1, 2, 3), "BPFI", "fs"), "x11_cwru_envelopes")
+save_table(marked_lines(pairs, (1, 2, 3), "BPFI", "fs"), "x11_cwru_envelopes")
 plt.show()
 
 # %% [markdown]

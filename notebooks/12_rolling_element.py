@@ -61,15 +61,10 @@ from bearingmodel.figures import (
     use_style,
 )
 from bearingmodel.impacts import defect_impacts
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.measures import amplitude_measures, cut_to_fast_length, measures_table
 
 use_style()
 rig = bm.load_rig(rig_name)
-
-
-def fast(ds):
-    """The sweep cut to a length that FFTs fast (bm.fast_length: a few per cent shorter)."""
-    return ds.isel(time=slice(0, bm.fast_length(ds.sizes["time"])))
 
 
 b = rig.bearing
@@ -229,11 +224,11 @@ size_ds = bm.sweep(
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
 cols = ["x_rms_m", "x_2bsf_line_m", "ax_rms_m_s2", "ax_2bsf_line_m_s2"]
-pos_table = measures_table(amplitude_measures(fast(pos_ds), f.two_bsf, name="2bsf"), ["position"] + cols)
+pos_table = measures_table(amplitude_measures(cut_to_fast_length(pos_ds), f.two_bsf, name="2bsf"), ["position"] + cols)
 pos_table = pos_table.rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)
-ball_table = measures_table(amplitude_measures(fast(ball_ds), f.two_bsf, name="2bsf"), ["ball"] + cols)
-size_m = amplitude_measures(fast(size_ds), f.two_bsf, name="2bsf")
+ball_table = measures_table(amplitude_measures(cut_to_fast_length(ball_ds), f.two_bsf, name="2bsf"), ["ball"] + cols)
+size_m = amplitude_measures(cut_to_fast_length(size_ds), f.two_bsf, name="2bsf")
 size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
 size_table["depth_outer_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[0][1] for w in size_table.width_m]
 size_table["depth_inner_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[1][1] for w in size_table.width_m]
@@ -367,7 +362,7 @@ for r in mixed_table.itertuples():
 # groove across the whole contact.
 
 # %%
-table, model, recs, envelopes = compare_with_records(
+table, recs, envelopes = compare_with_records(
     rig, records, "ball", band_hz, clear_line_ratio, t_discard + record_t_kept, t_discard
 )
 
@@ -387,30 +382,6 @@ def why(r):
 
 
 table["what_it_shows"] = [why(r) for r in table.itertuples()]
-columns = [
-    "record",
-    "fault_size_m",
-    "motor_load_hp",
-    "bearing",
-    "geometry_published",
-    "shaft_hz",
-    "fault_line",
-    "model_hz",
-    "measured_hz",
-    "error_pct",
-    "line_to_median",
-    "diagnosable",
-    "smith_randall_2015",
-    "model_line_hz",
-    "model_line_to_median",
-    "sideband_hz",
-    "sideband_spacing_measured_hz",
-    "sideband_spacing_model_hz",
-    "sideband_ratio_measured",
-    "sideband_ratio_model",
-    "what_it_shows",
-]
-table = table[columns]
 save_table(table, "x12_ball_records")
 
 # %%
@@ -441,8 +412,8 @@ print(
 
 # %%
 zero_hp = [n for n in records if recs[n].meta["load"] == "0"]
-pairs = envelope_rows(table, envelopes, zero_hp, line_divisor=2.0)
-fig, axes, spectra = envelope_pairs(
+pairs = envelope_rows(table, envelopes, zero_hp, orders=(2, 4))
+fig, axes = envelope_pairs(
     pairs,
     (
         f"measured (CWRU, drive end, 0 hp; envelope of {band_hz[0]:g}-{band_hz[1]:g} Hz)",
@@ -455,7 +426,7 @@ fig, axes, spectra = envelope_pairs(
 )
 fig.suptitle("Ball faults: envelope spectra, 2×BSF ± k·FTF marked", fontsize=10)
 save_figure(fig, "x12_cwru_envelopes")
-save_table(marked_lines(spectra, pairs, (2, 4), "BSF", "FTF"), "x12_cwru_envelopes")
+save_table(marked_lines(pairs, (2, 4), "BSF", "FTF"), "x12_cwru_envelopes")
 plt.show()
 
 # %% [markdown]

@@ -181,7 +181,7 @@ def test_the_model_s_bpfi_lies_within_one_percent_of_every_skf_inner_race_record
     from bearingmodel.comparison import compare_with_records
 
     names = [f"cwru_{n}" for n in (105, 106, 107, 108, 169, 170, 171, 172, 209, 210, 211, 212)]
-    table, _, _, _ = compare_with_records(rig, names, "inner", (2000.0, 5500.0), t_end=0.5, t_discard=0.1)
+    table, _, _ = compare_with_records(rig, names, "inner", (2000.0, 5500.0), t_end=0.5, t_discard=0.1)
     assert table.geometry_published.all()
     assert (table.error_pct.abs() < 1.0).all(), table[["record", "error_pct"]]
     assert table.diagnosable.all()

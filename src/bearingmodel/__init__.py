@@ -33,7 +33,6 @@ from .spectra import (
     envelope_spectrum,
     fast_length,
     find_line,
-    line_and_sidebands,
     read_line_and_sidebands,
     sidebands,
 )
@@ -89,7 +88,6 @@ __all__ = [
     "find_line",
     "fast_length",
     "sidebands",
-    "line_and_sidebands",
     "read_line_and_sidebands",
     "Line",
 ]

@@ -1,7 +1,7 @@
 """The model beside measured fault records: the same envelope reading of both (notebooks 11, 12).
 
 For each record of ``data/records.csv``: the location's characteristic frequency at the record's
-shaft speed (Eqs. 1-3 with the record's bearing), the line that :func:`~.spectra.line_and_sidebands`
+shaft speed (Eqs. 1-3 with the record's bearing), the line that :func:`~.spectra.read_line_and_sidebands`
 finds in its envelope spectrum and its sidebands at the location's modulation frequency (the shaft
 rate f_s for an inner-race defect, the cage rate FTF for a ball defect), and the same reading of
 the model run at that speed with a defect of the record's fault diameter. The model's load and
@@ -34,11 +34,12 @@ def smith_randall_grades():
 
 
 def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0, t_discard=1.0):
-    """Read every record of ``names`` and the model beside it; returns (table, model Result, records,
-    spectra), spectra the envelope spectra by (record, "measured" or "model").
+    """Read every record of ``names`` and the model beside it; returns (table, records, spectra),
+    spectra the envelope spectra by (record, "measured" or "model").
 
-    ``table`` has one row per record: record, fault_size_m, motor_load_hp, bearing,
-    geometry_published, shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
+    ``table`` has one row per record: record, fault_size_m, motor_load_hp, bearing (the geometry
+    used), geometry_published and note (the registry's, for records whose geometry is assumed),
+    shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
     diagnosable (a clear line, ``clear_ratio`` times the median), smith_randall_2015, the model's
     own line (model_line_hz, model_line_to_median) and the sidebands: their kinematic spacing
     sideband_hz (f_s or FTF), measured (empty where the record shows no clear line) and modelled (sideband_lower_hz,
@@ -79,10 +80,9 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
                 "record": n,
                 "fault_size_m": float(entry["fault_diameter_in"]) * INCH,
                 "motor_load_hp": float(entry["load"]),
-                "bearing": entry["bearing"]
-                if not entry.get("note")
-                else f"{entry['note'].split(' bearing')[0]} ({entry['bearing']} geometry assumed)",
-                "geometry_published": not entry.get("note"),  # False: NTN bearings, the 6205's geometry assumed
+                "bearing": entry["bearing"],
+                "geometry_published": not entry.get("note"),  # False: the registry's note says whose is assumed
+                "note": entry.get("note", ""),
                 "shaft_hz": rec.shaft_hz,
                 "fault_line": line_name,
                 "model_hz": expected,
@@ -102,34 +102,32 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
                 "sideband_ratio_model": sim["sideband_ratio"],
             }
         )
-    return pd.DataFrame(rows), model, records, spectra
+    return pd.DataFrame(rows), records, spectra
 
 
-def envelope_rows(table, spectra, which, line_divisor=1.0):
+def envelope_rows(table, spectra, which, orders=(1, 2, 3)):
     """The rows of :func:`~bearingmodel.figures.envelope_pairs` for the records ``which`` of a
-    comparison; ``line`` is the fault line divided by ``line_divisor`` (2 for a ball: BSF, marked at
-    its multiples 2, 4, 6)."""
-    names = list(table.record)
-    rows = []
-    for n in which:
-        r = table.iloc[names.index(n)]
-        rows.append(
-            {
-                "record": n,
-                "measured": spectra[n, "measured"],
-                "model": spectra[n, "model"],
-                "line": float(r.model_hz) / line_divisor,
-                "spacing": float(r.sideband_hz),
-                "label": f"{n.split('_')[1]}.mat\n{r.fault_size_m * 1e3:.2f} mm",
-            }
-        )
-    return rows
+    comparison: each record's two envelope spectra, the fundamental whose ``orders`` are marked
+    (the fault line is its ``orders[0]``-th multiple: BSF with (2, 4) for a ball defect's 2 x BSF)
+    and the sideband spacing."""
+    by_record = table.set_index("record")
+    return [
+        {
+            "record": n,
+            "measured": spectra[n, "measured"],
+            "model": spectra[n, "model"],
+            "line": float(by_record.loc[n, "model_hz"]) / orders[0],
+            "spacing": float(by_record.loc[n, "sideband_hz"]),
+            "label": f"{n.split('_')[1]}.mat\n{by_record.loc[n, 'fault_size_m'] * 1e3:.2f} mm",
+        }
+        for n in which
+    ]
 
 
-def marked_lines(spectra, rows, orders, line_label, spacing_label):
-    """The numbers behind :func:`~bearingmodel.figures.envelope_pairs`: for every panel, the
-    amplitude read (largest bin within two bins) at each marked frequency: the fault line's
-    ``orders``, its first marked line +- 1, 2 spacings, and the spacing itself."""
+def marked_lines(rows, orders, line_label, spacing_label):
+    """The numbers behind :func:`~bearingmodel.figures.envelope_pairs`: for every panel (``rows`` of
+    :func:`envelope_rows`), the amplitude read (largest bin within two bins) at each marked
+    frequency: the fault line's ``orders``, its first marked line +- 1, 2 spacings, and the spacing itself."""
     out = []
     for row in rows:
         center = orders[0] * row["line"]
@@ -140,7 +138,7 @@ def marked_lines(spectra, rows, orders, line_label, spacing_label):
         ]
         marks += [(f"1x{spacing_label}", row["spacing"])]
         for who in ("measured", "model"):
-            spec = spectra[row["label"], who]
+            spec = row[who]
             for name, freq in marks:
                 amp, found = spec.amplitude_at(freq, tolerance=2.0 * spec.resolution)
                 out.append(

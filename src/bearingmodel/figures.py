@@ -215,14 +215,12 @@ def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$
     (the fundamental [Hz] whose multiples ``orders`` are marked, e.g. BSF with (2, 4, 6)) and
     ``spacing`` [Hz] (its own line and the sidebands of the first marked line, +- 1, 2
     spacings) and ``label`` for the right margin. ``titles``: the two column titles. Returns
-    (fig, axes, spectra), spectra a dict (row label, "measured"/"model") -> Spectrum.
+    (fig, axes).
     """
     fig, axes = plt.subplots(len(rows), 2, figsize=(10.0, 1.75 * len(rows) + 0.9), sharex=True, squeeze=False)
-    spectra = {}
     for ax_row, row in zip(axes, rows):
         for ax, key, color in ((ax_row[0], "measured", COLORS["measured"]), (ax_row[1], "model", COLORS["model"])):
             e = row[key]
-            spectra[row["label"], key] = e
             sel = (e.freq > 2) & (e.freq <= fmax)
             ax.plot(e.freq[sel], e.amplitude[sel], color=color, lw=0.7)
             ax.set_xlim(0, fmax)
@@ -237,4 +235,4 @@ def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$
     for ax in axes[-1]:
         ax.set_xlabel("frequency [Hz]   (each panel its own scale)")
     fig.subplots_adjust(hspace=0.35, wspace=0.25, right=0.9)
-    return fig, axes, spectra
+    return fig, axes

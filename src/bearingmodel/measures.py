@@ -77,3 +77,11 @@ def measures_table(measures, columns=None):
     if "case" in df.columns and df["case"].dtype.kind in "iu":
         df = df.drop(columns="case")
     return df if columns is None else df[list(columns)]
+
+
+def cut_to_fast_length(ds):
+    """``ds`` (a Dataset of ``to_xarray``/``sweep``) with its time axis cut to
+    :func:`~bearingmodel.spectra.fast_length`, so that its spectra are computed quickly."""
+    from .spectra import fast_length
+
+    return ds.isel(time=slice(0, fast_length(ds.sizes["time"])))

@@ -12,7 +12,7 @@ Envelope spectrum: band-pass (Butterworth, zero phase), the modulus of the analy
 Lines in a spectrum (:func:`find_line`, :func:`sidebands`): the largest bin in a window about the
 expected frequency, with its ratio to the spectrum's median level (the "floor") and whether it
 sits on the window's edge (then the window holds the skirt of something outside it, not a peak).
-The same rule reads simulated and measured spectra (notebooks 09, 11, 12).
+The same rule reads simulated and measured spectra (notebooks 11, 12).
 """
 
 from __future__ import annotations
@@ -173,16 +173,6 @@ def envelope(x, fs: float, band: tuple[float, float], order: int = 4) -> np.ndar
 def envelope_spectrum(x, fs: float, band: tuple[float, float], window: str = "hann", order: int = 4) -> Spectrum:
     """Amplitude spectrum of the band-passed Hilbert envelope (mean removed)."""
     return amplitude_spectrum(envelope(x, fs, band, order), fs, window=window, detrend=True)
-
-
-def line_and_sidebands(
-    x, fs: float, expected: float, spacing: float, band: tuple[float, float], clear_ratio: float = 20.0
-) -> dict:
-    """What the envelope spectrum of one signal ``x`` shows at a fault line (notebooks 11, 12):
-    :func:`read_line_and_sidebands` of :func:`envelope_spectrum` (``band`` [Hz])."""
-    return read_line_and_sidebands(
-        envelope_spectrum(np.asarray(x, float), fs, band=band), expected, spacing, clear_ratio
-    )
 
 
 def read_line_and_sidebands(env: Spectrum, expected: float, spacing: float, clear_ratio: float = 20.0) -> dict:
