@@ -52,8 +52,10 @@ from bearingmodel.figures import (
     label_line,
     mark_harmonics,
     mark_sidebands,
+    pulse_and_response,
     save_figure,
     save_table,
+    spectrum_and_envelope,
     use_style,
 )
 from bearingmodel.impacts import defect_impacts
@@ -137,24 +139,18 @@ delta = np.array([defect.additional_deflection(b, theta[k], theta_s[k]) for k in
 defect_angle = np.angle(np.exp(1j * (defect.position + theta_s[show])))
 in_zone = np.abs(defect_angle) < eq.zone_half_angle
 
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
-tm = (t[show] - t[0]) * 1e3
-for ax in axes:
-    ax.fill_between(tm, 0, 1, where=in_zone, color="C2", alpha=0.12, lw=0, transform=ax.get_xaxis_transform())
-axes[0].plot(tm, delta * 1e6, color=COLORS["defect"], lw=0.8)
-axes[0].set_ylabel("Δ of the balls [µm]")
-axes[0].set_title(
-    f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI\n"
+fig, axes = pulse_and_response(
+    (t[show] - t[0]) * 1e3,
+    delta,
+    in_zone,
+    steady.ax[0][show],
+    steady.ax[1][show],
+    delta_label="Δ of the balls [µm]",
+    defect_label="inner-race defect",
+    title=f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI\n"
     f"(shaded: defect inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
-    fontsize=9,
+    xlabel=f"time after {t_discard:g} s [ms]   (one shaft turn = {1e3 / f.shaft:g} ms)",
 )
-axes[1].plot(tm, steady.ax[0][show], color=COLORS["healthy"], lw=0.8, label="healthy")
-axes[1].plot(tm, steady.ax[1][show], color=COLORS["defect"], lw=0.7, label="inner-race defect")
-axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
-axes[1].set_xlabel(f"time after {t_discard:g} s [ms]   (one shaft turn = {1e3 / f.shaft:g} ms)")
-axes[1].legend(loc="upper right", ncol=2)
-axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
-fig.subplots_adjust(top=0.88)
 save_figure(fig, "x11_defect_pulse")
 pulse_table = pd.DataFrame({"t_s": t[show], "defect_in_zone": in_zone})
 for i in range(b.n_balls):
@@ -182,26 +178,13 @@ line = bm.find_line(env_one, f.bpfi, 0.5 * f.shaft)
 lo, hi = bm.sidebands(env_one, line.freq, f.shaft, 0.2 * f.shaft)
 shaft_line = bm.find_line(env_one, f.shaft, 0.2 * f.shaft)
 
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
-axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, label="healthy")
-axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label="inner-race defect")
-axes[0].set_xlim(0, 1200)
-axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < 1200].max())
+fig, axes = spectrum_and_envelope(spec, env, defect_label="inner-race defect", band=band_hz, env_fmax=700.0)
 mark_harmonics(axes[0], f.bpfi, n=5, label="BPFI", fmax=1200)
 mark_sidebands(axes[0], f.bpfi, f.shaft, n=2)
-axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
-axes[0].set_xlabel("frequency [Hz]")
-axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
-axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
-axes[1].set_xlim(0, 700)
-axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 700)].max())
 mark_harmonics(axes[1], f.bpfi, n=3, label="BPFI", fmax=700)
 mark_sidebands(axes[1], f.bpfi, f.shaft, n=2)
 mark_harmonics(axes[1], f.shaft, n=2, label="$f_s$", color=COLORS["shaft"], fmax=90)
-axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
-axes[1].set_xlabel("frequency [Hz]")
 fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, inner-race defect", fontsize=10)
-fig.subplots_adjust(hspace=0.5, top=0.86)
 save_figure(fig, "x11_spectra")
 plt.show()
 

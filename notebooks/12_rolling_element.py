@@ -56,8 +56,10 @@ from bearingmodel.figures import (
     envelope_pairs,
     mark_harmonics,
     mark_sidebands,
+    pulse_and_response,
     save_figure,
     save_table,
+    spectrum_and_envelope,
     use_style,
 )
 from bearingmodel.impacts import defect_impacts
@@ -103,24 +105,19 @@ show = t < t[0] + 1.0 / f.ftf
 delta = defect.additional_deflection(b, spin[show])
 in_zone = np.abs(np.angle(np.exp(1j * ball_angle[show]))) < eq.zone_half_angle
 
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
-tm = (t[show] - t[0]) * 1e3
-for ax in axes:
-    ax.fill_between(tm, 0, 1, where=in_zone, color="C2", alpha=0.12, lw=0, transform=ax.get_xaxis_transform())
-axes[0].plot(tm, delta * 1e6, color=COLORS["defect"], lw=0.8)
-axes[0].set_ylabel(f"Δ of ball {ball} [µm]")
-axes[0].set_title(
-    f"Ball defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: pulses every 1/(2·BSF), outer and inner race in turn\n"
+fig, axes = pulse_and_response(
+    (t[show] - t[0]) * 1e3,
+    delta,
+    in_zone,
+    steady.ax[0][show],
+    steady.ax[1][show],
+    delta_label=f"Δ of ball {ball} [µm]",
+    defect_label="ball defect",
+    title=f"Ball defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: pulses every 1/(2·BSF), outer and inner race in turn\n"
     f"(shaded: its ball inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
-    fontsize=9,
+    xlabel=f"time after {t_discard:g} s [ms]   (one cage turn = {1e3 / f.ftf:.1f} ms)",
+    lw=0.6,
 )
-axes[1].plot(tm, steady.ax[0][show], color=COLORS["healthy"], lw=0.8, label="healthy")
-axes[1].plot(tm, steady.ax[1][show], color=COLORS["defect"], lw=0.6, label="ball defect")
-axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
-axes[1].set_xlabel(f"time after {t_discard:g} s [ms]   (one cage turn = {1e3 / f.ftf:.1f} ms)")
-axes[1].legend(loc="upper right", ncol=2)
-axes[1].set_ylim(top=1.3 * np.abs(steady.ax[1][show]).max())
-fig.subplots_adjust(top=0.88)
 save_figure(fig, "x12_defect_pulse")
 save_table(
     pd.DataFrame(
@@ -152,26 +149,13 @@ found = bm.read_line_and_sidebands(
 )
 ftf_line = bm.find_line(bm.Spectrum(env.freq, env.amplitude[1], env.window), f.ftf, 0.2 * f.ftf)
 
-fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
-axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, label="healthy")
-axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label="ball defect")
-axes[0].set_xlim(0, 1200)
-axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < 1200].max())
+fig, axes = spectrum_and_envelope(spec, env, defect_label="ball defect", band=band_hz, env_fmax=600.0)
 mark_harmonics(axes[0], f.bsf, label="BSF", fmax=1200, orders=(2, 4, 6, 8, 10, 12))
 mark_sidebands(axes[0], f.two_bsf, f.ftf, n=2, label="FTF")
-axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
-axes[0].set_xlabel("frequency [Hz]")
-axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
-axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
-axes[1].set_xlim(0, 600)
-axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < 600)].max())
 mark_harmonics(axes[1], f.bsf, label="BSF", fmax=600, orders=(2, 4, 6))
 mark_sidebands(axes[1], f.two_bsf, f.ftf, n=2, label="FTF")
 mark_harmonics(axes[1], f.ftf, n=1, label="FTF", color=COLORS["shaft"], fmax=40)
-axes[1].set_ylabel(f"envelope of $a_x$\n({band_hz[0]:g}-{band_hz[1]:g} Hz) [m/s²]")
-axes[1].set_xlabel("frequency [Hz]")
 fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, ball defect", fontsize=10)
-fig.subplots_adjust(hspace=0.5, top=0.86)
 save_figure(fig, "x12_spectra")
 plt.show()
 

@@ -236,3 +236,45 @@ def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$
         ax.set_xlabel("frequency [Hz]   (each panel its own scale)")
     fig.subplots_adjust(hspace=0.35, wspace=0.25, right=0.9)
     return fig, axes
+
+
+def pulse_and_response(t_ms, delta, in_zone, healthy, defective, *, delta_label, defect_label, title, xlabel, lw=0.7):
+    """Two panels over time ``t_ms`` [ms] (notebooks 11, 12): the defect's Delta [m, shown in µm]
+    above, the acceleration of the healthy and the defective bearing [m/s²] below, the times
+    ``in_zone`` shaded in both. Returns (fig, axes)."""
+    fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.0), sharex=True)
+    for ax in axes:
+        ax.fill_between(t_ms, 0, 1, where=in_zone, color="C2", alpha=0.12, lw=0, transform=ax.get_xaxis_transform())
+    axes[0].plot(t_ms, np.asarray(delta) * 1e6, color=COLORS["defect"], lw=0.8)
+    axes[0].set_ylabel(delta_label)
+    axes[0].set_title(title, fontsize=9)
+    axes[1].plot(t_ms, healthy, color=COLORS["healthy"], lw=0.8, label="healthy")
+    axes[1].plot(t_ms, defective, color=COLORS["defect"], lw=lw, label=defect_label)
+    axes[1].set_ylabel("acceleration $a_x$ [m/s²]")
+    axes[1].set_xlabel(xlabel)
+    axes[1].legend(loc="upper right", ncol=2)
+    axes[1].set_ylim(top=1.3 * np.abs(defective).max())
+    fig.subplots_adjust(top=0.88)
+    return fig, axes
+
+
+def spectrum_and_envelope(spec, env, *, defect_label, band, env_fmax, spec_fmax=1200.0):
+    """Two panels (notebooks 11, 12): the amplitude spectra of the healthy (row 0) and defective
+    (row 1) acceleration above, on a log scale up to ``spec_fmax`` [Hz]; the defective one's
+    envelope spectrum (of ``band``) below, up to ``env_fmax``. The caller marks the lines (the
+    axes' limits are set first) and titles the figure. Returns (fig, axes)."""
+    fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.4))
+    axes[0].semilogy(spec.freq, spec.amplitude[0], color=COLORS["healthy"], lw=0.7, label="healthy")
+    axes[0].semilogy(spec.freq, spec.amplitude[1], color=COLORS["defect"], lw=0.8, label=defect_label)
+    axes[0].set_xlim(0, spec_fmax)
+    axes[0].set_ylim(1e-4, 3 * spec.amplitude[1][spec.freq < spec_fmax].max())
+    axes[0].set_ylabel("amplitude of $a_x$ [m/s²]")
+    axes[0].set_xlabel("frequency [Hz]")
+    axes[0].legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=2)
+    axes[1].plot(env.freq, env.amplitude[1], color=COLORS["defect"], lw=0.9)
+    axes[1].set_xlim(0, env_fmax)
+    axes[1].set_ylim(0, 1.25 * env.amplitude[1][(env.freq > 5) & (env.freq < env_fmax)].max())
+    axes[1].set_ylabel(f"envelope of $a_x$\n({band[0]:g}-{band[1]:g} Hz) [m/s²]")
+    axes[1].set_xlabel("frequency [Hz]")
+    fig.subplots_adjust(hspace=0.5, top=0.86)
+    return fig, axes
