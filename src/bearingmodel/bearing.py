@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ._checks import check_int, check_positive, check_real
 from .paths import DATA, display_path
+from .sensor import TransferPath
 
 
 @dataclass(frozen=True)
@@ -104,7 +105,8 @@ class Rig:
     """The rotor of the paper's 2-DOF model (Eqs. 10-11) and its operating point.
 
     ``mass`` M [kg], ``damping`` C [N s/m], ``load`` W [N] (radial, along +X), ``shaft_speed``
-    omega_s [rad/s].
+    omega_s [rad/s]; ``sensor`` the :class:`~bearingmodel.sensor.TransferPath` from the bearing
+    force to the rig's accelerometer (None: the rig has no measured records to fit one on).
     """
 
     bearing: Bearing
@@ -113,6 +115,7 @@ class Rig:
     load: float
     shaft_speed: float
     name: str = "custom"
+    sensor: object = None
 
     def __post_init__(self):
         if not isinstance(self.bearing, Bearing):
@@ -121,6 +124,8 @@ class Rig:
         check_real("damping", self.damping, lo=0.0, unit=" N s/m")
         check_real("load", self.load, lo=0.0, unit=" N")
         check_positive("shaft_speed", self.shaft_speed, " rad/s")
+        if self.sensor is not None and not isinstance(self.sensor, TransferPath):
+            raise ValueError(f"sensor must be a TransferPath or None; got {type(self.sensor).__name__}")
 
     @property
     def shaft_speed_rpm(self) -> float:
@@ -146,6 +151,9 @@ OPTIONAL_BEARING_COLUMNS = {
     "stiffness_n_per_mm1.5": ("stiffness", 1000.0**1.5),
 }
 REQUIRED_RIG_COLUMNS = ("name", "bearing", "rotor_mass_kg", "damping_ns_per_m", "radial_load_n", "shaft_speed_rpm")
+#: The transfer path to the rig's sensor (bearingmodel.sensor.TransferPath), all or none: resonance
+#: frequency [Hz], damping ratio [-], gain 1/m_r [(m/s^2)/N = 1/kg], noise density [(m/s^2)/sqrt(Hz)].
+SENSOR_COLUMNS = ("sensor_resonance_hz", "sensor_damping_ratio", "sensor_gain_per_kg", "sensor_noise_m_s2_per_rt_hz")
 
 
 class _Table:
@@ -232,6 +240,16 @@ def load_rig(name: str = "kulkarni2014", path: Path | None = None, bearing_path:
     table = _Table(path or DATA / "rigs.csv", REQUIRED_RIG_COLUMNS, "rig")
     r = table.row(name, "rig")
     bearing = load_bearing((r.get("bearing") or "").strip(), bearing_path)
+    sensor = [table.number(r, c, required=False) for c in SENSOR_COLUMNS]
+    if any(v is not None for v in sensor):
+        if any(v is None for v in sensor):
+            raise ValueError(
+                f"{table.where}, row {name!r} (line {r['_line']}): the sensor columns {list(SENSOR_COLUMNS)} "
+                "are filled all or none"
+            )
+        sensor = table.build(r, TransferPath, frequency=sensor[0], damping=sensor[1], gain=sensor[2], noise_density=sensor[3])
+    else:
+        sensor = None
     return table.build(
         r,
         Rig,
@@ -241,4 +259,5 @@ def load_rig(name: str = "kulkarni2014", path: Path | None = None, bearing_path:
         load=table.number(r, "radial_load_n"),
         shaft_speed=rpm_to_rad_s(table.number(r, "shaft_speed_rpm")),
         name=name,
+        sensor=sensor,
     )

@@ -152,3 +152,118 @@ def marked_lines(rows, orders, line_label, spacing_label):
                     }
                 )
     return pd.DataFrame(out)
+
+
+# ----------------------------------------------------------------------------------------------
+# The model's sensor signal beside the measured one, in m/s^2 (notebook 13)
+# ----------------------------------------------------------------------------------------------
+LBF = 4.4482216152605  # N per pound-force
+#: The model's defect location for a record's fault, and its angle from the load line for CWRU's
+#: clock positions (load zone centred at 6:00, data README): 6:00 is 0 deg, 3:00 90, 12:00 180.
+FAULT_LOCATION = {"outer race": "outer", "inner race": "inner", "ball": "ball"}
+CLOCK_DEG = {"6:00": 0.0, "3:00": 90.0, "12:00": 180.0}
+#: The rig (data/rigs.csv) whose rotor, bearing and transfer path model each data set's records.
+DATASET_RIG = {"CWRU": "cwru_de", "MFPT": "mfpt_nice"}
+
+
+def record_case(name: str, *, slip: float = 0.0, seed: int = 0, width: float | None = None) -> Case:
+    """The model case of record ``name``: its speed (the registry's rpm), its load if it states a
+    radial one (MFPT, lbf), one defect of its fault diameter at its position (CWRU's clock
+    position, else 0), or none for a healthy record. ``width`` [m] stands in where the size is not
+    published (MFPT); slip and seed as in :class:`~bearingmodel.dynamics.Case`."""
+    entry = registry()[name]
+    fault = entry["fault"]
+    defects = ()
+    if fault in FAULT_LOCATION:
+        size = entry["fault_diameter_in"]
+        if width is None:
+            if not size:
+                raise ValueError(f"record {name!r} does not publish its fault size: give width= [m]")
+            width = float(size) * INCH
+        position = math.radians(CLOCK_DEG.get(entry["fault_position"], 0.0))
+        defects = (Defect(position=position, width=width, location=FAULT_LOCATION[fault]),)
+    load = float(entry["load"]) * LBF if entry["dataset"] == "MFPT" else None
+    speed = 2.0 * math.pi * float(entry["shaft_rpm"]) / 60.0
+    return Case(load=load, defects=defects, speed=speed, label=name, slip=slip, seed=seed)
+
+
+def fault_line_hz(name: str) -> float:
+    """The record's characteristic fault frequency [Hz] (BPFO for healthy records, for reference)."""
+    entry = registry()[name]
+    fr = defect_frequencies(load_bearing(entry["bearing"]), 2.0 * math.pi * float(entry["shaft_rpm"]) / 60.0)
+    return LOCATIONS[FAULT_LOCATION.get(entry["fault"], "outer")].characteristic_frequency(fr)
+
+
+def signal_measures(x, fs: float, line_hz: float, band) -> dict:
+    """The quantities model and measurement are compared by, from one acceleration signal [m/s^2].
+
+    ``rms`` [m/s^2]; ``kurtosis`` (Pearson's, 3 for a Gaussian signal); the envelope spectrum's
+    (``band``, :func:`~bearingmodel.spectra.envelope_spectrum`) largest line within 2 % (the slip)
+    of ``line_hz`` and of 2 ``line_hz``: ``env_line``, ``env_line_2`` [m/s^2]; ``resonance_hz``, the
+    centroid of the power spectral density (Welch, 25 Hz bins) over ``band``: where the signal's
+    high-frequency power sits.
+    """
+    import numpy as np
+    from scipy import signal, stats
+
+    x = np.asarray(x, float)
+    env = envelope_spectrum(x, fs, band=band)
+    f, p = signal.welch(x, fs, nperseg=int(round(fs / 25.0)))
+    sel = (f >= band[0]) & (f <= band[1])
+    return {
+        "rms": float(np.sqrt(np.mean((x - x.mean()) ** 2))),
+        "kurtosis": float(stats.kurtosis(x, fisher=False)),
+        "env_line": float(env.amplitude_at(line_hz, tolerance=0.02 * line_hz)[0]),
+        "env_line_2": float(env.amplitude_at(2.0 * line_hz, tolerance=0.04 * line_hz)[0]),
+        "resonance_hz": float(np.sum(f[sel] * p[sel]) / np.sum(p[sel])),
+    }
+
+
+#: Units of the quantities of :func:`signal_measures`.
+MEASURE_UNITS = {"rms": "m/s^2", "kurtosis": "", "env_line": "m/s^2", "env_line_2": "m/s^2", "resonance_hz": "Hz"}
+
+
+def model_sensor_signals(rig, names, fs, *, path=None, slip=0.01, t_end=3.0, t_discard=1.0, width=None, snr_db=None):
+    """The model's accelerometer signal for every record of ``names`` (cases of :func:`record_case`,
+    slip ``slip``, record k with seed k), through ``path`` (default the rig's sensor) at ``fs`` [Hz]:
+    one Dataset (:func:`~bearingmodel.sensor.sensor_signal`) with the first ``t_discard`` [s] dropped."""
+    from .sensor import sensor_dt, sensor_signal
+
+    path = rig.sensor if path is None else path
+    if path is None:
+        raise ValueError(f"rig {rig.name!r} has no sensor transfer path (data/rigs.csv sensor_* columns)")
+    cases = [record_case(n, slip=slip, seed=k, width=width) for k, n in enumerate(names)]
+    res = simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=("ax",))
+    ds = sensor_signal(res, path, fs, snr_db=snr_db)
+    return ds.isel(time=ds.time.values >= t_discard - 1e-9)
+
+
+def fit_rig_sensor(rig, record: str, noise_record: str, band, *, slip=0.01, t_end=3.0, t_discard=1.0, width=None):
+    """The transfer path of ``rig`` fitted on ``record`` (:func:`~bearingmodel.sensor.fit_transfer_path`:
+    the model run as :func:`model_sensor_signals` does) and the noise density of ``noise_record``
+    (a record without the fault: :func:`~bearingmodel.sensor.noise_density_of` over ``band``).
+    Returns (path, frequencies [Hz], the estimated |H|^2)."""
+    from .sensor import TransferPath, fit_transfer_path, housing_force, noise_density_of, sensor_dt
+
+    rec, quiet = load_record(record), load_record(noise_record)
+    res = simulate(rig, [record_case(record, slip=slip, seed=0, width=width)], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",))
+    force = housing_force(res.after(t_discard))[0]
+    path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band)
+    density = noise_density_of(quiet.signal, quiet.fs, band)
+    return TransferPath(path.frequency, path.damping, path.gain, density), f, h2
+
+
+#: MFPT does not publish its fault size: the model's defect there is 1 mm wide (notebook 09's assumption).
+MFPT_ASSUMED_WIDTH = 1e-3  # m
+#: How each rig's transfer path is fitted (tools/fit_transfer_path.py writes data/rigs.csv from it):
+#: the fit record, the fault-free record the noise density is read from, the band [Hz], the defect
+#: width where the record does not publish one. The fit records are not used to judge the model.
+SENSOR_FITS = {
+    "cwru_de": {"record": "cwru_130", "noise_record": "cwru_97", "band": (2000.0, 5500.0)},
+    "mfpt_nice": {
+        "record": "mfpt_OuterRaceFault_1",
+        "noise_record": "mfpt_baseline_1",
+        "band": (1000.0, 10000.0),
+        "width": MFPT_ASSUMED_WIDTH,
+    },
+}

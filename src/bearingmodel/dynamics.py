@@ -40,7 +40,7 @@ from ._checks import check_choice, check_int, check_positive, check_real
 from .bearing import Rig
 from .contact import ball_forces, ball_forces_batch
 from .defects import SHAPES, Defect, shape_value
-from .kinematics import CAGE, SpeedProfile, as_profile, cage_speed, defect_frequencies
+from .kinematics import CAGE, MAX_SLIP, SpeedProfile, as_profile, cage_speed, defect_frequencies, slip_deviations
 from .load_distribution import linearised_rotor
 from .results import OUTPUTS, Result, case_parameters
 
@@ -64,7 +64,10 @@ class Case:
 
     ``load`` W [N]; ``defects`` a tuple of :class:`~bearingmodel.defects.Defect`; ``clearance``
     gamma [m]; ``stiffness`` K [N/m^1.5]; ``speed`` a shaft speed [rad/s] or a
-    :class:`~bearingmodel.kinematics.SpeedProfile`.
+    :class:`~bearingmodel.kinematics.SpeedProfile`; ``slip`` the standard deviation of each ball's
+    random wander about its kinematic position, as a fraction of the ball spacing (0: rolling
+    without slip, the paper's model; 0.01-0.02 is typical, :func:`~bearingmodel.kinematics.slip_deviations`),
+    drawn from the stream of ``seed`` (the same seed, the same wander).
     """
 
     load: float | None = None
@@ -73,6 +76,8 @@ class Case:
     stiffness: float | None = None
     speed: float | SpeedProfile | None = None
     label: str = ""
+    slip: float = 0.0
+    seed: int = 0
 
     def __post_init__(self):
         if self.load is not None:
@@ -83,6 +88,10 @@ class Case:
             check_positive("stiffness", self.stiffness, " N/m^1.5")
         if self.speed is not None and not isinstance(self.speed, SpeedProfile):
             check_positive("speed", self.speed, " rad/s")
+        object.__setattr__(
+            self, "slip", check_real("slip", self.slip, lo=0.0, hi=MAX_SLIP, unit=" (fraction of the ball spacing)")
+        )
+        object.__setattr__(self, "seed", check_int("seed", self.seed, lo=0))
         if isinstance(self.defects, Defect):
             object.__setattr__(self, "defects", (self.defects,))
         object.__setattr__(self, "defects", tuple(self.defects))
@@ -176,11 +185,18 @@ def _accel(x, y, vx, vy, c, s, gaps, st, W, C, invM, K):
 
 @numba.njit(cache=True)
 def _angles(table, base, r, th, c, s):
-    """The ball angles of every stage at step r, their cosines and sines (shared by all cases)."""
+    """The ball angles of every stage at step r, their cosines and sines (shared by all cases).
+
+    A table with more than 4 rows carries each ball's slip deviation in rows 4.. (added to its
+    kinematic angle); without slip the table has 4 rows and the angles are those of the paper.
+    """
+    slip = table.shape[1] > CAGE + 1
     for st in range(table.shape[0]):
         cage = table[st, CAGE, r]
         for i in range(base.shape[0]):
             th[st, i] = cage + base[i]
+            if slip:
+                th[st, i] += table[st, CAGE + 1 + i, r]
             c[st, i] = math.cos(th[st, i])
             s[st, i] = math.sin(th[st, i])
 
@@ -589,8 +605,16 @@ def _check_cases(cases):
     return cases
 
 
-def _run_group(rig, cases, profile, K0, method, n_steps, dt, theta0, x0, y0, every, slot, n_kept, n_out, limit):
-    """Integrate the ``cases`` that share one speed profile; returns (out, bad steps, case arrays)."""
+def _angle_table(bearing, profile, slip, seed, t):
+    """The kernel's angle table at the times ``t``: (4, T) without slip, (4 + Z, T) with it."""
+    table = profile.angles(bearing, t)
+    if slip == 0.0:
+        return table
+    return np.concatenate([table, slip_deviations(bearing, slip, seed, table[CAGE])])
+
+
+def _run_group(rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, n_kept, n_out, limit):
+    """Integrate the ``cases`` that share one speed profile and one slip; returns (out, bad steps, case arrays)."""
     bearing = rig.bearing
     B = len(cases)
     p = case_parameters(rig, cases, K0)
@@ -607,11 +631,9 @@ def _run_group(rig, cases, profile, K0, method, n_steps, dt, theta0, x0, y0, eve
         k1 = min(k0 + BLOCK, n_steps + 1)
         t = np.arange(k0, k1) * dt
         if method == INTEGRATORS["rk4"]:
-            table = np.stack(
-                [profile.angles(bearing, t), profile.angles(bearing, t + 0.5 * dt), profile.angles(bearing, t + dt)]
-            )
+            table = np.stack([_angle_table(bearing, profile, slip, seed, tt) for tt in (t, t + 0.5 * dt, t + dt)])
         else:
-            table = profile.angles(bearing, t)[None]
+            table = _angle_table(bearing, profile, slip, seed, t)[None]
         ang = Angles(base, table)
         _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
         if status.stop[0]:
@@ -689,14 +711,15 @@ def simulate(
     slot = np.array([kept.index(o) if o in kept else -1 for o in OUTPUTS], dtype=np.int64)
     limit = 0.1 * bearing.ball_diameter
     method = INTEGRATORS[integrator]
+    # Cases with the same speed profile share the ball angles; with slip each seed has its own.
     groups = {}
-    for i, p in enumerate(profiles):
-        groups.setdefault(p, []).append(i)
+    for i, (p, c) in enumerate(zip(profiles, cases)):
+        groups.setdefault((p, c.slip, c.seed if c.slip else 0), []).append(i)
     store = None
-    for p, idx in groups.items():
+    for (p, slip, seed), idx in groups.items():
         sub = [cases[i] for i in idx]
         out, bad, cs = _run_group(
-            rig, sub, p, K0, method, n_steps, dt, theta0, x0, y0, every, slot, len(kept), n_out, limit
+            rig, sub, p, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, len(kept), n_out, limit
         )
         if np.any(bad >= 0):
             _diverged(rig, sub, idx, bad, cs, integrator, dt, limit, n_steps)
@@ -715,7 +738,7 @@ def simulate(
         "stiffness": K0,
         "speed_profiles": tuple(profiles),
     }
-    if len(groups) == 1 and profiles[0].kind == "constant":
+    if len(set(profiles)) == 1 and profiles[0].kind == "constant":
         info.update(
             cage_speed=cage_speed(bearing, profiles[0].speed_value),
             bpfo=defect_frequencies(bearing, profiles[0].speed_value).bpfo,

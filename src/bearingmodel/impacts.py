@@ -22,7 +22,7 @@ import pandas as pd
 
 from ._checks import check_int
 from .contact import ball_load_array
-from .kinematics import CAGE, FRAMES
+from .kinematics import CAGE, FRAMES, slip_deviations
 from .results import case_parameters
 
 
@@ -43,6 +43,7 @@ def defect_impacts(result, case: int = 0) -> pd.DataFrame:
     t = result.t
     ang = result.info["speed_profiles"][k].angles(b, t)  # (4, T): fixed, shaft, spin, cage
     theta = ang[CAGE][:, None] + result.info["cage_angle"] + 2.0 * math.pi * np.arange(b.n_balls) / b.n_balls
+    theta += slip_deviations(b, c.slip, c.seed, ang[CAGE]).T
     delta = np.zeros_like(theta)
     for d in c.defects:
         frame = ang[FRAMES[d.site.frame]]

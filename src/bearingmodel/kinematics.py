@@ -282,3 +282,51 @@ def as_profile(speed) -> SpeedProfile:
     if isinstance(speed, SpeedProfile):
         return speed
     return ConstantSpeed(check_positive("speed", speed, " rad/s"))
+
+
+# ----------------------------------------------------------------------------------------------
+# Slip: each ball wanders about its kinematic position
+# ----------------------------------------------------------------------------------------------
+#: Largest slip accepted [fraction of the ball spacing]: at 0.1 neighbours come within about half a
+#: spacing of each other a few times per thousand passes (3 standard deviations each); beyond it
+#: the cage could not hold them apart.
+MAX_SLIP = 0.1
+#: Mean of sum_m B3(u - m)^2 over u for the uniform cubic B-spline B3 (its integral of B3^2): the
+#: variance of a B-spline with unit-variance independent coefficients, averaged over a knot span.
+_B3_SQUARED_MEAN = 151.0 / 315.0
+
+
+def slip_deviations(bearing: Bearing, slip: float, seed: int, cage_angle) -> np.ndarray:
+    """Each ball's random deviation [rad] from its kinematic angle, shape (Z, len(cage_angle)).
+
+    Rolling elements do not roll perfectly: the ball loads, hence the rolling radii, change around
+    the bearing, and each ball slides a little ahead of or behind its place in the cage pocket.
+    Measured as the jitter of the impact intervals it is 1-2 % (Sawalhi & Randall 2008, MSSP 22,
+    2003-2019; Smith & Randall 2015, MSSP 64-65, 100-131, Section 2 on CWRU). Modelled here as a
+    stationary random process per ball, a function of the cage angle theta_c (the ball wanders as
+    it rolls, not while it stands still):
+
+        delta_i(theta_c) = sigma_c sum_m c_{m,i} B3(theta_c / s - m),   s = 2 pi / Z,
+
+    a uniform cubic B-spline (knots one ball spacing s apart) with independent standard-normal
+    coefficients c drawn from numpy's PCG64 stream of ``seed`` (knot after knot, so a longer run
+    repeats a shorter one's deviations). sigma_c = slip s / sqrt(151/315) makes the mean square of
+    delta_i equal (slip s)^2: ``slip`` is the standard deviation of a ball's position as a fraction
+    of the ball spacing. delta_i has zero mean and does not drift (the mean spacing stays 2 pi / Z);
+    its correlation dies out within four ball spacings of cage rotation, so the Z passes of one ball
+    between two visits of a fixed point are independent. The deviation is C2 (smooth angles for the
+    integrator); slip = 0 gives zeros.
+    """
+    s = bearing.ball_spacing
+    theta = np.asarray(cage_angle, float)
+    if slip == 0.0 or theta.size == 0:
+        return np.zeros((bearing.n_balls, theta.size))
+    if np.any(theta < 0.0):
+        raise ValueError(f"cage_angle must be >= 0 rad for slip (the deviation starts with the run); got {theta.min()!r}")
+    from scipy.interpolate import BSpline
+
+    n = int(math.floor(float(theta.max()) / s)) + 4  # B-spline coefficients covering [0, max]
+    coef = np.random.Generator(np.random.PCG64(seed)).standard_normal((n, bearing.n_balls))
+    knots = (np.arange(n + 4) - 3.0) * s
+    sigma_c = slip * s / math.sqrt(_B3_SQUARED_MEAN)
+    return (sigma_c * BSpline(knots, coef, 3, extrapolate=False)(theta)).T

@@ -44,6 +44,8 @@ CASE_COORDS = {
     "speed": ("rad/s", "mean shaft speed over the run"),
     "speed_profile": ("", "kind of speed profile (constant, ramp, sinusoidal, tachometer)"),
     "n_defects": ("", "number of defects of the case"),
+    "slip": ("", "standard deviation of each ball's wander about its kinematic position, in ball spacings"),
+    "seed": ("", "seed of the slip's random stream"),
 }
 DEFECT_COORDS = {
     "defect_location": ("", "outer, inner or ball ('' for an empty slot)"),
@@ -147,6 +149,8 @@ class Result:
             "speed": [float(rig.shaft_speed) if p is None else p.mean_speed(t_end) for p in profiles],
             "speed_profile": ["constant" if p is None else p.kind for p in profiles],
             "n_defects": [len(c.defects) for c in self.cases],
+            "slip": [c.slip for c in self.cases],
+            "seed": [c.seed for c in self.cases],
         }
 
     def to_xarray(self):
@@ -251,6 +255,8 @@ def cases_from_dataset(ds) -> tuple:
                 stiffness=value("stiffness"),
                 speed=value("speed"),
                 label=str(ds["label"].values[b]),
+                slip=value("slip") if "slip" in ds.coords or "slip_value" in ds.coords else 0.0,
+                seed=int(ds["seed"].values[b]) if "seed" in ds.coords else 0,
             )
         )
     return tuple(out)
@@ -261,7 +267,7 @@ AXIS_UNITS = {k: u for k, (u, _) in CASE_COORDS.items()} | {
     k[len("defect_") :]: u for k, (u, _) in DEFECT_COORDS.items()
 }
 #: Sweep axes that set a field of the case, and those that set a field of the defect template.
-CASE_AXES = ("load", "clearance", "stiffness", "speed")
+CASE_AXES = ("load", "clearance", "stiffness", "speed", "slip", "seed")
 DEFECT_AXES = ("position", "width", "depth", "shape", "location", "ball")
 
 
@@ -305,7 +311,7 @@ def sweep(
     """Simulate a grid of parameters in one call and return the labelled :class:`xarray.Dataset`.
 
     ``axes``: case parameters (:data:`CASE_AXES`: load [N], clearance [m], stiffness [N/m^1.5],
-    speed [rad/s or SpeedProfile]) and fields of the ``defect`` template (:data:`DEFECT_AXES`,
+    speed [rad/s or SpeedProfile], slip [ball spacings], seed) and fields of the ``defect`` template (:data:`DEFECT_AXES`,
     in the Defect's SI units), each a sequence of values or a {label: value} dict. The full product
     is simulated (element by element with ``zipped=True``). ``healthy=True`` adds one healthy case
     for each combination of the case axes and a ``defective`` index level. ``case`` is indexed by

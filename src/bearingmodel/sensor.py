@@ -1,0 +1,254 @@
+"""From the bearing's force to the accelerometer's signal: a housing mode, the sensor's rate, noise.
+
+The paper's model ends at the rotor (Eqs. 10-11, the outer race fixed to the ground); every
+measurement is an accelerometer on the housing. The chain here (notebook 13):
+
+1. **Force on the housing** along the load line (the sensor's axis: CWRU's accelerometer sits at
+   12:00 over a load at 6:00). The balls' forces and the damper's both end on the housing, so by
+   Eq. (10) their sum is F_h(t) = W - M x''(t); the constant W goes on to the foundation and excites
+   nothing in steady state, so only the dynamic part -M x'' is passed on.
+2. **One housing mode** between that force and the sensor: a resonator of modal mass m_r, natural
+   frequency f_r and damping ratio zeta driven by F_h (the sprung mass on the housing of Sawalhi &
+   Randall 2008, MSSP 22, 1924-1951, Section 3, whose "typical high-frequency resonance" of the
+   bearing's housing makes the impacts ring at kHz). The sensor reads the mode's acceleration:
+
+       m_r z'' + c_r z' + k_r z = F_h      H(s) = A(s) / F(s) = g s^2 / (s^2 + 2 zeta w_r s + w_r^2)
+
+   with g = 1 / m_r [(m/s^2)/N] the gain, w_r = 2 pi f_r. A linear filter driven one way: the
+   housing's motion does not feed back into the rotor. That keeps the paper's equations as they
+   are, and it holds while the housing moves far less than the contacts deflect (notebook 13
+   prints both: nanometres against micrometres). One mode, not several: the measured records of
+   notebook 13 show one band that rings; what a single mode misses is measured there.
+3. **The sensor's rate**: the path is run at the model's step and the result resampled to the
+   record's rate by scipy.signal.resample_poly (a polyphase FIR low-pass, Kaiser window: the
+   anti-aliasing filter). The model's rate must be an integer multiple of it: :func:`sensor_dt`.
+4. **Noise**: white Gaussian noise of a spectral density [(m/s^2)/sqrt(Hz)] (its RMS at rate fs is
+   density sqrt(fs/2)), or of a stated signal-to-noise ratio, from a stream seeded by the case.
+
+The path's parameters are per rig (``data/rigs.csv``) and estimated from measured records by
+:func:`fit_transfer_path`, on records that are then not used to judge the model (notebook 13).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._checks import check_int, check_positive, check_real
+
+#: The stream of a case's measurement noise: spawned from its seed, apart from its slip's stream.
+NOISE_STREAM = 1
+
+
+@dataclass(frozen=True)
+class TransferPath:
+    """One housing mode from the bearing force to the sensor's acceleration, and the sensor's noise.
+
+    ``frequency`` f_r [Hz], ``damping`` zeta [-] (0 < zeta < 1), ``gain`` g = 1/m_r [(m/s^2)/N],
+    ``noise_density`` of the additive white noise [(m/s^2)/sqrt(Hz)] (0: none).
+    """
+
+    frequency: float
+    damping: float
+    gain: float
+    noise_density: float = 0.0
+
+    def __post_init__(self):
+        check_positive("resonance frequency", self.frequency, " Hz")
+        check_real("damping ratio", self.damping, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
+        check_positive("gain", self.gain, " (m/s^2)/N")
+        check_real("noise_density", self.noise_density, lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+
+    def check_rate(self, fs: float, what: str = "fs") -> float:
+        """Refuse a rate whose Nyquist frequency does not lie above the resonance."""
+        fs = check_positive(what, fs, " Hz")
+        if self.frequency >= 0.5 * fs:
+            raise ValueError(
+                f"resonance frequency = {self.frequency:g} Hz lies at or above the Nyquist frequency "
+                f"{0.5 * fs:g} Hz of {what} = {fs:g} Hz: allowed resonance < {0.5 * fs:g} Hz "
+                "(or a higher rate)"
+            )
+        return fs
+
+    def frequency_response(self, f) -> np.ndarray:
+        """H(i 2 pi f) [(m/s^2)/N], complex, at the frequencies ``f`` [Hz]."""
+        s = 2j * math.pi * np.asarray(f, float)
+        w = 2.0 * math.pi * self.frequency
+        return self.gain * s * s / (s * s + 2.0 * self.damping * w * s + w * w)
+
+    def apply(self, force, fs: float) -> np.ndarray:
+        """The sensor's acceleration [m/s^2] for the force ``force`` [N] sampled at ``fs`` [Hz] (last axis).
+
+        Exact for a force linear between samples: the state-space form of H discretised with a
+        first-order hold (scipy.signal.cont2discrete, method "foh"), run by scipy.signal.lfilter;
+        the resonator starts at rest.
+        """
+        from scipy import signal
+
+        fs = self.check_rate(fs, "the model's sample rate")
+        w = 2.0 * math.pi * self.frequency
+        # states z, z'; output z'' = -w^2 z - 2 zeta w z' + g F
+        A = np.array([[0.0, 1.0], [-w * w, -2.0 * self.damping * w]])
+        B = np.array([[0.0], [self.gain]])
+        C = np.array([[-w * w, -2.0 * self.damping * w]])
+        D = np.array([[self.gain]])
+        Ad, Bd, Cd, Dd, _ = signal.cont2discrete((A, B, C, D), 1.0 / fs, method="foh")
+        num, den = signal.ss2tf(Ad, Bd, Cd, Dd)
+        return signal.lfilter(num[0], den, np.asarray(force, float), axis=-1)
+
+
+def sensor_dt(fs: float, max_dt: float | None = None) -> float:
+    """The largest step [s] not above ``max_dt`` (default: the paper's) whose rate is a multiple of ``fs``."""
+    from .dynamics import PAPER_DT
+
+    fs = check_positive("fs", fs, " Hz")
+    max_dt = PAPER_DT if max_dt is None else check_positive("max_dt", max_dt, " s")
+    return 1.0 / (fs * math.ceil(1.0 / (fs * max_dt) - 1e-9))
+
+
+def housing_force(result) -> np.ndarray:
+    """The dynamic force on the housing along the load line, -M x'' [N], shape (cases, samples).
+
+    Eq. (10): the balls' forces plus the damper's are W - M x''; the constant W is left out.
+    """
+    if result.ax is None:
+        raise ValueError("result must keep the acceleration 'ax' (simulate with outputs including 'ax')")
+    return -result.rig.mass * result.ax
+
+
+def _factor(model_fs: float, fs: float) -> int:
+    q = model_fs / fs
+    if abs(q - round(q)) > 1e-6 * q or round(q) < 1:
+        raise ValueError(
+            f"fs = {fs:g} Hz: the model's sample rate {model_fs:.6g} Hz must be an integer multiple of it; "
+            f"simulate with dt = sensor_dt({fs:g}) = {sensor_dt(fs):.6g} s"
+        )
+    return int(round(q))
+
+
+def resample_to(x, model_fs: float, fs: float) -> np.ndarray:
+    """``x`` (last axis, sampled at ``model_fs``) at ``fs``: anti-aliasing FIR and decimation
+    (scipy.signal.resample_poly); the first sample stays at t = 0."""
+    from scipy import signal
+
+    q = _factor(model_fs, fs)
+    return np.asarray(x, float) if q == 1 else signal.resample_poly(x, 1, q, axis=-1)
+
+
+def noise(seed: int, n: int, rms: float) -> np.ndarray:
+    """White Gaussian noise of RMS ``rms`` [m/s^2], ``n`` samples, from the case seed's noise stream."""
+    seed = check_int("seed", seed, lo=0)
+    rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(NOISE_STREAM,))))
+    return rms * rng.standard_normal(n)
+
+
+def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None = None, noise_density=None):
+    """The accelerometer's signal of every case of ``result`` at the rate ``fs`` [Hz], as a Dataset.
+
+    ``result`` from :func:`~bearingmodel.dynamics.simulate` with ``ax`` kept and dt =
+    :func:`sensor_dt` (fs) (any start-up transient still in it: the path is run from the start, drop
+    it afterwards with ``.sel(time=slice(t0, None))``). Noise: ``path.noise_density`` unless
+    ``noise_density`` [(m/s^2)/sqrt(Hz)] or ``snr_db`` (RMS of the noiseless signal over the noise's,
+    in dB) is given; each case's noise comes from its own ``seed``. Returns ``acceleration``
+    [m/s^2] and ``acceleration_g`` [g] on (case, time), and ``noiseless`` [m/s^2], with the cases'
+    coordinates of :meth:`~bearingmodel.results.Result.to_xarray`.
+    """
+    import xarray as xr
+
+    from .data import G
+
+    path.check_rate(fs, "fs")
+    if snr_db is not None and noise_density is not None:
+        raise ValueError("give snr_db or noise_density, not both")
+    if snr_db is not None:
+        snr_db = check_real("snr_db", snr_db, lo=-60.0, hi=200.0, unit=" dB")
+    if noise_density is not None:
+        noise_density = check_real("noise_density", noise_density, lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+    model_fs = result.sample_rate
+    q = _factor(model_fs, fs)
+    clean = resample_to(path.apply(housing_force(result), model_fs), model_fs, fs)
+    n = clean.shape[-1]
+    out = np.empty_like(clean)
+    level = np.empty(clean.shape[0])
+    for b, case in enumerate(result.cases):
+        if snr_db is not None:
+            rms = float(np.sqrt(np.mean(clean[b] ** 2))) / 10.0 ** (snr_db / 20.0)
+        else:
+            rms = (path.noise_density if noise_density is None else noise_density) * math.sqrt(0.5 * fs)
+        level[b] = rms
+        out[b] = clean[b] + noise(case.seed, n, rms) if rms > 0 else clean[b]
+    cases = result.to_xarray().drop_dims("time").drop_vars([], errors="ignore")
+    t = result.t[::q][:n]
+    coords = {k: v for k, v in cases.coords.items()}
+    coords["time"] = ("time", t, {"units": "s", "long_name": "time"})
+    ds = xr.Dataset(
+        {
+            "acceleration": (("case", "time"), out, {"units": "m/s^2", "long_name": "sensor acceleration along the load line"}),
+            "acceleration_g": (("case", "time"), out / G, {"units": "g", "long_name": "the same in g (9.80665 m/s^2)"}),
+            "noiseless": (("case", "time"), clean, {"units": "m/s^2", "long_name": "before the noise"}),
+            "noise_rms": ("case", level, {"units": "m/s^2", "long_name": "RMS of the added noise"}),
+        },
+        coords=coords,
+        attrs=cases.attrs
+        | {
+            "sample_rate_Hz": float(fs),
+            "resonance_Hz": path.frequency,
+            "damping_ratio": path.damping,
+            "gain_per_kg": path.gain,
+            "chain": "force -M x'' -> one housing mode (bearingmodel.sensor) -> resample_poly -> white noise",
+        },
+    )
+    return ds
+
+
+def fit_transfer_path(force, model_fs: float, measured, fs: float, band, smooth_hz: float = 200.0):
+    """A :class:`TransferPath` (no noise) estimated from a model force and a measured record.
+
+    |H(f)|^2 is estimated as S_meas(f) / S_F(f), the measured acceleration's power spectral density
+    over the model force's (Welch, 25 Hz bins, same segments; the force resampled to ``fs`` first) in
+    the ``band`` (f_lo, f_hi) [Hz], smoothed over ``smooth_hz``. The mode is the least-squares fit of
+    |H|^2 to it on a linear scale (scipy.optimize.least_squares), so that the bins that carry the
+    power decide it, as they decide the RMS and the envelope; on a log scale the quiet bins would
+    weigh as much as the resonance. The measured record must not be one the fitted path is then
+    judged on. Returns (path, frequencies [Hz], the estimated |H|^2 [((m/s^2)/N)^2]).
+    """
+    from scipy import optimize, signal
+
+    f_lo, f_hi = (check_positive("band", v, " Hz") for v in band)
+    if not f_lo < f_hi < 0.5 * fs:
+        raise ValueError(f"band = {band!r} Hz must be increasing and below the Nyquist frequency {0.5 * fs:g} Hz")
+    nperseg = int(round(fs / 25.0))
+    F = resample_to(force, model_fs, fs)
+    f, s_f = signal.welch(F, fs, nperseg=nperseg)
+    _, s_m = signal.welch(np.asarray(measured, float), fs, nperseg=nperseg)
+    sel = (f >= f_lo) & (f <= f_hi) & (s_f > 0)
+    f_b = f[sel]
+    k = max(1, int(round(smooth_hz / (f[1] - f[0]))))
+    h2 = np.convolve(s_m[sel] / s_f[sel], np.ones(k) / k, mode="same")
+    scale = float(h2.max())
+
+    def resid(p):
+        path = TransferPath(p[1], math.exp(p[2]), math.exp(p[0]))
+        return (np.abs(path.frequency_response(f_b)) ** 2 - h2) / scale
+
+    i0 = int(np.argmax(h2))
+    f0 = float(f_b[i0])
+    above = f_b[h2 >= 0.5 * h2[i0]]
+    z0 = min(max((above.max() - above.min()) / (2.0 * f0), 0.01), 0.5)
+    p0 = [0.5 * math.log(h2[i0]) + math.log(2.0 * z0), f0, math.log(z0)]
+    fit = optimize.least_squares(
+        resid, p0, bounds=([-50.0, f_lo, math.log(1e-3)], [50.0, f_hi, math.log(0.9)]), x_scale=[1.0, f0, 1.0]
+    )
+    g, fr, z = math.exp(fit.x[0]), float(fit.x[1]), math.exp(fit.x[2])
+    return TransferPath(fr, z, g), f_b, h2
+
+
+def noise_density_of(signal_, fs: float, band) -> float:
+    """The white-noise density [(m/s^2)/sqrt(Hz)] of a record: sqrt of its median PSD in ``band``."""
+    from scipy import signal
+
+    f, p = signal.welch(np.asarray(signal_, float), fs, nperseg=int(round(fs / 25.0)))
+    sel = (f >= band[0]) & (f <= band[1])
+    return float(math.sqrt(np.median(p[sel])))
