@@ -36,6 +36,7 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel import data as bmdata
+from bearingmodel.comparison import model_sensor_signals
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
 
 use_style()
@@ -108,41 +109,63 @@ print(
 # CWRU drive-end records at 6:00 and 0 hp. The 0.014 in record (197) is one that Smith & Randall
 # (2015) found undiagnosable: it shows almost no outer-race signature.
 
+# %% [markdown]
+# Beside each record (right column), the model's accelerometer signal at the same operating point,
+# in the same units: the chain of notebook 13 (slip 1 %, the housing mode fitted on record 130 and
+# stored in `data/rigs.csv`, the normal record's noise). Each panel has its own scale: the model's
+# 0.53 mm signal is far stronger than the measured one (notebook 13 measures by how much).
+
 # %%
 sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
-fig, axes = plt.subplots(len(size_records), 1, figsize=(7.5, 1.6 * len(size_records) + 0.8), sharex=True)
-for ax, n, c in zip(axes, size_records, study_colors(len(size_records))):
+sensor_model = model_sensor_signals(bm.load_rig("cwru_de"), size_records, 12000.0, slip=0.01, t_end=t_end, t_discard=t_discard)
+model_acc = {n: sensor_model.acceleration.values[k] for k, n in enumerate(size_records)}
+fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
+for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
     rec = records[n]
     k = int(0.1 * rec.fs)
-    ax.plot(np.arange(k) / rec.fs * 1e3, rec.signal[:k], color=c, lw=0.6)
-    for j in range(int(0.1 * bpfo_of(rec)) + 1):
-        ax.axvline(j / bpfo_of(rec) * 1e3, color="0.75", lw=0.6, ls=":", zorder=0)
-    ax.text(
-        1.01, 0.5, f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat)", transform=ax.transAxes, va="center", fontsize=8
+    for ax, sig, who in ((row[0], rec.signal, "measured"), (row[1], model_acc[n], "model")):
+        ax.plot(np.arange(k) / rec.fs * 1e3, sig[:k], color=c if who == "measured" else COLORS["model"], lw=0.6)
+        ax.set_ylabel("acc. [m/s²]")
+        ax.text(0.99, 0.95, f"{who}, RMS {sig.std():.3g} m/s²", transform=ax.transAxes, ha="right", va="top", fontsize=7)
+    row[1].text(
+        1.02, 0.5, f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat)", transform=row[1].transAxes, va="center", fontsize=8
     )
-    ax.set_ylabel("acc. [m/s²]")
-axes[-1].set_xlabel("time [ms]   (dotted: ball passes at the model's BPFO)")
-axes[0].set_title(
-    "Measured drive-end acceleration, CWRU 6205, outer-race EDM faults at 6:00, 0 hp (cf. Fig. 17)", fontsize=9
+for ax in axes[-1]:
+    ax.set_xlabel("time [ms]")
+axes[0, 0].set_title("measured drive-end acceleration", fontsize=9)
+axes[0, 1].set_title("model at the sensor (notebook 13's chain)", fontsize=9)
+fig.suptitle(
+    f"CWRU 6205, outer-race EDM faults at 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm "
+    "(the paper's rig: 2400 rpm) (cf. Fig. 17)",
+    fontsize=10,
 )
+fig.tight_layout(rect=(0, 0, 0.94, 1))
 save_figure(fig, "fig17_measured_waveforms")
 plt.show()
 
-fig, axes = plt.subplots(len(size_records), 1, figsize=(7.5, 1.6 * len(size_records) + 0.8), sharex=True)
-for ax, n, c in zip(axes, size_records, study_colors(len(size_records))):
+fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
+for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
     rec = records[n]
-    env = bm.envelope_spectrum(rec.signal, rec.fs, band=band_for(rec))
-    sel = env.freq <= 600
-    ax.plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.8)
-    ax.set_xlim(0, 600)
-    ax.set_ylim(0, 1.15 * env.amplitude[sel].max())
-    mark_harmonics(ax, bpfo_of(rec), n=5, fmax=600)
-    ax.text(1.01, 0.5, f"{sizes_mm[n]:.2f} mm", transform=ax.transAxes, va="center", fontsize=8)
-    ax.set_ylabel("env. [m/s²]")
-axes[-1].set_xlabel(
-    f"frequency [Hz]   (envelope of the {cwru_band_hz[0]:g}-{cwru_band_hz[1]:g} Hz band; each panel its own scale)"
+    for ax, sig, who in ((row[0], rec.signal, "measured"), (row[1], model_acc[n], "model")):
+        env = bm.envelope_spectrum(sig, rec.fs, band=band_for(rec))
+        sel = env.freq <= 600
+        ax.plot(env.freq[sel], env.amplitude[sel], color=c if who == "measured" else COLORS["model"], lw=0.8)
+        ax.set_xlim(0, 600)
+        ax.set_ylim(0, 1.3 * env.amplitude[sel].max())
+        mark_harmonics(ax, rec.shaft_hz, n=1, fmax=600, label="f_s", color=COLORS["shaft"])
+        mark_harmonics(ax, bpfo_of(rec), n=5, fmax=600)
+        ax.set_ylabel("env. [m/s²]")
+    row[1].text(1.02, 0.5, f"{sizes_mm[n]:.2f} mm", transform=row[1].transAxes, va="center", fontsize=8)
+for ax in axes[-1]:
+    ax.set_xlabel(f"frequency [Hz]   (envelope of the {cwru_band_hz[0]:g}-{cwru_band_hz[1]:g} Hz band)")
+axes[0, 0].set_title("measured", fontsize=9)
+axes[0, 1].set_title("model at the sensor", fontsize=9)
+fig.suptitle(
+    f"Envelope spectra for growing defect size, CWRU, 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm; "
+    "red: BPFO and harmonics, green: the shaft rate f_s (cf. Fig. 18)",
+    fontsize=10,
 )
-axes[0].set_title("Measured envelope spectra for growing defect size, CWRU, 6:00, 0 hp (cf. Fig. 18)", fontsize=9)
+fig.tight_layout(rect=(0, 0, 0.94, 1))
 save_figure(fig, "fig18_measured_spectra_by_size")
 plt.show()
 

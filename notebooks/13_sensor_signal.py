@@ -1,0 +1,483 @@
+# %% [markdown]
+# # 13 · From rotor displacement to the accelerometer: slip, a transfer path, noise, held against measurement in m/s²
+#
+# The paper's model answers in rotor displacement and acceleration; every measurement is an
+# accelerometer on the bearing housing. Notebook 09 could only compare trends, each normalised to
+# its first point. Here the model's signal is carried to the sensor, so that it can be set beside
+# a measured record in the same units, and the distance between the two is measured:
+#
+# 1. **slip**: each ball wanders about its kinematic place by a fraction of the ball spacing
+#    (`Case(slip=..., seed=...)`, `bearingmodel.kinematics.slip_deviations`);
+# 2. **the chain** force on the housing → one housing mode → the sensor's rate and noise
+#    (`bearingmodel.sensor`), step by step on CWRU record 130;
+# 3. **the fit** of each rig's transfer path on *one* record (`tools/fit_transfer_path.py` writes it
+#    into `data/rigs.csv`; this notebook reruns the fit and checks the stored numbers);
+# 4. **model against measurement** for the records it was *not* fitted on: CWRU outer race in and
+#    out of the load zone and larger, CWRU inner race, MFPT's load series;
+# 5. **the distance**: `results/tables/x13_model_vs_measured.csv`, one row per record and quantity.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+slip = 0.01  # each ball's wander [fraction of the ball spacing]: Smith & Randall (2015) measure 1-2 % on CWRU
+slips_compared = [0.0, 0.01, 0.02]  # section 1
+slip_demo_t_end = 4.0  # simulated time of the slip study [s] (3 s kept: 0.33 Hz bins)
+t_end = 3.0  # simulated time of each record's model run [s]
+t_discard = 1.0  # start-up transient dropped [s]
+goal_factor = 3.0  # the issue's goal: the predicted line and RMS within this factor of the measured
+cwru_records = ["cwru_130", "cwru_131", "cwru_132", "cwru_133", "cwru_144", "cwru_156", "cwru_234", "cwru_105", "cwru_209"]
+cwru_shown = ["cwru_130", "cwru_132", "cwru_144", "cwru_156", "cwru_234", "cwru_105", "cwru_209"]
+mfpt_records = ["mfpt_OuterRaceFault_1"] + [
+    f"mfpt_OuterRaceFault_vload_{i}" for i in range(1, 8)
+]
+mfpt_shown = ["mfpt_OuterRaceFault_1", "mfpt_OuterRaceFault_vload_1", "mfpt_OuterRaceFault_vload_4", "mfpt_OuterRaceFault_vload_7"]
+waveform_ms = 60.0  # length of the waveforms shown [ms]
+env_fmax = 600.0  # envelope spectra shown up to [Hz]
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from scipy import signal as sps
+
+import bearingmodel as bm
+from bearingmodel import comparison as cmp
+from bearingmodel import data as bmdata
+from bearingmodel import sensor as bs
+from bearingmodel.figures import COLORS, label_line, mark_harmonics, save_figure, save_table, use_style
+from bearingmodel.kinematics import slip_deviations
+
+use_style()
+reg = bmdata.registry()
+rigs = {ds: bm.load_rig(name) for ds, name in cmp.DATASET_RIG.items()}
+
+# %% [markdown]
+# ## 1. Slip: each ball wanders, the high harmonics smear, the envelope keeps the line
+#
+# A ball's angle is its kinematic one plus a deviation δᵢ(θ_c): a smooth random function of the
+# cage angle (a cubic B-spline with knots one ball spacing apart and independent Gaussian
+# coefficients, scaled so that its standard deviation is `slip` ball spacings; the docstring of
+# `slip_deviations` has the construction and its sources). It has zero mean and does not drift, and
+# each case draws it from its own seed. Below: the wander of three balls, then what it does to the
+# paper's 1 mm outer-race case (paper rig, 2400 rpm).
+
+# %%
+paper = bm.load_rig("kulkarni2014")
+b6205 = paper.bearing
+theta_c = np.linspace(0.0, 40 * b6205.ball_spacing, 2001)
+dev = slip_deviations(b6205, slip, 0, theta_c)
+defect = bm.Defect.from_mm_deg(1.0, 0.0)
+demo = bm.simulate(
+    paper,
+    [bm.Case(defects=(defect,), slip=s, seed=1, label=f"slip {s:g}") for s in slips_compared],
+    t_end=slip_demo_t_end,
+    outputs=("ax",),
+).after(t_discard)
+bpfo = demo.info["bpfo"]
+orders = np.arange(1, 31)
+harm = pd.DataFrame({"order": orders})
+env_line = {}
+for s, a in zip(slips_compared, demo.ax):
+    spec = bm.amplitude_spectrum(a, demo.sample_rate)
+    harm[f"raw_slip_{s:g}_m_s2"] = [spec.amplitude_at(k * bpfo, tolerance=2.0)[0] for k in orders]
+    env = bm.envelope_spectrum(a, demo.sample_rate, band=(2000.0, 5500.0))
+    env_line[s] = env.amplitude_at(bpfo, tolerance=2.0)
+for s in slips_compared[1:]:
+    harm[f"kept_slip_{s:g}"] = harm[f"raw_slip_{s:g}_m_s2"] / harm["raw_slip_0_m_s2"]
+    harm[f"jitter_prediction_slip_{s:g}"] = np.exp(-0.5 * (2 * math.pi * orders * s) ** 2)
+save_table(harm, "x13_slip_harmonics")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+bin_hz = 1.0 / (demo.t[-1] - demo.t[0])
+for s in slips_compared:
+    a, f = env_line[s]
+    print(f"slip {s:4.2f}: envelope line at BPFO {a:.3f} m/s^2 at {f:.2f} Hz (BPFO {bpfo:.2f} Hz, bin {bin_hz:.2f} Hz)")
+for s in slips_compared[1:]:
+    high = harm[harm.order > 10]
+    print(
+        f"slip {s:4.2f}: raw harmonics 11-30 x BPFO keep {100 * high[f'kept_slip_{s:g}'].median():.0f} % of their "
+        f"height (median; 11-20: {100 * high[high.order <= 20][f'kept_slip_{s:g}'].median():.0f} %), "
+        f"orders 1-5 keep {100 * harm[harm.order <= 5][f'kept_slip_{s:g}'].median():.0f} %"
+    )
+
+# %% [markdown]
+# The smearing follows what a random jitter of the impact times predicts: with a standard deviation
+# of `slip`/BPFO in time, harmonic k keeps about exp(−(2π k · slip)²/2) of its height (the dashed
+# lines), down to the floor that the smeared power leaves in every bin (where the markers part from
+# the dashed line). The envelope spectrum's line stays in its bin: demodulation keeps the impacts'
+# rate.
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 3.8))
+ax = axes[0]
+for i, c in zip(range(3), ("C0", "C1", "C2")):
+    ax.plot(theta_c / b6205.ball_spacing, 100 * dev[i] / b6205.ball_spacing, color=c, lw=1.0, label=f"ball {i + 1}")
+ax.axhline(100 * slip, color="0.5", ls=":", lw=0.8)
+ax.axhline(-100 * slip, color="0.5", ls=":", lw=0.8)
+ax.set_xlabel("cage rotation [ball spacings]")
+ax.set_ylabel("deviation from the kinematic place [% of a spacing]")
+ax.set_title(f"each ball's wander, slip = {slip:g} (dotted: ± one standard deviation)", fontsize=9)
+ax.legend(loc="upper right", ncol=3, fontsize=7)
+ax.set_ylim(-4.5 * 100 * slip, 4.5 * 100 * slip)
+ax = axes[1]
+for s, c in zip(slips_compared, ("0.3", "C0", "C3")):
+    ax.semilogy(orders, harm[f"raw_slip_{s:g}_m_s2"], "o-", ms=3, lw=0.8, color=c, label=f"slip {s:g}")
+    if s > 0:
+        ax.semilogy(orders, harm["raw_slip_0_m_s2"] * harm[f"jitter_prediction_slip_{s:g}"], "--", lw=0.8, color=c)
+ax.axvline(10.5, color="0.6", lw=0.8)
+ax.set_xlabel("harmonic of BPFO [-]")
+ax.set_ylabel("raw spectrum at k x BPFO [m/s²]")
+ax.set_title("rotor acceleration, 1 mm outer-race defect, 2400 rpm\n(dashed: no-slip height x jitter prediction)", fontsize=9)
+ax.legend(loc="lower left", fontsize=7)
+fig.tight_layout()
+save_figure(fig, "x13_slip")
+plt.show()
+
+# %% [markdown]
+# ## 2. The chain, step by step (CWRU record 130: 0.18 mm outer-race fault at 6:00, 0 hp)
+#
+# **(a) Force on the housing.** The balls' forces and the damper's end on the housing; by Eq. (10)
+# their sum is W − M ẍ. The constant W goes on to the foundation, so the housing mode is driven by
+# −M ẍ along the load line, which is the sensor's axis at CWRU (accelerometer at 12:00, load zone
+# at 6:00). **(b) One housing mode**, the resonator m_r z̈ + c_r ż + k_r z = F_h read by the
+# accelerometer as z̈: H(s) = g s²/(s² + 2ζω_r s + ω_r²) with the gain g = 1/m_r (section 3 fits
+# it). It is driven one way (the rotor does not feel the housing move): the paper's equations stay
+# as they are, which holds while the housing moves far less than the balls deflect (printed below:
+# the housing's motion is a fraction of a per cent of the contact deflection, though not small
+# against the rotor's own vibration about its mean, so a coupled model could differ in detail).
+# A physical 5-DOF model (Sawalhi & Randall 2008) would couple the two: the one-way filter is what
+# the comparison needs and adds no state to the kernel. **(c) The sensor's rate**: the model runs
+# at a step whose rate is a multiple of the record's (`sensor_dt`: 1/60000 s for 12 kHz, 1/97656 s
+# for MFPT, both below the paper's 1.745e-5 s), and `scipy.signal.resample_poly` low-passes and
+# decimates. **(d) Noise**: white, at the density of the rig's fault-free record (CWRU 97, MFPT
+# baseline 1) in the analysis band.
+
+# %%
+cwru = rigs["CWRU"]
+r130 = bmdata.load_record("cwru_130")
+case130 = cmp.record_case("cwru_130", slip=slip, seed=0)
+dt = bs.sensor_dt(r130.fs)
+run130 = bm.simulate(cwru, case130, t_end=t_end, dt=dt, outputs=("x", "y", "ax"))
+chain = bs.sensor_signal(run130, cwru.sensor, r130.fs)
+chain = chain.isel(time=chain.time.values >= t_discard - 1e-9)
+kept = run130.after(t_discard)
+force = bs.housing_force(kept)[0]
+housing_disp = chain.noiseless.values[0] / (2 * math.pi * cwru.sensor.frequency) ** 2  # z = a / w_r^2 at resonance
+
+# %%
+# NBVAL_CHECK_OUTPUT
+p = cwru.sensor
+print(
+    f"CWRU path (data/rigs.csv): resonance {p.frequency:.0f} Hz, damping ratio {p.damping:.3f}, gain {p.gain:.3g} "
+    f"(m/s^2)/N (modal mass {1 / p.gain:.3g} kg), noise {p.noise_density:.3g} (m/s^2)/sqrt(Hz) = "
+    f"{p.noise_density * math.sqrt(0.5 * r130.fs):.3g} m/s^2 RMS at {r130.fs:.0f} Hz"
+)
+print(f"model step {dt:.4g} s ({1 / dt:.0f} Hz = {round(1 / dt / r130.fs)} x the record's rate)")
+print(
+    f"one-way coupling: the housing mode moves {1e9 * np.abs(housing_disp).max():.2g} nm at most; the rotor sits "
+    f"{1e6 * kept.x[0].mean():.3g} um off centre, {1e6 * (kept.x[0].mean() - cwru.bearing.clearance):.3g} um of it "
+    f"contact deflection, and moves {1e6 * np.abs(kept.x[0] - kept.x[0].mean()).max():.2g} um about that"
+)
+print(
+    f"RMS: force -M x'' {force.std():.3g} N, sensor without noise {chain.noiseless.values[0].std():.3g} m/s^2, "
+    f"with noise {chain.acceleration.values[0].std():.3g} m/s^2; measured {r130.signal.std():.3g} m/s^2"
+)
+
+# %%
+fig, axes = plt.subplots(2, 2, figsize=(11.0, 6.4))
+n_show = int(waveform_ms * 1e-3 * r130.fs)
+t_model = (kept.t - kept.t[0]) * 1e3
+sel = t_model <= waveform_ms
+axes[0, 0].plot(t_model[sel], force[sel], color=COLORS["model"], lw=0.6)
+axes[0, 0].set_ylabel("force on the housing −M ẍ [N]")
+axes[0, 0].set_title("(a) the bearing force along the load line (model, 60 kHz)", fontsize=9)
+f_h = np.linspace(10.0, 0.5 * r130.fs, 2000)
+axes[0, 1].semilogy(f_h, np.abs(p.frequency_response(f_h)), color="k", lw=1.0)
+axes[0, 1].axvline(p.frequency, color="C3", ls="--", lw=0.8)
+label_line(axes[0, 1], p.frequency, 0.25, f" f_r = {p.frequency:.0f} Hz, ζ = {p.damping:.3f}", "C3")
+axes[0, 1].set_xlabel("frequency [Hz]")
+axes[0, 1].set_ylabel("|H| [(m/s²)/N]")
+axes[0, 1].set_title("(b) the housing mode from force to sensor acceleration", fontsize=9)
+t_s = (chain.time.values - chain.time.values[0]) * 1e3
+axes[1, 0].plot(t_s[:n_show], chain.noiseless.values[0][:n_show], color=COLORS["model"], lw=0.6)
+axes[1, 0].set_ylabel("sensor acceleration [m/s²]")
+axes[1, 0].set_title(f"(c) at the sensor, {r130.fs / 1e3:.0f} kHz, before noise", fontsize=9)
+axes[1, 1].plot(t_s[:n_show], r130.signal[:n_show], color=COLORS["measured"], lw=0.6, label="measured (130.mat)")
+axes[1, 1].plot(t_s[:n_show], chain.acceleration.values[0][:n_show], color=COLORS["model"], lw=0.6, label="model + noise")
+axes[1, 1].set_ylabel("acceleration [m/s²]")
+axes[1, 1].set_title("(d) with the noise of the normal record, beside the measurement", fontsize=9)
+axes[1, 1].legend(loc="upper right", ncol=2, fontsize=7)
+lim = 1.35 * max(np.abs(r130.signal[:n_show]).max(), np.abs(chain.acceleration.values[0][:n_show]).max())
+axes[1, 1].set_ylim(-lim, lim)
+for ax in (axes[0, 0], axes[1, 0], axes[1, 1]):
+    ax.set_xlabel("time [ms]")
+fig.suptitle("The chain from the bearing to the accelerometer, CWRU 6205 at 1796 rpm, 0.18 mm outer-race fault at 6:00", fontsize=10)
+fig.tight_layout()
+save_figure(fig, "x13_chain")
+plt.show()
+
+# %% [markdown]
+# ## 3. The transfer path, fitted on one record per rig
+#
+# |H(f)|² is estimated as the measured acceleration's power spectral density over the model force's,
+# both from Welch's method in 25 Hz bins, smoothed over 200 Hz, in the rig's analysis band; one mode
+# (g, f_r, ζ) is fitted to it by least squares on a linear scale, so that the bins that carry the
+# power decide it (`bearingmodel.sensor.fit_transfer_path`). The fit records are CWRU 130 (the
+# cleanest outer-race record, Smith & Randall's benchmark) and MFPT's OuterRaceFault_1 (270 lbf,
+# 97.7 kHz); every other record is then *predicted*. The noise density is the median PSD of the
+# rig's fault-free record in the band. `tools/fit_transfer_path.py` wrote the numbers into
+# `data/rigs.csv`; the fit is rerun here and must give them back.
+
+# %%
+fits = {}
+for ds, rig in rigs.items():
+    spec = cmp.SENSOR_FITS[rig.name]
+    path, f_fit, h2 = cmp.fit_rig_sensor(rig.with_(sensor=None), spec["record"], spec["noise_record"], spec["band"], width=spec.get("width"))
+    fits[ds] = (spec, path, f_fit, h2)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for ds, (spec, path, _, _) in fits.items():
+    stored = rigs[ds].sensor
+    same = all(
+        math.isclose(a, b, rel_tol=1e-5)
+        for a, b in zip(
+            (path.frequency, path.damping, path.gain, path.noise_density),
+            (stored.frequency, stored.damping, stored.gain, stored.noise_density),
+        )
+    )
+    print(
+        f"{ds}: fitted on {spec['record']} over {spec['band'][0]:g}-{spec['band'][1]:g} Hz: f_r {path.frequency:.0f} Hz, "
+        f"zeta {path.damping:.3f}, gain {path.gain:.3g} (m/s^2)/N; noise from {spec['noise_record']}: "
+        f"{path.noise_density:.3g} (m/s^2)/sqrt(Hz); data/rigs.csv {'agrees' if same else 'DIFFERS'}"
+    )
+    assert same, "data/rigs.csv is stale: run tools/fit_transfer_path.py"
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 3.6))
+for ax, (ds, (spec, path, f_fit, h2)) in zip(axes, fits.items()):
+    ax.semilogy(f_fit, h2, color=COLORS["measured"], lw=1.0, label="measured PSD / model force PSD")
+    ax.semilogy(f_fit, np.abs(path.frequency_response(f_fit)) ** 2, color=COLORS["model"], lw=1.2, label="fitted mode |H|²")
+    ax.axvline(path.frequency, color="C3", ls="--", lw=0.8)
+    label_line(ax, path.frequency, 0.12, f" {path.frequency:.0f} Hz", "C3")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel("|H|² [((m/s²)/N)²]")
+    ax.set_title(f"{ds}: fitted on {spec['record'].split('_', 1)[1]}", fontsize=9)
+    ax.set_ylim(h2.min() / 3, h2.max() * 30)
+    ax.legend(loc="upper left", fontsize=7)
+fig.tight_layout()
+save_figure(fig, "x13_transfer_fit")
+plt.show()
+
+# %% [markdown]
+# The CWRU record rings in a broad band from about 2.6 to 4 kHz with several peaks; one mode takes
+# its strongest part. MFPT's ratio rises across the whole band: the model's force for the assumed
+# 1 mm defect falls with frequency faster than the measured acceleration, and no single resonance
+# stands out; the fitted mode sits near the top of the band. Both are what one mode can do, and
+# section 5 measures what that costs.
+#
+# ## 4. Model and measurement side by side, in m/s²
+#
+# Every record's model case: its bearing and speed, its fault's location, diameter and clock
+# position (6:00 = 0°, 3:00 = 90°, 12:00 = 180°), CWRU's unpublished radial load taken as the
+# paper's 424 N, MFPT's stated load and an assumed 1 mm defect at 0°; slip as above, seed by record.
+# The same measures for both signals (`comparison.signal_measures`): RMS, kurtosis, the envelope
+# spectrum's lines at the fault frequency and its double (within 2 %, the slip), and the centroid of
+# the power spectrum over the band (where the ringing sits).
+
+# %%
+models = {}
+for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
+    groups = {}
+    for n in names:  # the model runs at a multiple of each record's rate
+        groups.setdefault(float(reg[n]["fs_hz"]), []).append(n)
+    for fs, group in groups.items():
+        sig = cmp.model_sensor_signals(
+            rigs[ds], group, fs, slip=slip, t_end=t_end, t_discard=t_discard, width=cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None
+        )
+        for k, n in enumerate(group):
+            models[n] = sig.isel(case=k)
+measured = {n: bmdata.load_record(n) for n in cwru_records + mfpt_records}
+
+rows = []
+for n in cwru_records + mfpt_records:
+    ds = reg[n]["dataset"]
+    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
+    line = cmp.fault_line_hz(n)
+    rec = measured[n]
+    mod = cmp.signal_measures(models[n].acceleration.values, rec.fs, line, band)
+    mea = cmp.signal_measures(rec.signal, rec.fs, line, band)
+    role = "fit" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "predict"
+    for q, unit in cmp.MEASURE_UNITS.items():
+        rows.append(
+            {
+                "record": n,
+                "dataset": ds,
+                "fault": reg[n]["fault"],
+                "role": role,
+                "quantity": q,
+                "unit": unit,
+                "model": mod[q],
+                "measured": mea[q],
+                "ratio": mod[q] / mea[q],
+            }
+        )
+table = pd.DataFrame(rows)
+save_table(table, "x13_model_vs_measured")
+
+# %%
+def signal_panels(names, title, stem):
+    """Per record: waveform, power spectrum and envelope spectrum of measurement and model, overlaid."""
+    fig, axes = plt.subplots(len(names), 3, figsize=(12.0, 1.75 * len(names) + 0.9), squeeze=False)
+    for row, n in zip(axes, names):
+        rec, mod = measured[n], models[n].acceleration.values
+        ds = reg[n]["dataset"]
+        band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
+        line = cmp.fault_line_hz(n)
+        k = int(waveform_ms * 1e-3 * rec.fs)
+        t = np.arange(k) / rec.fs * 1e3
+        row[0].plot(t, rec.signal[:k], color=COLORS["measured"], lw=0.5, label="measured")
+        row[0].plot(t, mod[:k], color=COLORS["model"], lw=0.5, alpha=0.85, label="model")
+        row[0].set_ylabel("acc. [m/s²]")
+        for sig, c in ((rec.signal, COLORS["measured"]), (mod, COLORS["model"])):
+            f, pxx = sps.welch(sig, rec.fs, nperseg=int(rec.fs / 25))
+            sel = f <= min(0.5 * rec.fs, 2.2 * band[1])
+            row[1].semilogy(f[sel], pxx[sel], color=c, lw=0.6)
+        row[1].axvspan(*band, color="0.9", zorder=0)
+        row[1].set_ylabel("PSD [(m/s²)²/Hz]")
+        for sig, c in ((rec.signal, COLORS["measured"]), (mod, COLORS["model"])):
+            env = bm.envelope_spectrum(sig, rec.fs, band=band)
+            sel = env.freq <= env_fmax
+            row[2].plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.7)
+        mark_harmonics(row[2], line, n=3, fmax=env_fmax, label=cmp.LINES[cmp.FAULT_LOCATION[reg[n]["fault"]]][0])
+        row[2].set_xlim(0, env_fmax)
+        row[2].set_ylabel("env. [m/s²]")
+        t_row = table[table.record == n].set_index("quantity")
+        role = t_row.role.iloc[0]
+        row[2].text(
+            1.02,
+            0.5,
+            f"{n.split('_', 1)[1]} ({role})\n{reg[n]['fault']}"
+            + (f", {float(reg[n]['fault_diameter_in']) * 25.4:.2f} mm" if reg[n]["fault_diameter_in"] else "")
+            + (f" @{reg[n]['fault_position']}" if reg[n]["fault_position"] else "")
+            + f"\nRMS {t_row.loc['rms', 'measured']:.2f} / {t_row.loc['rms', 'model']:.2f}"
+            + f"\nkurt. {t_row.loc['kurtosis', 'measured']:.1f} / {t_row.loc['kurtosis', 'model']:.1f}"
+            + f"\nline {t_row.loc['env_line', 'measured']:.2g} / {t_row.loc['env_line', 'model']:.2g}",
+            transform=row[2].transAxes,
+            va="center",
+            fontsize=7,
+        )
+    axes[0, 0].legend(loc="upper right", ncol=2, fontsize=7)
+    axes[0, 0].set_title(f"waveform, first {waveform_ms:g} ms", fontsize=9)
+    axes[0, 1].set_title("power spectrum (grey: analysis band)", fontsize=9)
+    axes[0, 2].set_title("envelope spectrum (dashed: fault line, 2x, 3x)", fontsize=9)
+    axes[-1, 0].set_xlabel("time [ms]")
+    axes[-1, 1].set_xlabel("frequency [Hz]")
+    axes[-1, 2].set_xlabel("frequency [Hz]")
+    fig.suptitle(title + "   (text: measured / model; RMS and line in m/s²)", fontsize=10)
+    fig.tight_layout(rect=(0, 0, 0.9, 1))
+    save_figure(fig, stem)
+    plt.show()
+
+
+signal_panels(cwru_shown, "CWRU 6205 drive end, 12 kHz: measured (orange) and model (blue) in m/s²", "x13_cwru_signals")
+
+# %%
+signal_panels(mfpt_shown, "MFPT NICE bearing, 25 Hz: measured (orange) and model (blue) in m/s²", "x13_mfpt_signals")
+
+# %% [markdown]
+# ## 5. The distance, measured
+#
+# `ratio` is model over measured. For the records the paths were *not* fitted on (`role` =
+# predict): the median and the worst ratio of each quantity (worst: the farthest from 1 on a log
+# scale), and the issue's goal, the envelope line and the RMS of CWRU 131-133 within a factor of 3.
+
+# %%
+pred = table[table.role == "predict"].copy()
+pred["log_distance"] = np.abs(np.log(pred.ratio))
+summary = []
+for (ds, q), g in pred.groupby(["dataset", "quantity"], sort=False):
+    worst = g.loc[g.log_distance.idxmax()]
+    summary.append(
+        {
+            "dataset": ds,
+            "quantity": q,
+            "records": len(g),
+            "median_ratio": float(np.median(g.ratio)),
+            "worst_ratio": float(worst.ratio),
+            "worst_record": worst.record,
+            "within_factor_3": int((g.log_distance <= math.log(goal_factor)).sum()),
+        }
+    )
+summary = pd.DataFrame(summary)
+save_table(summary, "x13_summary")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in summary.itertuples():
+    print(
+        f"{r.dataset} {r.quantity:12s} ({r.records} predicted): median ratio {r.median_ratio:8.3g}, worst "
+        f"{r.worst_ratio:8.3g} ({r.worst_record}), within x{goal_factor:g}: {r.within_factor_3}/{r.records}"
+    )
+goal = pred[pred.record.isin(["cwru_131", "cwru_132", "cwru_133"]) & pred.quantity.isin(["env_line", "rms"])]
+print(
+    f"goal (CWRU 131-133, envelope line and RMS within x{goal_factor:g}): "
+    + ", ".join(f"{r.record.split('_')[1]} {r.quantity} {r.ratio:.2f}" for r in goal.itertuples())
+    + f" -> {'met' if (goal.log_distance <= math.log(goal_factor)).all() else 'NOT met'}"
+)
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(12.0, 4.2), gridspec_kw={"width_ratios": [len(cwru_records), len(mfpt_records)]})
+markers = {"rms": "o", "kurtosis": "s", "env_line": "^", "env_line_2": "v", "resonance_hz": "D"}
+names_q = {"rms": "RMS", "kurtosis": "kurtosis", "env_line": "envelope line", "env_line_2": "2nd envelope line", "resonance_hz": "band centroid"}
+for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records))):
+    ax.axhspan(1 / goal_factor, goal_factor, color="C2", alpha=0.12, zorder=0, label=f"within x{goal_factor:g}")
+    ax.axhline(1.0, color="0.4", lw=0.8)
+    for j, (q, mk) in enumerate(markers.items()):
+        g = table[(table.dataset == ds) & (table.quantity == q)].set_index("record").loc[names]
+        x = np.arange(len(names)) + (j - 2) * 0.12
+        ax.semilogy(x, g.ratio, mk, ms=5, ls="none", label=names_q[q], color=f"C{j}")
+    ax.set_xticks(np.arange(len(names)), [n.split("_", 1)[1].replace("OuterRaceFault_", "OR ").replace("vload_", "vl ") + ("\n(fit)" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "") for n in names], fontsize=7, rotation=0)
+    ax.set_ylabel("model / measured [-]")
+    ax.set_title(f"{ds}: model over measurement, record by record", fontsize=9)
+axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
+fig.tight_layout()
+save_figure(fig, "x13_ratios")
+plt.show()
+
+# %% [markdown]
+# ## Summary
+#
+# * **Slip** (section 1) smears the raw spectrum's high harmonics of BPFO as a random jitter of the
+#   impacts predicts and leaves the envelope line in its bin (numbers printed there); zero slip is
+#   the model of the earlier notebooks to the bit (`tests/test_sensor.py`).
+# * **The chain** (section 2) adds no state to the paper's equations: the force on the housing is
+#   −M ẍ, one housing mode turns it into the sensor's acceleration, `resample_poly` brings it to the
+#   record's rate, the normal record's noise is added. The housing's motion is small against the
+#   contacts' deflection (section 2 prints both), so driving it one way is consistent.
+# * **The fit** (section 3) is one mode per rig on one record. For CWRU it finds the strongest part
+#   of a broad ringing band; for MFPT no single resonance stands out.
+# * **The distance** (section 5, `x13_model_vs_measured.csv`) is printed above per quantity. What
+#   the model gets right and wrong, read from the table and the figures: on CWRU's 0.18 mm records
+#   at 6:00 the level, the envelope lines and the ringing band carry over from 130 to 131-133; out
+#   of the load zone (144 at 3:00, 156 at 12:00) the model's defect is unloaded and its signal is
+#   the noise's, while the measured records show clear BPFO lines (Smith & Randall's moving load
+#   zone and looseness): the model is orders of magnitude low there. The 0.53 mm fault (234) is
+#   predicted far too strong: the model's response grows with the defect's size much faster than
+#   CWRU's (notebook 09 found the same trend). The inner-race records show how far a path fitted on
+#   an outer-race record carries to another location. On MFPT the RMS is the baseline's noise level,
+#   not the fault's, and the envelope lines are low: the defect size is assumed and the single mode
+#   does not describe MFPT's housing. The impulsiveness (kurtosis) of the model's signal differs from
+#   the records' in both directions.
+#
+# ## References
+# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Eq. 10).
+# * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 and 2003-2019
+#   (the housing's resonator; slip as a random jitter of the ball positions).
+# * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (CWRU benchmark; 1-2 % slip).
+# * J. Antoni, R. B. Randall, J. Vib. Acoust. 125 (2003) 282-289 (jitter of bearing impacts, cyclostationarity).
+# * CWRU Bearing Data Center; MFPT Society fault data (see `data/records.csv` and the data README).
