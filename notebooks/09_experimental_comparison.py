@@ -117,7 +117,9 @@ print(
 
 # %%
 sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
-sensor_model = model_sensor_signals(bm.load_rig("cwru_de"), size_records, 12000.0, slip=0.01, t_end=t_end, t_discard=t_discard)
+sensor_model = model_sensor_signals(
+    bm.load_rig("cwru_de"), size_records, 12000.0, slip=0.01, t_end=t_end, t_discard=t_discard
+)
 model_acc = {n: sensor_model.acceleration.values[k] for k, n in enumerate(size_records)}
 fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
 for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
@@ -126,7 +128,9 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
     for ax, sig, who in ((row[0], rec.signal, "measured"), (row[1], model_acc[n], "model")):
         ax.plot(np.arange(k) / rec.fs * 1e3, sig[:k], color=c if who == "measured" else COLORS["model"], lw=0.6)
         ax.set_ylabel("acc. [m/s²]")
-        ax.text(0.99, 0.95, f"{who}, RMS {sig.std():.3g} m/s²", transform=ax.transAxes, ha="right", va="top", fontsize=7)
+        ax.text(
+            0.99, 0.95, f"{who}, RMS {sig.std():.3g} m/s²", transform=ax.transAxes, ha="right", va="top", fontsize=7
+        )
     row[1].text(
         1.02, 0.5, f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat)", transform=row[1].transAxes, va="center", fontsize=8
     )

@@ -26,12 +26,25 @@ slip_demo_t_end = 4.0  # simulated time of the slip study [s] (3 s kept: 0.33 Hz
 t_end = 3.0  # simulated time of each record's model run [s]
 t_discard = 1.0  # start-up transient dropped [s]
 goal_factor = 3.0  # the issue's goal: the predicted line and RMS within this factor of the measured
-cwru_records = ["cwru_130", "cwru_131", "cwru_132", "cwru_133", "cwru_144", "cwru_156", "cwru_234", "cwru_105", "cwru_209"]
-cwru_shown = ["cwru_130", "cwru_132", "cwru_144", "cwru_156", "cwru_234", "cwru_105", "cwru_209"]
-mfpt_records = ["mfpt_OuterRaceFault_1"] + [
-    f"mfpt_OuterRaceFault_vload_{i}" for i in range(1, 8)
+cwru_records = [
+    "cwru_130",
+    "cwru_131",
+    "cwru_132",
+    "cwru_133",
+    "cwru_144",
+    "cwru_156",
+    "cwru_234",
+    "cwru_105",
+    "cwru_209",
 ]
-mfpt_shown = ["mfpt_OuterRaceFault_1", "mfpt_OuterRaceFault_vload_1", "mfpt_OuterRaceFault_vload_4", "mfpt_OuterRaceFault_vload_7"]
+cwru_shown = ["cwru_130", "cwru_132", "cwru_144", "cwru_156", "cwru_234", "cwru_105", "cwru_209"]
+mfpt_records = ["mfpt_OuterRaceFault_1"] + [f"mfpt_OuterRaceFault_vload_{i}" for i in range(1, 8)]
+mfpt_shown = [
+    "mfpt_OuterRaceFault_1",
+    "mfpt_OuterRaceFault_vload_1",
+    "mfpt_OuterRaceFault_vload_4",
+    "mfpt_OuterRaceFault_vload_7",
+]
 waveform_ms = 60.0  # length of the waveforms shown [ms]
 env_fmax = 600.0  # envelope spectra shown up to [Hz]
 
@@ -131,7 +144,9 @@ for s, c in zip(slips_compared, ("0.3", "C0", "C3")):
 ax.axvline(10.5, color="0.6", lw=0.8)
 ax.set_xlabel("harmonic of BPFO [-]")
 ax.set_ylabel("raw spectrum at k x BPFO [m/s²]")
-ax.set_title("rotor acceleration, 1 mm outer-race defect, 2400 rpm\n(dashed: no-slip height x jitter prediction)", fontsize=9)
+ax.set_title(
+    "rotor acceleration, 1 mm outer-race defect, 2400 rpm\n(dashed: no-slip height x jitter prediction)", fontsize=9
+)
 ax.legend(loc="lower left", fontsize=7)
 fig.tight_layout()
 save_figure(fig, "x13_slip")
@@ -207,7 +222,9 @@ axes[1, 0].plot(t_s[:n_show], chain.noiseless.values[0][:n_show], color=COLORS["
 axes[1, 0].set_ylabel("sensor acceleration [m/s²]")
 axes[1, 0].set_title(f"(c) at the sensor, {r130.fs / 1e3:.0f} kHz, before noise", fontsize=9)
 axes[1, 1].plot(t_s[:n_show], r130.signal[:n_show], color=COLORS["measured"], lw=0.6, label="measured (130.mat)")
-axes[1, 1].plot(t_s[:n_show], chain.acceleration.values[0][:n_show], color=COLORS["model"], lw=0.6, label="model + noise")
+axes[1, 1].plot(
+    t_s[:n_show], chain.acceleration.values[0][:n_show], color=COLORS["model"], lw=0.6, label="model + noise"
+)
 axes[1, 1].set_ylabel("acceleration [m/s²]")
 axes[1, 1].set_title("(d) with the noise of the normal record, beside the measurement", fontsize=9)
 axes[1, 1].legend(loc="upper right", ncol=2, fontsize=7)
@@ -215,7 +232,10 @@ lim = 1.35 * max(np.abs(r130.signal[:n_show]).max(), np.abs(chain.acceleration.v
 axes[1, 1].set_ylim(-lim, lim)
 for ax in (axes[0, 0], axes[1, 0], axes[1, 1]):
     ax.set_xlabel("time [ms]")
-fig.suptitle("The chain from the bearing to the accelerometer, CWRU 6205 at 1796 rpm, 0.18 mm outer-race fault at 6:00", fontsize=10)
+fig.suptitle(
+    "The chain from the bearing to the accelerometer, CWRU 6205 at 1796 rpm, 0.18 mm outer-race fault at 6:00",
+    fontsize=10,
+)
 fig.tight_layout()
 save_figure(fig, "x13_chain")
 plt.show()
@@ -236,7 +256,9 @@ plt.show()
 fits = {}
 for ds, rig in rigs.items():
     spec = cmp.SENSOR_FITS[rig.name]
-    path, f_fit, h2 = cmp.fit_rig_sensor(rig.with_(sensor=None), spec["record"], spec["noise_record"], spec["band"], width=spec.get("width"))
+    path, f_fit, h2 = cmp.fit_rig_sensor(
+        rig.with_(sensor=None), spec["record"], spec["noise_record"], spec["band"], width=spec.get("width")
+    )
     fits[ds] = (spec, path, f_fit, h2)
 
 # %%
@@ -261,7 +283,9 @@ for ds, (spec, path, _, _) in fits.items():
 fig, axes = plt.subplots(1, 2, figsize=(11.0, 3.6))
 for ax, (ds, (spec, path, f_fit, h2)) in zip(axes, fits.items()):
     ax.semilogy(f_fit, h2, color=COLORS["measured"], lw=1.0, label="measured PSD / model force PSD")
-    ax.semilogy(f_fit, np.abs(path.frequency_response(f_fit)) ** 2, color=COLORS["model"], lw=1.2, label="fitted mode |H|²")
+    ax.semilogy(
+        f_fit, np.abs(path.frequency_response(f_fit)) ** 2, color=COLORS["model"], lw=1.2, label="fitted mode |H|²"
+    )
     ax.axvline(path.frequency, color="C3", ls="--", lw=0.8)
     label_line(ax, path.frequency, 0.12, f" {path.frequency:.0f} Hz", "C3")
     ax.set_xlabel("frequency [Hz]")
@@ -297,7 +321,13 @@ for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
         groups.setdefault(float(reg[n]["fs_hz"]), []).append(n)
     for fs, group in groups.items():
         sig = cmp.model_sensor_signals(
-            rigs[ds], group, fs, slip=slip, t_end=t_end, t_discard=t_discard, width=cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None
+            rigs[ds],
+            group,
+            fs,
+            slip=slip,
+            t_end=t_end,
+            t_discard=t_discard,
+            width=cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None,
         )
         for k, n in enumerate(group):
             models[n] = sig.isel(case=k)
@@ -328,6 +358,7 @@ for n in cwru_records + mfpt_records:
         )
 table = pd.DataFrame(rows)
 save_table(table, "x13_model_vs_measured")
+
 
 # %%
 def signal_panels(names, title, stem):
@@ -431,9 +462,17 @@ print(
 )
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(12.0, 4.2), gridspec_kw={"width_ratios": [len(cwru_records), len(mfpt_records)]})
+fig, axes = plt.subplots(
+    1, 2, figsize=(12.0, 4.2), gridspec_kw={"width_ratios": [len(cwru_records), len(mfpt_records)]}
+)
 markers = {"rms": "o", "kurtosis": "s", "env_line": "^", "env_line_2": "v", "resonance_hz": "D"}
-names_q = {"rms": "RMS", "kurtosis": "kurtosis", "env_line": "envelope line", "env_line_2": "2nd envelope line", "resonance_hz": "band centroid"}
+names_q = {
+    "rms": "RMS",
+    "kurtosis": "kurtosis",
+    "env_line": "envelope line",
+    "env_line_2": "2nd envelope line",
+    "resonance_hz": "band centroid",
+}
 for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records))):
     ax.axhspan(1 / goal_factor, goal_factor, color="C2", alpha=0.12, zorder=0, label=f"within x{goal_factor:g}")
     ax.axhline(1.0, color="0.4", lw=0.8)
@@ -441,7 +480,16 @@ for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records)
         g = table[(table.dataset == ds) & (table.quantity == q)].set_index("record").loc[names]
         x = np.arange(len(names)) + (j - 2) * 0.12
         ax.semilogy(x, g.ratio, mk, ms=5, ls="none", label=names_q[q], color=f"C{j}")
-    ax.set_xticks(np.arange(len(names)), [n.split("_", 1)[1].replace("OuterRaceFault_", "OR ").replace("vload_", "vl ") + ("\n(fit)" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "") for n in names], fontsize=7, rotation=0)
+    ax.set_xticks(
+        np.arange(len(names)),
+        [
+            n.split("_", 1)[1].replace("OuterRaceFault_", "OR ").replace("vload_", "vl ")
+            + ("\n(fit)" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "")
+            for n in names
+        ],
+        fontsize=7,
+        rotation=0,
+    )
     ax.set_ylabel("model / measured [-]")
     ax.set_title(f"{ds}: model over measurement, record by record", fontsize=9)
 axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)

@@ -63,7 +63,9 @@ def test_slip_smears_the_high_harmonics_and_keeps_the_envelope_line(rig):
     assert abs(lines[1][1] - lines[0][1]) <= env[0].freq[1]  # the line stays within one bin
     assert lines[1][0] == pytest.approx(lines[0][0], rel=0.1)  # and keeps its height
     orders = range(11, 21)
-    ratio = [spec[1].amplitude_at(k * bp, tolerance=2.0)[0] / spec[0].amplitude_at(k * bp, tolerance=2.0)[0] for k in orders]
+    ratio = [
+        spec[1].amplitude_at(k * bp, tolerance=2.0)[0] / spec[0].amplitude_at(k * bp, tolerance=2.0)[0] for k in orders
+    ]
     # 2 % of a spacing is a jitter of 0.02 / BPFO in time: harmonic k keeps about
     # exp(-(2 pi k 0.02)^2 / 2) of its height, 0.38 at k = 11 and 0.04 at k = 20
     assert np.mean(ratio) < 0.5

@@ -27,9 +27,7 @@ def main() -> int:
         if fit is None:
             continue
         rig = load_rig(row["name"]).with_(sensor=None)
-        sensor, _, _ = fit_rig_sensor(
-            rig, fit["record"], fit["noise_record"], fit["band"], width=fit.get("width")
-        )
+        sensor, _, _ = fit_rig_sensor(rig, fit["record"], fit["noise_record"], fit["band"], width=fit.get("width"))
         values = (sensor.frequency, sensor.damping, sensor.gain, sensor.noise_density)
         row.update({c: f"{v:.6g}" for c, v in zip(SENSOR_COLUMNS, values)})
         row["sensor_fit"] = (

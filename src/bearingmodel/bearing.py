@@ -247,7 +247,9 @@ def load_rig(name: str = "kulkarni2014", path: Path | None = None, bearing_path:
                 f"{table.where}, row {name!r} (line {r['_line']}): the sensor columns {list(SENSOR_COLUMNS)} "
                 "are filled all or none"
             )
-        sensor = table.build(r, TransferPath, frequency=sensor[0], damping=sensor[1], gain=sensor[2], noise_density=sensor[3])
+        sensor = table.build(
+            r, TransferPath, frequency=sensor[0], damping=sensor[1], gain=sensor[2], noise_density=sensor[3]
+        )
     else:
         sensor = None
     return table.build(

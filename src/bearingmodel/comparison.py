@@ -246,7 +246,9 @@ def fit_rig_sensor(rig, record: str, noise_record: str, band, *, slip=0.01, t_en
     from .sensor import TransferPath, fit_transfer_path, housing_force, noise_density_of, sensor_dt
 
     rec, quiet = load_record(record), load_record(noise_record)
-    res = simulate(rig, [record_case(record, slip=slip, seed=0, width=width)], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",))
+    res = simulate(
+        rig, [record_case(record, slip=slip, seed=0, width=width)], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",)
+    )
     force = housing_force(res.after(t_discard))[0]
     path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band)
     density = noise_density_of(quiet.signal, quiet.fs, band)

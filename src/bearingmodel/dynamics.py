@@ -613,7 +613,9 @@ def _angle_table(bearing, profile, slip, seed, t):
     return np.concatenate([table, slip_deviations(bearing, slip, seed, table[CAGE])])
 
 
-def _run_group(rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, n_kept, n_out, limit):
+def _run_group(
+    rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, n_kept, n_out, limit
+):
     """Integrate the ``cases`` that share one speed profile and one slip; returns (out, bad steps, case arrays)."""
     bearing = rig.bearing
     B = len(cases)

@@ -322,7 +322,9 @@ def slip_deviations(bearing: Bearing, slip: float, seed: int, cage_angle) -> np.
     if slip == 0.0 or theta.size == 0:
         return np.zeros((bearing.n_balls, theta.size))
     if np.any(theta < 0.0):
-        raise ValueError(f"cage_angle must be >= 0 rad for slip (the deviation starts with the run); got {theta.min()!r}")
+        raise ValueError(
+            f"cage_angle must be >= 0 rad for slip (the deviation starts with the run); got {theta.min()!r}"
+        )
     from scipy.interpolate import BSpline
 
     n = int(math.floor(float(theta.max()) / s)) + 4  # B-spline coefficients covering [0, max]

@@ -185,7 +185,11 @@ def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None
     coords["time"] = ("time", t, {"units": "s", "long_name": "time"})
     ds = xr.Dataset(
         {
-            "acceleration": (("case", "time"), out, {"units": "m/s^2", "long_name": "sensor acceleration along the load line"}),
+            "acceleration": (
+                ("case", "time"),
+                out,
+                {"units": "m/s^2", "long_name": "sensor acceleration along the load line"},
+            ),
             "acceleration_g": (("case", "time"), out / G, {"units": "g", "long_name": "the same in g (9.80665 m/s^2)"}),
             "noiseless": (("case", "time"), clean, {"units": "m/s^2", "long_name": "before the noise"}),
             "noise_rms": ("case", level, {"units": "m/s^2", "long_name": "RMS of the added noise"}),
