@@ -26,6 +26,8 @@ cwru_band_hz = (2000.0, 5500.0)  # envelope band, CWRU (as in the data README)
 mfpt_band_hz = (2000.0, 10000.0)  # envelope band, MFPT
 t_end = 2.0  # simulated time of the model runs [s]
 t_discard = 1.0  # start-up transient [s]
+sensor_slip = 0.01  # slip of the model at the sensor (Figs. 17-18), as notebook 13's
+sensor_t_end = 3.0  # and its run length [s], as notebook 13's
 
 # %%
 import math
@@ -111,14 +113,16 @@ print(
 
 # %% [markdown]
 # Beside each record (right column), the model's accelerometer signal at the same operating point,
-# in the same units: the chain of notebook 13 (slip 1 %, the housing mode fitted on record 130 and
-# stored in `data/rigs.csv`, the normal record's noise). Each panel has its own scale: the model's
-# 0.53 mm signal is far stronger than the measured one (notebook 13 measures by how much).
+# in the same units: the chain of notebook 13 (its slip and run length, the housing mode fitted on
+# record 130 and stored in `data/rigs.csv`, the normal record's noise). Each panel has its own
+# scale, and its RMS is written in it: the model's signals for the two larger faults are far
+# stronger than the measured ones (notebook 13 measures by how much for 0.53 mm; 0.36 mm is only
+# here).
 
 # %%
 sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
 sensor_model = model_sensor_signals(
-    bm.load_rig("cwru_de"), size_records, 12000.0, slip=0.01, t_end=t_end, t_discard=t_discard
+    bm.load_rig("cwru_de"), size_records, 12000.0, slip=sensor_slip, t_end=sensor_t_end, t_discard=t_discard
 )
 model_acc = {n: sensor_model.acceleration.values[k] for k, n in enumerate(size_records)}
 fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
@@ -136,8 +140,8 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
     )
 for ax in axes[-1]:
     ax.set_xlabel("time [ms]")
-axes[0, 0].set_title("measured drive-end acceleration", fontsize=9)
-axes[0, 1].set_title("model at the sensor (notebook 13's chain)", fontsize=9)
+axes[0, 0].set_title("measured drive-end acceleration", fontsize=9, loc="left")
+axes[0, 1].set_title("model at the sensor (notebook 13's chain)", fontsize=9, loc="left")
 fig.suptitle(
     f"CWRU 6205, outer-race EDM faults at 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm "
     "(the paper's rig: 2400 rpm) (cf. Fig. 17)",
@@ -161,7 +165,7 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
         ax.set_ylabel("env. [m/s²]")
     row[1].text(1.02, 0.5, f"{sizes_mm[n]:.2f} mm", transform=row[1].transAxes, va="center", fontsize=8)
 for ax in axes[-1]:
-    ax.set_xlabel(f"frequency [Hz]   (envelope of the {cwru_band_hz[0]:g}-{cwru_band_hz[1]:g} Hz band)")
+    ax.set_xlabel(f"frequency [Hz]   (envelope, {cwru_band_hz[0]:g}-{cwru_band_hz[1]:g} Hz band; own scales)")
 axes[0, 0].set_title("measured", fontsize=9)
 axes[0, 1].set_title("model at the sensor", fontsize=9)
 fig.suptitle(

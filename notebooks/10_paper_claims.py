@@ -229,29 +229,30 @@ claim(
 )
 pred = sensor[sensor.role == "predict"].set_index(["record", "quantity"])
 near = [f"cwru_{n}" for n in (131, 132, 133)]
+far = pred.xs("env_line", level="quantity")
+mfpt_lines = far[far.dataset == "MFPT"].ratio
 claim(
     "4",
     "the theoretical model [...] predicts the presence of fault on the outer race",
-    "the model's signal carried to the accelerometer in m/s^2 (notebook 13: slip 1 %, one housing mode fitted on CWRU 130 "
-    "and on MFPT OuterRaceFault_1, each rig's normal-record noise), predicting records it was not fitted on: "
+    "the model's signal carried to the accelerometer in m/s^2 (notebook 13: slip, one housing resonance fitted on CWRU 130 "
+    "and on MFPT OuterRaceFault_1, each rig's fault-free noise), predicting records it was not fitted on, model/measured: "
     "CWRU 131-133 envelope line at BPFO x"
     + "/".join(f"{pred.loc[(n, 'env_line'), 'ratio']:.2f}" for n in near)
     + ", RMS x"
     + "/".join(f"{pred.loc[(n, 'rms'), 'ratio']:.2f}" for n in near)
-    + " the measured; CWRU 144 (3:00) and 156 (12:00) line x"
-    + "/".join(f"{pred.loc[(n, 'env_line'), 'ratio']:.2g}" for n in ("cwru_144", "cwru_156"))
-    + f", 234 (0.53 mm) x{pred.loc[('cwru_234', 'env_line'), 'ratio']:.3g}, inner race 105/209 x"
-    + "/".join(f"{pred.loc[(n, 'env_line'), 'ratio']:.2g}" for n in ("cwru_105", "cwru_209"))
-    + f"; MFPT load series line median x{sensor_summary.loc[('MFPT', 'env_line'), 'median_ratio']:.2g}, "
+    + "; CWRU 144 (3:00) and 156 (12:00) line x"
+    + "/".join(f"{far.loc[n, 'ratio']:.2g}" for n in ("cwru_144", "cwru_156"))
+    + f", 234 (0.53 mm) x{far.loc['cwru_234', 'ratio']:.3g}, inner race 105/209 x"
+    + "/".join(f"{far.loc[n, 'ratio']:.2g}" for n in ("cwru_105", "cwru_209"))
+    + f"; MFPT load series line x{mfpt_lines.min():.2g} to x{mfpt_lines.max():.2g}, "
     f"RMS median x{sensor_summary.loc[('MFPT', 'rms'), 'median_ratio']:.2g}",
     "extended",
     "in the units of a measurement the model predicts the level of faults like the one it was fitted on, within a factor of "
     f"{max(max(r, 1 / r) for r in pred.loc[[(n, q) for n in near for q in ('env_line', 'rms')], 'ratio']):.2f} on CWRU's "
-    "0.18 mm records at 6:00; it misses by orders of magnitude where the unpublished load zone decides "
-    "(3:00, 12:00), grows far too fast with the defect's size, and on MFPT (size unknown, no single housing resonance) "
-    "its envelope lines are "
-    f"{1 / pred.xs('env_line', level='quantity').loc[lambda d: d.dataset == 'MFPT', 'ratio'].max():.0f} to "
-    f"{1 / pred.xs('env_line', level='quantity').loc[lambda d: d.dataset == 'MFPT', 'ratio'].min():.0f} times low",
+    "0.18 mm records at 6:00 (a near test: the same fault at other motor loads); it misses by orders of magnitude where "
+    "the unpublished load zone decides (3:00, 12:00) and grows far too fast with the defect's size; on MFPT (size "
+    "assumed) its lines come within a factor of "
+    f"{max(max(r, 1 / r) for r in mfpt_lines):.2g} and its RMS is mostly the fault-free record's noise",
     "13_sensor_signal",
 )
 table = pd.DataFrame(claims)

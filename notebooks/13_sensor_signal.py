@@ -74,8 +74,11 @@ rigs = {ds: bm.load_rig(name) for ds, name in cmp.DATASET_RIG.items()}
 # cage angle (a cubic B-spline with knots one ball spacing apart and independent Gaussian
 # coefficients, scaled so that its standard deviation is `slip` ball spacings; the docstring of
 # `slip_deviations` has the construction and its sources). It has zero mean and does not drift, and
-# each case draws it from its own seed. Below: the wander of three balls, then what it does to the
-# paper's 1 mm outer-race case (paper rig, 2400 rpm).
+# each case draws it from its own seed. Two consequences of the definition: the interval between
+# two impacts (two independent deviations) jitters by √2 · `slip`, which is what Smith & Randall's
+# 1-2 % measures; and there is no *mean* slip, so the lines stay at the kinematic frequencies (the
+# measured ones lie a fraction of a per cent off, notebook 09). Below: the wander of three balls,
+# then what it does to the paper's outer-race case at its rig (the defect and the rig are printed).
 
 # %%
 paper = bm.load_rig("kulkarni2014")
@@ -106,6 +109,10 @@ save_table(harm, "x13_slip_harmonics")
 # %%
 # NBVAL_CHECK_OUTPUT
 bin_hz = 1.0 / (demo.t[-1] - demo.t[0])
+print(
+    f"{defect.width * 1e3:g} mm outer-race defect at {math.degrees(defect.position):g} deg, {paper.name} rig: "
+    f"{paper.load:g} N, {paper.shaft_speed_rpm:.0f} rpm; interval jitter sqrt(2) x slip"
+)
 for s in slips_compared:
     a, f = env_line[s]
     print(f"slip {s:4.2f}: envelope line at BPFO {a:.3f} m/s^2 at {f:.2f} Hz (BPFO {bpfo:.2f} Hz, bin {bin_hz:.2f} Hz)")
@@ -141,11 +148,13 @@ for s, c in zip(slips_compared, ("0.3", "C0", "C3")):
     ax.semilogy(orders, harm[f"raw_slip_{s:g}_m_s2"], "o-", ms=3, lw=0.8, color=c, label=f"slip {s:g}")
     if s > 0:
         ax.semilogy(orders, harm["raw_slip_0_m_s2"] * harm[f"jitter_prediction_slip_{s:g}"], "--", lw=0.8, color=c)
-ax.axvline(10.5, color="0.6", lw=0.8)
+ax.axvline(10.5, color="0.6", lw=0.8, label="above: the high orders printed")
 ax.set_xlabel("harmonic of BPFO [-]")
 ax.set_ylabel("raw spectrum at k x BPFO [m/s²]")
 ax.set_title(
-    "rotor acceleration, 1 mm outer-race defect, 2400 rpm\n(dashed: no-slip height x jitter prediction)", fontsize=9
+    f"rotor acceleration, {defect.width * 1e3:g} mm outer-race defect, {paper.shaft_speed_rpm:.0f} rpm\n"
+    "(dashed: no-slip height x jitter prediction)",
+    fontsize=9,
 )
 ax.legend(loc="lower left", fontsize=7)
 fig.tight_layout()
@@ -153,49 +162,63 @@ save_figure(fig, "x13_slip")
 plt.show()
 
 # %% [markdown]
-# ## 2. The chain, step by step (CWRU record 130: 0.18 mm outer-race fault at 6:00, 0 hp)
+# ## 2. The chain, step by step, on CWRU record 130
 #
 # **(a) Force on the housing.** The balls' forces and the damper's end on the housing; by Eq. (10)
-# their sum is W − M ẍ. The constant W goes on to the foundation, so the housing mode is driven by
+# their sum is W − M ẍ. The constant W goes on to the foundation, so the resonance is driven by
 # −M ẍ along the load line, which is the sensor's axis at CWRU (accelerometer at 12:00, load zone
-# at 6:00). **(b) One housing mode**, the resonator m_r z̈ + c_r ż + k_r z = F_h read by the
-# accelerometer as z̈: H(s) = g s²/(s² + 2ζω_r s + ω_r²) with the gain g = 1/m_r (section 3 fits
-# it). It is driven one way (the rotor does not feel the housing move): the paper's equations stay
-# as they are, which holds while the housing moves far less than the balls deflect (printed below:
-# the housing's motion is a fraction of a per cent of the contact deflection, though not small
-# against the rotor's own vibration about its mean, so a coupled model could differ in detail).
-# A physical 5-DOF model (Sawalhi & Randall 2008) would couple the two: the one-way filter is what
-# the comparison needs and adds no state to the kernel. **(c) The sensor's rate**: the model runs
-# at a step whose rate is a multiple of the record's (`sensor_dt`: 1/60000 s for 12 kHz, 1/97656 s
-# for MFPT, both below the paper's 1.745e-5 s), and `scipy.signal.resample_poly` low-passes and
-# decimates. **(d) Noise**: white, at the density of the rig's fault-free record (CWRU 97, MFPT
-# baseline 1) in the analysis band.
+# at 6:00). **(b) One resonance** between that force and the accelerometer (`sensor.TransferPath`):
+# the rig's stored form is a housing mode driven at the bearing and read there, m_r z̈ + c_r ż +
+# k_r z = F_h with the sensor reading z̈, H(s) = g s²/(s² + 2ζω_r s + ω_r²), g = 1/m_r; section 3
+# fits it, and the other form (a sensor on a sprung mass, as in Sawalhi & Randall's model) beside
+# it. It is driven one way (the rotor does not feel the housing move), which keeps the paper's
+# equations as they are and adds no state to the kernel; printed below is how far the housing
+# moves against how far the contacts deflect and the rotor vibrates. **(c) The sensor's rate**: the
+# model runs at a step whose rate is an integer multiple of the record's, at or below the paper's
+# step (`sensor_dt`, printed below), and `scipy.signal.resample_poly` low-passes and decimates.
+# **(d) Noise**: white, at the density of the rig's fault-free record spread over its band
+# (`sensor.noise_density_of`).
 
 # %%
 cwru = rigs["CWRU"]
 r130 = bmdata.load_record("cwru_130")
-case130 = cmp.record_case("cwru_130", slip=slip, seed=0)
+case130 = cmp.record_case("cwru_130", slip=slip, seed=cmp.record_seed("cwru_130"))
 dt = bs.sensor_dt(r130.fs)
 run130 = bm.simulate(cwru, case130, t_end=t_end, dt=dt, outputs=("x", "y", "ax"))
 chain = bs.sensor_signal(run130, cwru.sensor, r130.fs)
 chain = chain.isel(time=chain.time.values >= t_discard - 1e-9)
 kept = run130.after(t_discard)
 force = bs.housing_force(kept)[0]
-housing_disp = chain.noiseless.values[0] / (2 * math.pi * cwru.sensor.frequency) ** 2  # z = a / w_r^2 at resonance
+# the housing mode's displacement, run from the start as the signal is (then the transient dropped)
+housing_disp = cwru.sensor.displacement(bs.housing_force(run130)[0], run130.sample_rate)[run130.t >= t_discard - 1e-9]
+housing_disp = housing_disp - housing_disp.mean()
+entry130 = reg["cwru_130"]
+op130 = (
+    f"{cwru.bearing.name} at {r130.shaft_hz * 60:.0f} rpm, {float(entry130['fault_diameter_in']) * 25.4:.2f} mm "
+    f"{entry130['fault']} fault at {entry130['fault_position']}, {entry130['load']} hp"
+)
 
 # %%
 # NBVAL_CHECK_OUTPUT
 p = cwru.sensor
+print(f"record 130: {op130}; the model's radial load {cwru.load:g} N (CWRU publishes none)")
 print(
-    f"CWRU path (data/rigs.csv): resonance {p.frequency:.0f} Hz, damping ratio {p.damping:.3f}, gain {p.gain:.3g} "
-    f"(m/s^2)/N (modal mass {1 / p.gain:.3g} kg), noise {p.noise_density:.3g} (m/s^2)/sqrt(Hz) = "
+    f"CWRU path (data/rigs.csv): {p.kind} mode, resonance {p.frequency:.0f} Hz, damping ratio {p.damping:.3f}, "
+    f"gain {p.gain:.3g} (m/s^2)/N (modal mass {1 / p.gain:.3g} kg), noise {p.noise_density:.3g} (m/s^2)/sqrt(Hz) = "
     f"{p.noise_density * math.sqrt(0.5 * r130.fs):.3g} m/s^2 RMS at {r130.fs:.0f} Hz"
 )
-print(f"model step {dt:.4g} s ({1 / dt:.0f} Hz = {round(1 / dt / r130.fs)} x the record's rate)")
 print(
-    f"one-way coupling: the housing mode moves {1e9 * np.abs(housing_disp).max():.2g} nm at most; the rotor sits "
-    f"{1e6 * kept.x[0].mean():.3g} um off centre, {1e6 * (kept.x[0].mean() - cwru.bearing.clearance):.3g} um of it "
-    f"contact deflection, and moves {1e6 * np.abs(kept.x[0] - kept.x[0].mean()).max():.2g} um about that"
+    f"model step {dt:.4g} s ({1 / dt:.0f} Hz = {round(1 / dt / r130.fs)} x the record's rate; the paper's step "
+    f"{bm.PAPER_DT:.4g} s); MFPT's records: {bs.sensor_dt(48828.0):.4g} s"
+)
+x_dyn = kept.x[0] - kept.x[0].mean()
+print(
+    f"one-way coupling: the housing mode moves {1e9 * housing_disp.std():.2g} nm RMS ({1e9 * np.abs(housing_disp).max():.2g} nm "
+    f"at most); the contacts deflect {1e6 * (kept.x[0].mean() - cwru.bearing.clearance):.3g} um (rotor off centre "
+    f"{1e6 * kept.x[0].mean():.3g} um, clearance {1e6 * cwru.bearing.clearance:.3g} um); the rotor vibrates "
+    f"{1e9 * x_dyn.std():.3g} nm RMS about that: the housing's motion is "
+    f"{100 * housing_disp.std() / (kept.x[0].mean() - cwru.bearing.clearance):.2g} % of the deflection and "
+    f"{100 * housing_disp.std() / x_dyn.std():.2g} % of the rotor's vibration"
 )
 print(
     f"RMS: force -M x'' {force.std():.3g} N, sensor without noise {chain.noiseless.values[0].std():.3g} m/s^2, "
@@ -209,21 +232,23 @@ t_model = (kept.t - kept.t[0]) * 1e3
 sel = t_model <= waveform_ms
 axes[0, 0].plot(t_model[sel], force[sel], color=COLORS["model"], lw=0.6)
 axes[0, 0].set_ylabel("force on the housing −M ẍ [N]")
-axes[0, 0].set_title("(a) the bearing force along the load line (model, 60 kHz)", fontsize=9)
+axes[0, 0].set_title(f"(a) the bearing force along the load line (model, {kept.sample_rate / 1e3:.0f} kHz)", fontsize=9)
 f_h = np.linspace(10.0, 0.5 * r130.fs, 2000)
 axes[0, 1].semilogy(f_h, np.abs(p.frequency_response(f_h)), color="k", lw=1.0)
 axes[0, 1].axvline(p.frequency, color="C3", ls="--", lw=0.8)
 label_line(axes[0, 1], p.frequency, 0.25, f" f_r = {p.frequency:.0f} Hz, ζ = {p.damping:.3f}", "C3")
 axes[0, 1].set_xlabel("frequency [Hz]")
 axes[0, 1].set_ylabel("|H| [(m/s²)/N]")
-axes[0, 1].set_title("(b) the housing mode from force to sensor acceleration", fontsize=9)
+axes[0, 1].set_title(f"(b) the {p.kind} housing mode, force to sensor acceleration", fontsize=9)
 t_s = (chain.time.values - chain.time.values[0]) * 1e3
 axes[1, 0].plot(t_s[:n_show], chain.noiseless.values[0][:n_show], color=COLORS["model"], lw=0.6)
 axes[1, 0].set_ylabel("sensor acceleration [m/s²]")
 axes[1, 0].set_title(f"(c) at the sensor, {r130.fs / 1e3:.0f} kHz, before noise", fontsize=9)
-axes[1, 1].plot(t_s[:n_show], r130.signal[:n_show], color=COLORS["measured"], lw=0.6, label="measured (130.mat)")
 axes[1, 1].plot(
     t_s[:n_show], chain.acceleration.values[0][:n_show], color=COLORS["model"], lw=0.6, label="model + noise"
+)
+axes[1, 1].plot(
+    t_s[:n_show], r130.signal[:n_show], color=COLORS["measured"], lw=0.6, alpha=0.8, label="measured (130.mat)"
 )
 axes[1, 1].set_ylabel("acceleration [m/s²]")
 axes[1, 1].set_title("(d) with the noise of the normal record, beside the measurement", fontsize=9)
@@ -232,10 +257,7 @@ lim = 1.35 * max(np.abs(r130.signal[:n_show]).max(), np.abs(chain.acceleration.v
 axes[1, 1].set_ylim(-lim, lim)
 for ax in (axes[0, 0], axes[1, 0], axes[1, 1]):
     ax.set_xlabel("time [ms]")
-fig.suptitle(
-    "The chain from the bearing to the accelerometer, CWRU 6205 at 1796 rpm, 0.18 mm outer-race fault at 6:00",
-    fontsize=10,
-)
+fig.suptitle(f"The chain from the bearing to the accelerometer: CWRU {op130}", fontsize=10)
 fig.tight_layout()
 save_figure(fig, "x13_chain")
 plt.show()
@@ -243,94 +265,109 @@ plt.show()
 # %% [markdown]
 # ## 3. The transfer path, fitted on one record per rig
 #
-# |H(f)|² is estimated as the measured acceleration's power spectral density over the model force's,
-# both from Welch's method in 25 Hz bins, smoothed over 200 Hz, in the rig's analysis band; one mode
-# (g, f_r, ζ) is fitted to it by least squares on a linear scale, so that the bins that carry the
-# power decide it (`bearingmodel.sensor.fit_transfer_path`). The fit records are CWRU 130 (the
-# cleanest outer-race record, Smith & Randall's benchmark) and MFPT's OuterRaceFault_1 (270 lbf,
-# 97.7 kHz); every other record is then *predicted*. The noise density is the median PSD of the
-# rig's fault-free record in the band. `tools/fit_transfer_path.py` wrote the numbers into
-# `data/rigs.csv`; the fit is rerun here and must give them back.
+# |H(f)|² is estimated as the measured acceleration's power spectral density over the model
+# force's, in the rig's analysis band (Welch's method; `bearingmodel.sensor.fit_transfer_path`
+# has the bins and the smoothing). The resonance's f_r and ζ are the least-squares fit of its shape
+# to that estimate on a linear scale, so that the bins that carry the power decide them; its gain
+# makes the model's power in the band equal to the measured, since that power is what the RMS and
+# the envelope are made of. Each rig is fitted on one record (`comparison.SENSOR_FITS`, printed
+# below: CWRU's cleanest outer-race record and MFPT's first 270 lbf record); every other record is
+# then *predicted*. `tools/fit_transfer_path.py` wrote the driven-mode fit into `data/rigs.csv`;
+# it is rerun here and must give the stored numbers back. The sprung form is fitted the same way,
+# to show what the choice of form changes (section 5).
 
 # %%
 fits = {}
 for ds, rig in rigs.items():
     spec = cmp.SENSOR_FITS[rig.name]
-    path, f_fit, h2 = cmp.fit_rig_sensor(
-        rig.with_(sensor=None), spec["record"], spec["noise_record"], spec["band"], width=spec.get("width")
-    )
-    fits[ds] = (spec, path, f_fit, h2)
+    for kind in bs.KINDS:
+        path, f_fit, h2 = cmp.fit_rig_sensor(
+            rig.with_(sensor=None),
+            spec["record"],
+            spec["noise_record"],
+            spec["band"],
+            kind=kind,
+            width=spec.get("width"),
+        )
+        fits[ds, kind] = (spec, path, f_fit, h2)
 
 # %%
 # NBVAL_CHECK_OUTPUT
-for ds, (spec, path, _, _) in fits.items():
+for (ds, kind), (spec, path, _, _) in fits.items():
     stored = rigs[ds].sensor
-    same = all(
-        math.isclose(a, b, rel_tol=1e-5)
-        for a, b in zip(
-            (path.frequency, path.damping, path.gain, path.noise_density),
-            (stored.frequency, stored.damping, stored.gain, stored.noise_density),
+    line = (
+        f"{ds} {kind:6s}: fitted on {spec['record']} over {spec['band'][0]:g}-{spec['band'][1]:g} Hz: "
+        f"f_r {path.frequency:.0f} Hz, zeta {path.damping:.3f}, gain {path.gain:.3g} (m/s^2)/N; noise from "
+        f"{spec['noise_record']}: {path.noise_density:.3g} (m/s^2)/sqrt(Hz)"
+    )
+    if kind == stored.kind:
+        same = all(
+            math.isclose(a, b, rel_tol=1e-5)
+            for a, b in zip(
+                (path.frequency, path.damping, path.gain, path.noise_density),
+                (stored.frequency, stored.damping, stored.gain, stored.noise_density),
+            )
         )
-    )
-    print(
-        f"{ds}: fitted on {spec['record']} over {spec['band'][0]:g}-{spec['band'][1]:g} Hz: f_r {path.frequency:.0f} Hz, "
-        f"zeta {path.damping:.3f}, gain {path.gain:.3g} (m/s^2)/N; noise from {spec['noise_record']}: "
-        f"{path.noise_density:.3g} (m/s^2)/sqrt(Hz); data/rigs.csv {'agrees' if same else 'DIFFERS'}"
-    )
-    assert same, "data/rigs.csv is stale: run tools/fit_transfer_path.py"
+        line += f"; data/rigs.csv {'agrees' if same else 'DIFFERS'}"
+        assert same, "data/rigs.csv is stale: run tools/fit_transfer_path.py"
+    print(line)
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(11.0, 3.6))
-for ax, (ds, (spec, path, f_fit, h2)) in zip(axes, fits.items()):
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 3.8))
+for ax, ds in zip(axes, rigs):
+    spec, _, f_fit, h2 = fits[ds, "driven"]
     ax.semilogy(f_fit, h2, color=COLORS["measured"], lw=1.0, label="measured PSD / model force PSD")
-    ax.semilogy(
-        f_fit, np.abs(path.frequency_response(f_fit)) ** 2, color=COLORS["model"], lw=1.2, label="fitted mode |H|²"
-    )
-    ax.axvline(path.frequency, color="C3", ls="--", lw=0.8)
-    label_line(ax, path.frequency, 0.12, f" {path.frequency:.0f} Hz", "C3")
+    curves = [h2]
+    for kind, color, ls in (("driven", COLORS["model"], "-"), ("sprung", "C4", "--")):
+        path = fits[ds, kind][1]
+        h = np.abs(path.frequency_response(f_fit)) ** 2
+        curves.append(h)
+        label = f"{kind} mode |H|², {path.frequency:.0f} Hz" + (" (stored)" if kind == rigs[ds].sensor.kind else "")
+        ax.semilogy(f_fit, h, color=color, lw=1.2, ls=ls, label=label)
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel("|H|² [((m/s²)/N)²]")
     ax.set_title(f"{ds}: fitted on {spec['record'].split('_', 1)[1]}", fontsize=9)
-    ax.set_ylim(h2.min() / 3, h2.max() * 30)
+    lo = min(float(c.min()) for c in curves)
+    hi = max(float(c.max()) for c in curves)
+    ax.set_ylim(lo / 3, hi * 300)
     ax.legend(loc="upper left", fontsize=7)
 fig.tight_layout()
 save_figure(fig, "x13_transfer_fit")
 plt.show()
 
 # %% [markdown]
-# The CWRU record rings in a broad band from about 2.6 to 4 kHz with several peaks; one mode takes
-# its strongest part. MFPT's ratio rises across the whole band: the model's force for the assumed
-# 1 mm defect falls with frequency faster than the measured acceleration, and no single resonance
-# stands out; the fitted mode sits near the top of the band. Both are what one mode can do, and
-# section 5 measures what that costs.
+# Read off the figure: the CWRU record rings over a broad band with several peaks, and one resonance
+# takes its strongest part; on both sides the measured estimate falls faster than either form.
+# MFPT's estimate rises across most of the band and has one clear peak near its top, where the fit
+# sits: its power lies lower, where the model's force (of the assumed 1 mm defect) falls faster
+# with frequency than the measured acceleration. Section 5 measures what one resonance costs.
 #
 # ## 4. Model and measurement side by side, in m/s²
 #
-# Every record's model case: its bearing and speed, its fault's location, diameter and clock
-# position (6:00 = 0°, 3:00 = 90°, 12:00 = 180°), CWRU's unpublished radial load taken as the
-# paper's 424 N, MFPT's stated load and an assumed 1 mm defect at 0°; slip as above, seed by record.
-# The same measures for both signals (`comparison.signal_measures`): RMS, kurtosis, the envelope
-# spectrum's lines at the fault frequency and its double (within 2 %, the slip), and the centroid of
-# the power spectrum over the band (where the ringing sits).
+# Every record's model case (`comparison.record_case`): its bearing and speed, its fault's
+# location, diameter and clock position (6:00 = 0°, 3:00 = 90°, 12:00 = 180°), the rig's radial
+# load where the record states none (CWRU, printed in section 2), MFPT's stated load and the
+# assumed defect width (`comparison.MFPT_ASSUMED_WIDTH`) at 0°; slip as above, and each record's own
+# seed (`comparison.record_seed`). The same measures for both signals, over the model's length of
+# each record (`comparison.signal_measures`): RMS, kurtosis, the envelope spectrum's lines at the
+# fault frequency and its double (within the slip's tolerance), and the centroid of the power
+# spectrum over the band (where the ringing sits).
 
 # %%
-models = {}
+models = {}  # record -> {form of the resonance: the model's sensor signal}
 for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
     groups = {}
     for n in names:  # the model runs at a multiple of each record's rate
         groups.setdefault(float(reg[n]["fs_hz"]), []).append(n)
     for fs, group in groups.items():
-        sig = cmp.model_sensor_signals(
-            rigs[ds],
-            group,
-            fs,
-            slip=slip,
-            t_end=t_end,
-            t_discard=t_discard,
-            width=cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None,
-        )
-        for k, n in enumerate(group):
-            models[n] = sig.isel(case=k)
+        width = cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None
+        run = cmp.simulate_records(rigs[ds], group, fs, slip=slip, t_end=t_end, width=width)
+        for kind in bs.KINDS:
+            path = rigs[ds].sensor if kind == rigs[ds].sensor.kind else fits[ds, kind][1]
+            sig = bs.sensor_signal(run, path, fs)
+            sig = sig.isel(time=sig.time.values >= t_discard - 1e-9)
+            for k, n in enumerate(group):
+                models.setdefault(n, {})[kind] = sig.acceleration.values[k]
 measured = {n: bmdata.load_record(n) for n in cwru_records + mfpt_records}
 
 rows = []
@@ -339,24 +376,30 @@ for n in cwru_records + mfpt_records:
     band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
     line = cmp.fault_line_hz(n)
     rec = measured[n]
-    mod = cmp.signal_measures(models[n].acceleration.values, rec.fs, line, band)
-    mea = cmp.signal_measures(rec.signal, rec.fs, line, band)
+    n_model = models[n]["driven"].size
+    mea = cmp.signal_measures(rec.signal[:n_model], rec.fs, line, band)  # the same length as the model's
     role = "fit" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "predict"
-    for q, unit in cmp.MEASURE_UNITS.items():
-        rows.append(
-            {
-                "record": n,
-                "dataset": ds,
-                "fault": reg[n]["fault"],
-                "role": role,
-                "quantity": q,
-                "unit": unit,
-                "model": mod[q],
-                "measured": mea[q],
-                "ratio": mod[q] / mea[q],
-            }
-        )
-table = pd.DataFrame(rows)
+    for kind, sig in models[n].items():
+        mod = cmp.signal_measures(sig, rec.fs, line, band)
+        for q, unit in cmp.MEASURE_UNITS.items():
+            rows.append(
+                {
+                    "record": n,
+                    "dataset": ds,
+                    "fault": reg[n]["fault"],
+                    "role": role,
+                    "path": kind,
+                    "quantity": q,
+                    "unit": unit,
+                    "model": mod[q],
+                    "measured": mea[q],
+                    "ratio": mod[q] / mea[q],
+                }
+            )
+both = pd.DataFrame(rows)
+stored_kind = {ds: rig.sensor.kind for ds, rig in rigs.items()}
+# the table of the issue: the rigs' stored paths; the other form's rows in x13_path_forms
+table = both[both.path == both.dataset.map(stored_kind)].drop(columns="path").reset_index(drop=True)
 save_table(table, "x13_model_vs_measured")
 
 
@@ -365,26 +408,31 @@ def signal_panels(names, title, stem):
     """Per record: waveform, power spectrum and envelope spectrum of measurement and model, overlaid."""
     fig, axes = plt.subplots(len(names), 3, figsize=(12.0, 1.75 * len(names) + 0.9), squeeze=False)
     for row, n in zip(axes, names):
-        rec, mod = measured[n], models[n].acceleration.values
+        rec, mod = measured[n], models[n][rigs[reg[n]["dataset"]].sensor.kind]
         ds = reg[n]["dataset"]
         band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
         line = cmp.fault_line_hz(n)
         k = int(waveform_ms * 1e-3 * rec.fs)
         t = np.arange(k) / rec.fs * 1e3
-        row[0].plot(t, rec.signal[:k], color=COLORS["measured"], lw=0.5, label="measured")
-        row[0].plot(t, mod[:k], color=COLORS["model"], lw=0.5, alpha=0.85, label="model")
+        row[0].plot(t, mod[:k], color=COLORS["model"], lw=0.5, label="model")
+        row[0].plot(t, rec.signal[:k], color=COLORS["measured"], lw=0.5, alpha=0.8, label="measured")
         row[0].set_ylabel("acc. [m/s²]")
-        for sig, c in ((rec.signal, COLORS["measured"]), (mod, COLORS["model"])):
+        for sig, c in ((mod, COLORS["model"]), (rec.signal, COLORS["measured"])):
             f, pxx = sps.welch(sig, rec.fs, nperseg=int(rec.fs / 25))
             sel = f <= min(0.5 * rec.fs, 2.2 * band[1])
             row[1].semilogy(f[sel], pxx[sel], color=c, lw=0.6)
         row[1].axvspan(*band, color="0.9", zorder=0)
         row[1].set_ylabel("PSD [(m/s²)²/Hz]")
-        for sig, c in ((rec.signal, COLORS["measured"]), (mod, COLORS["model"])):
+        top = 0.0
+        for sig, c, a in ((mod, COLORS["model"], 1.0), (rec.signal[: mod.size], COLORS["measured"], 0.85)):
             env = bm.envelope_spectrum(sig, rec.fs, band=band)
             sel = env.freq <= env_fmax
-            row[2].plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.7)
-        mark_harmonics(row[2], line, n=3, fmax=env_fmax, label=cmp.LINES[cmp.FAULT_LOCATION[reg[n]["fault"]]][0])
+            row[2].plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.7, alpha=a)
+            top = max(top, float(env.amplitude[sel].max()))
+        row[2].set_ylim(0, 1.25 * top)
+        mark_harmonics(row[2], line, n=1, fmax=env_fmax, label=cmp.LINES[cmp.FAULT_LOCATION[reg[n]["fault"]]][0])
+        for j in (2, 3):
+            row[2].axvline(j * line, color=COLORS["bpfo"], lw=0.8, ls="--", alpha=0.7, zorder=0)
         row[2].set_xlim(0, env_fmax)
         row[2].set_ylabel("env. [m/s²]")
         t_row = table[table.record == n].set_index("quantity")
@@ -395,6 +443,11 @@ def signal_panels(names, title, stem):
             f"{n.split('_', 1)[1]} ({role})\n{reg[n]['fault']}"
             + (f", {float(reg[n]['fault_diameter_in']) * 25.4:.2f} mm" if reg[n]["fault_diameter_in"] else "")
             + (f" @{reg[n]['fault_position']}" if reg[n]["fault_position"] else "")
+            + (
+                f"\n{float(reg[n]['load']) * cmp.LBF:.0f} N ({reg[n]['load']} lbf)"
+                if ds == "MFPT"
+                else f"\n{rec.shaft_hz * 60:.0f} rpm"
+            )
             + f"\nRMS {t_row.loc['rms', 'measured']:.2f} / {t_row.loc['rms', 'model']:.2f}"
             + f"\nkurt. {t_row.loc['kurtosis', 'measured']:.1f} / {t_row.loc['kurtosis', 'model']:.1f}"
             + f"\nline {t_row.loc['env_line', 'measured']:.2g} / {t_row.loc['env_line', 'model']:.2g}",
@@ -404,8 +457,8 @@ def signal_panels(names, title, stem):
         )
     axes[0, 0].legend(loc="upper right", ncol=2, fontsize=7)
     axes[0, 0].set_title(f"waveform, first {waveform_ms:g} ms", fontsize=9)
-    axes[0, 1].set_title("power spectrum (grey: analysis band)", fontsize=9)
-    axes[0, 2].set_title("envelope spectrum (dashed: fault line, 2x, 3x)", fontsize=9)
+    axes[0, 1].set_title("power spectrum (grey: band)", fontsize=9)
+    axes[0, 2].set_title("envelope spectrum (dashed: 1-3 x fault line)", fontsize=9)
     axes[-1, 0].set_xlabel("time [ms]")
     axes[-1, 1].set_xlabel("frequency [Hz]")
     axes[-1, 2].set_xlabel("frequency [Hz]")
@@ -415,51 +468,92 @@ def signal_panels(names, title, stem):
     plt.show()
 
 
-signal_panels(cwru_shown, "CWRU 6205 drive end, 12 kHz: measured (orange) and model (blue) in m/s²", "x13_cwru_signals")
+signal_panels(
+    cwru_shown,
+    f"CWRU 6205 drive end, {measured[cwru_shown[0]].fs / 1e3:.0f} kHz: measured (orange) and model (blue) in m/s²",
+    "x13_cwru_signals",
+)
 
 # %%
-signal_panels(mfpt_shown, "MFPT NICE bearing, 25 Hz: measured (orange) and model (blue) in m/s²", "x13_mfpt_signals")
+signal_panels(
+    mfpt_shown,
+    f"MFPT NICE bearing, shaft {measured[mfpt_shown[0]].shaft_hz:g} Hz: measured (orange) and model (blue) in m/s²",
+    "x13_mfpt_signals",
+)
 
 # %% [markdown]
 # ## 5. The distance, measured
 #
 # `ratio` is model over measured. For the records the paths were *not* fitted on (`role` =
 # predict): the median and the worst ratio of each quantity (worst: the farthest from 1 on a log
-# scale), and the issue's goal, the envelope line and the RMS of CWRU 131-133 within a factor of 3.
+# scale), how many lie within the goal's factor, and the issue's goal itself, the envelope line and
+# the RMS of CWRU 131-133 (the fit record's fault at the other motor loads: a near test, the others
+# are the far ones). Two quantities are weak tests: any two band centroids inside CWRU's band lie
+# within its edges' ratio of each other, and a model signal that is only noise has a kurtosis of 3.
 
 # %%
-pred = table[table.role == "predict"].copy()
-pred["log_distance"] = np.abs(np.log(pred.ratio))
-summary = []
-for (ds, q), g in pred.groupby(["dataset", "quantity"], sort=False):
-    worst = g.loc[g.log_distance.idxmax()]
-    summary.append(
-        {
-            "dataset": ds,
-            "quantity": q,
-            "records": len(g),
-            "median_ratio": float(np.median(g.ratio)),
-            "worst_ratio": float(worst.ratio),
-            "worst_record": worst.record,
-            "within_factor_3": int((g.log_distance <= math.log(goal_factor)).sum()),
-        }
-    )
-summary = pd.DataFrame(summary)
+goal_records = ["cwru_131", "cwru_132", "cwru_133"]
+
+
+def summarise(rows):
+    pred = rows[rows.role == "predict"].copy()
+    pred["log_distance"] = np.abs(np.log(pred.ratio))
+    out = []
+    for (ds, q), g in pred.groupby(["dataset", "quantity"], sort=False):
+        worst = g.loc[g.log_distance.idxmax()]
+        out.append(
+            {
+                "dataset": ds,
+                "quantity": q,
+                "records": len(g),
+                "median_ratio": float(np.median(g.ratio)),
+                "worst_ratio": float(worst.ratio),
+                "worst_record": worst.record,
+                "within_goal_factor": int((g.log_distance <= math.log(goal_factor)).sum()),
+            }
+        )
+    return pd.DataFrame(out), pred
+
+
+summary, pred = summarise(table)
 save_table(summary, "x13_summary")
+forms = pd.concat([summarise(both[both.path == kind])[0].assign(path=kind) for kind in bs.KINDS], ignore_index=True)
+save_table(forms, "x13_path_forms")
 
 # %%
 # NBVAL_CHECK_OUTPUT
+band_edges = {ds: cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"] for ds in rigs}
+print("band-centroid ratios cannot exceed: " + ", ".join(f"{ds} {b[1] / b[0]:.3g}" for ds, b in band_edges.items()))
 for r in summary.itertuples():
     print(
         f"{r.dataset} {r.quantity:12s} ({r.records} predicted): median ratio {r.median_ratio:8.3g}, worst "
-        f"{r.worst_ratio:8.3g} ({r.worst_record}), within x{goal_factor:g}: {r.within_factor_3}/{r.records}"
+        f"{r.worst_ratio:8.3g} ({r.worst_record}), within x{goal_factor:g}: {r.within_goal_factor}/{r.records}"
     )
-goal = pred[pred.record.isin(["cwru_131", "cwru_132", "cwru_133"]) & pred.quantity.isin(["env_line", "rms"])]
+goal = pred[pred.record.isin(goal_records) & pred.quantity.isin(["env_line", "rms"])]
 print(
     f"goal (CWRU 131-133, envelope line and RMS within x{goal_factor:g}): "
     + ", ".join(f"{r.record.split('_')[1]} {r.quantity} {r.ratio:.2f}" for r in goal.itertuples())
     + f" -> {'met' if (goal.log_distance <= math.log(goal_factor)).all() else 'NOT met'}"
 )
+by = pred.set_index(["record", "quantity"]).ratio
+for label, names in (
+    ("out of the load zone (144 at 3:00, 156 at 12:00)", ["cwru_144", "cwru_156"]),
+    ("the larger faults (234 outer, 209 inner race, 0.53 mm)", ["cwru_234", "cwru_209"]),
+    ("the 0.18 mm inner race (105)", ["cwru_105"]),
+):
+    print(
+        f"{label}: "
+        + "; ".join(
+            f"{n.split('_')[1]} RMS x{by[n, 'rms']:.2g}, line x{by[n, 'env_line']:.2g}, kurtosis x{by[n, 'kurtosis']:.2g}"
+            for n in names
+        )
+    )
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print("what the form of the resonance changes (median model/measured ratio of the predicted records):")
+pivot = forms.pivot_table(index=["dataset", "quantity"], columns="path", values="median_ratio", sort=False)
+print(pivot.to_string(float_format=lambda v: f"{v:.3g}"))
 
 # %%
 fig, axes = plt.subplots(
@@ -504,23 +598,30 @@ plt.show()
 #   impacts predicts and leaves the envelope line in its bin (numbers printed there); zero slip is
 #   the model of the earlier notebooks to the bit (`tests/test_sensor.py`).
 # * **The chain** (section 2) adds no state to the paper's equations: the force on the housing is
-#   −M ẍ, one housing mode turns it into the sensor's acceleration, `resample_poly` brings it to the
-#   record's rate, the normal record's noise is added. The housing's motion is small against the
-#   contacts' deflection (section 2 prints both), so driving it one way is consistent.
-# * **The fit** (section 3) is one mode per rig on one record. For CWRU it finds the strongest part
-#   of a broad ringing band; for MFPT no single resonance stands out.
-# * **The distance** (section 5, `x13_model_vs_measured.csv`) is printed above per quantity. What
-#   the model gets right and wrong, read from the table and the figures: on CWRU's 0.18 mm records
-#   at 6:00 the level, the envelope lines and the ringing band carry over from 130 to 131-133; out
-#   of the load zone (144 at 3:00, 156 at 12:00) the model's defect is unloaded and its signal is
-#   the noise's, while the measured records show clear BPFO lines (Smith & Randall's moving load
-#   zone and looseness): the model is orders of magnitude low there. The 0.53 mm fault (234) is
-#   predicted far too strong: the model's response grows with the defect's size much faster than
-#   CWRU's (notebook 09 found the same trend). The inner-race records show how far a path fitted on
-#   an outer-race record carries to another location. On MFPT the RMS is the baseline's noise level,
-#   not the fault's, and the envelope lines are low: the defect size is assumed and the single mode
-#   does not describe MFPT's housing. The impulsiveness (kurtosis) of the model's signal differs from
-#   the records' in both directions.
+#   −M ẍ, one resonance turns it into the sensor's acceleration, `resample_poly` brings it to the
+#   record's rate, the normal record's noise is added. Driving the housing one way is an
+#   approximation whose size section 2 prints: the housing mode moves a small fraction of the
+#   contacts' deflection and a few per cent of the rotor's own vibration about it, so feeding it
+#   back (a coupled model, which would change the paper's equations) would change the impacts
+#   little.
+# * **The fit** (section 3) is one resonance per rig on one record, shaped by the peak and scaled by
+#   the band's power. Both forms fit the peak alike; they differ away from it, the driven mode
+#   passing the high frequencies, the sprung one the low (section 5's last table: the RMS and the
+#   kurtosis move most, the envelope lines little). The rigs keep the driven mode: CWRU's sensor is
+#   magnet-mounted on the housing the force drives.
+# * **The distance** (section 5, `x13_model_vs_measured.csv`), read from the printouts and
+#   `x13_ratios`: on CWRU's 0.18 mm records at 6:00 (131-133, the fit record's fault at the other
+#   motor loads) the level, the envelope lines and the ringing band carry over, and the issue's
+#   goal is met; but that is a near test. The far ones fail, each in a way the model explains:
+#   out of the load zone (144, 156) the model's defect is unloaded and its signal is mostly the
+#   noise's, while the records show clear BPFO lines (Smith & Randall's moving load zone and
+#   looseness); the 0.53 mm faults (234 outer, 209 inner race) come out one to two orders of
+#   magnitude too strong, the model's response growing with the defect's size far faster than
+#   CWRU's (notebook 09, 197 in `fig17`, shows the same at 0.36 mm); the 0.18 mm inner race (105)
+#   has the right level and line but a far too impulsive signal. On MFPT the RMS and the lines come
+#   within the goal's factor on most records with the energy-matched gain, though the defect size is
+#   assumed and the RMS is largely the baseline's noise level (its density is the fault-free
+#   record's). Kurtosis goes both ways.
 #
 # ## References
 # * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Eq. 10).

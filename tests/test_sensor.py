@@ -91,8 +91,9 @@ def test_a_force_impulse_rings_at_the_stated_frequency_and_damping():
     assert abs(path.frequency_response(3000.0)) == pytest.approx(2.0 / (2 * 0.05), rel=1e-12)
 
 
-def test_a_steady_sinusoid_comes_out_at_the_frequency_responses_gain():
-    path = TransferPath(3000.0, 0.05, 2.0)
+@pytest.mark.parametrize("kind", ["driven", "sprung"])
+def test_a_steady_sinusoid_comes_out_at_the_frequency_responses_gain(kind):
+    path = TransferPath(3000.0, 0.05, 2.0, kind=kind)
     fs = 60000.0
     t = np.arange(int(0.2 * fs)) / fs
     keep = slice(int(0.1 * fs), None)  # the transient is over (decay time 1 / (zeta w) = 1 ms)
@@ -106,6 +107,20 @@ def test_a_steady_sinusoid_comes_out_at_the_frequency_responses_gain():
         k = np.arange(-2000, 2001)
         expected = abs(np.sum(path.frequency_response(f + k * fs) * np.sinc(f / fs + k) ** 2))
         assert amp == pytest.approx(expected, rel=1e-4)  # the projection over whole periods
+
+
+def test_the_two_forms_have_their_closed_form_limits_and_the_mode_its_static_deflection():
+    driven, sprung = TransferPath(3000.0, 0.05, 2.0), TransferPath(3000.0, 0.05, 2.0, kind="sprung")
+    # driven: accelerance g f^4/f_r^4 far below, g far above; sprung: g far below, g 2 zeta f_r/f far above
+    assert abs(driven.frequency_response(30.0)) == pytest.approx(2.0 * (30.0 / 3000.0) ** 2, rel=1e-3)
+    assert abs(driven.frequency_response(3e6)) == pytest.approx(2.0, rel=1e-3)
+    assert abs(sprung.frequency_response(30.0)) == pytest.approx(2.0, rel=1e-3)
+    assert abs(sprung.frequency_response(3e6)) == pytest.approx(2.0 * 2 * 0.05 * 3000.0 / 3e6, rel=1e-3)
+    # a constant force: the mode settles at F / k_r = F g / w_r^2 (decay time 1 ms, run 0.1 s)
+    z = driven.displacement(np.full(6000, 5.0), 60000.0)
+    assert z[-1] == pytest.approx(5.0 * 2.0 / (2 * math.pi * 3000.0) ** 2, rel=1e-9)
+    with pytest.raises(ValueError, match="driven"):
+        sprung.displacement(np.zeros(10), 60000.0)
 
 
 def test_the_sensor_signal_carries_the_stated_noise_reproducibly(rig):
@@ -138,6 +153,7 @@ def test_the_housing_force_is_the_rotor_inertia(rig):
         (lambda: TransferPath(3000.0, 0.0, 1.0), "damping"),
         (lambda: TransferPath(3000.0, 0.05, 1.0, noise_density=math.inf), "noise_density"),
         (lambda: TransferPath(7000.0, 0.05, 1.0).check_rate(12000.0), "resonance frequency"),
+        (lambda: TransferPath(3000.0, 0.05, 1.0, kind="floating"), "kind"),
     ],
 )
 def test_bad_slip_path_and_noise_are_refused_by_name(make, match):

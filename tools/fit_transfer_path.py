@@ -21,17 +21,20 @@ def main() -> int:
     path = DATA / "rigs.csv"
     with open(path, newline="", encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))
-    columns = list(rows[0]) + [c for c in SENSOR_COLUMNS + ("sensor_fit",) if c not in rows[0]]
+    columns = list(rows[0]) + [c for c in SENSOR_COLUMNS + ("sensor_kind", "sensor_fit") if c not in rows[0]]
     for row in rows:
         fit = SENSOR_FITS.get(row["name"])
         if fit is None:
             continue
         rig = load_rig(row["name"]).with_(sensor=None)
-        sensor, _, _ = fit_rig_sensor(rig, fit["record"], fit["noise_record"], fit["band"], width=fit.get("width"))
+        sensor, _, _ = fit_rig_sensor(
+            rig, fit["record"], fit["noise_record"], fit["band"], kind=fit["kind"], width=fit.get("width")
+        )
         values = (sensor.frequency, sensor.damping, sensor.gain, sensor.noise_density)
         row.update({c: f"{v:.6g}" for c, v in zip(SENSOR_COLUMNS, values)})
+        row["sensor_kind"] = sensor.kind
         row["sensor_fit"] = (
-            f"tools/fit_transfer_path.py: mode fitted on {fit['record']} over "
+            f"tools/fit_transfer_path.py: {sensor.kind} mode fitted on {fit['record']} over "
             f"{fit['band'][0]:g}-{fit['band'][1]:g} Hz, noise from {fit['noise_record']}"
         )
         print(row["name"], {c: row[c] for c in SENSOR_COLUMNS})

@@ -152,7 +152,8 @@ OPTIONAL_BEARING_COLUMNS = {
 }
 REQUIRED_RIG_COLUMNS = ("name", "bearing", "rotor_mass_kg", "damping_ns_per_m", "radial_load_n", "shaft_speed_rpm")
 #: The transfer path to the rig's sensor (bearingmodel.sensor.TransferPath), all or none: resonance
-#: frequency [Hz], damping ratio [-], gain 1/m_r [(m/s^2)/N = 1/kg], noise density [(m/s^2)/sqrt(Hz)].
+#: frequency [Hz], damping ratio [-], gain [(m/s^2)/N = 1/kg], noise density [(m/s^2)/sqrt(Hz)]; the
+#: optional sensor_kind column names the form of the resonance (driven or sprung; blank: driven).
 SENSOR_COLUMNS = ("sensor_resonance_hz", "sensor_damping_ratio", "sensor_gain_per_kg", "sensor_noise_m_s2_per_rt_hz")
 
 
@@ -247,8 +248,9 @@ def load_rig(name: str = "kulkarni2014", path: Path | None = None, bearing_path:
                 f"{table.where}, row {name!r} (line {r['_line']}): the sensor columns {list(SENSOR_COLUMNS)} "
                 "are filled all or none"
             )
+        kind = (r.get("sensor_kind") or "").strip() or "driven"
         sensor = table.build(
-            r, TransferPath, frequency=sensor[0], damping=sensor[1], gain=sensor[2], noise_density=sensor[3]
+            r, TransferPath, frequency=sensor[0], damping=sensor[1], gain=sensor[2], noise_density=sensor[3], kind=kind
         )
     else:
         sensor = None

@@ -187,6 +187,12 @@ def record_case(name: str, *, slip: float = 0.0, seed: int = 0, width: float | N
     return Case(load=load, defects=defects, speed=speed, label=name, slip=slip, seed=seed)
 
 
+def record_seed(name: str) -> int:
+    """The seed of record ``name``'s model case (slip and noise): its row in ``data/records.csv``,
+    so that each record keeps its own draw whichever records run beside it."""
+    return list(registry()).index(name)
+
+
 def fault_line_hz(name: str) -> float:
     """The record's characteristic fault frequency [Hz] (BPFO for healthy records, for reference)."""
     entry = registry()[name]
@@ -223,49 +229,58 @@ def signal_measures(x, fs: float, line_hz: float, band) -> dict:
 MEASURE_UNITS = {"rms": "m/s^2", "kurtosis": "", "env_line": "m/s^2", "env_line_2": "m/s^2", "resonance_hz": "Hz"}
 
 
+def simulate_records(rig, names, fs, *, slip=0.01, t_end=3.0, width=None):
+    """The model run of every record of ``names`` (cases of :func:`record_case`, slip ``slip``, seeds
+    from :func:`record_seed`) at a step whose rate is a multiple of ``fs`` [Hz], acceleration kept."""
+    from .sensor import sensor_dt
+
+    cases = [record_case(n, slip=slip, seed=record_seed(n), width=width) for n in names]
+    return simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=("ax",))
+
+
 def model_sensor_signals(rig, names, fs, *, path=None, slip=0.01, t_end=3.0, t_discard=1.0, width=None, snr_db=None):
-    """The model's accelerometer signal for every record of ``names`` (cases of :func:`record_case`,
-    slip ``slip``, record k with seed k), through ``path`` (default the rig's sensor) at ``fs`` [Hz]:
-    one Dataset (:func:`~bearingmodel.sensor.sensor_signal`) with the first ``t_discard`` [s] dropped."""
-    from .sensor import sensor_dt, sensor_signal
+    """The model's accelerometer signal for every record of ``names`` (:func:`simulate_records`)
+    through ``path`` (default the rig's sensor) at ``fs`` [Hz]: one Dataset
+    (:func:`~bearingmodel.sensor.sensor_signal`) with the first ``t_discard`` [s] dropped."""
+    from .sensor import sensor_signal
 
     path = rig.sensor if path is None else path
     if path is None:
         raise ValueError(f"rig {rig.name!r} has no sensor transfer path (data/rigs.csv sensor_* columns)")
-    cases = [record_case(n, slip=slip, seed=k, width=width) for k, n in enumerate(names)]
-    res = simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=("ax",))
-    ds = sensor_signal(res, path, fs, snr_db=snr_db)
+    ds = sensor_signal(simulate_records(rig, names, fs, slip=slip, t_end=t_end, width=width), path, fs, snr_db=snr_db)
     return ds.isel(time=ds.time.values >= t_discard - 1e-9)
 
 
-def fit_rig_sensor(rig, record: str, noise_record: str, band, *, slip=0.01, t_end=3.0, t_discard=1.0, width=None):
-    """The transfer path of ``rig`` fitted on ``record`` (:func:`~bearingmodel.sensor.fit_transfer_path`:
-    the model run as :func:`model_sensor_signals` does) and the noise density of ``noise_record``
-    (a record without the fault: :func:`~bearingmodel.sensor.noise_density_of` over ``band``).
-    Returns (path, frequencies [Hz], the estimated |H|^2)."""
-    from .sensor import TransferPath, fit_transfer_path, housing_force, noise_density_of, sensor_dt
+def fit_rig_sensor(
+    rig, record: str, noise_record: str, band, *, kind="driven", slip=0.01, t_end=3.0, t_discard=1.0, width=None
+):
+    """The transfer path of ``rig`` (form ``kind``) fitted on ``record``
+    (:func:`~bearingmodel.sensor.fit_transfer_path`, the model run as :func:`model_sensor_signals`
+    runs it) and the noise density of ``noise_record``, a record without the fault
+    (:func:`~bearingmodel.sensor.noise_density_of`). Returns (path, frequencies [Hz], the estimated |H|^2)."""
+    from .sensor import fit_transfer_path, housing_force, noise_density_of, sensor_dt
 
     rec, quiet = load_record(record), load_record(noise_record)
-    res = simulate(
-        rig, [record_case(record, slip=slip, seed=0, width=width)], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",)
-    )
+    case = record_case(record, slip=slip, seed=record_seed(record), width=width)
+    res = simulate(rig, [case], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",))
     force = housing_force(res.after(t_discard))[0]
-    path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band)
-    density = noise_density_of(quiet.signal, quiet.fs, band)
-    return TransferPath(path.frequency, path.damping, path.gain, density), f, h2
+    path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band, kind=kind)
+    return path.with_(noise_density=noise_density_of(quiet.signal, quiet.fs)), f, h2
 
 
 #: MFPT does not publish its fault size: the model's defect there is 1 mm wide (notebook 09's assumption).
 MFPT_ASSUMED_WIDTH = 1e-3  # m
 #: How each rig's transfer path is fitted (tools/fit_transfer_path.py writes data/rigs.csv from it):
-#: the fit record, the fault-free record the noise density is read from, the band [Hz], the defect
-#: width where the record does not publish one. The fit records are not used to judge the model.
+#: the fit record, the fault-free record the noise density is read from, the band [Hz] (notebook
+#: 09's envelope bands), the defect width where the record does not publish one, the form of the
+#: resonance. The fit records are not used to judge the model.
 SENSOR_FITS = {
-    "cwru_de": {"record": "cwru_130", "noise_record": "cwru_97", "band": (2000.0, 5500.0)},
+    "cwru_de": {"record": "cwru_130", "noise_record": "cwru_97", "band": (2000.0, 5500.0), "kind": "driven"},
     "mfpt_nice": {
         "record": "mfpt_OuterRaceFault_1",
         "noise_record": "mfpt_baseline_1",
-        "band": (1000.0, 10000.0),
+        "band": (2000.0, 10000.0),
         "width": MFPT_ASSUMED_WIDTH,
+        "kind": "driven",
     },
 }

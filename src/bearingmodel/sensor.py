@@ -7,23 +7,29 @@ measurement is an accelerometer on the housing. The chain here (notebook 13):
    12:00 over a load at 6:00). The balls' forces and the damper's both end on the housing, so by
    Eq. (10) their sum is F_h(t) = W - M x''(t); the constant W goes on to the foundation and excites
    nothing in steady state, so only the dynamic part -M x'' is passed on.
-2. **One housing mode** between that force and the sensor: a resonator of modal mass m_r, natural
-   frequency f_r and damping ratio zeta driven by F_h (the sprung mass on the housing of Sawalhi &
-   Randall 2008, MSSP 22, 1924-1951, Section 3, whose "typical high-frequency resonance" of the
-   bearing's housing makes the impacts ring at kHz). The sensor reads the mode's acceleration:
+2. **One resonance** between that force and the sensor, natural frequency f_r, damping ratio
+   zeta, gain g [(m/s^2)/N], in one of two forms (``kind``):
 
-       m_r z'' + c_r z' + k_r z = F_h      H(s) = A(s) / F(s) = g s^2 / (s^2 + 2 zeta w_r s + w_r^2)
+   * ``"driven"`` (the default): a housing mode of modal mass m_r = 1/g driven by F_h at the
+     bearing and read there, m_r z'' + c_r z' + k_r z = F_h, sensor z'': the driving-point
+     accelerance H(s) = g s^2 / (s^2 + 2 zeta w_r s + w_r^2), rising as f^2 below f_r, Q = 1/(2 zeta)
+     at it and flat at g (the mass line) above;
+   * ``"sprung"``: a rigid housing (acceleration g F_h) carrying a sprung mass on which the sensor
+     sits, as in Sawalhi & Randall's model (2008, MSSP 22, 1924-1951, Section 3: a "typical
+     high-frequency resonance" of the housing): H(s) = g (2 zeta w_r s + w_r^2) / (s^2 + 2 zeta w_r
+     s + w_r^2), flat at g below f_r and falling as 1/f above.
 
-   with g = 1 / m_r [(m/s^2)/N] the gain, w_r = 2 pi f_r. A linear filter driven one way: the
-   housing's motion does not feed back into the rotor. That keeps the paper's equations as they
-   are, and it holds while the housing moves far less than the contacts deflect (notebook 13
-   prints both: nanometres against micrometres). One mode, not several: the measured records of
-   notebook 13 show one band that rings; what a single mode misses is measured there.
+   w_r = 2 pi f_r. Either is driven one way: the housing's motion does not feed back into the
+   rotor, which keeps the paper's equations as they are and holds while the housing moves little
+   against the contacts' deflection (notebook 13 prints both). One resonance, not several: what
+   that misses is measured in notebook 13, which fits both forms and shows what the choice changes.
 3. **The sensor's rate**: the path is run at the model's step and the result resampled to the
    record's rate by scipy.signal.resample_poly (a polyphase FIR low-pass, Kaiser window: the
    anti-aliasing filter). The model's rate must be an integer multiple of it: :func:`sensor_dt`.
 4. **Noise**: white Gaussian noise of a spectral density [(m/s^2)/sqrt(Hz)] (its RMS at rate fs is
-   density sqrt(fs/2)), or of a stated signal-to-noise ratio, from a stream seeded by the case.
+   density sqrt(fs/2)), or of a stated signal-to-noise ratio, from a stream seeded by the case. A
+   rig's density is that of its fault-free record spread evenly over the record's band
+   (:func:`noise_density_of`), so that the noise alone has that record's RMS at its rate.
 
 The path's parameters are per rig (``data/rigs.csv``) and estimated from measured records by
 :func:`fit_transfer_path`, on records that are then not used to judge the model (notebook 13).
@@ -32,34 +38,41 @@ The path's parameters are per rig (``data/rigs.csv``) and estimated from measure
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._checks import check_int, check_positive, check_real
+from ._checks import check_choice, check_int, check_positive, check_real
 
 #: The stream of a case's measurement noise: spawned from its seed, apart from its slip's stream.
 NOISE_STREAM = 1
 
 
+#: The forms of the resonance: numerator of H(s) / g over (s^2 + 2 zeta w s + w^2), as (s^2, s, 1) coefficients.
+KINDS = ("driven", "sprung")
+
+
 @dataclass(frozen=True)
 class TransferPath:
-    """One housing mode from the bearing force to the sensor's acceleration, and the sensor's noise.
+    """One resonance from the bearing force to the sensor's acceleration, and the sensor's noise.
 
-    ``frequency`` f_r [Hz], ``damping`` zeta [-] (0 < zeta < 1), ``gain`` g = 1/m_r [(m/s^2)/N],
-    ``noise_density`` of the additive white noise [(m/s^2)/sqrt(Hz)] (0: none).
+    ``frequency`` f_r [Hz], ``damping`` zeta [-] (0 < zeta < 1), ``gain`` g [(m/s^2)/N] (1/m_r for
+    the driven mode, 1/housing mass for the sprung one), ``noise_density`` of the additive white
+    noise [(m/s^2)/sqrt(Hz)] (0: none), ``kind`` "driven" or "sprung" (module docstring).
     """
 
     frequency: float
     damping: float
     gain: float
     noise_density: float = 0.0
+    kind: str = "driven"
 
     def __post_init__(self):
         check_positive("resonance frequency", self.frequency, " Hz")
         check_real("damping ratio", self.damping, lo=0.0, hi=1.0, lo_open=True, hi_open=True)
         check_positive("gain", self.gain, " (m/s^2)/N")
         check_real("noise_density", self.noise_density, lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+        check_choice("kind", self.kind, KINDS)
 
     def check_rate(self, fs: float, what: str = "fs") -> float:
         """Refuse a rate whose Nyquist frequency does not lie above the resonance."""
@@ -72,31 +85,50 @@ class TransferPath:
             )
         return fs
 
+    def with_(self, **changes) -> "TransferPath":
+        return replace(self, **changes)
+
+    def _numerator(self):
+        w, z = 2.0 * math.pi * self.frequency, self.damping
+        return (1.0, 0.0, 0.0) if self.kind == "driven" else (0.0, 2.0 * z * w, w * w)
+
     def frequency_response(self, f) -> np.ndarray:
         """H(i 2 pi f) [(m/s^2)/N], complex, at the frequencies ``f`` [Hz]."""
         s = 2j * math.pi * np.asarray(f, float)
         w = 2.0 * math.pi * self.frequency
-        return self.gain * s * s / (s * s + 2.0 * self.damping * w * s + w * w)
+        n2, n1, n0 = self._numerator()
+        return self.gain * (n2 * s * s + n1 * s + n0) / (s * s + 2.0 * self.damping * w * s + w * w)
 
-    def apply(self, force, fs: float) -> np.ndarray:
-        """The sensor's acceleration [m/s^2] for the force ``force`` [N] sampled at ``fs`` [Hz] (last axis).
-
-        Exact for a force linear between samples: the state-space form of H discretised with a
-        first-order hold (scipy.signal.cont2discrete, method "foh"), run by scipy.signal.lfilter;
-        the resonator starts at rest.
-        """
+    def _run(self, force, fs: float, C, D) -> np.ndarray:
+        """y of x' = A x + B F, y = C x + D F (states q, q' of q'' + 2 zeta w q' + w^2 q = g F),
+        discretised with a first-order hold (scipy.signal.cont2discrete, "foh": exact for a force
+        linear between samples) and run by scipy.signal.lfilter from rest."""
         from scipy import signal
 
         fs = self.check_rate(fs, "the model's sample rate")
-        w = 2.0 * math.pi * self.frequency
-        # states z, z'; output z'' = -w^2 z - 2 zeta w z' + g F
-        A = np.array([[0.0, 1.0], [-w * w, -2.0 * self.damping * w]])
+        w, z = 2.0 * math.pi * self.frequency, self.damping
+        A = np.array([[0.0, 1.0], [-w * w, -2.0 * z * w]])
         B = np.array([[0.0], [self.gain]])
-        C = np.array([[-w * w, -2.0 * self.damping * w]])
-        D = np.array([[self.gain]])
-        Ad, Bd, Cd, Dd, _ = signal.cont2discrete((A, B, C, D), 1.0 / fs, method="foh")
+        Ad, Bd, Cd, Dd, _ = signal.cont2discrete((A, B, np.atleast_2d(C), np.atleast_2d(D)), 1.0 / fs, method="foh")
         num, den = signal.ss2tf(Ad, Bd, Cd, Dd)
         return signal.lfilter(num[0], den, np.asarray(force, float), axis=-1)
+
+    def apply(self, force, fs: float) -> np.ndarray:
+        """The sensor's acceleration [m/s^2] for the force ``force`` [N] sampled at ``fs`` [Hz] (last axis),
+        the resonator at rest at the first sample.
+
+        H = g (n2 s^2 + n1 s + n0) / (s^2 + 2 zeta w s + w^2) is n2 q'' + n1 q' + n0 q, that is
+        (n0 - n2 w^2) q + (n1 - 2 zeta w n2) q' + n2 g F.
+        """
+        w, z = 2.0 * math.pi * self.frequency, self.damping
+        n2, n1, n0 = self._numerator()
+        return self._run(force, fs, [n0 - n2 * w * w, n1 - 2.0 * z * w * n2], [n2 * self.gain])
+
+    def displacement(self, force, fs: float) -> np.ndarray:
+        """The driven housing mode's displacement z [m] (q itself: z'' + 2 zeta w z' + w^2 z = g F)."""
+        if self.kind != "driven":
+            raise ValueError(f"displacement is the driven mode's; this path's kind = {self.kind!r}")
+        return self._run(force, fs, [1.0, 0.0], [0.0])
 
 
 def sensor_dt(fs: float, max_dt: float | None = None) -> float:
@@ -207,19 +239,23 @@ def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None
     return ds
 
 
-def fit_transfer_path(force, model_fs: float, measured, fs: float, band, smooth_hz: float = 200.0):
-    """A :class:`TransferPath` (no noise) estimated from a model force and a measured record.
+def fit_transfer_path(
+    force, model_fs: float, measured, fs: float, band, kind: str = "driven", smooth_hz: float = 200.0
+):
+    """A :class:`TransferPath` (no noise) of form ``kind`` estimated from a model force and a measured record.
 
     |H(f)|^2 is estimated as S_meas(f) / S_F(f), the measured acceleration's power spectral density
     over the model force's (Welch, 25 Hz bins, same segments; the force resampled to ``fs`` first) in
-    the ``band`` (f_lo, f_hi) [Hz], smoothed over ``smooth_hz``. The mode is the least-squares fit of
-    |H|^2 to it on a linear scale (scipy.optimize.least_squares), so that the bins that carry the
-    power decide it, as they decide the RMS and the envelope; on a log scale the quiet bins would
-    weigh as much as the resonance. The measured record must not be one the fitted path is then
-    judged on. Returns (path, frequencies [Hz], the estimated |H|^2 [((m/s^2)/N)^2]).
+    the ``band`` (f_lo, f_hi) [Hz], smoothed over ``smooth_hz`` (an odd number of bins, centred).
+    f_r and zeta: the least-squares fit of the mode's |H|^2 to that estimate on a linear scale
+    (scipy.optimize.least_squares), so that the bins that carry the power decide them. g: the
+    band's power matched, sum |H|^2 S_F = sum S_meas over the band, because the power in the band
+    is what the RMS and the envelope are made of. The measured record must not be one the fitted
+    path is then judged on. Returns (path, frequencies [Hz], the estimated |H|^2 [((m/s^2)/N)^2]).
     """
     from scipy import optimize, signal
 
+    check_choice("kind", kind, KINDS)
     f_lo, f_hi = (check_positive("band", v, " Hz") for v in band)
     if not f_lo < f_hi < 0.5 * fs:
         raise ValueError(f"band = {band!r} Hz must be increasing and below the Nyquist frequency {0.5 * fs:g} Hz")
@@ -227,32 +263,35 @@ def fit_transfer_path(force, model_fs: float, measured, fs: float, band, smooth_
     F = resample_to(force, model_fs, fs)
     f, s_f = signal.welch(F, fs, nperseg=nperseg)
     _, s_m = signal.welch(np.asarray(measured, float), fs, nperseg=nperseg)
-    sel = (f >= f_lo) & (f <= f_hi) & (s_f > 0)
-    f_b = f[sel]
-    k = max(1, int(round(smooth_hz / (f[1] - f[0]))))
-    h2 = np.convolve(s_m[sel] / s_f[sel], np.ones(k) / k, mode="same")
+    k = 2 * int(round(0.5 * smooth_hz / (f[1] - f[0]))) + 1
+    ratio = s_m / np.where(s_f > 0, s_f, np.inf)
+    smooth = np.convolve(ratio, np.ones(k) / k, mode="same")  # centred; the band lies inside the spectrum
+    sel = (f >= f_lo) & (f <= f_hi)
+    f_b, h2 = f[sel], smooth[sel]
     scale = float(h2.max())
 
+    def shape(p):
+        return np.abs(TransferPath(p[0], math.exp(p[1]), 1.0, kind=kind).frequency_response(f_b)) ** 2
+
     def resid(p):
-        path = TransferPath(p[1], math.exp(p[2]), math.exp(p[0]))
-        return (np.abs(path.frequency_response(f_b)) ** 2 - h2) / scale
+        m = shape(p)
+        return (m * (np.dot(m, h2) / np.dot(m, m)) - h2) / scale  # the best gain for each shape
 
     i0 = int(np.argmax(h2))
     f0 = float(f_b[i0])
     above = f_b[h2 >= 0.5 * h2[i0]]
     z0 = min(max((above.max() - above.min()) / (2.0 * f0), 0.01), 0.5)
-    p0 = [0.5 * math.log(h2[i0]) + math.log(2.0 * z0), f0, math.log(z0)]
     fit = optimize.least_squares(
-        resid, p0, bounds=([-50.0, f_lo, math.log(1e-3)], [50.0, f_hi, math.log(0.9)]), x_scale=[1.0, f0, 1.0]
+        resid, [f0, math.log(z0)], bounds=([f_lo, math.log(1e-3)], [f_hi, math.log(0.9)]), x_scale=[f0, 1.0]
     )
-    g, fr, z = math.exp(fit.x[0]), float(fit.x[1]), math.exp(fit.x[2])
-    return TransferPath(fr, z, g), f_b, h2
+    fr, z = float(fit.x[0]), math.exp(fit.x[1])
+    m = shape(fit.x)
+    g = math.sqrt(np.sum(s_m[sel]) / np.sum(m * s_f[sel]))
+    return TransferPath(fr, z, g, kind=kind), f_b, h2
 
 
-def noise_density_of(signal_, fs: float, band) -> float:
-    """The white-noise density [(m/s^2)/sqrt(Hz)] of a record: sqrt of its median PSD in ``band``."""
-    from scipy import signal
-
-    f, p = signal.welch(np.asarray(signal_, float), fs, nperseg=int(round(fs / 25.0)))
-    sel = (f >= band[0]) & (f <= band[1])
-    return float(math.sqrt(np.median(p[sel])))
+def noise_density_of(signal_, fs: float) -> float:
+    """The white-noise density [(m/s^2)/sqrt(Hz)] of a fault-free record: its RMS spread evenly over
+    0..fs/2, RMS / sqrt(fs / 2), so that noise of this density has the record's RMS at its rate."""
+    x = np.asarray(signal_, float)
+    return float(np.sqrt(np.mean((x - x.mean()) ** 2)) / math.sqrt(0.5 * check_positive("fs", fs, " Hz")))
