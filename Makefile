@@ -72,7 +72,7 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 	@$(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) notebooks
 
 # The slowest first, so that the last to finish are short ones.
-FIRST := 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load
+FIRST := 14_diagnosis_benchmark 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load
 notebooks: $(foreach n,$(FIRST),$(filter %/$(n).ipynb,$(EXECUTED))) $(filter-out $(foreach n,$(FIRST),%/$(n).ipynb),$(EXECUTED))
 
 # jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only
@@ -88,11 +88,12 @@ $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 # The claims table reads the tables of every other notebook: it runs last.
 $(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))
 
-readme: results/tables/paper_claims.md ## Copy the claims table into README.md (between its markers)
-	$(PY) -c "import pathlib; r = pathlib.Path('README.md'); t = pathlib.Path('$<').read_text(); \
-	  s = r.read_text(); a, b = '<!-- claims-table-start -->\n', '<!-- claims-table-end -->'; \
-	  r.write_text(s.split(a)[0] + a + t + b + s.split(b)[1])"
+README_TABLES := paper_claims x13_summary x14_agreement
+readme: $(foreach t,$(README_TABLES),results/tables/$(t).md) ## Copy the claims table and the tables the README quotes into README.md (between their markers)
+	$(PY) tools/splice_readme.py $(README_TABLES)
 
+results/tables/x13_summary.md: results/notebooks/13_sensor_signal.ipynb
+results/tables/x14_agreement.md: results/notebooks/14_diagnosis_benchmark.ipynb
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
 
 quick: $(STAMP) ## One notebook with papermill parameters into build/quick (never committed): make quick NB=05_defect_position P="-p step_deg 30"

@@ -60,7 +60,7 @@ import bearingmodel as bm
 from bearingmodel import comparison as cmp
 from bearingmodel import data as bmdata
 from bearingmodel import sensor as bs
-from bearingmodel.figures import COLORS, label_line, mark_harmonics, save_figure, save_table, use_style
+from bearingmodel.figures import COLORS, label_line, mark_harmonics, save_figure, save_table, save_text, use_style
 from bearingmodel.kinematics import slip_deviations
 
 use_style()
@@ -517,6 +517,24 @@ def summarise(rows):
 
 summary, pred = summarise(table)
 save_table(summary, "x13_summary")
+# the README's copy (make readme splices it in; a test keeps the two in step)
+QUANTITY_NAMES = {
+    "rms": "RMS",
+    "kurtosis": "kurtosis",
+    "env_line": "envelope line at the fault frequency",
+    "env_line_2": "envelope line at twice it",
+    "resonance_hz": "centroid of the band's power",
+}
+by_q = summary.set_index(["quantity", "dataset"])
+md = ["| quantity | CWRU median | CWRU worst | MFPT median | MFPT worst |", "|---|---|---|---|---|"]
+for q, label in QUANTITY_NAMES.items():
+    cells = []
+    for ds in ("CWRU", "MFPT"):
+        r = by_q.loc[(q, ds)]
+        worst = r.worst_record.split("_", 1)[1].replace("OuterRaceFault_", "")
+        cells += [f"{r.median_ratio:.3g}", f"{r.worst_ratio:.3g} ({worst})"]
+    md.append(f"| {label} | " + " | ".join(cells) + " |")
+save_text("\n".join(md) + "\n", "x13_summary.md")
 forms = pd.concat([summarise(both[both.path == kind])[0].assign(path=kind) for kind in bs.KINDS], ignore_index=True)
 save_table(forms, "x13_path_forms")
 

@@ -188,3 +188,36 @@ def test_the_model_s_bpfi_lies_within_one_percent_of_every_skf_inner_race_record
     assert ((table.sideband_spacing_measured_hz - table.shaft_hz).abs() <= 0.1).all()
     # the model, read the same way, finds its own line at BPFI within its 2.5 Hz bin (0.4 s kept)
     assert ((table.model_line_hz - table.model_hz).abs() <= 2.5).all()
+
+
+@needs_mirror
+def test_the_shaft_speed_of_158_is_that_of_its_harmonics_not_its_label(mirror):
+    """Data README, CWRU caveat 6: 158.mat says 1773 rpm; its shaft comb fits about 29.96 Hz."""
+    from bearingmodel.diagnosis import estimate_shaft_speed
+
+    r = bmdata.load_record("cwru_158")
+    assert r.shaft_hz == pytest.approx(1773 / 60)
+    est = estimate_shaft_speed(r.signal, r.fs, 0.95 * r.shaft_hz, 1.05 * r.shaft_hz)
+    assert est == pytest.approx(29.96, abs=0.05)  # 0.1 Hz bins; the README's reading, to half a bin
+
+
+@needs_mirror
+def test_diagnose_finds_the_outer_race_in_every_record_smith_and_randall_grade_y_by_method_1(mirror):
+    """Issue 13: the envelope method (1) at CWRU's 2-5.5 kHz finds the outer race wherever Smith &
+    Randall (2015, as transcribed) grade the drive end Y with their method 1."""
+    import math
+
+    from bearingmodel.comparison import smith_randall_grades
+    from bearingmodel.diagnosis import diagnose
+
+    grades = smith_randall_grades()
+    reg = bmdata.registry()
+    names = [
+        n for n in grades.index if reg[n]["fault"] == "outer race" and str(grades.loc[n, "method_1"]).startswith("Y")
+    ]
+    assert len(names) >= 20
+    bearing = load_bearing("SKF6205")
+    for n in names:
+        r = bmdata.load_record(n)
+        report = diagnose(r.signal, r.fs, bearing, 2 * math.pi * r.shaft_hz, method=1, band=(2000.0, 5500.0))
+        assert report.found == "outer", (n, {k: g.grade for k, g in report.grades.items()})

@@ -55,7 +55,7 @@ def test_readme_claims_table_matches_the_csv():
 
     claims = ROOT / "results" / "tables" / "paper_claims.csv"
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    block = readme.split("<!-- claims-table-start -->")[1].split("<!-- claims-table-end -->")[0]
+    block = readme.split("<!-- paper_claims-start -->")[1].split("<!-- paper_claims-end -->")[0]
     rows = [r for r in block.strip().splitlines()[2:]]
     with open(claims, newline="", encoding="utf-8") as fh:
         table = list(csv.DictReader(fh))
@@ -64,3 +64,13 @@ def test_readme_claims_table_matches_the_csv():
         assert ref["paper_says"] in row and f"**{ref['verdict']}**" in row and ref["this_model"] in row, ref[
             "paper_says"
         ]
+
+
+@pytest.mark.parametrize("name", ["paper_claims", "x13_summary", "x14_agreement"])
+def test_readme_tables_are_the_notebooks_tables(name):
+    """Every table the README quotes is the notebook's own, spliced in by make readme."""
+    readme = (ROOT / "README.md").read_text(encoding="utf-8")
+    block = readme.split(f"<!-- {name}-start -->\n")[1].split(f"<!-- {name}-end -->")[0]
+    assert block == (ROOT / "results" / "tables" / f"{name}.md").read_text(encoding="utf-8"), (
+        f"README.md's {name} table is stale: run make readme"
+    )

@@ -188,9 +188,15 @@ def record_case(name: str, *, slip: float = 0.0, seed: int = 0, width: float | N
 
 
 def record_seed(name: str) -> int:
-    """The seed of record ``name``'s model case (slip and noise): its row in ``data/records.csv``,
-    so that each record keeps its own draw whichever records run beside it."""
-    return list(registry()).index(name)
+    """The seed of record ``name``'s model case (slip and noise): the CRC-32 of its name, so that
+    each record keeps its own draw whichever records run beside it and however the registry is
+    ordered."""
+    import zlib
+
+    from .data import _entry
+
+    _entry(name)  # an unknown name is refused, naming the allowed ones
+    return zlib.crc32(name.encode("utf-8"))
 
 
 def fault_line_hz(name: str) -> float:

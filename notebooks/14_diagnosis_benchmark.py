@@ -1,0 +1,457 @@
+# %% [markdown]
+# # 14 · Diagnosis that closes the loop: the CWRU benchmark rerun, and the model's signals through the same pipeline
+#
+# A defect model is used to understand diagnosis and to test it. Smith & Randall (2015) ran three
+# methods on every CWRU record and graded each one by eye: Y (diagnosable), P (partly), N (not).
+# Their table is the field's reference. This notebook reruns that benchmark with a grading rule
+# written down (`bearingmodel.diagnosis`) on every 12 kHz drive-end record in the data registry,
+# sets the grades beside theirs record by record, and then sends the model's own signals (notebook
+# 13's chain: slip, housing resonance, noise) through the same pipeline, to see at what
+# signal-to-noise ratio each method stops finding each fault.
+#
+# 1. the grading rule and its threshold, set on noise;
+# 2. the fast kurtogram (Antoni 2007) of a few records;
+# 3. the benchmark: every record through the three methods;
+# 4. the grades beside Smith & Randall's, and every disagreement;
+# 5. the model's signals: detection against the signal-to-noise ratio.
+
+# %% [markdown]
+# Parameters (papermill):
+
+# %% tags=["parameters"]
+band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the data README's, notebooks 09-13)
+speed_search = 0.05  # the shaft rate is estimated within +-5 % of the file's label
+kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location (Smith & Randall: Y, Y, Y)
+loop_cases = {  # the model's faults sent through the pipeline: location, width [mm], position [deg]
+    "outer 0.18 mm at 0 deg": ("outer", 0.1778, 0.0),
+    "outer 0.18 mm at 90 deg": ("outer", 0.1778, 90.0),
+    "outer 0.53 mm at 0 deg": ("outer", 0.5334, 0.0),
+    "inner 0.18 mm": ("inner", 0.1778, 0.0),
+    "inner 0.53 mm": ("inner", 0.5334, 0.0),
+    "ball 0.18 mm": ("ball", 0.1778, 0.0),
+    "ball 0.53 mm": ("ball", 0.5334, 0.0),
+}
+snr_db = [-30.0, -25.0, -20.0, -15.0, -10.0, -5.0, 0.0, 5.0]  # RMS of the fault signal over the noise's
+noise_seeds = [0, 1, 2]  # noise draws per case and SNR
+loop_slip = 0.01  # slip of the model's signals (notebook 13)
+loop_t_end = 3.0  # simulated time [s] (the first second dropped: 2 s of signal, 60 shaft turns)
+
+# %%
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib.patches import Rectangle
+from scipy.signal import resample_poly
+
+import bearingmodel as bm
+from bearingmodel import comparison as cmp
+from bearingmodel import data as bmdata
+from bearingmodel import diagnosis as dg
+from bearingmodel import sensor as bs
+from bearingmodel.figures import save_figure, save_table, save_text, use_style
+from bearingmodel.kurtogram import fast_kurtogram
+
+use_style()
+reg = bmdata.registry()
+sr = cmp.smith_randall_grades()
+FS = 12000.0
+records = [n for n, e in reg.items() if e["dataset"] == "CWRU"]
+LOC = {"outer race": "outer", "inner race": "inner", "ball": "ball", "none": None}
+
+
+def load_12k(name):
+    """The drive-end signal at 12 kHz (97.mat is sampled at 48 kHz: resampled, data README note 1)."""
+    rec = bmdata.load_record(name)
+    q = round(rec.fs / FS)
+    return rec, (rec.signal if q == 1 else resample_poly(rec.signal, 1, q))
+
+
+# %% [markdown]
+# ## 1. The grading rule, and its threshold set on noise
+#
+# The rule is in the docstring of `bearingmodel.diagnosis` and is applied to each method's envelope
+# spectrum. For every location the fundamental (BPFO, BPFI, 2 × BSF) is looked for within the slip
+# tolerance of its kinematic frequency. Its 2nd and 3rd harmonics and its sidebands (f_s for the inner
+# race, FTF for a ball) are then looked for where that line puts them. A *feature* is any of these
+# standing `threshold` times above the median level. **Y** needs the fundamental and at least one
+# more feature, **P** any feature, **N** none. The threshold comes from the envelope spectrum of
+# Gaussian noise, whose bins follow a Rayleigh distribution: P(A > t · median) = 2^(−t²). Below are
+# the false-alarm rates it implies and those measured on noise, and what the rule says about pure
+# noise and the normal record (97).
+
+# %%
+t = dg.THRESHOLD
+window_bins = int(2 * dg.SLIP * 107.0 / 0.1) + 1  # a 2 % window about BPFO in a 10 s record
+rng = np.random.default_rng(0)
+over = []
+for _ in range(40):
+    env = bm.envelope_spectrum(rng.standard_normal(120000), FS, band=band_hz)
+    a = env.amplitude[(env.freq > 5) & (env.freq < 430)]
+    over.append(np.mean(a > t * np.median(a)))
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"threshold {t:g}: per bin 2^-t^2 = {2 ** -(t * t):.2g} (measured on 40 noise records: {np.mean(over):.2g}); "
+    f"per {window_bins}-bin window {window_bins * 2 ** -(t * t):.2g}"
+)
+
+# %% [markdown]
+# ## 2. The fast kurtogram of a few records
+#
+# Method 3 removes what linear prediction can predict from the signal (the shaft's and the
+# machine's discrete lines) and then demodulates the band of the residual that has the largest
+# spectral kurtosis. Below are the kurtograms of those residuals, one record per fault location. The
+# white box is the band method 3 chose: the most impulsive band that is wide enough to hold the
+# fault's third harmonic (`diagnosis.MIN_BAND_ORDERS` times the highest fault frequency).
+
+# %%
+fig, axes = plt.subplots(1, len(kurtogram_records), figsize=(12.0, 3.6), sharey=True)
+for ax, n in zip(axes, kurtogram_records):
+    rec, x = load_12k(n)
+    e = dg.linear_prediction_residual(x)
+    kg = fast_kurtogram(e, FS, nlevel=6)
+    vmax = max(float(s.max()) for s in kg.sk)
+    for i, (nb, sk) in enumerate(zip(kg.bands, kg.sk)):
+        edges = np.linspace(0.0, FS / 2, nb + 1)
+        m = ax.pcolormesh(edges, [i, i + 1], sk[None, :], cmap="viridis", vmin=0.0, vmax=vmax, shading="flat")
+    report = dg.diagnose(x, FS, bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz, method=3)
+    lo, hi = report.band_hz
+    level_i = kg.levels.index(report.kurtogram["level"])
+    ax.add_patch(Rectangle((lo, level_i), hi - lo, 1, fill=False, ec="w", lw=1.5))
+    ax.set_title(
+        f"{n.split('_')[1]}.mat, {rec.meta['fault']} (method 3 band {lo:.0f}-{hi:.0f} Hz, SK {report.kurtogram['kurtosis']:.2f})",
+        fontsize=8,
+    )
+    ax.set_xlabel("frequency [Hz]")
+    fig.colorbar(m, ax=ax, label="spectral kurtosis [-]", pad=0.02)
+axes[0].set_yticks(
+    np.arange(len(kg.levels)) + 0.5, [f"{lv:g} ({nb})" for lv, nb in zip(kg.levels, kg.bands)], fontsize=7
+)
+axes[0].set_ylabel("level (bands) [-]")
+axes[0].invert_yaxis()
+fig.suptitle("Fast kurtograms of the linear-prediction residual, CWRU drive end at 12 kHz", fontsize=10)
+fig.tight_layout()
+save_figure(fig, "x14_kurtograms")
+plt.show()
+
+# %% [markdown]
+# ## 3. The benchmark: every 12 kHz drive-end record, three methods
+#
+# Each record is diagnosed at a shaft rate estimated from its own shaft harmonics, searched within
+# `speed_search` of the file's label (`diagnosis.estimate_shaft_speed`). Some labels are off, 158.mat
+# most of all (data README, CWRU caveat 6). The table `x14_benchmark.csv` has one row per record
+# and method: the grade of the record's own fault location, the location the rule finds, the grade
+# of every location, and Smith & Randall's grade for that method as transcribed.
+
+
+# %%
+def letters(g):
+    """The letters of a transcribed grade ('Y1/Y2' -> {'Y'}); empty if none is given."""
+    return {p[0] for p in str(g).split("/") if p and p != "nan"}
+
+
+rows = []
+for n in records:
+    e = reg[n]
+    rec, x = load_12k(n)
+    bearing = bm.load_bearing(e["bearing"])
+    est = dg.estimate_shaft_speed(x, FS, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+    true = LOC[e["fault"]]
+    for m in dg.METHODS:
+        r = dg.diagnose(x, FS, bearing, 2 * math.pi * est, method=m, band=band_hz)
+        theirs = sr.loc[n, f"method_{m}"] if n in sr.index else ""
+        theirs = "" if pd.isna(theirs) else str(theirs)
+        ours = r.grade_of(true) if true else ""
+        rows.append(
+            {
+                "record": n,
+                "fault": e["fault"],
+                "size_in": e["fault_diameter_in"],
+                "position": e["fault_position"],
+                "load_hp": e["load"],
+                "bearing": e["bearing"],
+                "method": m,
+                "grade": ours,
+                "found_location": r.found or "none",
+                "smith_randall_grade": theirs,
+                "agree": (ours in letters(theirs)) if (theirs and ours) else None,
+                "found_true_location": (r.found == true) if true else (r.found is None),
+                "shaft_hz_label": rec.shaft_hz,
+                "shaft_hz_estimated": est,
+                "band_lo_hz": r.band_hz[0],
+                "band_hi_hz": r.band_hz[1],
+                "fundamental_to_median": r.grades[true].fundamental_ratio if true else math.nan,
+                "features": "; ".join(f"{k} {v:.1f}" for k, v in r.grades[true].features.items()) if true else "",
+                **{f"grade_{loc}": g.grade for loc, g in r.grades.items()},
+            }
+        )
+bench = pd.DataFrame(rows)
+save_table(bench, "x14_benchmark")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+speeds = bench[bench.method == 1].assign(off_pct=lambda d: 100 * (d.shaft_hz_estimated / d.shaft_hz_label - 1))
+worst = speeds.loc[speeds.off_pct.abs().idxmax()]
+print(
+    f"{len(records)} records x {len(dg.METHODS)} methods; estimated shaft rate vs label: median "
+    f"{speeds.off_pct.abs().median():.2f} %, largest {worst.off_pct:+.2f} % ({worst.record}: label "
+    f"{worst.shaft_hz_label:.2f} Hz, harmonics {worst.shaft_hz_estimated:.2f} Hz)"
+)
+r158 = speeds.set_index("record").loc["cwru_158"]
+print(f"cwru_158: label {r158.shaft_hz_label * 60:.0f} rpm, harmonics {r158.shaft_hz_estimated * 60:.0f} rpm")
+normal = bench[bench.fault == "none"]
+print(
+    "normal record 97, location found per method: "
+    + ", ".join(f"{r.method}: {r.found_location}" for r in normal.itertuples())
+)
+
+# %% [markdown]
+# ## 4. The grades beside Smith & Randall's
+#
+# Agreement counts the records where Smith & Randall give a grade for that method. A grade agrees
+# when its letter is the same; their clarity digits 1/2 are not compared. Where two sources
+# transcribe different grades (for example 156: Y1/Y2), either letter counts. The figure shows
+# every record: our grade, with theirs after the slash, green where the two agree, red where
+# they do not, grey where they give no grade for that method.
+
+# %%
+graded = bench[bench.agree.notna()].copy()
+graded["agree"] = graded.agree.astype(bool)
+agreement = (
+    graded.groupby(["fault", "method"])
+    .agg(records=("agree", "size"), agree=("agree", "sum"))
+    .assign(percent=lambda d: 100 * d.agree / d.records)
+    .reset_index()
+)
+per_method = graded.groupby("method").agg(records=("agree", "size"), agree=("agree", "sum")).reset_index()
+per_method["percent"] = 100 * per_method.agree / per_method.records
+save_table(agreement, "x14_agreement")
+# the README's copy (make readme splices it in; a test keeps the two in step)
+md = ["| fault | " + " | ".join(f"method {m}" for m in dg.METHODS) + " |", "|---|" + "---|" * len(dg.METHODS)]
+cell = lambda d: f"{int(d.agree)}/{int(d.records)} ({d.percent:.0f} %)"  # noqa: E731
+for fault, g in agreement.groupby("fault", sort=False):
+    g = g.set_index("method")
+    md.append(f"| {fault} | " + " | ".join(cell(g.loc[m]) if m in g.index else "-" for m in dg.METHODS) + " |")
+pm = per_method.set_index("method")
+md.append("| all graded | " + " | ".join(cell(pm.loc[m]) for m in dg.METHODS) + " |")
+save_text("\n".join(md) + "\n", "x14_agreement.md")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in per_method.itertuples():
+    print(f"method {r.method} ({dg.METHODS[r.method]}): {r.agree}/{r.records} records agree ({r.percent:.0f} %)")
+print(agreement.to_string(index=False, float_format=lambda v: f"{v:.0f}"))
+y_outer = bench[(bench.method == 1) & (bench.fault == "outer race") & bench.smith_randall_grade.str.startswith("Y")]
+missed = y_outer[y_outer.found_location != "outer"]
+print(
+    f"outer-race records Smith & Randall grade Y by method 1: {len(y_outer)}; found the outer race: "
+    f"{len(y_outer) - len(missed)}" + (f"; missed: {', '.join(missed.record)}" if len(missed) else "")
+)
+
+# %%
+order = {"outer race": 0, "inner race": 1, "ball": 2, "none": 3}
+recs = sorted(records, key=lambda n: (order[reg[n]["fault"]], int(n.split("_")[1])))
+half = (len(recs) + 1) // 2
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 0.22 * half + 1.4))
+for ax, part in zip(axes, (recs[:half], recs[half:])):
+    for i, n in enumerate(part):
+        for m in dg.METHODS:
+            r = bench[(bench.record == n) & (bench.method == m)].iloc[0]
+            color = "0.88" if r.agree is None else ("#b8e0b8" if r.agree else "#f2b8b8")
+            ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, color=color, ec="w"))
+            text = (r.grade or r.found_location) + (f" / {r.smith_randall_grade}" if r.smith_randall_grade else "")
+            ax.text(m, i, text, ha="center", va="center", fontsize=6.5)
+    ax.set_xlim(0.5, 3.5)
+    ax.set_ylim(len(part) - 0.5, -0.5)
+    ax.set_xticks([1, 2, 3], ["method 1\nenvelope", "method 2\nCPW", "method 3\nLP + SK"], fontsize=7)
+    ax.set_yticks(
+        range(len(part)),
+        [
+            f"{n.split('_')[1]}  {reg[n]['fault']} {reg[n]['fault_diameter_in']} {reg[n]['fault_position']}".strip()
+            for n in part
+        ],
+        fontsize=6.5,
+    )
+    ax.tick_params(length=0)
+    ax.grid(False)
+    for s in ax.spines.values():
+        s.set_visible(False)
+fig.suptitle(
+    "Grade of the record's own fault: ours / Smith & Randall 2015 (as transcribed); green agree, red not, grey no grade\n"
+    "(the normal record shows the location found, 'none' if nothing)",
+    fontsize=9,
+)
+fig.tight_layout()
+save_figure(fig, "x14_grades")
+plt.show()
+
+# %% [markdown]
+# **Every disagreement**, with the features the rule found. Each feature is printed with its
+# line-to-median ratio. Smith & Randall's grade is listed for comparison.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for r in graded[~graded.agree].itertuples():
+    print(
+        f"{r.record:9s} {r.fault:10s} {r.size_in:5s} {r.position:5s} method {r.method}: ours {r.grade}, theirs "
+        f"{r.smith_randall_grade:5s} | fundamental/median {r.fundamental_to_median:5.1f} | features: {r.features or '-'}"
+    )
+
+# %% [markdown]
+# Read from the list above, the disagreements fall into three groups:
+#
+# * **Where we say Y and they say P or N** (apart from 171, below), a weaker line is enough for our rule: a fundamental
+#   and one harmonic, each 4 times above the median, make a Y. Smith & Randall graded by eye, and
+#   they asked for the classic picture, a series of harmonics clearly above everything else. The
+#   0.36 mm outer-race records with method 1 fall here, and so do several ball records. The
+#   ratios printed beside them are modest, only a few times the threshold.
+# * **Where we say P and they say Y**, a fundamental stands out but nothing locked to it passes the
+#   threshold. Seeing a sideband family as a whole, as they did, can be more sensitive than a rule
+#   that tests one pair.
+# * **171 by method 1**, where every feature stands far above the threshold but the transcription
+#   says P1: the one disagreement of the list that the rule cannot account for; the transcribed
+#   grade should be checked against the paper's Table B2.
+# * **Ball records that we grade P, where they found N**: the rule's features at 2 × BSF or its
+#   sidebands are lines that Smith & Randall did not accept as proof of a ball fault. This is
+#   the known difficulty of ball faults (data README, section 1b).
+#
+# We did not tune the rule to raise the agreement: its threshold is the noise's. Changing it would
+# shift records between these groups, and fitting it to the transcribed grades would make them the
+# test of a rule fitted to them.
+#
+# ## 5. Closing the loop: the model's faults through the same pipeline
+#
+# The model's signal at the accelerometer comes from notebook 13's chain: the CWRU rig, its stored
+# housing resonance, slip. Here the noise is not the rig's. It is set at a given signal-to-noise
+# ratio (RMS of the noiseless signal over the noise's) and drawn several times per ratio. Each
+# signal is diagnosed by the three methods at the shaft rate of the case. A detection counts when
+# the location found is the case's own. The SNR at which a method stops finding a fault is the
+# lowest SNR at which it still finds it in at least half of the draws.
+
+# %%
+cwru_rig = bm.load_rig("cwru_de")
+bearing = cwru_rig.bearing
+dt = bs.sensor_dt(FS)
+cases = [
+    bm.Case(
+        defects=(bm.Defect(position=math.radians(pos), width=w * 1e-3, location=loc),),
+        slip=loop_slip,
+        seed=k,
+        label=name,
+    )
+    for k, (name, (loc, w, pos)) in enumerate(loop_cases.items())
+]
+run = bm.simulate(cwru_rig, cases, t_end=loop_t_end, dt=dt, outputs=("ax",))
+clean = bs.sensor_signal(run, cwru_rig.sensor, FS, noise_density=0.0)
+clean = clean.isel(time=clean.time.values >= 1.0 - 1e-9)
+loop = []
+for k, (name, (loc, w, pos)) in enumerate(loop_cases.items()):
+    x0 = clean.noiseless.values[k]
+    rms = float(np.sqrt(np.mean((x0 - x0.mean()) ** 2)))
+    for snr in snr_db:
+        for seed in noise_seeds:
+            x = x0 + bs.noise(1000 * k + seed, x0.size, rms / 10 ** (snr / 20))
+            for m in dg.METHODS:
+                r = dg.diagnose(x, FS, bearing, cwru_rig.shaft_speed, method=m, band=band_hz)
+                loop.append(
+                    {
+                        "case": name,
+                        "location": loc,
+                        "width_m": w * 1e-3,
+                        "position_deg": pos,
+                        "snr_db": snr,
+                        "noise_seed": seed,
+                        "method": m,
+                        "found_location": r.found or "none",
+                        "grade": r.grade_of(loc),
+                        "detected": r.found == loc,
+                    }
+                )
+loop = pd.DataFrame(loop)
+save_table(loop, "x14_detection")
+rate = loop.groupby(["case", "method", "snr_db"], sort=False).detected.mean().rename("detected_fraction").reset_index()
+
+
+def limit(g):
+    ok = g[g.detected_fraction >= 0.5].snr_db
+    return ok.min() if len(ok) else math.nan
+
+
+limits = (
+    rate.groupby(["case", "method"], sort=False)
+    .apply(limit, include_groups=False)
+    .rename("lowest_snr_db")
+    .reset_index()
+)
+save_table(limits, "x14_detection_limits")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+table = limits.pivot(index="case", columns="method", values="lowest_snr_db").loc[list(loop_cases)]
+table.columns = [f"method {m}" for m in table.columns]
+print("lowest SNR [dB] at which each method still finds the fault in at least half the draws (NaN: never):")
+print(table.to_string(float_format=lambda v: f"{v:.0f}"))
+
+# %%
+locs = ["outer", "inner", "ball"]
+fig, axes = plt.subplots(1, 3, figsize=(12.0, 4.0), sharey=True)
+styles = {1: ("C0", "o"), 2: ("C1", "s"), 3: ("C2", "^")}
+for ax, loc in zip(axes, locs):
+    names = [n for n, (lc, _, _) in loop_cases.items() if lc == loc]
+    for n, ls in zip(names, ("-", "--", ":")):
+        for m, (c, mk) in styles.items():
+            g = rate[(rate.case == n) & (rate.method == m)]
+            ax.plot(g.snr_db, g.detected_fraction, ls=ls, marker=mk, ms=4, color=c)
+        ax.plot([], [], ls=ls, color="k", label=n)  # the line style of the case
+    ax.axhline(0.5, color="0.5", lw=0.8, ls=":")
+    ax.set_xlabel("signal-to-noise ratio [dB]")
+    ax.set_title(f"{loc} {'race ' if loc != 'ball' else ''}faults of the model", fontsize=9)
+    ax.set_ylim(-0.05, 1.05)
+    ax.legend(loc="upper left", fontsize=7, handlelength=2.5)  # above the low SNRs, where every case is missed
+axes[0].set_ylabel(f"fraction of {len(noise_seeds)} noise draws found [-]")
+fig.legend(
+    [plt.Line2D([], [], color=c, marker=mk, ls="-") for c, mk in styles.values()],
+    [f"method {m}: {dg.METHODS[m]}" for m in styles],
+    loc="lower center",
+    ncol=3,
+    fontsize=8,
+)
+fig.suptitle(
+    f"Detection of the model's faults at the CWRU sensor (slip {loop_slip:g}, {cwru_rig.shaft_speed_rpm:.0f} rpm) "
+    "against the noise; dotted: half the draws",
+    fontsize=10,
+)
+fig.tight_layout(rect=(0, 0.08, 1, 1))
+save_figure(fig, "x14_detection")
+plt.show()
+
+# %% [markdown]
+# ## Summary
+#
+# * **The benchmark, rerun with a written rule.** Every 12 kHz drive-end record goes through the
+#   three methods (section 3). The agreement with Smith & Randall's grades, per method and per
+#   fault type, is printed in section 4, and so is every disagreement. Their transcription is
+#   second-hand (`data/smith_randall_2015_de_grades.csv`; the mirror's file names each source),
+#   and their grading was by eye, so neither side is ground truth. The rule finds the outer race in
+#   every record that they grade Y by method 1 (also a test, `tests/test_data.py`).
+# * **Speed from the signal.** The estimated shaft rates lie close to the labels, except 158.mat,
+#   whose harmonics say it ran near 1800 rpm, not the 1773 rpm of its label (section 3).
+# * **The fast kurtogram** finds the band of a resonance rung by impulses in noise, reads zero on
+#   Gaussian noise, and does not change when a signal is scaled or offset (`tests/test_diagnosis.py`).
+#   It uses the paper's 1/3-binary tree of bands, each filtered in the frequency domain (the
+#   module's docstring says how that differs from Antoni's filters).
+# * **Closing the loop.** The detection limits of section 5 say how far below the noise each method
+#   still finds each of the model's faults. Read them against notebook 13: the model's defects in
+#   the load zone are strong, and the 90° outer-race case, out of the zone, is the hard one. This is
+#   the model's version of the measured records at 3:00 and 12:00.
+#
+# ## References
+# * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
+# * J. Antoni, Mech. Syst. Signal Process. 21 (2007) 108-124 (the fast kurtogram).
+# * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (tutorial; linear prediction).
+# * P. Borghesani, P. Pennacchi, R. B. Randall, N. Sawalhi, R. Ricci, Mech. Syst. Signal Process. 36 (2013)
+#   370-384 (cepstral prewhitening).
+# * CWRU Bearing Data Center (see `data/records.csv` and the data README).

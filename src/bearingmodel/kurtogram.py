@@ -1,0 +1,153 @@
+"""The fast kurtogram (Antoni 2007, MSSP 21, 108-124): which frequency band carries the impulses.
+
+Spectral kurtosis of a band is the kurtosis of the band's complex envelope c(t),
+
+    SK = <|c|^4> / <|c|^2>^2 - 2,
+
+0 for stationary Gaussian noise (|c|^2 is then exponentially distributed, <|c|^4> = 2 <|c|^2>^2),
+positive where a band is dominated by repeated transients, such as a bearing's impacts ringing a
+resonance. The kurtogram maps SK over a **1/3-binary tree** of bands between 0 and fs/2: level k
+(k = 0, 1, 2, ...) splits [0, fs/2] into 2^k equal bands, the levels between (k + log2(3) - 1 =
+1.6, 2.6, ...) into 3 x 2^(k-1); the band of largest SK over the tree is the one to demodulate.
+
+Antoni computes the tree with a recursive bank of quasi-analytic FIR filters, decimating by 2 (or
+3) at each split: a device that makes every level cost the same. Here each band of the same tree is
+cut out of one FFT of the whole record: its bins, tapered at both edges by a Tukey window (a brick
+wall would ring in time and add kurtosis of its own), moved to zero frequency and transformed back
+over twice the band's width (the complex envelope, sampled at twice its bandwidth as the
+decimated filter outputs are). The bands, their centres and widths are the paper's; the filters
+differ in shape, so the levels read close to, not exactly, those of Antoni's code. Written from the
+paper's description with numpy; not cross-checked against an implementation, which would have to
+stay out of the run-time dependencies (tests/test_diagnosis.py checks it on signals of known
+answer instead).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._checks import check_int, check_positive, check_real
+
+#: The fraction of each band's width tapered at its edges (Tukey window).
+TAPER = 0.25
+
+
+@dataclass(frozen=True)
+class Kurtogram:
+    """SK over the tree: ``levels`` (k, as Antoni labels them: 0, 1, 1.6, 2, ...), and per level an
+    array of SK per band (``sk[i]`` for ``levels[i]``, band j covering [j, j + 1] x fs / (2 n_i))."""
+
+    fs: float
+    levels: tuple
+    bands: tuple  # number of bands per level
+    sk: tuple  # one array per level
+
+    def band(self, level_index: int, j: int) -> tuple[float, float]:
+        """The band [f_lo, f_hi] [Hz] of band ``j`` of level ``levels[level_index]``."""
+        w = 0.5 * self.fs / self.bands[level_index]
+        return j * w, (j + 1) * w
+
+    def best(self, min_bandwidth: float = 0.0) -> dict:
+        """The band of largest SK among those at least ``min_bandwidth`` [Hz] wide: its level,
+        centre and bandwidth [Hz], band edges and SK."""
+        best = None
+        for i, (n, sk) in enumerate(zip(self.bands, self.sk)):
+            width = 0.5 * self.fs / n
+            if width < min_bandwidth:
+                continue
+            j = int(np.argmax(sk))
+            if best is None or sk[j] > best[2]:
+                best = (i, j, float(sk[j]))
+        if best is None:
+            raise ValueError(
+                f"min_bandwidth = {min_bandwidth:g} Hz is wider than every band of the kurtogram "
+                f"(allowed <= {0.5 * self.fs:g} Hz)"
+            )
+        i, j, k = best
+        lo, hi = self.band(i, j)
+        return {
+            "level": self.levels[i],
+            "center_hz": 0.5 * (lo + hi),
+            "bandwidth_hz": hi - lo,
+            "band_hz": (lo, hi),
+            "kurtosis": k,
+        }
+
+
+def _levels(nlevel: int):
+    """Levels of the 1/3-binary tree up to ``nlevel``: (label, number of bands)."""
+    out = [(0.0, 1)]
+    for k in range(1, nlevel + 1):
+        out.append((float(k), 2**k))
+        if k < nlevel:
+            out.append((round(k + math.log2(3) - 1, 1), 3 * 2 ** (k - 1)))
+    return sorted(out, key=lambda t: t[1])
+
+
+def band_envelope(X: np.ndarray, n: int, fs: float, lo: float, hi: float) -> np.ndarray:
+    """The complex envelope of the band [lo, hi] [Hz] of a real signal of ``n`` samples whose
+    one-sided FFT is ``X`` (numpy.fft.rfft), sampled at about twice the band's width."""
+    df = fs / n
+    i0, i1 = int(math.ceil(lo / df)), int(math.floor(hi / df))
+    i1 = min(i1, X.size - 1)
+    m = i1 - i0 + 1
+    if m < 4:
+        raise ValueError(f"band [{lo:g}, {hi:g}] Hz holds {m} bins of {df:.3g} Hz: too narrow (allowed >= 4 bins)")
+    taper = np.ones(m)
+    e = max(1, int(TAPER * m / 2))
+    ramp = 0.5 * (1 - np.cos(np.pi * (np.arange(e) + 0.5) / e))
+    taper[:e], taper[-e:] = ramp, ramp[::-1]
+    spec = np.zeros(2 * m, complex)
+    half = m // 2
+    band = X[i0 : i1 + 1] * taper
+    spec[: m - half] = band[half:]  # the band's centre at zero frequency: its upper part first,
+    spec[2 * m - half :] = band[:half]  # its lower part at the negative frequencies
+    return np.fft.ifft(spec)
+
+
+def spectral_kurtosis(c: np.ndarray) -> float:
+    """SK = <|c|^4> / <|c|^2>^2 - 2 of a complex envelope (0 for complex Gaussian noise)."""
+    p = np.abs(c) ** 2
+    m2 = float(np.mean(p))
+    return float(np.mean(p * p) / (m2 * m2) - 2.0) if m2 > 0 else 0.0
+
+
+def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
+    """The kurtogram of ``x`` (sampled at ``fs`` [Hz]) over the 1/3-binary tree to level ``nlevel``.
+
+    The mean is removed first, so a signal and the same signal offset or scaled give the same
+    kurtogram. ``nlevel`` is limited so that the narrowest band keeps at least 64 bins.
+    """
+    fs = check_positive("fs", fs, " Hz")
+    x = np.asarray(x, float)
+    if x.ndim != 1:
+        raise ValueError(f"the kurtogram takes one signal; got shape {x.shape}")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("signal contains NaN or infinite values")
+    n = x.size
+    top = int(math.floor(math.log2(max(n, 2) / 2 / 64)))
+    nlevel = check_int("nlevel", nlevel, lo=1, hi=max(top, 1))
+    X = np.fft.rfft(x - x.mean())
+    levels, bands, sks = [], [], []
+    for label, nb in _levels(nlevel):
+        w = 0.5 * fs / nb
+        sk = np.array([spectral_kurtosis(band_envelope(X, n, fs, j * w, (j + 1) * w)) for j in range(nb)])
+        levels.append(label)
+        bands.append(nb)
+        sks.append(sk)
+    return Kurtogram(fs=fs, levels=tuple(levels), bands=tuple(bands), sk=tuple(sks))
+
+
+def check_signal(x, fs: float, min_duration: float, what: str = "signal") -> np.ndarray:
+    """A finite 1-D signal of at least ``min_duration`` [s] at ``fs``, or a clear error."""
+    x = np.asarray(x, float)
+    if x.ndim != 1:
+        raise ValueError(f"{what} must be one-dimensional; got shape {x.shape}")
+    bad = int(np.count_nonzero(~np.isfinite(x)))
+    if bad:
+        raise ValueError(f"{what} has {bad} NaN or infinite samples (first at index {int(np.argmax(~np.isfinite(x)))})")
+    check_real(f"{what} duration", x.size / fs, lo=min_duration, unit=" s")
+    return x

@@ -1,0 +1,144 @@
+"""The fast kurtogram, the benchmark's three methods and the grading rule (issue 13).
+
+Checked on signals whose answer is known by construction: Gaussian noise (spectral kurtosis 0),
+impulses ringing a resonance at a known frequency, fault impulse trains at a bearing's own
+frequencies, shaft harmonics at a known rate.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import bearingmodel as bm
+from bearingmodel import diagnosis as dg
+from bearingmodel.kurtogram import fast_kurtogram
+
+FS = 12000.0
+N = 120000  # 10 s, as CWRU's records
+
+
+def ringing_impulses(rate_hz, f_r=3000.0, zeta=0.03, n=N, fs=FS, jitter=0.01, seed=0, modulation=None):
+    """Impulses at ``rate_hz`` (each interval jittered by ``jitter``, as slip does), each ringing a
+    resonance f_r, zeta; amplitudes times ``modulation(t)`` if given. Unit RMS."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(n) / fs
+    ring = np.exp(-zeta * 2 * math.pi * f_r * t[:600]) * np.sin(2 * math.pi * f_r * t[:600])
+    x = np.zeros(n + 600)
+    tk = 0.01
+    while tk < n / fs:
+        i = int(tk * fs)
+        x[i : i + 600] += ring * (1.0 if modulation is None else modulation(tk))
+        tk += (1.0 + jitter * rng.standard_normal()) / rate_hz
+    x = x[:n]
+    return x / x.std()
+
+
+def test_the_kurtogram_of_gaussian_noise_is_zero_in_every_band_to_its_standard_error():
+    x = np.random.default_rng(3).standard_normal(N)
+    kg = fast_kurtogram(x, FS, nlevel=6)
+    for n_bands, sk in zip(kg.bands, kg.sk):
+        # a band's complex envelope has about N / n_bands samples; SK's standard error for complex
+        # Gaussian samples is 2 / sqrt(n) (delta method: var(|c|^4) = 20, cov = 4), doubled for
+        # the envelope's oversampling and taper; 6 of those bound the largest of ~300 bands
+        se = 2.0 * math.sqrt(2.0) / math.sqrt(N / n_bands)
+        assert np.all(np.abs(sk) < 6 * se), (n_bands, float(np.abs(sk).max()), se)
+
+
+def test_the_kurtogram_finds_the_band_of_a_resonance_rung_by_impulses_in_noise():
+    f_r, zeta = 3000.0, 0.03
+    noise = np.random.default_rng(5).standard_normal(N)
+    x = 0.5 * ringing_impulses(107.0, f_r, zeta) + noise  # impulses 6 dB under the noise
+    best = fast_kurtogram(x, FS, nlevel=6).best()
+    lo, hi = best["band_hz"]
+    assert lo <= f_r <= hi
+    # the right level: no wider than a quarter of the spectrum (which would take in noise the
+    # resonance does not ring), no narrower than the resonance's half-power width 2 zeta f_r
+    # (which would blur the impulses in time)
+    assert 2 * zeta * f_r <= best["bandwidth_hz"] <= FS / 4
+    # and it stands out: ten times the standard error of SK for noise in a band that wide (the
+    # bound of the noise test above)
+    n_band = N * best["bandwidth_hz"] / (FS / 2)
+    assert best["kurtosis"] > 10 * 2.0 * math.sqrt(2.0) / math.sqrt(n_band)
+
+
+def test_the_kurtogram_does_not_change_when_the_signal_is_scaled_or_offset():
+    x = ringing_impulses(90.0) + np.random.default_rng(1).standard_normal(N)
+    a, b = fast_kurtogram(x, FS), fast_kurtogram(-3.7 * x + 12.0, FS)
+    assert all(np.allclose(p, q, rtol=1e-9, atol=1e-12) for p, q in zip(a.sk, b.sk))
+
+
+def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_removes_a_line():
+    rng = np.random.default_rng(2)
+    t = np.arange(N) / FS
+    x = 5.0 * np.sin(2 * math.pi * 50.0 * t) + rng.standard_normal(N)
+    mag = np.abs(np.fft.rfft(dg.cepstral_prewhitening(x)))
+    assert np.allclose(mag[1:], 1.0)
+    e = dg.linear_prediction_residual(x)
+    spec = bm.amplitude_spectrum(x, FS)
+    res = bm.amplitude_spectrum(e, FS)
+    # the 50 Hz line is predictable from the past: it loses more than 20 dB, the noise stays
+    assert res.amplitude_at(50.0)[0] < 0.1 * spec.amplitude_at(50.0)[0]
+    assert np.std(e) == pytest.approx(1.0, rel=0.1)
+
+
+@pytest.mark.parametrize("bearing_name", ["SKF6205", "SKF6203"])
+@pytest.mark.parametrize("method", [1, 2, 3])
+def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name, method):
+    bearing = bm.load_bearing(bearing_name)
+    shaft = 2 * math.pi * 29.5
+    f = bm.defect_frequencies(bearing, shaft)
+    rng = np.random.default_rng(7)
+    cases = {
+        "outer": ringing_impulses(f.bpfo),
+        # an inner-race fault passes the load zone once a turn: impacts modulated at f_s
+        "inner": ringing_impulses(f.bpfi, modulation=lambda t: 1.0 + 0.8 * math.cos(2 * math.pi * f.shaft * t)),
+        # a ball strikes both races once per spin turn and is loaded once per cage turn
+        "ball": ringing_impulses(f.two_bsf, modulation=lambda t: 1.0 + 0.8 * math.cos(2 * math.pi * f.ftf * t)),
+    }
+    for location, x in cases.items():
+        x = x + 0.5 * rng.standard_normal(N)
+        r = dg.diagnose(x, FS, bearing, shaft, method=method, band=(2000.0, 5500.0))
+        assert r.found == location, (location, {k: (g.grade, g.features) for k, g in r.grades.items()})
+        assert r.grade_of(location) == "Y"
+
+
+def test_pure_noise_is_graded_not_diagnosable_everywhere():
+    bearing = bm.load_bearing("SKF6205")
+    x = np.random.default_rng(11).standard_normal(N)
+    for method in (1, 2, 3):
+        r = dg.diagnose(x, FS, bearing, 2 * math.pi * 29.9, method=method, band=(2000.0, 5500.0))
+        assert r.found is None and {g.grade for g in r.grades.values()} == {"N"}
+
+
+def test_the_shaft_speed_is_estimated_from_its_harmonics():
+    t = np.arange(N) / FS
+    f_s = 29.37
+    x = sum(np.sin(2 * math.pi * k * f_s * t + k) / k for k in range(1, 9)) + np.random.default_rng(0).standard_normal(
+        N
+    )
+    # 0.1 Hz bins; the comb of 10 harmonics pins the rate to a small fraction of a bin
+    assert dg.estimate_shaft_speed(x, FS, 25.0, 35.0) == pytest.approx(f_s, abs=0.005)
+    bearing = bm.load_bearing("SKF6205")
+    r = dg.diagnose(x, FS, bearing, speed_range=(2 * math.pi * 25.0, 2 * math.pi * 35.0))
+    assert r.speed_estimated and r.shaft_hz == pytest.approx(f_s, abs=0.005)
+
+
+def test_bad_input_to_diagnose_is_refused_by_name():
+    bearing = bm.load_bearing("SKF6205")
+    x = np.random.default_rng(0).standard_normal(N)
+    w = 2 * math.pi * 29.9
+    with pytest.raises(ValueError, match="too short"):
+        dg.diagnose(x[:2000], FS, bearing, w)  # 0.17 s: 5 turns at 29.9 Hz
+    with pytest.raises(ValueError, match="band"):
+        dg.diagnose(x, FS, bearing, w, band=(2000.0, 7000.0))  # above the Nyquist frequency
+    bad = x.copy()
+    bad[100] = np.nan
+    with pytest.raises(ValueError, match="NaN"):
+        dg.diagnose(bad, FS, bearing, w)
+    with pytest.raises(ValueError, match="shaft_speed"):
+        dg.diagnose(x, FS, bearing, 2 * math.pi * 500.0)  # 3 x BPFI would lie above fs/4
+    with pytest.raises(ValueError, match="too short"):
+        dg.diagnose(x, FS, bearing, 2 * math.pi * 1.0)  # 10 turns in 10 s
+    with pytest.raises(ValueError, match="method"):
+        dg.diagnose(x, FS, bearing, w, method=4)
