@@ -21,7 +21,8 @@
 # %% tags=["parameters"]
 band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the data README's, notebooks 09-13)
 speed_search = 0.05  # the shaft rate is estimated within +-5 % of the file's label
-kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location (Smith & Randall: Y, Y, Y)
+kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location, each graded Y by some method
+noise_records = 20  # Gaussian-noise records through the rule (section 1)
 loop_cases = {  # the model's faults sent through the pipeline: location, width [mm], position [deg]
     "outer 0.18 mm at 0 deg": ("outer", 0.1778, 0.0),
     "outer 0.18 mm at 90 deg": ("outer", 0.1778, 90.0),
@@ -73,29 +74,54 @@ def load_12k(name):
 #
 # The rule is in the docstring of `bearingmodel.diagnosis` and is applied to each method's envelope
 # spectrum. For every location the fundamental (BPFO, BPFI, 2 × BSF) is looked for within the slip
-# tolerance of its kinematic frequency. Its 2nd and 3rd harmonics and its sidebands (f_s for the inner
-# race, FTF for a ball) are then looked for where that line puts them. A *feature* is any of these
-# standing `threshold` times above the median level. **Y** needs the fundamental and at least one
-# more feature, **P** any feature, **N** none. The threshold comes from the envelope spectrum of
-# Gaussian noise, whose bins follow a Rayleigh distribution: P(A > t · median) = 2^(−t²). Below are
-# the false-alarm rates it implies and those measured on noise, and what the rule says about pure
-# noise and the normal record (97).
+# tolerance of its kinematic frequency. If it stands out, its 2nd and 3rd harmonics and its
+# sidebands (f_s for the inner race, FTF for a ball) are looked for where that line puts them;
+# if not, the harmonics are looked for in their own slip windows, with the shaft's harmonics left
+# out. A *feature* is any of these standing `threshold` times above its local floor. **Y** needs
+# the fundamental and at least one more feature, **P** any feature, **N** none. A line is
+# explained once: the best location's family of lines is taken out before the next is graded.
+# The threshold comes from the envelope spectrum of Gaussian noise, whose bins follow a Rayleigh
+# distribution, P(A > t · median) = 2^(−t²). Below are the rate per bin this predicts and the one
+# measured, and how often the whole rule finds a fault in pure noise, per method.
+#
+# **How the rule came to be, honestly.** The threshold was set on noise before any record was
+# graded. The rest of the rule was changed twice after runs on these records, and each time the
+# benchmark's agreement was visible:
+# 1. At first every harmonic was looked for in its own slip window. On the normal record that took
+#    CWRU's 11th and 16th shaft harmonics for BPFI's 2nd and 3rd. Harmonics and sidebands are now
+#    locked to the fundamental.
+# 2. A reader's review then found three faults with the rule. An FTF-modulated outer race read as a
+#    ball fault, so a line is now explained once. A narrow method-3 band gave a sloping floor, so
+#    the floor is now local. And harmonics locked to a fundamental that was only noise made false
+#    features. At first the harmonics were looked for without a fundamental in windows h times as
+#    wide. On the records this picked up unrelated lines (3 × 2 × BSF in most ball records), so a
+#    location is now opened only by its fundamental.
+#
+# Each change has a reason that does not depend on Smith & Randall's grades. The agreement printed
+# below is still that of a rule its authors saw perform, so read it as such. The threshold was never
+# changed.
 
 # %%
 t = dg.THRESHOLD
-window_bins = int(2 * dg.SLIP * 107.0 / 0.1) + 1  # a 2 % window about BPFO in a 10 s record
 rng = np.random.default_rng(0)
 over = []
 for _ in range(40):
     env = bm.envelope_spectrum(rng.standard_normal(120000), FS, band=band_hz)
     a = env.amplitude[(env.freq > 5) & (env.freq < 430)]
     over.append(np.mean(a > t * np.median(a)))
+b6205 = bm.load_bearing("SKF6205")
+false_alarms = {m: 0 for m in dg.METHODS}
+for k in range(noise_records):
+    z = np.random.default_rng(1000 + k).standard_normal(120000)
+    for m in dg.METHODS:
+        false_alarms[m] += dg.diagnose(z, FS, b6205, 2 * math.pi * 29.95, method=m, band=band_hz).found is not None
 
 # %%
 # NBVAL_CHECK_OUTPUT
+print(f"threshold {t:g}: per bin 2^-t^2 = {2 ** -(t * t):.2g}, measured on 40 noise records {np.mean(over):.2g}")
 print(
-    f"threshold {t:g}: per bin 2^-t^2 = {2 ** -(t * t):.2g} (measured on 40 noise records: {np.mean(over):.2g}); "
-    f"per {window_bins}-bin window {window_bins * 2 ** -(t * t):.2g}"
+    f"a fault found in pure noise ({noise_records} records of 10 s): "
+    + ", ".join(f"method {m} {n}/{noise_records}" for m, n in false_alarms.items())
 )
 
 # %% [markdown]
@@ -105,18 +131,37 @@ print(
 # machine's discrete lines) and then demodulates the band of the residual that has the largest
 # spectral kurtosis. Below are the kurtograms of those residuals, one record per fault location. The
 # white box is the band method 3 chose: the most impulsive band that is wide enough to hold the
-# fault's third harmonic (`diagnosis.MIN_BAND_ORDERS` times the highest fault frequency).
+# fault's third harmonic (`diagnosis.MIN_BAND_ORDERS` times the highest fault frequency). That
+# floor on the bandwidth is this repository's, not Smith & Randall's; the narrower levels it rules
+# out are dimmed.
 
 # %%
 fig, axes = plt.subplots(1, len(kurtogram_records), figsize=(12.0, 3.6), sharey=True)
+kgs = {n: fast_kurtogram(dg.linear_prediction_residual(load_12k(n)[1]), FS, nlevel=6) for n in kurtogram_records}
+
+
+def allowed_width(name):
+    """The narrowest band method 3 may choose for record ``name`` [Hz]."""
+    rec = load_12k(name)[0]
+    fr = bm.defect_frequencies(bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz)
+    return dg.MIN_BAND_ORDERS * max(bm.LOCATIONS[loc].characteristic_frequency(fr) for loc in dg.LOCATION_LINES)
+
+
+# one colour scale for the three, set by the bands method 3 may choose
+vmax = max(
+    float(sk.max()) for n, kg in kgs.items() for nb, sk in zip(kg.bands, kg.sk) if FS / 2 / nb >= allowed_width(n)
+)
 for ax, n in zip(axes, kurtogram_records):
     rec, x = load_12k(n)
-    e = dg.linear_prediction_residual(x)
-    kg = fast_kurtogram(e, FS, nlevel=6)
-    vmax = max(float(s.max()) for s in kg.sk)
+    kg = kgs[n]
+    width_min = allowed_width(n)
     for i, (nb, sk) in enumerate(zip(kg.bands, kg.sk)):
         edges = np.linspace(0.0, FS / 2, nb + 1)
-        m = ax.pcolormesh(edges, [i, i + 1], sk[None, :], cmap="viridis", vmin=0.0, vmax=vmax, shading="flat")
+        m = ax.pcolormesh(
+            edges, [i, i + 1], sk[None, :], cmap="viridis", vmin=0.0, vmax=vmax, shading="flat"
+        )  # above vmax: yellow
+        if FS / 2 / nb < width_min:  # too narrow for method 3: dimmed
+            ax.add_patch(Rectangle((0, i), FS / 2, 1, color="w", alpha=0.55, lw=0))
     report = dg.diagnose(x, FS, bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz, method=3)
     lo, hi = report.band_hz
     level_i = kg.levels.index(report.kurtogram["level"])
@@ -132,7 +177,11 @@ axes[0].set_yticks(
 )
 axes[0].set_ylabel("level (bands) [-]")
 axes[0].invert_yaxis()
-fig.suptitle("Fast kurtograms of the linear-prediction residual, CWRU drive end at 12 kHz", fontsize=10)
+fig.suptitle(
+    "Fast kurtograms of the linear-prediction residual, CWRU drive end at 12 kHz (one colour scale, set by the bands "
+    "method 3 may choose; SK < 0 as 0; dimmed: too narrow for it)",
+    fontsize=9,
+)
 fig.tight_layout()
 save_figure(fig, "x14_kurtograms")
 plt.show()
@@ -244,6 +293,19 @@ save_text("\n".join(md) + "\n", "x14_agreement.md")
 for r in per_method.itertuples():
     print(f"method {r.method} ({dg.METHODS[r.method]}): {r.agree}/{r.records} records agree ({r.percent:.0f} %)")
 print(agreement.to_string(index=False, float_format=lambda v: f"{v:.0f}"))
+located = (
+    bench[bench.fault != "none"]
+    .groupby(["fault", "method"])
+    .agg(records=("found_true_location", "size"), right=("found_true_location", "sum"))
+    .reset_index()
+)
+print("the location the rule finds is the record's own (per fault type and method):")
+print(located.to_string(index=False))
+wrong = bench[(bench.fault != "none") & ~bench.found_true_location.astype(bool)]
+print(
+    "found another location: "
+    + ", ".join(f"{r.record.split('_')[1]}/m{r.method}->{r.found_location}" for r in wrong.itertuples())
+)
 y_outer = bench[(bench.method == 1) & (bench.fault == "outer race") & bench.smith_randall_grade.str.startswith("Y")]
 missed = y_outer[y_outer.found_location != "outer"]
 print(
@@ -260,9 +322,16 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
     for i, n in enumerate(part):
         for m in dg.METHODS:
             r = bench[(bench.record == n) & (bench.method == m)].iloc[0]
-            color = "0.88" if r.agree is None else ("#b8e0b8" if r.agree else "#f2b8b8")
+            if r.fault == "none":  # the normal record: right if nothing is found
+                color = "#b8e0b8" if r.found_location == "none" else "#f2b8b8"
+            else:
+                color = "0.88" if r.agree is None else ("#b8e0b8" if r.agree else "#f2b8b8")
             ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, color=color, ec="w"))
             text = (r.grade or r.found_location) + (f" / {r.smith_randall_grade}" if r.smith_randall_grade else "")
+            if r.fault != "none" and r.found_location != LOC[r.fault]:
+                text += f"  → {r.found_location}"  # the location the rule found is another
+            if m == 3 and not r.smith_randall_grade and n in sr.index and not pd.isna(sr.loc[n, "overall"]):
+                text += f"  (all: {sr.loc[n, 'overall']})"
             ax.text(m, i, text, ha="center", va="center", fontsize=6.5)
     ax.set_xlim(0.5, 3.5)
     ax.set_ylim(len(part) - 0.5, -0.5)
@@ -280,8 +349,8 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
     for s in ax.spines.values():
         s.set_visible(False)
 fig.suptitle(
-    "Grade of the record's own fault: ours / Smith & Randall 2015 (as transcribed); green agree, red not, grey no grade\n"
-    "(the normal record shows the location found, 'none' if nothing)",
+    "Grade of the record's own fault: ours / Smith & Randall 2015 (as transcribed); green agree, red not, grey no grade;\n"
+    "→ the location the rule found where it is another; (all:) their grade over all methods; the normal record: the location found",
     fontsize=9,
 )
 fig.tight_layout()
@@ -301,26 +370,30 @@ for r in graded[~graded.agree].itertuples():
     )
 
 # %% [markdown]
-# Read from the list above, the disagreements fall into three groups:
+# Read from the list above, the disagreements fall into four groups:
 #
-# * **Where we say Y and they say P or N** (apart from 171, below), a weaker line is enough for our rule: a fundamental
-#   and one harmonic, each 4 times above the median, make a Y. Smith & Randall graded by eye, and
-#   they asked for the classic picture, a series of harmonics clearly above everything else. The
-#   0.36 mm outer-race records with method 1 fall here, and so do several ball records. The
-#   ratios printed beside them are modest, only a few times the threshold.
-# * **Where we say P and they say Y**, a fundamental stands out but nothing locked to it passes the
-#   threshold. Seeing a sideband family as a whole, as they did, can be more sensitive than a rule
-#   that tests one pair.
-# * **171 by method 1**, where every feature stands far above the threshold but the transcription
-#   says P1: the one disagreement of the list that the rule cannot account for; the transcribed
-#   grade should be checked against the paper's Table B2.
-# * **Ball records that we grade P, where they found N**: the rule's features at 2 × BSF or its
-#   sidebands are lines that Smith & Randall did not accept as proof of a ball fault. This is
-#   the known difficulty of ball faults (data README, section 1b).
+# * **Y where they say P or N**: the 0.36 mm outer-race records 197-199 with method 1. The
+#   fundamental passes the threshold and its harmonics stand well above their floors, so the rule
+#   grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
+#   clearly above everything else. These records are the benchmark's well-known hard group
+#   (data README, CWRU caveat 4).
+# * **171 by method 1**: every feature stands far above the threshold, yet the transcription says
+#   P1. This is the one disagreement the rule cannot account for. The transcribed grade should be
+#   checked against the paper's Table B2.
+# * **Ball records (0.014 in) that we grade N where they say P**: the fundamental at 2 × BSF stands
+#   out, but just below the threshold. A threshold set on noise is stricter than the eye here.
+# * **Ball records (0.021 in) that we grade P where they say Y**: the fundamental alone passes. Their
+#   Y for these records rests on sideband families that the rule's single pair does not find. A
+#   rule that reads sideband families as a whole could be more sensitive, and it would have to be
+#   set on noise too.
 #
-# We did not tune the rule to raise the agreement: its threshold is the noise's. Changing it would
-# shift records between these groups, and fitting it to the transcribed grades would make them the
-# test of a rule fitted to them.
+# The location table above is the sterner test. For inner- and outer-race records the location
+# found is nearly always the record's own. For ball records it mostly is not: 118-121 show
+# outer-race lines, 222-225 inner-race lines, and most 0.014 in records show nothing. This is the
+# known difficulty of ball faults (data README, section 1b), and the agreement on grades alone would
+# hide it. The NTN records 3001-3008 are read with the 6205's frequencies (their geometry is not
+# published) and have no per-method grade of Smith & Randall's; their overall grade is shown in the
+# figure.
 #
 # ## 5. Closing the loop: the model's faults through the same pipeline
 #
@@ -404,10 +477,11 @@ for ax, loc in zip(axes, locs):
     for n, ls in zip(names, ("-", "--", ":")):
         for m, (c, mk) in styles.items():
             g = rate[(rate.case == n) & (rate.method == m)]
-            ax.plot(g.snr_db, g.detected_fraction, ls=ls, marker=mk, ms=4, color=c)
+            shift = 0.5 * (m - 2)  # methods side by side: 0.5 dB apart, so that equal curves do not hide each other
+            ax.plot(g.snr_db + shift, g.detected_fraction, ls=ls, marker=mk, ms=4, color=c)
         ax.plot([], [], ls=ls, color="k", label=n)  # the line style of the case
-    ax.axhline(0.5, color="0.5", lw=0.8, ls=":")
-    ax.set_xlabel("signal-to-noise ratio [dB]")
+    ax.axhline(0.5, color="0.6", lw=2.0, alpha=0.4, zorder=0)
+    ax.set_xlabel("signal-to-noise ratio [dB] (methods 0.5 dB apart)")
     ax.set_title(f"{loc} {'race ' if loc != 'ball' else ''}faults of the model", fontsize=9)
     ax.set_ylim(-0.05, 1.05)
     ax.legend(loc="upper left", fontsize=7, handlelength=2.5)  # above the low SNRs, where every case is missed
@@ -421,7 +495,7 @@ fig.legend(
 )
 fig.suptitle(
     f"Detection of the model's faults at the CWRU sensor (slip {loop_slip:g}, {cwru_rig.shaft_speed_rpm:.0f} rpm) "
-    "against the noise; dotted: half the draws",
+    "against the noise; grey: half the draws",
     fontsize=10,
 )
 fig.tight_layout(rect=(0, 0.08, 1, 1))
@@ -436,17 +510,29 @@ plt.show()
 #   fault type, is printed in section 4, and so is every disagreement. Their transcription is
 #   second-hand (`data/smith_randall_2015_de_grades.csv`; the mirror's file names each source),
 #   and their grading was by eye, so neither side is ground truth. The rule finds the outer race in
-#   every record that they grade Y by method 1 (also a test, `tests/test_data.py`).
-# * **Speed from the signal.** The estimated shaft rates lie close to the labels, except 158.mat,
-#   whose harmonics say it ran near 1800 rpm, not the 1773 rpm of its label (section 3).
+#   every record that they grade Y by method 1 (also a test, `tests/test_data.py`), finds nothing in
+#   pure noise or in the normal record (section 1, section 3), and finds the wrong location in most
+#   ball records (section 4).
+# * **Speed from the signal.** Searched within a few per cent of each label, the estimated shaft
+#   rates lie close to the labels, except 158.mat, whose harmonics say it ran near 1800 rpm, not the
+#   1773 rpm of its label (section 3). Over a wide range the estimator can take a fault's own comb or
+#   a multiple of the shaft rate for the shaft's, so `diagnose` asks for a range to refine in.
+# * **The methods** follow the issue's description, which is close to, but not the same as, Smith &
+#   Randall's. Method 1's fixed band is the data README's, chosen for a rough check of the records'
+#   labels before this benchmark. The envelope is its modulus, where they use the squared envelope.
+#   Method 3's discrete/random separation is a linear predictor, and its kurtogram band has a lower
+#   bound on its width that is this repository's.
 # * **The fast kurtogram** finds the band of a resonance rung by impulses in noise, reads zero on
 #   Gaussian noise, and does not change when a signal is scaled or offset (`tests/test_diagnosis.py`).
 #   It uses the paper's 1/3-binary tree of bands, each filtered in the frequency domain (the
 #   module's docstring says how that differs from Antoni's filters).
 # * **Closing the loop.** The detection limits of section 5 say how far below the noise each method
-#   still finds each of the model's faults. Read them against notebook 13: the model's defects in
-#   the load zone are strong, and the 90° outer-race case, out of the zone, is the hard one. This is
-#   the model's version of the measured records at 3:00 and 12:00.
+#   still finds each of the model's faults. They are for 2 s signals (60 shaft turns), not the
+#   records' 10 s, so they are conservative against the benchmark's records. Read from the table:
+#   the model's faults in the load zone are found well below the noise by methods 1 and 3. The
+#   outer-race defect at 90°, outside the zone, needs more signal. Method 2 (prewhitening) never
+#   finds the model's ball faults at these SNRs. It flattens the spectrum, so the one resonance
+#   that carries the model's impacts weighs no more than the noise elsewhere.
 #
 # ## References
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).

@@ -45,17 +45,27 @@ def test_the_kurtogram_of_gaussian_noise_is_zero_in_every_band_to_its_standard_e
         assert np.all(np.abs(sk) < 6 * se), (n_bands, float(np.abs(sk).max()), se)
 
 
+def test_the_tree_has_antonis_levels_and_band_counts():
+    from bearingmodel.kurtogram import _levels
+
+    # Antoni 2007, Fig. 3: levels 0, 1, 1.6, 2, 2.6, ... with 1, 2, 3, 4, 6, 8, ... bands
+    assert _levels(4) == [(0.0, 1), (1.0, 2), (1.6, 3), (2.0, 4), (2.6, 6), (3.0, 8), (3.6, 12), (4.0, 16)]
+    kg = fast_kurtogram(np.random.default_rng(0).standard_normal(N), FS, nlevel=4)
+    assert kg.bands == (1, 2, 3, 4, 6, 8, 12, 16) and [s.size for s in kg.sk] == list(kg.bands)
+    assert kg.band(kg.levels.index(2.6), 5) == (5000.0, 6000.0)
+
+
 def test_the_kurtogram_finds_the_band_of_a_resonance_rung_by_impulses_in_noise():
-    f_r, zeta = 3000.0, 0.03
+    f_r, zeta = 4200.0, 0.03  # on no band's edge at any level to 6 (a mirrored or shifted band fails)
     noise = np.random.default_rng(5).standard_normal(N)
     x = 0.5 * ringing_impulses(107.0, f_r, zeta) + noise  # impulses 6 dB under the noise
     best = fast_kurtogram(x, FS, nlevel=6).best()
     lo, hi = best["band_hz"]
-    assert lo <= f_r <= hi
-    # the right level: no wider than a quarter of the spectrum (which would take in noise the
+    assert lo < f_r < hi
+    # the right level: no wider than a sixth of the spectrum (which would take in noise the
     # resonance does not ring), no narrower than the resonance's half-power width 2 zeta f_r
     # (which would blur the impulses in time)
-    assert 2 * zeta * f_r <= best["bandwidth_hz"] <= FS / 4
+    assert 2 * zeta * f_r <= best["bandwidth_hz"] <= FS / 6
     # and it stands out: ten times the standard error of SK for noise in a band that wide (the
     # bound of the noise test above)
     n_band = N * best["bandwidth_hz"] / (FS / 2)
@@ -72,8 +82,9 @@ def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_remo
     rng = np.random.default_rng(2)
     t = np.arange(N) / FS
     x = 5.0 * np.sin(2 * math.pi * 50.0 * t) + rng.standard_normal(N)
-    mag = np.abs(np.fft.rfft(dg.cepstral_prewhitening(x)))
-    assert np.allclose(mag[1:], 1.0)
+    X, W = np.fft.rfft(x), np.fft.rfft(dg.cepstral_prewhitening(x))
+    assert np.allclose(np.abs(W[1:]), 1.0)
+    assert np.allclose(np.angle(W[1:-1]), np.angle(X[1:-1]))  # the phase, which holds the impulses, is kept
     e = dg.linear_prediction_residual(x)
     spec = bm.amplitude_spectrum(x, FS)
     res = bm.amplitude_spectrum(e, FS)
@@ -103,12 +114,36 @@ def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name
         assert r.grade_of(location) == "Y"
 
 
-def test_pure_noise_is_graded_not_diagnosable_everywhere():
+def test_pure_noise_is_rarely_graded_anything_but_not_diagnosable():
+    """The threshold is designed for about 1 % false features per diagnosis of noise: 60 diagnoses
+    (20 records, 3 methods) may show a few; 4 would be more than 6 times the design rate."""
     bearing = bm.load_bearing("SKF6205")
-    x = np.random.default_rng(11).standard_normal(N)
-    for method in (1, 2, 3):
-        r = dg.diagnose(x, FS, bearing, 2 * math.pi * 29.9, method=method, band=(2000.0, 5500.0))
-        assert r.found is None and {g.grade for g in r.grades.values()} == {"N"}
+    false = 0
+    for seed in range(20):
+        x = np.random.default_rng(100 + seed).standard_normal(N)
+        for method in (1, 2, 3):
+            r = dg.diagnose(x, FS, bearing, 2 * math.pi * 29.9, method=method, band=(2000.0, 5500.0))
+            false += r.found is not None
+            assert all(g.grade != "Y" for g in r.grades.values())  # never a Y: that needs two features
+    assert false <= 3
+
+
+def test_harmonics_without_their_fundamental_are_not_the_location_and_a_modulated_outer_race_is_no_ball_fault():
+    bearing = bm.load_bearing("SKF6205")
+    shaft = 2 * math.pi * 29.5
+    f = bm.defect_frequencies(bearing, shaft)
+    noise = 0.5 * np.random.default_rng(3).standard_normal(N)
+    # impulses at 2 x BPFO: lines at 2, 4, ... x BPFO and none at BPFO: no outer-race feature (a
+    # location is opened only by its fundamental), while the same train at BPFO grades Y
+    r = dg.diagnose(ringing_impulses(2 * f.bpfo) + noise, FS, bearing, shaft, band=(2000.0, 5500.0))
+    assert r.grade_of("outer") == "N"
+    r = dg.diagnose(ringing_impulses(f.bpfo) + noise, FS, bearing, shaft, band=(2000.0, 5500.0))
+    assert r.grade_of("outer") == "Y" and {"BPFO", "2xBPFO"} <= set(r.grades["outer"].features)
+    # an outer-race fault modulated at the cage rate: BPFO + 3 FTF lies within 2 % of 2 x BSF,
+    # BPFO + 2 FTF and + 4 FTF at its FTF sidebands; the lines are the outer race's, explained once
+    x = ringing_impulses(f.bpfo, modulation=lambda t: 1.0 + 0.8 * math.cos(2 * math.pi * f.ftf * t)) + noise
+    r = dg.diagnose(x, FS, bearing, shaft, band=(2000.0, 5500.0))
+    assert r.found == "outer" and r.grade_of("ball") != "Y"
 
 
 def test_the_shaft_speed_is_estimated_from_its_harmonics():
@@ -122,6 +157,8 @@ def test_the_shaft_speed_is_estimated_from_its_harmonics():
     bearing = bm.load_bearing("SKF6205")
     r = dg.diagnose(x, FS, bearing, speed_range=(2 * math.pi * 25.0, 2 * math.pi * 35.0))
     assert r.speed_estimated and r.shaft_hz == pytest.approx(f_s, abs=0.005)
+    with pytest.raises(ValueError, match="speed_range"):  # no speed and no range to refine it in
+        dg.diagnose(x, FS, bearing)
 
 
 def test_bad_input_to_diagnose_is_refused_by_name():
@@ -136,6 +173,8 @@ def test_bad_input_to_diagnose_is_refused_by_name():
     bad[100] = np.nan
     with pytest.raises(ValueError, match="NaN"):
         dg.diagnose(bad, FS, bearing, w)
+    with pytest.raises(ValueError, match="band"):
+        dg.diagnose(x, 9000.0, bearing, w, band=(2000.0, 5500.0))  # fs below twice the band
     with pytest.raises(ValueError, match="shaft_speed"):
         dg.diagnose(x, FS, bearing, 2 * math.pi * 500.0)  # 3 x BPFI would lie above fs/4
     with pytest.raises(ValueError, match="too short"):

@@ -24,7 +24,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-KILL_AFTER_S = 24.0  # past the two slowest notebooks (they run first), others half-way
+KILL_AFTER_S = 30.0  # past the first notebooks to finish (about 15 s), well before the last (about 70 s)
 
 
 def tree(folder, temporary=False):

@@ -22,15 +22,23 @@ sidebands at the shaft rate f_s; ball: 2 x BSF, with sidebands at the cage rate 
   2 and 3 times its frequency, at it +- f_s or FTF), within :data:`LOCK_BINS` bins: slip moves the
   fundamental, and the lines locked to it move with it. (A 2 % window about 3 x BPFI itself would
   hold CWRU's 16th shaft harmonic, and one about 2 x BPFI the 11th);
-* a *feature* is one of those lines standing at least ``threshold`` times above the median level
-  (5 Hz to 4 x the fundamental): the fundamental, its 2nd and 3rd harmonics, and (inner race,
-  ball) the sideband pair about the fundamental, both of whose lines must stand out;
-* **Y**: the fundamental and at least one more feature; **P**: one or more features without the
-  fundamental, or the fundamental alone; **N**: no feature.
+  Without a fundamental line the location has no feature: a line near 2 or 3 times where it should
+  be has too many other sources in a machine's envelope spectrum (in CWRU's records, lines of the
+  other locations and of the machine, which a window h times as wide takes in). The shaft's
+  harmonics (the machine's own lines) are left out of the fundamental's window;
+* a *feature* is one of those lines standing at least ``threshold`` times above the local floor
+  (the median over +- a quarter of the fundamental about it, the line's window left out): the
+  fundamental, its 2nd and 3rd harmonics, and (inner race, ball) the sideband pair about the
+  fundamental, both of whose lines must stand out;
+* a line is explained once: the best-graded location is taken first and its family of lines
+  (harmonics and their f_s and FTF sidebands) is left out of the others' (:func:`grade`);
+* **Y**: the fundamental and at least one more feature; **P**: the fundamental alone; **N**: no
+  feature.
 
 The threshold is set on noise, not on the benchmark: the envelope spectrum of Gaussian noise has
-Rayleigh-distributed bins, P(A > t median) = 2^(-t^2), so over a window of about 40 bins (2 % of
-100 Hz at 0.1 Hz resolution) t = 4 gives a false line in 0.06 % of windows.
+Rayleigh-distributed bins, P(A > t median) = 2^(-t^2). One diagnosis of a 10 s record searches about
+800 bins (three locations, up to three harmonics in 2 % windows, 0.1 Hz bins), so t = 4 (2^-16 per
+bin) gives a false feature in about 1 % of diagnoses of pure noise (notebook 14 measures it).
 """
 
 from __future__ import annotations
@@ -45,7 +53,7 @@ from .bearing import Bearing
 from .defects import LOCATIONS
 from .kinematics import defect_frequencies
 from .kurtogram import check_signal, fast_kurtogram
-from .spectra import Spectrum, amplitude_spectrum, envelope_spectrum, find_line
+from .spectra import Spectrum, amplitude_spectrum, envelope_spectrum
 
 #: Grade a feature needs: its line/median ratio (see the module docstring for why 4).
 THRESHOLD = 4.0
@@ -129,43 +137,109 @@ class LocationGrade:
     features: dict = field(default_factory=dict)
 
 
+def _read(freq, amp, f, half, floor_half, threshold):
+    """The largest bin of ``amp`` within ``f`` +- ``half`` [Hz] (NaN bins, masked, never chosen) and
+    its ratio to the median of ``amp`` over ``f`` +- ``floor_half`` outside that window (the local
+    floor: the envelope spectrum of a narrow band slopes, and a global median would not be its
+    level there). Returns (frequency, ratio, clear): clear if the peak is inside the window, not on
+    its edge, and ``threshold`` times the floor."""
+    win = np.flatnonzero(np.abs(freq - f) <= half)
+    if win.size < 3:
+        return f, 0.0, False
+    sub = amp[win]
+    if np.all(np.isnan(sub)):
+        return f, 0.0, False
+    j = int(np.nanargmax(sub))
+    near = (np.abs(freq - f) <= floor_half) & (np.abs(freq - f) > half)
+    fl = float(np.nanmedian(amp[near])) if np.any(near & ~np.isnan(amp)) else math.nan
+    ratio = float(sub[j] / fl) if fl > 0 else 0.0
+    return float(freq[win[j]]), ratio, bool(0 < j < win.size - 1 and ratio >= threshold)
+
+
+def _mask_near(freq, amp, centres, half):
+    """A copy of ``amp`` with the bins within ``half`` [Hz] of any of ``centres`` set to NaN."""
+    out = amp.copy()
+    for c in centres:
+        out[np.abs(freq - c) <= half] = np.nan
+    return out
+
+
 def grade_location(
-    env: Spectrum, freqs, location: str, threshold: float = THRESHOLD, slip: float = SLIP
+    env: Spectrum, freqs, location: str, threshold: float = THRESHOLD, slip: float = SLIP, explained=None
 ) -> LocationGrade:
     """Grade one location in the envelope spectrum ``env`` at the characteristic frequencies ``freqs``
-    (:class:`~bearingmodel.kinematics.DefectFrequencies`) by the rule of the module docstring."""
+    (:class:`~bearingmodel.kinematics.DefectFrequencies`) by the rule of the module docstring.
+
+    ``explained``: bins already taken by a stronger location's lines (a boolean mask), left out.
+    """
     check_choice("location", location, LOCATION_LINES)
     name, sb = LOCATION_LINES[location]
     f0 = LOCATIONS[location].characteristic_frequency(freqs)
-    floor = (5.0, 4.0 * f0)
+    freq, amp = env.freq, np.asarray(env.amplitude, float).copy()
+    if explained is not None:
+        amp[explained] = np.nan
     lock = LOCK_BINS * env.resolution
+    floor_half = 0.25 * f0
+    # shaft harmonics are the machine's own lines: out of the fundamental's window
+    shaft = np.arange(1, int(freq[-1] / freqs.shaft) + 1) * freqs.shaft
+    without_shaft = _mask_near(freq, amp, shaft, lock)
     found = {}
-    first = find_line(env, f0, max(slip * f0, 1.6 * env.resolution), floor)
-    if first.clear(threshold):
-        found[name] = first.to_floor
+    f1, r1, ok = _read(freq, without_shaft, f0, max(slip * f0, 1.6 * env.resolution), floor_half, threshold)
+    if ok:
+        found[name] = r1
     for h in (2, 3):
-        if h * first.freq + lock >= env.freq[-1]:
-            break
-        line = find_line(env, h * first.freq, lock, floor)
-        if line.clear(threshold):
-            found[f"{h}x{name}"] = line.to_floor
-    if sb is not None:
+        if not ok or h * f1 + lock >= freq[-1]:
+            break  # harmonics are read only where a fundamental puts them
+        _, r, c = _read(freq, amp, h * f1, lock, floor_half, threshold)
+        if c:
+            found[f"{h}x{name}"] = r
+    if sb is not None and ok:  # sidebands need their carrier
         d = getattr(freqs, sb)
-        lo = find_line(env, first.freq - d, lock, floor)
-        hi = find_line(env, first.freq + d, lock, floor)
-        if lo.clear(threshold) and hi.clear(threshold):
-            found[f"{name}+-{'f_s' if sb == 'shaft' else 'FTF'}"] = min(lo.to_floor, hi.to_floor)
-    g = "Y" if name in found and len(found) >= 2 else ("P" if found else "N")
-    return LocationGrade(location, g, first.freq, first.to_floor, found)
+        _, r_lo, c_lo = _read(freq, amp, f1 - d, lock, floor_half, threshold)
+        _, r_hi, c_hi = _read(freq, amp, f1 + d, lock, floor_half, threshold)
+        if c_lo and c_hi:
+            found[f"{name}+-{'f_s' if sb == 'shaft' else 'FTF'}"] = min(r_lo, r_hi)
+    g = "Y" if len(found) >= 2 else ("P" if found else "N")
+    return LocationGrade(location, g, f1, r1, found)
+
+
+#: Sideband orders of a location's family taken out of the others' search once it is found.
+FAMILY_ORDERS = 4
 
 
 def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP) -> dict:
-    """Every location's :class:`LocationGrade`, and the location found: the one graded best (Y over
-    P), ties broken by the fundamental's line/median ratio; None if all are N."""
-    grades = {loc: grade_location(env, freqs, loc, threshold, slip) for loc in LOCATION_LINES}
+    """Every location's :class:`LocationGrade`, and the location found (None if all are N).
+
+    A line is explained once: the best-graded location (Y over P, then the larger line) is taken
+    first, and its family of lines (its fundamental's 1st-3rd harmonics, each with sidebands at up
+    to :data:`FAMILY_ORDERS` times f_s and FTF, as load-zone and cage modulation make them) is taken
+    out of the spectrum before the next is graded. Without it an outer-race fault modulated at FTF
+    reads as a ball fault too (BPFO + 3 FTF lies within 2 % of 2 x BSF on the 6205).
+    """
     rank = {"Y": 2, "P": 1, "N": 0}
-    best = max(grades.values(), key=lambda g: (rank[g.grade], np.nan_to_num(g.fundamental_ratio)))
-    return {"grades": grades, "found": best.location if best.grade != "N" else None}
+    # every window and floor lies below 3 x the highest fundamental plus a floor's half-width:
+    # the spectrum is cut there (a tenth of its bins for CWRU's envelopes), which changes nothing
+    top = 4.0 * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATION_LINES)
+    keep = env.freq <= top
+    env = Spectrum(freq=env.freq[keep], amplitude=np.asarray(env.amplitude)[keep], window=env.window)
+    explained = np.zeros(env.freq.shape, bool)
+    lock = LOCK_BINS * env.resolution
+    remaining, out, found = list(LOCATION_LINES), {}, None
+    while remaining:
+        gs = {loc: grade_location(env, freqs, loc, threshold, slip, explained) for loc in remaining}
+        best = max(gs.values(), key=lambda g: (rank[g.grade], max(g.features.values(), default=0.0)))
+        if best.grade == "N":
+            out.update(gs)
+            break
+        out[best.location] = best
+        remaining.remove(best.location)
+        found = found or best.location
+        f1 = best.fundamental_hz
+        for h in (1, 2, 3):
+            for j in range(-FAMILY_ORDERS, FAMILY_ORDERS + 1):
+                for d in (freqs.shaft, freqs.ftf):
+                    explained |= np.abs(env.freq - (h * f1 + j * d)) <= lock
+    return {"grades": {loc: out[loc] for loc in LOCATION_LINES}, "found": found}
 
 
 def speed_limits(bearing: Bearing, fs: float, duration: float) -> tuple[float, float]:
@@ -235,8 +309,10 @@ def diagnose(
     """Diagnose one acceleration ``signal`` sampled at ``fs`` [Hz] on ``bearing``.
 
     ``shaft_speed`` [rad/s] if known; None estimates it from the signal's shaft harmonics
-    (:func:`estimate_shaft_speed`) within ``speed_range`` [rad/s] (default: the bearing's
-    diagnosable range, :func:`speed_limits`). ``method`` 1-3 (module docstring); ``band`` [Hz]
+    (:func:`estimate_shaft_speed`) within ``speed_range`` [rad/s], which must then be given: over a
+    wide range the comb of a fault's own lines (BPFO and its harmonics) or a multiple of the shaft
+    rate can score as high as the shaft's, so the estimate refines a nominal speed (a record's
+    label +- a few per cent), it does not find one from nothing. ``method`` 1-3 (module docstring); ``band`` [Hz]
     method 1's fixed band (default: fs/6 to fs/2.2, CWRU's 2-5.5 kHz at 12 kHz). Refuses a signal
     shorter than :data:`MIN_TURNS` shaft turns, NaN samples, a band above the Nyquist frequency and
     a speed outside the diagnosable range, each by name.
@@ -273,7 +349,13 @@ def diagnose(
             )
         estimated = False
     else:
-        lo, hi = (f_min, f_max) if speed_range is None else (v / (2 * math.pi) for v in speed_range)
+        if speed_range is None:
+            raise ValueError(
+                "shaft_speed is None: give speed_range = (lo, hi) [rad/s] to estimate it within (for example "
+                "the nominal speed +- 5 %), or the shaft_speed itself; allowed within "
+                f"[{2 * math.pi * f_min:.4g}, {2 * math.pi * f_max:.4g}] rad/s"
+            )
+        lo, hi = (check_positive("speed_range", v, " rad/s") / (2 * math.pi) for v in speed_range)
         if not f_min <= lo < hi <= f_max:
             raise ValueError(
                 f"speed_range = {speed_range!r} rad/s must lie within [{2 * math.pi * f_min:.4g}, "
