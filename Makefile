@@ -64,7 +64,8 @@ $(STAMP): $(wildcard $(LOCK)) pyproject.toml
 
 # Notebooks run JOBS at a time (default: one per core): each writes only its own files, and the
 # claims notebook waits for the others. JOBS=1 runs them one by one.
-JOBS ?= $(shell nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || echo 1)
+# (nproc counts OMP_NUM_THREADS, which this Makefile exports as 1 to every command: not here)
+JOBS ?= $(shell env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || sysctl -n hw.ncpu 2>/dev/null || echo 1)
 
 # With several notebooks at once, each runs its compiled kernel on one thread (the results do not
 # depend on the number of threads: tested to the bit); JOBS=1 keeps numba's default.
