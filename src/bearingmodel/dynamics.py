@@ -614,7 +614,7 @@ def _angle_table(bearing, profile, slip, seed, t):
 
 
 def _run_group(
-    rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, n_kept, n_out, limit
+    rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, n_kept, n_out, limit
 ):
     """Integrate the ``cases`` that share one speed profile and one slip; returns (out, bad steps, case arrays)."""
     bearing = rig.bearing
@@ -624,7 +624,8 @@ def _run_group(
     df = _pack_defects(bearing, cases)
     rec = Record(every, slot, np.zeros((n_kept, B, n_out)))
     state = np.empty((B, 4))
-    state[:, 0], state[:, 1], state[:, 2:] = x0, y0, 0.0
+    state[:, 0], state[:, 1] = x0, y0
+    state[:, 2], state[:, 3] = v0
     base = theta0 + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
     status = Status(np.full(B, -1, dtype=np.int64), np.zeros(1, dtype=np.int64))
     rotor = Rotor(float(rig.mass), float(rig.damping), limit)
@@ -655,6 +656,7 @@ def simulate(
     cage_angle: float = 0.0,
     x0: float = PAPER_X0,
     y0: float = PAPER_X0,
+    v0: tuple = (0.0, 0.0),
     outputs=OUTPUTS,
     every: int = 1,
 ) -> Result:
@@ -665,7 +667,8 @@ def simulate(
     :attr:`~bearingmodel.bearing.Bearing.load_deflection_constant`: the paper's stated value for
     the paper's 6205, the Hertz value for a bearing that states none). ``speed``: a shaft speed
     [rad/s] or :class:`~bearingmodel.kinematics.SpeedProfile` for cases that do not set their own
-    (default: the rig's constant ``shaft_speed``). ``cage_angle`` theta_0 [rad]. ``outputs``: which
+    (default: the rig's constant ``shaft_speed``). ``cage_angle`` theta_0 [rad]; ``x0``, ``y0`` [m]
+    and ``v0`` = (vx0, vy0) [m/s] the initial state (the paper's: 1 um, 1 um, at rest). ``outputs``: which
     of x, y, vx, vy, ax, ay to keep; ``every``: keep every k-th step. Memory is
     len(outputs) x cases x (steps/every + 1) x 8 bytes.
 
@@ -698,6 +701,9 @@ def simulate(
     theta0 = check_real("cage_angle", cage_angle, unit=" rad")
     x0 = check_real("x0", x0, lo=-1e-3, hi=1e-3, unit=" m")
     y0 = check_real("y0", y0, lo=-1e-3, hi=1e-3, unit=" m")
+    if len(v0) != 2:
+        raise ValueError(f"v0 must be (vx0, vy0) [m/s]; got {v0!r}")
+    v0 = tuple(check_real(n, v, lo=-10.0, hi=10.0, unit=" m/s") for n, v in zip(("vx0", "vy0"), v0))
     every = check_int("every", every, lo=1)
     if isinstance(outputs, str):
         outputs = (outputs,)
@@ -721,7 +727,7 @@ def simulate(
     for (p, slip, seed), idx in groups.items():
         sub = [cases[i] for i in idx]
         out, bad, cs = _run_group(
-            rig, sub, p, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, every, slot, len(kept), n_out, limit
+            rig, sub, p, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, len(kept), n_out, limit
         )
         if np.any(bad >= 0):
             _diverged(rig, sub, idx, bad, cs, integrator, dt, limit, n_steps)

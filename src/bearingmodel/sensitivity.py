@@ -1,0 +1,205 @@
+"""Sensitivity to initial conditions: twin runs, the growth of their distance, a Lyapunov estimate.
+
+A bit-for-bit reproducible run hides a fact: in some regimes the model is chaotic, and one run's
+amplitude is one draw from a distribution. The check here (issue 14) runs *twins*: the same case
+from an initial state perturbed by a tiny amount (or with the cage turned by a tiny angle), and
+follows their distance in the state space,
+
+    d(t) = sqrt( sum_k ((a_k(t) - b_k(t)) / s_k)^2 ),
+
+each component k divided by its scale s_k (displacements by the run's own spread, velocities by
+that spread times omega_n), so that d is dimensionless and saturates near 1 when the twins are
+on the attractor but uncorrelated.
+
+* **Regular**: d(t) stays at the perturbation's scale or decays (a damped linear oscillator; a
+  periodic response that attracts its neighbours).
+* **Sensitive**: d(t) grows by :data:`SENSITIVE_GROWTH` or more within the run.
+
+**Lyapunov estimate** (:func:`growth_rate`): the slope of ln d(t) over the window where the twins
+have left the perturbation's scale (d > :data:`WINDOW_LO` d0) and not yet saturated (d <
+:data:`WINDOW_HI`), from a least-squares line, averaged over twin pairs started at different points of
+the attractor. This is the finite-time growth rate of one perturbation, not Benettin's renormalised
+estimate (Benettin et al. 1980, Meccanica 15, 9-20): without renormalisation a pair grows only
+until it saturates, so each window holds ln(WINDOW_HI / (WINDOW_LO d0)) e-foldings, and the local
+stretching of the attractor along it scatters the slope; the average over pairs, with its standard
+error, is the number reported. Its limits: a rate from a window of few e-foldings, a transient
+counted as growth if the run has not settled, zero for a periodic response (the perturbation
+along the orbit neither grows nor decays), negative for an attracting one.
+
+Checked (tests/test_sensitivity.py) on Ueda's chaotic Duffing oscillator, x'' + 0.05 x' + x^3 =
+7.5 cos t (Ueda 1979, J. Stat. Phys. 20, 181-196), whose largest Lyapunov exponent is 0.0999
+(Sprott 2001, *Chaos and Time-Series Analysis*, Oxford, p. 429), and on a damped linear oscillator.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._checks import check_positive, check_real
+
+#: Growth of the twins' distance, over the run, beyond which a case is sensitive.
+SENSITIVE_GROWTH = 1e3
+#: The growth window: from this many times the initial distance ...
+WINDOW_LO = 10.0
+#: ... to this (dimensionless) distance, a tenth of saturation.
+WINDOW_HI = 0.1
+
+
+def distance(a, b, scales) -> np.ndarray:
+    """d(t) of the module docstring: ``a``, ``b`` of shape (components, samples), ``scales`` (components,)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    s = np.asarray(scales, float)[:, None]
+    return np.sqrt(np.sum(((a - b) / s) ** 2, axis=0))
+
+
+def _reference(d, d0):
+    d = np.asarray(d, float)
+    if d0 is not None:
+        return check_positive("d0", d0)
+    if not np.any(d > 0):
+        raise ValueError("the twins never differ: d(t) = 0 throughout (is the perturbation below the rounding?)")
+    return float(d[0]) if d[0] > 0 else float(d[d > 0][0])
+
+
+def growth_rate(t, d, d0: float | None = None, lo: float = WINDOW_LO, hi: float = WINDOW_HI) -> dict:
+    """The slope [1/s] of ln d over the window lo d0 < d < hi (the first passage through it), by
+    least squares; NaN if d never leaves lo d0 (no growth) or the window holds fewer than 10
+    samples. ``d0``: the reference distance (default d(0)). Returns rate, window (t0, t1) and
+    growth = max d / d0."""
+    t, d = np.asarray(t, float), np.asarray(d, float)
+    d0 = _reference(d, d0)
+    start = np.flatnonzero(d > lo * d0)
+    out = {"rate": math.nan, "window": (math.nan, math.nan), "growth": float(d.max() / d0)}
+    if start.size == 0:
+        return out
+    i0 = int(start[0])
+    above = np.flatnonzero(d[i0:] >= hi)
+    i1 = i0 + int(above[0]) if above.size else d.size
+    if i1 - i0 < 10:
+        return out
+    slope = np.polyfit(t[i0:i1], np.log(d[i0:i1]), 1)[0]
+    out.update(rate=float(slope), window=(float(t[i0]), float(t[i1 - 1])))
+    return out
+
+
+def classify(d, d0: float | None = None) -> str:
+    """'sensitive' if the twins' distance grew by :data:`SENSITIVE_GROWTH` or more over ``d0``
+    (default d(0)), else 'regular'."""
+    d = np.asarray(d, float)
+    return "sensitive" if d.max() / _reference(d, d0) >= SENSITIVE_GROWTH else "regular"
+
+
+def twin_runs(
+    rig, case, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
+) -> dict:
+    """Run ``case`` of ``rig`` and its twins: the initial displacement x0 times (1 + ``eps``), and
+    the cage turned by ``eps`` rad. Returns, per twin ('state', 'cage'), the time [s], d(t) (x, y
+    scaled by the base run's spread after ``t_settle``, vx, vy by that spread times omega_n), the
+    reference distance d0 = d(``t_ref``) (the cage twin starts from the same state, so its distance
+    is 0 until the first ball moves), its :func:`classify` verdict and :func:`growth_rate`."""
+    from .dynamics import PAPER_X0, simulate
+    from .load_distribution import linearised_rotor
+
+    eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
+    t_end = check_positive("t_end", t_end, " s")
+    x0 = simulate_kwargs.pop("x0", PAPER_X0)
+    theta0 = simulate_kwargs.pop("cage_angle", 0.0)
+    outputs = ("x", "y", "vx", "vy")
+    base = simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0, outputs=outputs, **simulate_kwargs)
+    twins = {
+        "state": simulate(
+            rig, case, t_end=t_end, x0=x0 * (1 + eps), cage_angle=theta0, outputs=outputs, **simulate_kwargs
+        ),
+        "cage": simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0 + eps, outputs=outputs, **simulate_kwargs),
+    }
+    keep = base.t >= t_settle
+    spread = max(float(np.std(base.x[0][keep])), float(np.std(base.y[0][keep])), 1e-12)
+    wn = linearised_rotor(rig, max(rig.load if case.load is None else case.load, 1e-3), case.stiffness).omega_n
+    scales = (spread, spread, spread * wn, spread * wn)
+    out = {}
+    for name, tw in twins.items():
+        a = np.stack([getattr(base, k)[0] for k in outputs])
+        b = np.stack([getattr(tw, k)[0] for k in outputs])
+        d = distance(a, b, scales)
+        d0 = float(d[np.searchsorted(base.t, t_ref)])
+        if not d0 > 0:
+            raise ValueError(
+                f"the {name} twin equals the base run at t_ref = {t_ref} s: eps = {eps!r} is below the rounding"
+            )
+        out[name] = {"t": base.t, "d": d, "d0": d0, "verdict": classify(d, d0), **growth_rate(base.t, d, d0)}
+    return out
+
+
+def benettin(advance, state, perturbation, segment: float, n_segments: int, scales) -> dict:
+    """The largest Lyapunov exponent [1/s] by Benettin's method (Benettin et al. 1980): a reference
+    trajectory and a twin ``perturbation`` away (in the ``scales`` of :func:`distance`), advanced
+    ``segment`` [s] at a time by ``advance(state, k) -> state`` (k the segment's index), the twin
+    brought back to the perturbation's length along its new direction after each segment; the
+    exponent is the mean of ln(d_k / d_0) / segment. Returns the rate, its standard error over the
+    segments (they are correlated: a lower bound), and the per-segment rates."""
+    s = np.asarray(scales, float)
+    ref = np.asarray(state, float)
+    twin = ref + np.asarray(perturbation, float)
+    d0 = float(np.sqrt(np.sum(((twin - ref) / s) ** 2)))
+    if not d0 > 0:
+        raise ValueError("perturbation must be non-zero")
+    rates = []
+    for k in range(n_segments):
+        ref_next, twin_next = advance(ref, k), advance(twin, k)
+        d = float(np.sqrt(np.sum(((twin_next - ref_next) / s) ** 2)))
+        if not d > 0:
+            raise ValueError(f"the twins met in segment {k}: the perturbation is below the rounding")
+        rates.append(math.log(d / d0) / segment)
+        ref, twin = ref_next, ref_next + (twin_next - ref_next) * (d0 / d)
+    rates = np.array(rates)
+    return {"rate": float(rates.mean()), "stderr": float(rates.std(ddof=1) / math.sqrt(rates.size)), "rates": rates}
+
+
+def lyapunov(
+    rig, case, *, t_settle: float, segment: float, n_segments: int, eps: float = 1e-6, **simulate_kwargs
+) -> dict:
+    """:func:`benettin` on the bearing model, after ``t_settle`` [s] of settling: each segment is a
+    :func:`~bearingmodel.dynamics.simulate` call from the state reached, with the cage angle carried
+    on (the balls continue where they were). Only cases whose ball angles are the cage's alone can
+    be restarted that way: constant speed, no slip, healthy or outer-race defects (a defect that
+    turns with the shaft or a ball would need those angles carried too). The perturbation: ``eps``
+    times the settled spread of x, along x; scales as in :func:`twin_runs`."""
+    from .dynamics import simulate
+    from .kinematics import ConstantSpeed, as_profile, cage_speed
+    from .load_distribution import linearised_rotor
+
+    profile = as_profile(rig.shaft_speed if case.speed is None else case.speed)
+    if not isinstance(profile, ConstantSpeed) or case.slip or any(d.location != "outer" for d in case.defects):
+        raise ValueError(
+            "lyapunov restarts the model segment by segment and carries only the cage angle on: it needs a "
+            "constant speed, no slip and outer-race defects (or none); use twin_runs for other cases"
+        )
+    theta0 = simulate_kwargs.pop("cage_angle", 0.0)
+    settle = simulate(rig, case, t_end=t_settle, cage_angle=theta0, outputs=("x", "y", "vx", "vy"), **simulate_kwargs)
+    tail = settle.t >= 0.5 * t_settle
+    spread = max(float(np.std(settle.x[0][tail])), float(np.std(settle.y[0][tail])), 1e-12)
+    wn = linearised_rotor(rig, max(rig.load if case.load is None else case.load, 1e-3), case.stiffness).omega_n
+    scales = np.array([spread, spread, spread * wn, spread * wn])
+    wc = cage_speed(rig.bearing, profile.speed_value)
+
+    def advance(state, k):
+        t0 = t_settle + k * segment
+        r = simulate(
+            rig,
+            case,
+            t_end=segment,
+            cage_angle=theta0 + wc * t0,
+            x0=float(state[0]),
+            y0=float(state[1]),
+            v0=(float(state[2]), float(state[3])),
+            outputs=("x", "y", "vx", "vy"),
+            **simulate_kwargs,
+        )
+        return np.array([r.x[0, -1], r.y[0, -1], r.vx[0, -1], r.vy[0, -1]])
+
+    state = np.array([settle.x[0, -1], settle.y[0, -1], settle.vx[0, -1], settle.vy[0, -1]])
+    out = benettin(advance, state, np.array([eps * spread, 0.0, 0.0, 0.0]), segment, n_segments, scales)
+    out["verdict"] = "sensitive" if out["rate"] - 3 * out["stderr"] > 0 else "regular"
+    return out

@@ -1,0 +1,101 @@
+"""The sensitivity check (issue 14): regular and chaotic systems told apart, Lyapunov exponents
+against a closed form (damped linear oscillator, the rotor's own decay) and a published value
+(Ueda's Duffing oscillator)."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+import bearingmodel as bm
+from bearingmodel import sensitivity as sv
+from bearingmodel.dynamics import PAPER_DT
+
+
+def test_benettin_gives_the_decay_rate_of_a_damped_linear_oscillator():
+    w, zeta = 2 * math.pi * 3.0, 0.05
+    wd = w * math.sqrt(1 - zeta**2)
+    T = 2 * math.pi / wd  # over one damped period every state shrinks by exp(-zeta w T), whatever its direction
+
+    def advance(s, k):
+        r = solve_ivp(lambda t, y: [y[1], -2 * zeta * w * y[1] - w * w * y[0]], (0, T), s, rtol=1e-11, atol=1e-14)
+        return r.y[:, -1]
+
+    out = sv.benettin(advance, [1.0, 0.0], [1e-6, 0.0], T, 20, [1.0, w])
+    assert out["rate"] == pytest.approx(-zeta * w, rel=1e-4)
+    t = np.linspace(0, 5, 500)  # twins of a linear system: their distance decays, it never grows
+    d = 1e-9 * np.exp(-zeta * w * t) * np.abs(np.cos(wd * t)) + 1e-12
+    assert sv.classify(d, 1e-9) == "regular"
+
+
+def test_the_largest_lyapunov_exponent_of_uedas_duffing_oscillator_is_the_published_one():
+    """x'' + 0.05 x' + x^3 = 7.5 cos t (Ueda 1979): 0.0999 (Sprott 2001, p. 429). The issue asks for
+    20 %; 200 forcing periods give it to about 4 %, with a standard error of 10 %."""
+
+    def rhs(t, s):
+        return [s[1], -0.05 * s[1] - s[0] ** 3 + 7.5 * math.cos(t)]
+
+    T = 2 * math.pi
+    s0 = solve_ivp(rhs, (0, 100 * T), [2.5, 0.0], method="DOP853", rtol=1e-10, atol=1e-12).y[:, -1]
+
+    def advance(s, k):
+        t0 = (100 + k) * T
+        return solve_ivp(rhs, (t0, t0 + T), s, method="DOP853", rtol=1e-10, atol=1e-12).y[:, -1]
+
+    out = sv.benettin(advance, s0, [1e-8, 0.0], T, 200, [1.0, 1.0])
+    assert out["rate"] == pytest.approx(0.0999, rel=0.2)
+    assert out["rate"] - 3 * out["stderr"] > 0  # and it is told from zero
+
+
+def test_a_restarted_run_continues_the_one_it_was_cut_from(rig):
+    """lyapunov restarts the model from a state with the cage angle carried on: the continuation
+    must be the uninterrupted run (to rounding: the cage angle is w_c t in one, w_c t0 + w_c t' in
+    the other)."""
+    c = bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0),))
+    out = ("x", "y", "vx", "vy")
+    full = bm.simulate(rig, c, t_end=0.1, outputs=out)
+    n = int(round(0.05 / PAPER_DT))
+    a = bm.simulate(rig, c, t_end=n * PAPER_DT, outputs=out)
+    wc = bm.cage_speed(rig.bearing, rig.shaft_speed)
+    b = bm.simulate(
+        rig,
+        c,
+        t_end=0.1 - n * PAPER_DT,
+        cage_angle=wc * n * PAPER_DT,
+        x0=float(a.x[0, -1]),
+        y0=float(a.y[0, -1]),
+        v0=(float(a.vx[0, -1]), float(a.vy[0, -1])),
+        outputs=out,
+    )
+    m = b.x.shape[1]
+    assert np.allclose(b.x[0], full.x[0, n : n + m], rtol=0, atol=1e-9 * full.x.std())
+
+
+def test_the_healthy_rig_is_regular_and_decays_at_the_rotors_own_rate(rig):
+    r = sv.lyapunov(rig, bm.Case(), t_settle=0.5, segment=0.02, n_segments=30)
+    # a periodic response that attracts its neighbours: they approach it at the linear rotor's
+    # decay rate zeta omega_n = C / (2 M), 25 1/s here (the contact stiffness cancels out)
+    assert r["verdict"] == "regular"
+    assert r["rate"] == pytest.approx(-rig.damping / (2 * rig.mass), rel=0.05)
+    twins = sv.twin_runs(rig, bm.Case(), t_end=1.0, t_settle=0.5)
+    assert twins["state"]["verdict"] == twins["cage"]["verdict"] == "regular"
+
+
+def test_the_paper_k_cases_the_issue_measured_are_told_apart(rig):
+    """Issue 14: the 1.5 mm defect at 0 deg with the paper's K is chaotic (RMS 15-20 um for
+    perturbations of 1e-12), the 1 mm one is regular."""
+    big = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
+    small = bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0),))
+    assert sv.lyapunov(rig, big, t_settle=0.5, segment=0.02, n_segments=30)["verdict"] == "sensitive"
+    assert sv.lyapunov(rig, small, t_settle=0.5, segment=0.02, n_segments=30)["verdict"] == "regular"
+    assert sv.twin_runs(rig, big, t_end=1.0)["state"]["verdict"] == "sensitive"
+    assert sv.twin_runs(rig, small, t_end=1.0)["state"]["verdict"] == "regular"
+
+
+def test_cases_lyapunov_cannot_restart_are_refused_by_name(rig):
+    inner = bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0, location="inner"),))
+    with pytest.raises(ValueError, match="outer-race"):
+        sv.lyapunov(rig, inner, t_settle=0.2, segment=0.02, n_segments=2)
+    with pytest.raises(ValueError, match="v0"):
+        bm.simulate(rig, bm.Case(), t_end=0.01, v0=(0.0,))
