@@ -73,7 +73,7 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 	@$(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) notebooks
 
 # The slowest first, so that the last to finish are short ones.
-FIRST := 14_diagnosis_benchmark 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load
+FIRST := 14_diagnosis_benchmark 15_sensitivity 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load
 notebooks: $(foreach n,$(FIRST),$(filter %/$(n).ipynb,$(EXECUTED))) $(filter-out $(foreach n,$(FIRST),%/$(n).ipynb),$(EXECUTED))
 
 # jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only

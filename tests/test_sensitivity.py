@@ -99,3 +99,18 @@ def test_cases_lyapunov_cannot_restart_are_refused_by_name(rig):
         sv.lyapunov(rig, inner, t_settle=0.2, segment=0.02, n_segments=2)
     with pytest.raises(ValueError, match="v0"):
         bm.simulate(rig, bm.Case(), t_end=0.01, v0=(0.0,))
+
+
+def test_an_ensemble_runs_in_one_batch_its_members_as_they_would_alone(rig):
+    c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
+    members = sv.ensemble(c, 4, eps=1e-9)
+    assert members[0].x0 == pytest.approx(1e-6) and len({m.x0 for m in members}) == 4
+    batch = bm.simulate(rig, members, t_end=0.3, outputs=("x",))
+    alone = bm.simulate(rig, members[2], t_end=0.3, outputs=("x",))
+    assert np.array_equal(batch.x[2], alone.x[0])  # a member's start is its own, to the bit
+    assert np.array_equal(batch.x[0], bm.simulate(rig, c, t_end=0.3, outputs=("x",)).x[0])
+    ds = batch.to_xarray()
+    assert np.allclose(ds["x0"].values, [m.x0 for m in members])
+    assert [m.x0 for m in bm.cases_from_dataset(ds)] == pytest.approx([m.x0 for m in members], rel=1e-15)
+    st = sv.ensemble_stats([1.0, 2.0, 3.0, 4.0])
+    assert st["mean"] == 2.5 and st["stderr"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1) / 2)

@@ -67,7 +67,9 @@ class Case:
     :class:`~bearingmodel.kinematics.SpeedProfile`; ``slip`` the standard deviation of each ball's
     random wander about its kinematic position, as a fraction of the ball spacing (0: rolling
     without slip, the paper's model; 0.01-0.02 is typical, :func:`~bearingmodel.kinematics.slip_deviations`),
-    drawn from the stream of ``seed`` (the same seed, the same wander).
+    drawn from the stream of ``seed`` (the same seed, the same wander). ``x0``, ``y0`` [m]: the case's
+    own initial displacement (None: the call's), so that an ensemble of perturbed starts runs in one
+    batch (:func:`~bearingmodel.sensitivity.ensemble`).
     """
 
     load: float | None = None
@@ -78,6 +80,8 @@ class Case:
     label: str = ""
     slip: float = 0.0
     seed: int = 0
+    x0: float | None = None
+    y0: float | None = None
 
     def __post_init__(self):
         if self.load is not None:
@@ -92,6 +96,9 @@ class Case:
             self, "slip", check_real("slip", self.slip, lo=0.0, hi=MAX_SLIP, unit=" (fraction of the ball spacing)")
         )
         object.__setattr__(self, "seed", check_int("seed", self.seed, lo=0))
+        for name in ("x0", "y0"):
+            if getattr(self, name) is not None:
+                check_real(name, getattr(self, name), lo=-1e-3, hi=1e-3, unit=" m")
         if isinstance(self.defects, Defect):
             object.__setattr__(self, "defects", (self.defects,))
         object.__setattr__(self, "defects", tuple(self.defects))
@@ -624,7 +631,8 @@ def _run_group(
     df = _pack_defects(bearing, cases)
     rec = Record(every, slot, np.zeros((n_kept, B, n_out)))
     state = np.empty((B, 4))
-    state[:, 0], state[:, 1] = x0, y0
+    state[:, 0] = [x0 if c.x0 is None else c.x0 for c in cases]
+    state[:, 1] = [y0 if c.y0 is None else c.y0 for c in cases]
     state[:, 2], state[:, 3] = v0
     base = theta0 + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
     status = Status(np.full(B, -1, dtype=np.int64), np.zeros(1, dtype=np.int64))
@@ -743,6 +751,8 @@ def simulate(
         "n_steps": n_steps,
         "every": every,
         "cage_angle": theta0,
+        "x0": x0,
+        "y0": y0,
         "stiffness": K0,
         "speed_profiles": tuple(profiles),
     }

@@ -46,6 +46,8 @@ CASE_COORDS = {
     "n_defects": ("", "number of defects of the case"),
     "slip": ("", "standard deviation of each ball's wander about its kinematic position, in ball spacings"),
     "seed": ("", "seed of the slip's random stream"),
+    "x0": ("m", "the case's own initial displacement along X (only when a case sets one)"),
+    "y0": ("m", "the case's own initial displacement along Y (only when a case sets one)"),
 }
 DEFECT_COORDS = {
     "defect_location": ("", "outer, inner or ball ('' for an empty slot)"),
@@ -151,7 +153,14 @@ class Result:
             "n_defects": [len(c.defects) for c in self.cases],
             "slip": [c.slip for c in self.cases],
             "seed": [c.seed for c in self.cases],
-        }
+        } | (
+            {
+                "x0": [float(self.info.get("x0", 0.0)) if c.x0 is None else c.x0 for c in self.cases],
+                "y0": [float(self.info.get("y0", 0.0)) if c.y0 is None else c.y0 for c in self.cases],
+            }
+            if any(c.x0 is not None or c.y0 is not None for c in self.cases)
+            else {}
+        )
 
     def to_xarray(self):
         """An :class:`xarray.Dataset`: outputs on (case, time), case parameters as coordinates, SI units."""
@@ -257,6 +266,8 @@ def cases_from_dataset(ds) -> tuple:
                 label=str(ds["label"].values[b]),
                 slip=value("slip") if "slip" in ds.coords or "slip_value" in ds.coords else 0.0,
                 seed=int(ds["seed"].values[b]) if "seed" in ds.coords else 0,
+                x0=float(ds["x0"].values[b]) if "x0" in ds.coords else None,
+                y0=float(ds["y0"].values[b]) if "y0" in ds.coords else None,
             )
         )
     return tuple(out)

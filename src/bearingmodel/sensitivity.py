@@ -203,3 +203,26 @@ def lyapunov(
     out = benettin(advance, state, np.array([eps * spread, 0.0, 0.0, 0.0]), segment, n_segments, scales)
     out["verdict"] = "sensitive" if out["rate"] - 3 * out["stderr"] > 0 else "regular"
     return out
+
+
+def ensemble(case, n: int, eps: float = 1e-9, x0: float | None = None) -> list:
+    """``n`` members of ``case`` whose initial displacement is x0 (1 + eps k/n), k = 0..n-1 (member 0
+    is the case itself), to run in one batch: for a sensitive case, every amplitude is reported as
+    the members' mean with its standard error."""
+    from dataclasses import replace
+
+    from .dynamics import PAPER_X0
+
+    n = int(n)
+    if n < 2:
+        raise ValueError(f"an ensemble needs n >= 2 members; got {n}")
+    eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
+    base = (PAPER_X0 if x0 is None else x0) if case.x0 is None else case.x0
+    return [replace(case, x0=base * (1.0 + eps * k / n), label=f"{case.label} member {k}".strip()) for k in range(n)]
+
+
+def ensemble_stats(values) -> dict:
+    """Mean, standard deviation and standard error of the mean of an ensemble's values."""
+    v = np.asarray(values, float)
+    sd = float(v.std(ddof=1))
+    return {"mean": float(v.mean()), "std": sd, "stderr": sd / math.sqrt(v.size), "n": int(v.size)}
