@@ -77,9 +77,15 @@ print(f"1.5 mm at 0 deg, paper K: {big['rate']:.1f} +- {big['stderr']:.1f} 1/s (
 #
 # One Lyapunov estimate per case (Benettin's method, `sensitivity.lyapunov`). The case settles
 # first, then the twins are followed for `n_segments` renormalisation intervals. A case is
-# *sensitive* when its exponent is positive by more than three standard errors. The paper's
-# studies are marked: defect sizes 0.5, 1.0 and 1.5 mm (its Fig. 14), positions 0-90° (Figs.
-# 10-11, 1 mm), loads (Figs. 12-13, 1 mm), all at its clearance of 20 µm.
+# *sensitive* when its exponent lies more than three standard errors above zero, *regular* when
+# it lies more than three below, and *marginal* otherwise. The standard error treats correlated
+# segments as independent, so it is a lower bound, and verdicts near zero are soft: a reader's
+# check found one of them (Hertz K, 0.75 mm) changing with the step and the integrator. Each point
+# starts from the paper's initial state, so it describes the attractor reached from there.
+# Section 3 shows that this can matter. The paper's studies are marked where a map runs the
+# paper's cases: defect sizes 0.5, 1.0 and 1.5 mm (its Fig. 14), positions 0-90° (Figs. 10-11,
+# 1 mm), and its clearance of 20 µm. The load map runs the 1 mm defect at 0°. The paper's load
+# study (notebook 06) used 0.5 mm at 60°, so none of its points is marked.
 
 # %%
 grids = {
@@ -114,19 +120,26 @@ save_table(lyap, "x15_lyapunov")
 # NBVAL_CHECK_OUTPUT
 for (axis, kname), g in lyap.groupby(["axis", "stiffness"], sort=False):
     sens = g[g.verdict == "sensitive"]
-    print(f"{axis:22s} {kname:8s}: sensitive at " + (", ".join(f"{v:g}" for v in sens.value) if len(sens) else "none"))
+    marg = g[g.verdict == "marginal"]
+    print(
+        f"{axis:22s} {kname:8s}: sensitive at "
+        + (", ".join(f"{v:g}" for v in sens.value) if len(sens) else "none")
+        + ("; marginal at " + ", ".join(f"{v:g}" for v in marg.value) if len(marg) else "")
+    )
 
 # %%
 paper_points = {
     "defect size [mm]": [0.5, 1.0, 1.5],
     "defect position [deg]": positions_deg,
-    "radial load [N]": [rig.load],
+    "radial load [N]": [],  # the paper's load study is another defect (0.5 mm at 60 deg)
     "clearance [µm]": [20.0],
 }
 fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.6), sharey=True)
 for ax, (axis, g) in zip(axes, lyap.groupby("axis", sort=False)):
     for (kname, h), c in zip(g.groupby("stiffness", sort=False), ("C0", "C3")):
-        ax.errorbar(h.value, h.lyapunov_1_s, yerr=3 * h.stderr_1_s, marker="o", ms=4, capsize=2, color=c, label=kname)
+        ax.errorbar(
+            h.value, h.lyapunov_1_s, yerr=3 * h.stderr_1_s, marker="o", ms=4, capsize=2, color=c, lw=0.8, label=kname
+        )
     ax.axhline(0.0, color="k", lw=0.8)
     ax.axhline(-rig.damping / (2 * rig.mass), color="0.5", lw=0.8, ls=":")
     for v in paper_points[axis]:
@@ -136,8 +149,8 @@ for ax, (axis, g) in zip(axes, lyap.groupby("axis", sort=False)):
 axes[0].set_ylabel("largest Lyapunov exponent [1/s]")
 axes[0].legend(loc="upper left", fontsize=7)
 fig.suptitle(
-    "Where the model is chaotic (exponent > 0; bars: 3 standard errors; dotted: C/2M, a regular orbit's; "
-    f"grey: the paper's studies), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm",
+    "Where the model is chaotic (exponent > 0; bars: 3 standard errors, a lower bound; dotted: -C/2M, a regular orbit's "
+    f"with oscillatory linearisation; grey: the paper's cases), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm",
     fontsize=9,
 )
 fig.tight_layout()
@@ -202,7 +215,7 @@ print(
 
 # %% [markdown]
 # The members do not scatter: the peaks are not chaos. They are a single grid step wide, though, so
-# each is now swept at 0.1° steps (one run per separation: the members agree) to see its width.
+# each peak is now swept at 0.1° steps, one run per separation, since the members agree.
 
 # %%
 peaks = fine.sort_values("rms_ratio_mean", ascending=False).head(2).separation_deg.sort_values().tolist()
@@ -218,15 +231,52 @@ for p in peaks:
     above = z[z.rms_ratio > 2.0]
     print(
         f"peak near {p:.0f} deg: highest ratio {z.rms_ratio.max():.2f} at {z.separation_deg[z.rms_ratio.idxmax()]:.1f} deg; "
-        f"above double from {above.separation_deg.min():.1f} to {above.separation_deg.max():.1f} deg"
+        f"above double at {', '.join(f'{v:.1f}' for v in above.separation_deg)} deg (of {len(z)} steps)"
         if len(above)
         else f"peak near {p:.0f} deg: nowhere above double at 0.1 deg steps (highest {z.rms_ratio.max():.2f})"
+    )
+
+# %% [markdown]
+# At 0.1° steps the strong response comes and goes from one step to the next: isolated points, not
+# a window. Perturbations of parts in 10⁹ test only for chaos. Two responses that coexist, each
+# with its own basin of attraction, are found by starts that differ more. The same separations are
+# run from initial displacements of 0 to 20 µm, with the cage turned by 0 or 0.05°.
+
+# %%
+multi_seps = zoom.separation_deg[(zoom.rms_ratio > 4.0)].tolist()
+multi_seps = sorted(set(multi_seps + [round(p - 0.1, 1) for p in peaks]))
+starts = [0.0, 0.5e-6, 1e-6, 2e-6, 5e-6, 10e-6, 20e-6]
+rows = []
+for turn in (0.0, math.radians(0.05)):
+    cs = [bm.Case(defects=(D(-z / 2), D(z / 2)), x0=x) for z in multi_seps for x in starts]
+    r = bm.simulate(rig, cs, t_end=t_end, outputs=("x",), cage_angle=turn).after(t_discard)
+    for c, v in zip(cs, r.x.std(axis=1) / one["mean"]):
+        rows.append(
+            {
+                "separation_deg": round(2 * c.defects[1].position * 180 / math.pi, 1),
+                "x0_m": c.x0,
+                "cage_turn_deg": math.degrees(turn),
+                "rms_ratio": v,
+            }
+        )
+multi = pd.DataFrame(rows)
+save_table(multi, "x15_separation_starts")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for s_deg, g in multi.groupby("separation_deg"):
+    strong = g.rms_ratio > 4.0
+    print(
+        f"separation {s_deg:4.1f} deg: {int(strong.sum())} of {len(g)} starts reach the strong response "
+        f"(ratios {g.rms_ratio.min():.2f} to {g.rms_ratio.max():.2f})"
     )
 
 # %%
 fig, ax = plt.subplots(figsize=(7.5, 3.8))
 g = sweep[sweep.configuration == "symmetric"]
-ax.plot(g.separation_deg, g.x_rms_m / one["mean"], ".", color="0.6", ms=3, label=f"{members} members each")
+ax.plot(
+    g.separation_deg, g.x_rms_m / one["mean"], ".", color="0.6", ms=3, label=f"{members} members each (on their mean)"
+)
 ax.errorbar(
     fine.separation_deg,
     fine.rms_ratio_mean,
@@ -244,11 +294,14 @@ ax.axvline(spacing, color="0.8", lw=0.8, zorder=0)
 for i, p in enumerate(peaks):
     z = zoom[(zoom.separation_deg - p).abs() <= zoom_half_deg + 1e-9]
     ax.plot(
-        z.separation_deg, z.rms_ratio, "-", color="C2", lw=0.9, label="0.1° steps about the peaks" if i == 0 else None
+        z.separation_deg, z.rms_ratio, "^", color="C2", ms=3, label="0.1° steps about the peaks" if i == 0 else None
     )
 ax.set_xlabel("separation s of two defects at ±s/2 about the load line [deg]   (grey: the ball spacing)")
 ax.set_ylabel("RMS of x relative to one defect [–]")
-ax.set_title(f"Two {width_mm:g} mm defects at 1° steps, ensembles, paper K, {rig.load:g} N", fontsize=9)
+ax.set_title(
+    f"Two {width_mm:g} mm defects at 1° steps, ensembles, paper K, {rig.load:g} N (from the paper's initial state)",
+    fontsize=9,
+)
 ax.set_ylim(0, None)
 ax.legend(loc="upper right", fontsize=7)
 fig.tight_layout()
@@ -261,18 +314,20 @@ plt.show()
 # * **The check** works on the systems with known answers. The healthy rig decays at the rotor's
 #   own rate (section 1), Ueda's Duffing oscillator gives its published exponent, and a damped
 #   linear oscillator gives its closed form (`tests/test_sensitivity.py`).
-# * **The map** (section 2, `x15_lyapunov.csv`) names the sensitive cases per study and stiffness.
+# * **The map** (section 2, `x15_lyapunov.csv`) names the sensitive and the marginal cases per study
+#   and stiffness.
 #   Read it against the claims table: a number from a sensitive case is one draw, and it should be
 #   reported as an ensemble mean with its spread. That revision of the claims table's verdicts is
 #   the part of issue 14 still to come; this notebook supplies the verdict regular or sensitive for
 #   the studies' cases.
 # * **The two-defect peaks** (section 3): the members of every ensemble agree, so the peaks of
-#   notebook 08 are not sensitivity to the initial state. They are windows of a second, much
-#   stronger response, only tenths of a degree wide (printed). Near 55° the 0.1° sweep switches in
-#   and out of that response more than once. The response jumps with the geometry, not with the
-#   start: a resonance of a knife-edge configuration, which a real bearing's tolerances (far wider
-#   than 0.1°) would not hold. The factor of eight is real for the model and has no bearing on a
-#   measurement.
+#   notebook 08 are not chaos. They are a second, much stronger response that coexists with the
+#   ordinary one: at the printed separations some starts reach it and others do not, and at 0.1°
+#   steps it comes and goes from one step to the next. The factor of eight of notebook 08 holds for
+#   the paper's initial state at those separations only. It is a property of that start's basin, not
+#   of the geometry, and a study that reports it should report the fraction of starts that reach it.
+#   The reader's check also found that the integrator and the step can move a separation from one
+#   basin to the other.
 #
 # ## References
 # * G. Benettin, L. Galgani, A. Giorgilli, J.-M. Strelcyn, Meccanica 15 (1980) 9-20 (Lyapunov exponents).

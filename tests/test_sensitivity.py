@@ -55,7 +55,7 @@ def test_a_restarted_run_continues_the_one_it_was_cut_from(rig):
     c = bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0),))
     out = ("x", "y", "vx", "vy")
     full = bm.simulate(rig, c, t_end=0.1, outputs=out)
-    n = int(round(0.05 / PAPER_DT))
+    n = int(round(0.0503 / PAPER_DT))  # lyapunov cuts at whole steps, as here
     a = bm.simulate(rig, c, t_end=n * PAPER_DT, outputs=out)
     wc = bm.cage_speed(rig.bearing, rig.shaft_speed)
     b = bm.simulate(
@@ -69,13 +69,15 @@ def test_a_restarted_run_continues_the_one_it_was_cut_from(rig):
         outputs=out,
     )
     m = b.x.shape[1]
-    assert np.allclose(b.x[0], full.x[0, n : n + m], rtol=0, atol=1e-9 * full.x.std())
+    for k in out:  # every component of the state, to rounding
+        ref = getattr(full, k)[0]
+        assert np.allclose(getattr(b, k)[0], ref[n : n + m], rtol=0, atol=1e-9 * ref.std()), k
 
 
 def test_the_healthy_rig_is_regular_and_decays_at_the_rotors_own_rate(rig):
     r = sv.lyapunov(rig, bm.Case(), t_settle=0.5, segment=0.02, n_segments=30)
-    # a periodic response that attracts its neighbours: they approach it at the linear rotor's
-    # decay rate zeta omega_n = C / (2 M), 25 1/s here (the contact stiffness cancels out)
+    # a periodic response whose linearisation is oscillatory: its neighbours approach it at the
+    # damping's rate C / (2 M), 25 1/s here (the bound all regular orbits' exponents lie above)
     assert r["verdict"] == "regular"
     assert r["rate"] == pytest.approx(-rig.damping / (2 * rig.mass), rel=0.05)
     twins = sv.twin_runs(rig, bm.Case(), t_end=1.0, t_settle=0.5)
@@ -114,3 +116,16 @@ def test_an_ensemble_runs_in_one_batch_its_members_as_they_would_alone(rig):
     assert [m.x0 for m in bm.cases_from_dataset(ds)] == pytest.approx([m.x0 for m in members], rel=1e-15)
     st = sv.ensemble_stats([1.0, 2.0, 3.0, 4.0])
     assert st["mean"] == 2.5 and st["stderr"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1) / 2)
+
+
+def test_a_cases_own_start_is_not_imposed_on_the_restarts_or_the_twins(rig):
+    """An ensemble member carries its own x0: the restarts and twins must start where they are put."""
+    member = sv.ensemble(bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),)), 3)[1]
+    assert sv.lyapunov(rig, member, t_settle=0.5, segment=0.02, n_segments=12)["verdict"] == "sensitive"
+    assert sv.twin_runs(rig, member, t_end=1.0)["state"]["verdict"] == "sensitive"
+
+
+def test_the_verdict_has_three_outcomes():
+    assert sv.verdict(10.0, 1.0) == "sensitive"
+    assert sv.verdict(-10.0, 1.0) == "regular"
+    assert sv.verdict(2.0, 1.0) == "marginal"

@@ -15,16 +15,23 @@ on the attractor but uncorrelated.
   periodic response that attracts its neighbours).
 * **Sensitive**: d(t) grows by :data:`SENSITIVE_GROWTH` or more within the run.
 
-**Lyapunov estimate** (:func:`growth_rate`): the slope of ln d(t) over the window where the twins
+**Finite-time growth** (:func:`growth_rate`): the slope of ln d(t) over the window where the twins
 have left the perturbation's scale (d > :data:`WINDOW_LO` d0) and not yet saturated (d <
-:data:`WINDOW_HI`), from a least-squares line, averaged over twin pairs started at different points of
-the attractor. This is the finite-time growth rate of one perturbation, not Benettin's renormalised
-estimate (Benettin et al. 1980, Meccanica 15, 9-20): without renormalisation a pair grows only
-until it saturates, so each window holds ln(WINDOW_HI / (WINDOW_LO d0)) e-foldings, and the local
-stretching of the attractor along it scatters the slope; the average over pairs, with its standard
-error, is the number reported. Its limits: a rate from a window of few e-foldings, a transient
-counted as growth if the run has not settled, zero for a periodic response (the perturbation
-along the orbit neither grows nor decays), negative for an attracting one.
+:data:`WINDOW_HI`). A rough rate: one pair grows only until it saturates, and a start-up transient
+counts as growth.
+
+**Lyapunov exponent** (:func:`benettin`, :func:`lyapunov`): Benettin's method (Benettin et al.
+1980, Meccanica 15, 9-20), a reference and a twin renormalised to the perturbation's length after
+every segment, the model restarted from the state reached (segments a whole number of steps, the
+cage angle carried on). Its standard error treats the segments as independent, which they are
+not: a lower bound. The verdict (:func:`verdict`) is *sensitive* when the exponent lies more than
+three such errors above zero, *regular* when more than three below, *marginal* otherwise. For the
+periodically forced, damped rotor a regular orbit's exponents are -C/(2M) +- mu (the linearised
+equation becomes a Hamiltonian Hill equation once exp(-C t / 2M) is taken out): -C/(2M) when its
+linearisation is oscillatory (mu = 0), above it otherwise. Sensitivity to the initial state is not
+the only way a response can depend on its start: two attractors can coexist (multistability), and
+a perturbation small enough to stay in one basin does not find the other. Larger, varied starts do
+(notebook 15).
 
 Checked (tests/test_sensitivity.py) on Ueda's chaotic Duffing oscillator, x'' + 0.05 x' + x^3 =
 7.5 cos t (Ueda 1979, J. Stat. Phys. 20, 181-196), whose largest Lyapunov exponent is 0.0999
@@ -104,7 +111,12 @@ def twin_runs(
 
     eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
     t_end = check_positive("t_end", t_end, " s")
-    x0 = simulate_kwargs.pop("x0", PAPER_X0)
+    from dataclasses import replace
+
+    x0 = simulate_kwargs.pop("x0", PAPER_X0) if case.x0 is None else case.x0
+    if case.y0 is not None:
+        simulate_kwargs["y0"] = case.y0
+    case = replace(case, x0=None, y0=None)  # the twins' starts are the call's, not overridden by the case
     theta0 = simulate_kwargs.pop("cage_angle", 0.0)
     outputs = ("x", "y", "vx", "vy")
     base = simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0, outputs=outputs, **simulate_kwargs)
@@ -157,6 +169,17 @@ def benettin(advance, state, perturbation, segment: float, n_segments: int, scal
     return {"rate": float(rates.mean()), "stderr": float(rates.std(ddof=1) / math.sqrt(rates.size)), "rates": rates}
 
 
+def verdict(rate: float, stderr: float) -> str:
+    """'sensitive' (rate > 3 stderr), 'regular' (rate < -3 stderr) or 'marginal'."""
+    if rate - 3 * stderr > 0:
+        return "sensitive"
+    return "regular" if rate + 3 * stderr < 0 else "marginal"
+
+
+#: Segments left out of the exponent's mean while the twin turns into the growing direction.
+ALIGN_SEGMENTS = 3
+
+
 def lyapunov(
     rig, case, *, t_settle: float, segment: float, n_segments: int, eps: float = 1e-6, **simulate_kwargs
 ) -> dict:
@@ -176,8 +199,17 @@ def lyapunov(
             "lyapunov restarts the model segment by segment and carries only the cage angle on: it needs a "
             "constant speed, no slip and outer-race defects (or none); use twin_runs for other cases"
         )
+    from dataclasses import replace
+
+    from .dynamics import PAPER_DT
+
     theta0 = simulate_kwargs.pop("cage_angle", 0.0)
+    dt = simulate_kwargs.get("dt", PAPER_DT)
+    # whole numbers of steps, so that each restart's cage angle is the state's own
+    t_settle = round(t_settle / dt) * dt
+    segment = max(2, round(segment / dt)) * dt
     settle = simulate(rig, case, t_end=t_settle, cage_angle=theta0, outputs=("x", "y", "vx", "vy"), **simulate_kwargs)
+    case = replace(case, x0=None, y0=None)  # the restarts set the state; a case's own start would override it
     tail = settle.t >= 0.5 * t_settle
     spread = max(float(np.std(settle.x[0][tail])), float(np.std(settle.y[0][tail])), 1e-12)
     wn = linearised_rotor(rig, max(rig.load if case.load is None else case.load, 1e-3), case.stiffness).omega_n
@@ -200,8 +232,12 @@ def lyapunov(
         return np.array([r.x[0, -1], r.y[0, -1], r.vx[0, -1], r.vy[0, -1]])
 
     state = np.array([settle.x[0, -1], settle.y[0, -1], settle.vx[0, -1], settle.vy[0, -1]])
+    if n_segments <= ALIGN_SEGMENTS + 2:
+        raise ValueError(f"n_segments = {n_segments} is too few: allowed > {ALIGN_SEGMENTS + 2}")
     out = benettin(advance, state, np.array([eps * spread, 0.0, 0.0, 0.0]), segment, n_segments, scales)
-    out["verdict"] = "sensitive" if out["rate"] - 3 * out["stderr"] > 0 else "regular"
+    kept = out["rates"][ALIGN_SEGMENTS:]
+    out.update(rate=float(kept.mean()), stderr=float(kept.std(ddof=1) / math.sqrt(kept.size)), segment=segment)
+    out["verdict"] = verdict(out["rate"], out["stderr"])
     return out
 
 
