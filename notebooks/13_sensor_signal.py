@@ -185,8 +185,7 @@ r130 = bmdata.load_record("cwru_130")
 case130 = cmp.record_case("cwru_130", slip=slip, seed=cmp.record_seed("cwru_130"))
 dt = bs.sensor_dt(r130.fs)
 run130 = bm.simulate(cwru, case130, t_end=t_end, dt=dt, outputs=("x", "y", "ax"))
-chain = bs.sensor_signal(run130, cwru.sensor, r130.fs)
-chain = chain.isel(time=chain.time.values >= t_discard - 1e-9)
+chain = bs.sensor_signal(run130, cwru.sensor, r130.fs, t_discard=t_discard)
 kept = run130.after(t_discard)
 force = bs.housing_force(kept)[0]
 # the housing mode's displacement, run from the start as the signal is (then the transient dropped)
@@ -364,8 +363,7 @@ for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
         run = cmp.simulate_records(rigs[ds], group, fs, slip=slip, t_end=t_end, width=width)
         for kind in bs.KINDS:
             path = rigs[ds].sensor if kind == rigs[ds].sensor.kind else fits[ds, kind][1]
-            sig = bs.sensor_signal(run, path, fs)
-            sig = sig.isel(time=sig.time.values >= t_discard - 1e-9)
+            sig = bs.sensor_signal(run, path, fs, t_discard=t_discard)
             for k, n in enumerate(group):
                 models.setdefault(n, {})[kind] = sig.acceleration.values[k]
 measured = {n: bmdata.load_record(n) for n in cwru_records + mfpt_records}
@@ -430,7 +428,9 @@ def signal_panels(names, title, stem):
             row[2].plot(env.freq[sel], env.amplitude[sel], color=c, lw=0.7, alpha=a)
             top = max(top, float(env.amplitude[sel].max()))
         row[2].set_ylim(0, 1.25 * top)
-        mark_harmonics(row[2], line, n=1, fmax=env_fmax, label=cmp.LINES[cmp.FAULT_LOCATION[reg[n]["fault"]]][0])
+        mark_harmonics(
+            row[2], line, n=1, fmax=env_fmax, label=bm.LOCATIONS[cmp.FAULT_LOCATION[reg[n]["fault"]]].line_name
+        )
         for j in (2, 3):
             row[2].axvline(j * line, color=COLORS["bpfo"], lw=0.8, ls="--", alpha=0.7, zorder=0)
         row[2].set_xlim(0, env_fmax)

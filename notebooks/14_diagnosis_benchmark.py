@@ -52,14 +52,12 @@ from bearingmodel import data as bmdata
 from bearingmodel import diagnosis as dg
 from bearingmodel import sensor as bs
 from bearingmodel.figures import save_figure, save_table, save_text, use_style
-from bearingmodel.kurtogram import fast_kurtogram
 
 use_style()
 reg = bmdata.registry()
 sr = cmp.smith_randall_grades()
 FS = 12000.0
 records = [n for n, e in reg.items() if e["dataset"] == "CWRU"]
-LOC = {"outer race": "outer", "inner race": "inner", "ball": "ball", "none": None}
 
 
 def load_12k(name):
@@ -137,32 +135,27 @@ print(
 
 # %%
 fig, axes = plt.subplots(1, len(kurtogram_records), figsize=(12.0, 3.6), sharey=True)
-kgs = {n: fast_kurtogram(dg.linear_prediction_residual(load_12k(n)[1]), FS, nlevel=6) for n in kurtogram_records}
-
-
-def allowed_width(name):
-    """The narrowest band method 3 may choose for record ``name`` [Hz]."""
-    rec = load_12k(name)[0]
-    fr = bm.defect_frequencies(bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz)
-    return dg.MIN_BAND_ORDERS * max(bm.LOCATIONS[loc].characteristic_frequency(fr) for loc in dg.LOCATION_LINES)
-
-
+reports = {}  # method 3's report of each record holds its kurtogram and the narrowest band it may choose
+for n in kurtogram_records:
+    rec, x = load_12k(n)
+    reports[n] = rec, dg.diagnose(x, FS, bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz, method=3)
 # one colour scale for the three, set by the bands method 3 may choose
 vmax = max(
-    float(sk.max()) for n, kg in kgs.items() for nb, sk in zip(kg.bands, kg.sk) if FS / 2 / nb >= allowed_width(n)
+    float(sk.max())
+    for _, r in reports.values()
+    for nb, sk in zip(r.kurtogram["map"].bands, r.kurtogram["map"].sk)
+    if FS / 2 / nb >= r.kurtogram["min_bandwidth_hz"]
 )
 for ax, n in zip(axes, kurtogram_records):
-    rec, x = load_12k(n)
-    kg = kgs[n]
-    width_min = allowed_width(n)
+    rec, report = reports[n]
+    kg = report.kurtogram["map"]
     for i, (nb, sk) in enumerate(zip(kg.bands, kg.sk)):
         edges = np.linspace(0.0, FS / 2, nb + 1)
         m = ax.pcolormesh(
             edges, [i, i + 1], sk[None, :], cmap="viridis", vmin=0.0, vmax=vmax, shading="flat"
         )  # above vmax: yellow
-        if FS / 2 / nb < width_min:  # too narrow for method 3: dimmed
+        if FS / 2 / nb < report.kurtogram["min_bandwidth_hz"]:  # too narrow for method 3: dimmed
             ax.add_patch(Rectangle((0, i), FS / 2, 1, color="w", alpha=0.55, lw=0))
-    report = dg.diagnose(x, FS, bm.load_bearing(rec.meta["bearing"]), 2 * math.pi * rec.shaft_hz, method=3)
     lo, hi = report.band_hz
     level_i = kg.levels.index(report.kurtogram["level"])
     ax.add_patch(Rectangle((lo, level_i), hi - lo, 1, fill=False, ec="w", lw=1.5))
@@ -208,7 +201,7 @@ for n in records:
     rec, x = load_12k(n)
     bearing = bm.load_bearing(e["bearing"])
     est = dg.estimate_shaft_speed(x, FS, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
-    true = LOC[e["fault"]]
+    true = cmp.FAULT_LOCATION.get(e["fault"])  # None: the normal record
     for m in dg.METHODS:
         r = dg.diagnose(x, FS, bearing, 2 * math.pi * est, method=m, band=band_hz)
         theirs = sr.loc[n, f"method_{m}"] if n in sr.index else ""
@@ -328,7 +321,7 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
                 color = "0.88" if r.agree is None else ("#b8e0b8" if r.agree else "#f2b8b8")
             ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, color=color, ec="w"))
             text = (r.grade or r.found_location) + (f" / {r.smith_randall_grade}" if r.smith_randall_grade else "")
-            if r.fault != "none" and r.found_location != LOC[r.fault]:
+            if r.fault != "none" and r.found_location != cmp.FAULT_LOCATION[r.fault]:
                 text += f"  → {r.found_location}"  # the location the rule found is another
             if m == 3 and not r.smith_randall_grade and n in sr.index and not pd.isna(sr.loc[n, "overall"]):
                 text += f"  (all: {sr.loc[n, 'overall']})"
@@ -418,8 +411,7 @@ cases = [
     for k, (name, (loc, w, pos)) in enumerate(loop_cases.items())
 ]
 run = bm.simulate(cwru_rig, cases, t_end=loop_t_end, dt=dt, outputs=("ax",))
-clean = bs.sensor_signal(run, cwru_rig.sensor, FS, noise_density=0.0)
-clean = clean.isel(time=clean.time.values >= 1.0 - 1e-9)
+clean = bs.sensor_signal(run, cwru_rig.sensor, FS, noise_density=0.0, t_discard=1.0)
 loop = []
 for k, (name, (loc, w, pos)) in enumerate(loop_cases.items()):
     x0 = clean.noiseless.values[k]

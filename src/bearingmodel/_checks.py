@@ -58,6 +58,17 @@ def check_int(name: str, value, *, lo: int | None = None, hi: int | None = None)
     return v
 
 
+def check_signal(name: str, x) -> np.ndarray:
+    """``x`` as a 1-D float array of finite samples, or an error naming the bad samples."""
+    x = np.asarray(x, float)
+    if x.ndim != 1:
+        raise ValueError(f"{name} must be one-dimensional; got shape {x.shape}")
+    bad = ~np.isfinite(x)
+    if bad.any():
+        raise ValueError(f"{name} has {int(bad.sum())} NaN or infinite samples (first at index {int(np.argmax(bad))})")
+    return x
+
+
 def check_choice(name: str, value, choices) -> str:
     if value not in choices:
         raise ValueError(f"{name} = {value!r} is not one of the allowed values {sorted(choices)}")

@@ -24,8 +24,6 @@ from .kinematics import defect_frequencies
 from .spectra import envelope_spectrum, fast_length, read_line_and_sidebands
 
 INCH = 0.0254  # m
-#: Per location: the name of its line, and the attribute of DefectFrequencies its sidebands are spaced by.
-LINES = {"outer": ("BPFO", "shaft"), "inner": ("BPFI", "shaft"), "ball": ("2xBSF", "ftf")}
 
 
 def smith_randall_grades():
@@ -52,7 +50,9 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
     reg = registry()
     grades = smith_randall_grades()
     records = {n: load_record(n) for n in names}
-    line_name, spacing_attr = LINES[location]
+    line_name = LOCATIONS[location].line_name
+    # an outer-race line carries no modulation of its own; the shaft rate then sets the reading's windows
+    spacing_attr = LOCATIONS[location].modulation or "shaft"
     cases = [
         Case(
             defects=(Defect(position=0.0, width=float(reg[n]["fault_diameter_in"]) * INCH, location=location),),
@@ -253,8 +253,8 @@ def model_sensor_signals(rig, names, fs, *, path=None, slip=0.01, t_end=3.0, t_d
     path = rig.sensor if path is None else path
     if path is None:
         raise ValueError(f"rig {rig.name!r} has no sensor transfer path (data/rigs.csv sensor_* columns)")
-    ds = sensor_signal(simulate_records(rig, names, fs, slip=slip, t_end=t_end, width=width), path, fs, snr_db=snr_db)
-    return ds.isel(time=ds.time.values >= t_discard - 1e-9)
+    run = simulate_records(rig, names, fs, slip=slip, t_end=t_end, width=width)
+    return sensor_signal(run, path, fs, snr_db=snr_db, t_discard=t_discard)
 
 
 def fit_rig_sensor(
@@ -264,11 +264,10 @@ def fit_rig_sensor(
     (:func:`~bearingmodel.sensor.fit_transfer_path`, the model run as :func:`model_sensor_signals`
     runs it) and the noise density of ``noise_record``, a record without the fault
     (:func:`~bearingmodel.sensor.noise_density_of`). Returns (path, frequencies [Hz], the estimated |H|^2)."""
-    from .sensor import fit_transfer_path, housing_force, noise_density_of, sensor_dt
+    from .sensor import fit_transfer_path, housing_force, noise_density_of
 
     rec, quiet = load_record(record), load_record(noise_record)
-    case = record_case(record, slip=slip, seed=record_seed(record), width=width)
-    res = simulate(rig, [case], t_end=t_end, dt=sensor_dt(rec.fs), outputs=("ax",))
+    res = simulate_records(rig, [record], rec.fs, slip=slip, t_end=t_end, width=width)
     force = housing_force(res.after(t_discard))[0]
     path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band, kind=kind)
     return path.with_(noise_density=noise_density_of(quiet.signal, quiet.fs)), f, h2

@@ -48,11 +48,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import check_choice, check_int, check_positive, check_real
+from ._checks import check_choice, check_int, check_positive, check_real, check_signal
 from .bearing import Bearing
 from .defects import LOCATIONS
 from .kinematics import defect_frequencies
-from .kurtogram import check_signal, fast_kurtogram
+from .kurtogram import fast_kurtogram
 from .spectra import Spectrum, amplitude_spectrum, envelope_spectrum
 
 #: Grade a feature needs: its line/median ratio (see the module docstring for why 4).
@@ -61,8 +61,6 @@ THRESHOLD = 4.0
 SLIP = 0.02
 #: Half-width [bins] of the windows of the lines locked to the fundamental (harmonics, sidebands).
 LOCK_BINS = 3
-#: The lines of each location: (name, attribute of DefectFrequencies of the sideband spacing or None).
-LOCATION_LINES = {"outer": ("BPFO", None), "inner": ("BPFI", "shaft"), "ball": ("2xBSF", "ftf")}
 METHODS = {
     1: "envelope of the raw signal in a fixed band",
     2: "cepstral prewhitening, envelope of the whole band",
@@ -106,8 +104,10 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
 
 def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float = 0.0):
     """The envelope spectrum of ``x`` by benchmark method 1, 2 or 3 (module docstring), and the band
-    [Hz] demodulated. ``band`` is method 1's fixed band; method 3's band is the kurtogram's best
-    among those at least ``min_bandwidth`` [Hz] wide."""
+    [Hz] demodulated, and for method 3 the kurtogram's best band (:meth:`~bearingmodel.kurtogram.Kurtogram.best`)
+    with the whole kurtogram (``map``) and the ``min_bandwidth_hz`` it was chosen under. ``band`` is
+    method 1's fixed band; method 3's band is the kurtogram's best among those at least
+    ``min_bandwidth`` [Hz] wide."""
     method = check_int("method", method, lo=1, hi=3)
     nyq = 0.5 * fs
     whole = (0.01 * nyq, 0.99 * nyq)
@@ -119,7 +119,7 @@ def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float =
         return envelope_spectrum(cepstral_prewhitening(x), fs, band=whole), whole, None
     e = linear_prediction_residual(x)
     kg = fast_kurtogram(e, fs, nlevel=6)
-    best = kg.best(min_bandwidth=min_bandwidth)
+    best = kg.best(min_bandwidth=min_bandwidth) | {"map": kg, "min_bandwidth_hz": min_bandwidth}
     lo, hi = best["band_hz"]
     chosen = (max(lo, whole[0]), min(hi, whole[1]))
     return envelope_spectrum(e, fs, band=chosen), chosen, best
@@ -172,8 +172,8 @@ def grade_location(
 
     ``explained``: bins already taken by a stronger location's lines (a boolean mask), left out.
     """
-    check_choice("location", location, LOCATION_LINES)
-    name, sb = LOCATION_LINES[location]
+    check_choice("location", location, LOCATIONS)
+    name, sb = LOCATIONS[location].line_name, LOCATIONS[location].modulation
     f0 = LOCATIONS[location].characteristic_frequency(freqs)
     freq, amp = env.freq, np.asarray(env.amplitude, float).copy()
     if explained is not None:
@@ -219,12 +219,12 @@ def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP
     rank = {"Y": 2, "P": 1, "N": 0}
     # every window and floor lies below 3 x the highest fundamental plus a floor's half-width:
     # the spectrum is cut there (a tenth of its bins for CWRU's envelopes), which changes nothing
-    top = 4.0 * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATION_LINES)
+    top = 4.0 * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
     keep = env.freq <= top
     env = Spectrum(freq=env.freq[keep], amplitude=np.asarray(env.amplitude)[keep], window=env.window)
     explained = np.zeros(env.freq.shape, bool)
     lock = LOCK_BINS * env.resolution
-    remaining, out, found = list(LOCATION_LINES), {}, None
+    remaining, out, found = list(LOCATIONS), {}, None
     while remaining:
         gs = {loc: grade_location(env, freqs, loc, threshold, slip, explained) for loc in remaining}
         best = max(gs.values(), key=lambda g: (rank[g.grade], max(g.features.values(), default=0.0)))
@@ -239,7 +239,7 @@ def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP
             for j in range(-FAMILY_ORDERS, FAMILY_ORDERS + 1):
                 for d in (freqs.shaft, freqs.ftf):
                     explained |= np.abs(env.freq - (h * f1 + j * d)) <= lock
-    return {"grades": {loc: out[loc] for loc in LOCATION_LINES}, "found": found}
+    return {"grades": {loc: out[loc] for loc in LOCATIONS}, "found": found}
 
 
 def speed_limits(bearing: Bearing, fs: float, duration: float) -> tuple[float, float]:
@@ -280,7 +280,8 @@ def estimate_shaft_speed(x, fs: float, lo: float, hi: float, n_harmonics: int = 
 class Report:
     """What :func:`diagnose` finds: the location (None: nothing), the grade of every location, the
     shaft rate used [Hz] (and whether it was estimated), the band demodulated [Hz], the method, the
-    kurtogram's best band (method 3) and the envelope spectrum read."""
+    kurtogram's best band with the kurtogram itself (method 3, :func:`envelope_method`) and the
+    envelope spectrum read."""
 
     found: str | None
     grades: dict
@@ -320,7 +321,7 @@ def diagnose(
     if not isinstance(bearing, Bearing):
         raise ValueError(f"bearing must be a Bearing (bearingmodel.load_bearing); got {type(bearing).__name__}")
     fs = check_positive("fs", fs, " Hz")
-    x = check_signal(signal, fs, 0.0)
+    x = check_signal("signal", signal)
     duration = x.size / fs
     f_min, f_max = speed_limits(bearing, fs, duration)
     if f_min >= f_max:
@@ -364,7 +365,7 @@ def diagnose(
         f_s = estimate_shaft_speed(x, fs, lo, hi)
         estimated = True
     freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
-    highest = max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATION_LINES)
+    highest = max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
     env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=MIN_BAND_ORDERS * highest)
     g = grade(env, freqs, threshold=threshold)
     return Report(g["found"], g["grades"], f_s, estimated, used, method, kg, env)

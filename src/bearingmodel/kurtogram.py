@@ -16,10 +16,9 @@ cut out of one FFT of the whole record: its bins, tapered at both edges by a Tuk
 wall would ring in time and add kurtosis of its own), moved to zero frequency and transformed back
 over twice the band's width (the complex envelope, sampled at twice its bandwidth as the
 decimated filter outputs are). The bands, their centres and widths are the paper's; the filters
-differ in shape, so the levels read close to, not exactly, those of Antoni's code. Written from the
-paper's description with numpy; not cross-checked against an implementation, which would have to
-stay out of the run-time dependencies (tests/test_diagnosis.py checks it on signals of known
-answer instead).
+differ in shape, so its levels need not equal those of Antoni's code: they have not been compared
+with any implementation (one would have to stay out of the run-time dependencies). Written from the
+paper's description with numpy; tests/test_diagnosis.py checks it on signals of known answer.
 """
 
 from __future__ import annotations
@@ -29,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import check_int, check_positive, check_real
+from ._checks import check_int, check_positive, check_signal
 
 #: The fraction of each band's width tapered at its edges (Tukey window).
 TAPER = 0.25
@@ -122,11 +121,7 @@ def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
     kurtogram. ``nlevel`` is limited so that the narrowest band keeps at least 64 bins.
     """
     fs = check_positive("fs", fs, " Hz")
-    x = np.asarray(x, float)
-    if x.ndim != 1:
-        raise ValueError(f"the kurtogram takes one signal; got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("signal contains NaN or infinite values")
+    x = check_signal("signal", x)
     n = x.size
     top = int(math.floor(math.log2(max(n, 2) / 2 / 64)))
     nlevel = check_int("nlevel", nlevel, lo=1, hi=max(top, 1))
@@ -139,15 +134,3 @@ def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
         bands.append(nb)
         sks.append(sk)
     return Kurtogram(fs=fs, levels=tuple(levels), bands=tuple(bands), sk=tuple(sks))
-
-
-def check_signal(x, fs: float, min_duration: float, what: str = "signal") -> np.ndarray:
-    """A finite 1-D signal of at least ``min_duration`` [s] at ``fs``, or a clear error."""
-    x = np.asarray(x, float)
-    if x.ndim != 1:
-        raise ValueError(f"{what} must be one-dimensional; got shape {x.shape}")
-    bad = int(np.count_nonzero(~np.isfinite(x)))
-    if bad:
-        raise ValueError(f"{what} has {bad} NaN or infinite samples (first at index {int(np.argmax(~np.isfinite(x)))})")
-    check_real(f"{what} duration", x.size / fs, lo=min_duration, unit=" s")
-    return x

@@ -98,6 +98,18 @@ def classify(d, d0: float | None = None) -> str:
     return "sensitive" if d.max() / _reference(d, d0) >= SENSITIVE_GROWTH else "regular"
 
 
+def _scales(rig, case, x, y, stiffness=None) -> np.ndarray:
+    """The scales of :func:`distance` for x, y, vx, vy: the larger spread of ``x``, ``y`` (a settled
+    stretch of the base run), and that times omega_n of the rotor linearised at the case's load and
+    stiffness (the case's, else the call's ``stiffness``, else the bearing's)."""
+    from .load_distribution import linearised_rotor
+
+    spread = max(float(np.std(x)), float(np.std(y)), 1e-12)
+    load = max(rig.load if case.load is None else case.load, 1e-3)
+    wn = linearised_rotor(rig, load, stiffness if case.stiffness is None else case.stiffness).omega_n
+    return np.array([spread, spread, spread * wn, spread * wn])
+
+
 def twin_runs(
     rig, case, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
 ) -> dict:
@@ -107,7 +119,6 @@ def twin_runs(
     reference distance d0 = d(``t_ref``) (the cage twin starts from the same state, so its distance
     is 0 until the first ball moves), its :func:`classify` verdict and :func:`growth_rate`."""
     from .dynamics import PAPER_X0, simulate
-    from .load_distribution import linearised_rotor
 
     eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
     t_end = check_positive("t_end", t_end, " s")
@@ -127,9 +138,7 @@ def twin_runs(
         "cage": simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0 + eps, outputs=outputs, **simulate_kwargs),
     }
     keep = base.t >= t_settle
-    spread = max(float(np.std(base.x[0][keep])), float(np.std(base.y[0][keep])), 1e-12)
-    wn = linearised_rotor(rig, max(rig.load if case.load is None else case.load, 1e-3), case.stiffness).omega_n
-    scales = (spread, spread, spread * wn, spread * wn)
+    scales = _scales(rig, case, base.x[0][keep], base.y[0][keep], None)
     out = {}
     for name, tw in twins.items():
         a = np.stack([getattr(base, k)[0] for k in outputs])
@@ -191,7 +200,6 @@ def lyapunov(
     times the settled spread of x, along x; scales as in :func:`twin_runs`."""
     from .dynamics import simulate
     from .kinematics import ConstantSpeed, as_profile, cage_speed
-    from .load_distribution import linearised_rotor
 
     profile = as_profile(rig.shaft_speed if case.speed is None else case.speed)
     if not isinstance(profile, ConstantSpeed) or case.slip or any(d.location != "outer" for d in case.defects):
@@ -211,9 +219,7 @@ def lyapunov(
     settle = simulate(rig, case, t_end=t_settle, cage_angle=theta0, outputs=("x", "y", "vx", "vy"), **simulate_kwargs)
     case = replace(case, x0=None, y0=None)  # the restarts set the state; a case's own start would override it
     tail = settle.t >= 0.5 * t_settle
-    spread = max(float(np.std(settle.x[0][tail])), float(np.std(settle.y[0][tail])), 1e-12)
-    wn = linearised_rotor(rig, max(rig.load if case.load is None else case.load, 1e-3), case.stiffness).omega_n
-    scales = np.array([spread, spread, spread * wn, spread * wn])
+    scales = _scales(rig, case, settle.x[0][tail], settle.y[0][tail], None)
     wc = cage_speed(rig.bearing, profile.speed_value)
 
     def advance(state, k):
@@ -234,7 +240,7 @@ def lyapunov(
     state = np.array([settle.x[0, -1], settle.y[0, -1], settle.vx[0, -1], settle.vy[0, -1]])
     if n_segments <= ALIGN_SEGMENTS + 2:
         raise ValueError(f"n_segments = {n_segments} is too few: allowed > {ALIGN_SEGMENTS + 2}")
-    out = benettin(advance, state, np.array([eps * spread, 0.0, 0.0, 0.0]), segment, n_segments, scales)
+    out = benettin(advance, state, np.array([eps * scales[0], 0.0, 0.0, 0.0]), segment, n_segments, scales)
     kept = out["rates"][ALIGN_SEGMENTS:]
     out.update(rate=float(kept.mean()), stderr=float(kept.std(ddof=1) / math.sqrt(kept.size)), segment=segment)
     out["verdict"] = verdict(out["rate"], out["stderr"])

@@ -176,12 +176,15 @@ def noise(seed: int, n: int, rms: float) -> np.ndarray:
     return rms * rng.standard_normal(n)
 
 
-def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None = None, noise_density=None):
+def sensor_signal(
+    result, path: TransferPath, fs: float, *, snr_db: float | None = None, noise_density=None, t_discard: float = 0.0
+):
     """The accelerometer's signal of every case of ``result`` at the rate ``fs`` [Hz], as a Dataset.
 
     ``result`` from :func:`~bearingmodel.dynamics.simulate` with ``ax`` kept and dt =
-    :func:`sensor_dt` (fs) (any start-up transient still in it: the path is run from the start, drop
-    it afterwards with ``.sel(time=slice(t0, None))``). Noise: ``path.noise_density`` unless
+    :func:`sensor_dt` (fs), its start-up transient still in it: the path is run from the start and
+    the first ``t_discard`` [s] dropped at the end (after the noise is drawn, so that a case's noise
+    does not depend on how much is dropped). Noise: ``path.noise_density`` unless
     ``noise_density`` [(m/s^2)/sqrt(Hz)] or ``snr_db`` (RMS of the noiseless signal over the noise's,
     in dB) is given; each case's noise comes from its own ``seed``. Returns ``acceleration``
     [m/s^2] and ``acceleration_g`` [g] on (case, time), and ``noiseless`` [m/s^2], with the cases'
@@ -211,7 +214,7 @@ def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None
             rms = (path.noise_density if noise_density is None else noise_density) * math.sqrt(0.5 * fs)
         level[b] = rms
         out[b] = clean[b] + noise(case.seed, n, rms) if rms > 0 else clean[b]
-    cases = result.to_xarray().drop_dims("time").drop_vars([], errors="ignore")
+    cases = replace(result, **{k: None for k in result.outputs()}).to_xarray().drop_vars("time")  # the coordinates
     t = result.t[::q][:n]
     coords = {k: v for k, v in cases.coords.items()}
     coords["time"] = ("time", t, {"units": "s", "long_name": "time"})
@@ -236,7 +239,8 @@ def sensor_signal(result, path: TransferPath, fs: float, *, snr_db: float | None
             "chain": "force -M x'' -> one housing mode (bearingmodel.sensor) -> resample_poly -> white noise",
         },
     )
-    return ds
+    t0 = check_real("t_discard", t_discard, lo=0.0, hi=float(t[-1]), hi_open=True, unit=" s")
+    return ds.isel(time=t >= t0 - 1e-12 * max(1.0, t0))
 
 
 def fit_transfer_path(

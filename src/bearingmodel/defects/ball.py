@@ -27,6 +27,8 @@ from .base import Location, geometric_depth
 class RollingElement(Location):
     name = "ball"
     label = "rolling-element"
+    line_name = "2xBSF"
+    modulation = "ftf"
     frame = "spin"
     on_ball = True
 

@@ -65,11 +65,16 @@ def geometric_depth(ball_diameter: float, width: float, race_radius: float = mat
 
 
 class Location(ABC):
-    """One defect location. Subclasses set ``name``, ``label``, ``frame``, ``on_ball``, ``direction`` and the
-    methods below."""
+    """One defect location. Subclasses set ``name``, ``label``, ``frame``, ``on_ball``, ``direction``,
+    ``line_name`` (the name of its line: BPFO, BPFI, 2xBSF), ``modulation`` (the attribute of
+    :class:`~bearingmodel.kinematics.DefectFrequencies` its line's sidebands are spaced by, as the
+    defect or the loaded ball passes through the load zone: ``"shaft"``, ``"ftf"``, or None for a
+    defect fixed in the load zone) and the methods below."""
 
     name: str = ""
     label: str = ""  # in words, for messages: "outer race", "inner race", "rolling-element"
+    line_name: str = ""
+    modulation: str | None = None
     frame: str = "fixed"
     on_ball: bool = False
     direction: float = 1.0

@@ -21,6 +21,8 @@ from .base import Location, geometric_depth
 class InnerRace(Location):
     name = "inner"
     label = "inner race"
+    line_name = "BPFI"
+    modulation = "shaft"
     frame = "shaft"
     direction = -1.0
 

@@ -14,6 +14,8 @@ class OuterRace(Location):
     name = "outer"
     label = "outer race"
     frame = "fixed"
+    line_name = "BPFO"
+    modulation = None
 
     def radius(self, bearing: Bearing) -> float:
         return bearing.outer_raceway_radius
