@@ -153,6 +153,8 @@ def per_core(rep, t_single):
         "ball, constant speed": dict(loc="ball", speed=None, same=True),
         "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
         "outer race, 64 positions": dict(loc="outer", speed=None, same=False),
+        # each seed its own ball angles: one kernel call per case (README, "The signal at the sensor")
+        "outer race, 64 slip seeds": dict(loc="outer", speed=None, same=True, slip=0.01),
     }
     base = None
     for name, v in variants.items():
@@ -161,6 +163,8 @@ def per_core(rep, t_single):
                 load=w,
                 defects=(bm.Defect.from_mm_deg(1.0, 0.0 if v["same"] else 5.0 * k, location=v["loc"]),),
                 speed=v["speed"],
+                slip=v.get("slip", 0.0),
+                seed=k,
             )
             for k, w in enumerate(loads)
         ]

@@ -129,3 +129,12 @@ def test_the_verdict_has_three_outcomes():
     assert sv.verdict(10.0, 1.0) == "sensitive"
     assert sv.verdict(-10.0, 1.0) == "regular"
     assert sv.verdict(2.0, 1.0) == "marginal"
+
+
+def test_the_velocity_scale_follows_the_stiffness_the_run_uses(rig):
+    """twin_runs and lyapunov take the call's stiffness= (notebook 15's Hertz-K map): omega_n of the
+    velocity scale must be that K's, not the bearing's."""
+    k_h = bm.bearing_stiffness(rig.bearing)
+    s = sv.lyapunov(rig, bm.Case(), t_settle=0.2, segment=0.02, n_segments=6, stiffness=k_h)["scales"]
+    assert s[2] / s[0] == pytest.approx(bm.linearised_rotor(rig, rig.load, k_h).omega_n, rel=1e-12)
+    assert s[2] / s[0] != pytest.approx(bm.linearised_rotor(rig, rig.load).omega_n, rel=1e-3)

@@ -138,7 +138,7 @@ def twin_runs(
         "cage": simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0 + eps, outputs=outputs, **simulate_kwargs),
     }
     keep = base.t >= t_settle
-    scales = _scales(rig, case, base.x[0][keep], base.y[0][keep], None)
+    scales = _scales(rig, case, base.x[0][keep], base.y[0][keep], simulate_kwargs.get("stiffness"))
     out = {}
     for name, tw in twins.items():
         a = np.stack([getattr(base, k)[0] for k in outputs])
@@ -219,7 +219,7 @@ def lyapunov(
     settle = simulate(rig, case, t_end=t_settle, cage_angle=theta0, outputs=("x", "y", "vx", "vy"), **simulate_kwargs)
     case = replace(case, x0=None, y0=None)  # the restarts set the state; a case's own start would override it
     tail = settle.t >= 0.5 * t_settle
-    scales = _scales(rig, case, settle.x[0][tail], settle.y[0][tail], None)
+    scales = _scales(rig, case, settle.x[0][tail], settle.y[0][tail], simulate_kwargs.get("stiffness"))
     wc = cage_speed(rig.bearing, profile.speed_value)
 
     def advance(state, k):
@@ -242,7 +242,9 @@ def lyapunov(
         raise ValueError(f"n_segments = {n_segments} is too few: allowed > {ALIGN_SEGMENTS + 2}")
     out = benettin(advance, state, np.array([eps * scales[0], 0.0, 0.0, 0.0]), segment, n_segments, scales)
     kept = out["rates"][ALIGN_SEGMENTS:]
-    out.update(rate=float(kept.mean()), stderr=float(kept.std(ddof=1) / math.sqrt(kept.size)), segment=segment)
+    out.update(
+        rate=float(kept.mean()), stderr=float(kept.std(ddof=1) / math.sqrt(kept.size)), segment=segment, scales=scales
+    )
     out["verdict"] = verdict(out["rate"], out["stderr"])
     return out
 
