@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
 from bearingmodel.measures import amplitude_measures, line_name, measures_table
 
@@ -107,7 +108,6 @@ save_table(
 
 # %%
 spec = bm.amplitude_spectrum(steady.x, steady.sample_rate, window="flattop")
-harm = spec.harmonics(bpfo, n=6, tolerance=3.0)
 fig, ax = plt.subplots(figsize=(7.5, 4.0))
 band = spec.freq <= 1000
 for i, color in ((1, COLORS["defect"]), (0, COLORS["healthy"])):
@@ -122,21 +122,35 @@ ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88), frameon=True, framealph
 save_figure(fig, "x04_spectrum")
 plt.show()
 
+# %% [markdown]
+# Each case was also run beside two twins started a hair apart (`sensitivity.check`, notebook 15).
+# A case whose twins drift apart a thousandfold is *sensitive*: its amplitudes below are the mean
+# of an ensemble of 16 members, with the members' standard deviation in the table
+# (`x04_harmonic_amplitudes.csv`); a regular case keeps its one run.
+
+
 # %%
-# NBVAL_CHECK_OUTPUT
-rows = []
-for i, c in enumerate(cases):
-    rows.append(
+def amplitudes(r):
+    """Lines at k x BPFO (k = 1..6), mean and RMS of x, RMS of ax: one row per case of r."""
+    h = bm.amplitude_spectrum(r.x, r.sample_rate, window="flattop").harmonics(bpfo, n=6, tolerance=3.0)
+    return pd.DataFrame(
         {
-            "case": c.label,
-            **{line_name("x", k): harm[i, k - 1] for k in range(1, 7)},
-            "x_mean_m": steady.x[i].mean(),
-            "x_rms_m": steady.x[i].std(),
-            "ax_rms_m_s2": steady.ax[i].std(),
+            **{line_name("x", k): h[:, k - 1] for k in range(1, 7)},
+            "x_mean_m": r.x.mean(axis=1),
+            "x_rms_m": r.x.std(axis=1),
+            "ax_rms_m_s2": r.ax.std(axis=1),
         }
     )
-amps = pd.DataFrame(rows)
+
+
+amps = sv.checked_measures(
+    rig, steady, amplitudes, t_end=t_end, t_discard=t_discard, simulate_kwargs=dict(dt=dt, outputs=("x", "ax"))
+)
+amps.insert(0, "case", [c.label for c in cases])
 save_table(amps, "x04_harmonic_amplitudes")
+
+# %%
+# NBVAL_CHECK_OUTPUT
 print(f"BPFO = {bpfo:.2f} Hz; amplitudes of x at k x BPFO [um]:")
 print(f"{'case':22s}" + "".join(f"{k}xBPFO".rjust(9) for k in range(1, 7)) + "   x rms [um]  x mean [um]")
 for r in amps.to_dict("records"):
@@ -144,6 +158,13 @@ for r in amps.to_dict("records"):
         f"{r['case']:22s}"
         + "".join(f"{r[line_name('x', k)] * 1e6:9.3f}" for k in range(1, 7))
         + f"{r['x_rms_m'] * 1e6:10.3f}{r['x_mean_m'] * 1e6:12.2f}"
+        + (f"   sensitive: mean of {r['members']}" if r["members"] > 1 else "   regular")
+    )
+for r in amps[amps.members > 1].to_dict("records"):
+    print(
+        f"{r['case']}: members' SD "
+        + ", ".join(f"{k}xBPFO {r[line_name('x', k) + '_sd'] * 1e6:.3f}" for k in range(1, 7))
+        + f", x rms {r['x_rms_m_sd'] * 1e6:.3f} um"
     )
 
 # %% [markdown]
@@ -188,7 +209,13 @@ for ax, (i, j, name) in zip(
         (steady.t[window] - t_discard) * 1e3, steady.x[j, window] * 1e6, color=COLORS["defect"], lw=1.0, label="defect"
     )
     ax.set_ylabel("displacement $x$ [µm]")
-    ax.set_title(name, fontsize=9)
+    note = (
+        f"sensitive: one of {int(amps.members[j])} ensemble members shown, their RMS "
+        f"{amps.x_rms_m[j] * 1e6:.1f} ± {amps.x_rms_m_sd[j] * 1e6:.1f} µm (SD)"
+        if amps.members[j] > 1
+        else "regular (twins checked)"
+    )
+    ax.set_title(f"{name}; {note}", fontsize=9)
 axes[0].legend(loc="upper right", ncol=2)
 axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms]")
 fig.suptitle(f"Fig. 9 under the two readings of K ({width_mm:g} mm at {position_deg:g}°, {rig.load:g} N)", fontsize=10)

@@ -24,6 +24,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
@@ -50,9 +51,17 @@ ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x",)),
 )
-m = amplitude_measures(ds, bpfo)
+m = sv.checked_measures(
+    rig,
+    ds,
+    lambda d: amplitude_measures(d, bpfo),
+    t_end=t_end,
+    t_discard=t_discard,
+    simulate_kwargs=dict(outputs=("x",)),
+)
 defective, healthy = m.sel(defective=True), m.sel(defective=False).squeeze()  # over position; one case
-table = measures_table(defective, ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"])
+cols = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
+table = measures_table(defective, [c + s for c in cols for s in ("", "_sd")] + ["sensitivity", "growth", "members"])
 table.insert(0, "position_deg", positions)
 save_table(table, "fig11_amplitude_vs_position")
 spec = bm.amplitude_spectrum(ds["x"].values, ds.attrs["sample_rate_Hz"], window="flattop")

@@ -26,6 +26,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
@@ -53,7 +54,14 @@ ds = bm.sweep(
     load=loads,
     simulate_kwargs=dict(outputs=("x",)),
 )
-m = amplitude_measures(ds, bpfo)
+m = sv.checked_measures(
+    rig,
+    ds,
+    lambda d: amplitude_measures(d, bpfo),
+    t_end=t_end,
+    t_discard=t_discard,
+    simulate_kwargs=dict(outputs=("x",)),
+)
 table = measures_table(
     m,
     [
@@ -61,11 +69,9 @@ table = measures_table(
         "stiffness",
         "stiffness_value",
         "load",
-        "x_rms_m",
-        "x_bpfo_line_m",
-        "x_2bpfo_line_m",
-        "x_3bpfo_line_m",
-    ],
+    ]
+    + [c + s for c in ("x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m") for s in ("", "_sd")]
+    + ["sensitivity", "growth", "members"],
 )
 table = table.rename(columns={"stiffness_value": "stiffness_N_per_m1.5", "load": "load_N"})
 save_table(table, "fig13_amplitude_vs_load")

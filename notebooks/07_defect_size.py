@@ -30,6 +30,7 @@ import matplotlib.ticker as mticker
 import numpy as np
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
@@ -57,21 +58,19 @@ ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
-m = amplitude_measures(ds, bpfo)
+m = sv.checked_measures(
+    rig,
+    ds,
+    lambda d: amplitude_measures(d, bpfo),
+    t_end=t_end,
+    t_discard=t_discard,
+    simulate_kwargs=dict(outputs=("x", "ax")),
+)
+reported = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
+reported += ["ax_rms_m_s2", "ax_bpfo_line_m_s2", "ax_2bpfo_line_m_s2", "ax_3bpfo_line_m_s2"]
 table = measures_table(
     m.sel(defective=True),
-    [
-        "depth",
-        "width",
-        "x_rms_m",
-        "x_bpfo_line_m",
-        "x_2bpfo_line_m",
-        "x_3bpfo_line_m",
-        "ax_rms_m_s2",
-        "ax_bpfo_line_m_s2",
-        "ax_2bpfo_line_m_s2",
-        "ax_3bpfo_line_m_s2",
-    ],
+    ["depth", "width"] + [c + s for c in reported for s in ("", "_sd")] + ["sensitivity", "growth", "members"],
 )
 table = table.rename(columns={"depth": "depth_law", "width": "width_m"})
 table["depth_m"] = ds.sel(defective=True)["defect_amplitude"].values[:, 0]
@@ -106,38 +105,101 @@ save_figure(fig, "fig14_spectra_by_size")
 plt.show()
 
 # %% [markdown]
-# ## 3. Amplitude against size
+# ## 3. Is each point one draw? Twin runs, ensembles, other starts
 #
-# Once the geometric depth exceeds the static deflection of the most loaded ball (printed below:
-# from about 1 mm), the ball on the load line is unloaded completely while it crosses the defect,
-# and the response turns irregular: a spike at 1.25 mm (3.4 times the level at 1.20 mm, printed
-# below) and a steep rise to 1.5 mm; the level spans two decades, hence the logarithmic axis.
+# Every case of the sweep was run beside two twins (`bearingmodel.sensitivity.check`, notebook 15):
+# one started from x0 (1 + 1e-9), one with the cage turned by 1e-9 rad. A case is *sensitive* when
+# their distance grows a thousandfold over the run. For a sensitive case every measure above is the
+# mean of an ensemble of members started parts in 10⁹ apart (one batched call), reported with the
+# members' standard deviation; a regular case keeps its one run. Twins find chaos, not a second
+# response that coexists with the first: for that, the geometric-depth sweep is rerun from
+# initial displacements of 0 to 20 µm (the paper's start is 1 µm).
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.8))
+starts_um = [0.0, 0.5, 2.0, 5.0, 10.0, 20.0]
+g_cases = [bm.Case(defects=(bm.Defect.from_mm_deg(w, position_deg),), x0=x * 1e-6) for w in widths for x in starts_um]
+other = bm.simulate(rig, g_cases, t_end=t_end, outputs=("x",)).after(t_discard)
+others = measures_table(amplitude_measures(other, bpfo), ["x_rms_m", "x_bpfo_line_m"]).assign(
+    width_m=[c.defects[0].width for c in g_cases], x0_m=[c.x0 for c in g_cases]
+)
+save_table(others, "x07_other_starts")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for law in ("geometric", "fixed"):
+    t = table[table.depth_law == law]
+    sens = t[t.sensitivity == "sensitive"]
+    print(
+        f"{law:9s} depth: {len(t) - len(sens)} of {len(t)} widths regular; sensitive at "
+        + (", ".join(f"{w * 1e3:.2f}" for w in sens.width_m) + " mm" if len(sens) else "none")
+        + (f" ({int(sens.members.iloc[0])} members each)" if len(sens) else "")
+    )
+    for r in sens.itertuples():
+        print(f"  {r.width_m * 1e3:.2f} mm: x rms {r.x_rms_m * 1e6:.2f} +- {r.x_rms_m_sd * 1e6:.2f} um (members' SD)")
+g = table[table.depth_law == "geometric"].set_index("width_m")
+spread = others.groupby("width_m").x_rms_m.agg(["min", "max"])
+multi = spread[spread["max"] > 1.5 * spread["min"]]
+print(
+    "geometric depth, widths whose starts reach responses more than 1.5x apart: "
+    + ", ".join(f"{w * 1e3:.2f} mm ({lo * 1e6:.2f} to {hi * 1e6:.2f} um)" for w, lo, hi in multi.itertuples())
+)
+
+# %% [markdown]
+# ## 4. Amplitude against size
+#
+# Once the geometric depth exceeds the static deflection of the most loaded ball (printed below:
+# from about 1 mm), the ball on the load line is unloaded completely while it crosses the defect.
+# From there the response is no longer unique. At some widths two responses coexist, and which
+# one a run settles on depends on its start (grey dots: other starts, section 3). That is the
+# spike at 1.25 mm: the paper's start lands on the stronger of two responses there. The largest
+# widths are sensitive (open markers: ensemble means, bars ± the members' standard deviation). The
+# level spans two decades, hence the logarithmic axis.
+
+# %%
+fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2))
 for ax, col, ylabel in (
     (axes[0], "x_rms_m", "RMS of $x$ about its mean [µm]"),
     (axes[1], "x_bpfo_line_m", "line at BPFO in $x$ [µm]"),
 ):
-    for d, color, name in (
-        (geometric, COLORS["defect"], "depth = geometric drop"),
-        (fixed, "C0", f"depth fixed at {fixed_depth_um:g} µm"),
+    ax.semilogy(
+        others.width_m * 1e3, others[col] * 1e6, ".", ms=3, color="0.6", zorder=1, label="geometric, other starts"
+    )
+    for law, color, name in (
+        ("geometric", COLORS["defect"], "depth = geometric drop"),
+        ("fixed", "C0", f"depth fixed at {fixed_depth_um:g} µm"),
     ):
-        ax.semilogy(d["width"] * 1e3, d[col] * 1e6, "o-", ms=3, color=color, label=name)
+        d = table[table.depth_law == law]
+        ax.semilogy(d.width_m * 1e3, d[col] * 1e6, "-", color=color, lw=1.0, zorder=2)
+        reg, sen = d[d.sensitivity == "regular"], d[d.sensitivity == "sensitive"]
+        ax.plot(reg.width_m * 1e3, reg[col] * 1e6, "o", ms=3, color=color, zorder=3, label=name)
+        if len(sen):
+            ax.errorbar(
+                sen.width_m * 1e3,
+                sen[col] * 1e6,
+                yerr=sen[col + "_sd"] * 1e6,
+                fmt="o",
+                mfc="white",
+                ms=4,
+                capsize=2,
+                color=color,
+                zorder=3,
+                label=f"{name}: sensitive, mean ± SD of {int(sen.members.iloc[0])}",
+            )
     ax.axhline(float(healthy[col]) * 1e6, color=COLORS["healthy"], ls="--", label="healthy bearing")
     for w in paper_widths_mm:
-        ax.axvline(w, color="0.8", lw=0.8, zorder=0)
-    ax.set_xlabel("defect width $L$ [mm]")
+        ax.axvline(w, color="0.85", lw=0.8, zorder=0)
+    ax.set_xlabel("defect width $L$ [mm]   (grey lines: the paper's sizes)")
     ax.set_ylabel(ylabel)
-    plain = mticker.FuncFormatter(lambda v, _: f"{v:g}")
-    ax.yaxis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 5.0)))
-    ax.yaxis.set_major_formatter(plain)
+    lo = min(float(healthy[col]), float(table[col].min()), float(others[col].min()))
+    hi = max(float(table[col].max()), float(others[col].max()))
+    ax.set_ylim(lo / 1.6 * 1e6, hi * 1.6 * 1e6)
+    ax.yaxis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 3.0, 5.0), numticks=30))
+    ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
     ax.yaxis.set_minor_formatter(mticker.NullFormatter())
-axes[0].legend(loc="upper left")
-fig.suptitle(
-    f"Vibration against defect size, defect at {position_deg:g}°, {rig.load:g} N (Fig. 14; grey lines: the paper's sizes)",
-    fontsize=10,
-)
+handles, labels = axes[0].get_legend_handles_labels()
+fig.legend(handles, labels, loc="lower center", ncol=3, fontsize=8, frameon=False)
+fig.suptitle(f"Vibration against defect size, defect at {position_deg:g}°, {rig.load:g} N (Fig. 14)", fontsize=10)
+fig.tight_layout(rect=(0, 0.11, 1, 1))
 save_figure(fig, "fig14_amplitude_vs_size")
 plt.show()
 
@@ -151,8 +213,9 @@ for law in ("geometric", "fixed"):
     d = table[table.depth_law == law].set_index("width_m")
     for w in paper_widths_mm:
         r = d.iloc[int(np.argmin(np.abs(d.index - w * 1e-3)))]
+        pm = f" +- {r.x_rms_m_sd * 1e6:.3f} (mean of {r.members})" if r.members > 1 else " (regular)"
         print(
-            f"{law:9s} depth, {w:.1f} mm (depth {r.depth_m * 1e6:5.1f} um): x rms {r.x_rms_m * 1e6:7.3f} um, "
+            f"{law:9s} depth, {w:.1f} mm (depth {r.depth_m * 1e6:5.1f} um): x rms {r.x_rms_m * 1e6:7.3f}{pm} um, "
             f"BPFO line {r.x_bpfo_line_m * 1e6:7.3f} um, ax rms {r.ax_rms_m_s2:7.2f} m/s^2"
         )
     paper_rms = [d.x_rms_m.values[int(np.argmin(np.abs(d.index - w * 1e-3)))] for w in paper_widths_mm]
@@ -178,19 +241,22 @@ print(
 # ## Differences from the paper
 #
 # * **Reproduced:** with either depth law the vibration level rises from 0.5 to 1 to 1.5 mm.
-# * The rise is not gradual: with the geometric depth the RMS grows sevenfold from 0.5 to 1 mm
-#   (0.29 to 2.0 µm) and tenfold again to 1.5 mm (20 µm). From 0.96 mm on, the depth exceeds the
-#   static deflection of the loaded ball (29.1 µm), which then loses contact inside the defect, and
-#   the response turns irregular (the spike at 1.25 mm, the broadband 1.5 mm spectrum).
-#   The paper's Fig. 14 shows a moderate rise. With a fixed depth only the pulse's duration grows,
-#   and the rise is gentler (0.83, 2.0, 3.7 µm) and nearly monotonic.
+# * The rise is not gradual (the levels are printed above). With the geometric depth the RMS grows
+#   several times from 0.5 to 1 mm and by an order of magnitude again to 1.5 mm. Once the depth
+#   exceeds the static deflection of the loaded ball, the ball loses contact inside the defect and
+#   the response is no longer unique: two responses coexist at some widths (the spike at 1.25 mm is
+#   the paper's start landing on the stronger one), and the largest widths, 1.5 mm among them, are
+#   chaotic, so their levels are ensemble means with a spread. The paper's Fig. 14 shows a moderate
+#   rise. With a fixed depth only the pulse's duration grows, and the rise is gentler and nearly
+#   monotonic.
 # * The paper's sizes change the stay instants (Eq. 9d); here the width sets the pulse's angular
 #   span directly, which is the same thing (notebook 03).
 #
 # ## Summary
 #
 # Larger defects give larger vibration, steeply so once the pulse depth exceeds the ball's
-# static deflection. How steeply depends on the depth law, which the paper does not state.
+# static deflection. How steeply depends on the depth law, which the paper does not state. Past
+# that width one run is one draw: the model is multistable and, for the largest defects, chaotic.
 #
 # ## References
 # * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 (defect depth and the

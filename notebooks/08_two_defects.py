@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
@@ -54,10 +55,21 @@ ds = res.to_xarray().assign_coords(
     configuration=("case", [c for c, _, _ in configs]), separation_deg=("case", [s for _, s, _ in configs])
 )
 ds = ds.set_xindex(["configuration", "separation_deg"])
-m = amplitude_measures(ds, bpfo)
+m = sv.checked_measures(
+    rig,
+    ds,
+    lambda d: amplitude_measures(d, bpfo),
+    t_end=t_end,
+    t_discard=t_discard,
+    simulate_kwargs=dict(outputs=("x",)),
+)
+cols = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
 save_table(
     measures_table(
-        m, ["configuration", "separation_deg", "x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
+        m,
+        ["configuration", "separation_deg"]
+        + [c + s for c in cols for s in ("", "_sd")]
+        + ["sensitivity", "growth", "members"],
     ),
     "fig15_two_defects",
 )

@@ -38,6 +38,7 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel import data as bmdata
+from bearingmodel import sensitivity as sv
 from bearingmodel.comparison import model_sensor_signals
 from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
 
@@ -214,13 +215,19 @@ mfpt_cases = [
 
 
 def model_measures(rig, cases, band, stiffness=None):
-    res = bm.simulate(rig, cases, t_end=t_end, outputs=("ax",), stiffness=stiffness).after(t_discard)
+    """RMS of ax and its envelope line at BPFO for every case, checked for sensitivity: a sensitive
+    case's measures are the mean of an ensemble (notebook 15), with their standard deviation."""
+    kw = dict(outputs=("ax",), stiffness=stiffness)
+    res = bm.simulate(rig, cases, t_end=t_end, **kw).after(t_discard)
     bp = bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo
-    env = bm.envelope_spectrum(res.ax, res.sample_rate, band=band)
-    line, _ = env.amplitude_at(bp, tolerance=3.0)
-    return pd.DataFrame(
-        {"record": [c.label for c in cases], "model_acc_rms_m_s2": res.ax.std(axis=1), "model_env_line_m_s2": line}
-    )
+
+    def measure(r):
+        line, _ = bm.envelope_spectrum(r.ax, r.sample_rate, band=band).amplitude_at(bp, tolerance=3.0)
+        return pd.DataFrame({"model_acc_rms_m_s2": r.ax.std(axis=1), "model_env_line_m_s2": line})
+
+    m = sv.checked_measures(rig, res, measure, t_end=t_end, t_discard=t_discard, simulate_kwargs=kw)
+    m = m.rename(columns={"sensitivity": "model_sensitivity", "members": "model_members", "growth": "model_growth"})
+    return m.drop(columns=[c for c in m.columns if c.endswith("_se")]).assign(record=[c.label for c in cases])
 
 
 model = pd.concat(
@@ -249,8 +256,14 @@ def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
         ("measured", COLORS["measured"], "env_line_m_s2", "acc_rms_m_s2"),
         ("model", COLORS["model"], "model_env_line_m_s2", "model_acc_rms_m_s2"),
     ):
-        ax.plot(
-            x, t[env] / t[env].iloc[0], marker + "-", color=color, label=f"{who}, {name or 'envelope line at BPFO'}"
+        ax.errorbar(  # model: bars of +- the ensemble's SD where the case is sensitive (0 where regular)
+            x,
+            t[env] / t[env].iloc[0],
+            yerr=t[env + "_sd"] / t[env].iloc[0] if who == "model" else None,
+            fmt=marker + "-",
+            capsize=2,
+            color=color,
+            label=f"{who}, {name or 'envelope line at BPFO'}",
         )
         if with_rms:
             ax.plot(x, t[rms] / t[rms].iloc[0], "s--", color=color, label=f"{who}, RMS")
@@ -275,7 +288,11 @@ axes[2].set_xlabel("radial load [lbf] (MFPT, 25 Hz)")
 axes[2].set_ylabel("relative to 25 lbf [–]")
 axes[2].set_title("radial load", fontsize=9)
 axes[2].legend(loc="upper left", fontsize=7)
-fig.suptitle("Trends measured beside the model's (each normalised to its first point; acceleration)", fontsize=10)
+fig.suptitle(
+    "Trends measured beside the model's (each normalised to its first point; acceleration; "
+    "bars: ± SD of the model's ensembles, sensitive cases)",
+    fontsize=10,
+)
 fig.subplots_adjust(wspace=0.38)
 save_figure(fig, "x09_trends")
 plt.show()
@@ -313,7 +330,10 @@ for key, group in trend.items():
         f"{key}: envelope line at BPFO, measured "
         + " ".join(f"{v:.3g}" for v in group.env_line_m_s2)
         + " m/s^2, model "
-        + " ".join(f"{v:.3g}" for v in group.model_env_line_m_s2)
+        + " ".join(
+            f"{v:.3g}" + (f"+-{sd:.2g}" if n > 1 else "")
+            for v, sd, n in zip(group.model_env_line_m_s2, group.model_env_line_m_s2_sd, group.model_members)
+        )
         + f" m/s^2; trend measured {m}, "
         f"model {p}; last/first measured {group.env_line_m_s2.iloc[-1] / group.env_line_m_s2.iloc[0]:.3g}, "
         f"model {group.model_env_line_m_s2.iloc[-1] / group.model_env_line_m_s2.iloc[0]:.3g}"

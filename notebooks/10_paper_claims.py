@@ -6,6 +6,14 @@
 # (its Conclusion 5: inner-race and ball defects), done here, is marked *extended*. The numbers are read from
 # the tables the other notebooks wrote (`results/tables/`), so this notebook runs last
 # (`make figures` orders it) and nothing here is typed in by hand except the paper's words.
+#
+# Some cases of this model are chaotic (notebook 15), and a single run's amplitude is then one draw
+# from a distribution. Every notebook checks the runs behind its numbers (`sensitivity.check`:
+# twins started a hair apart) and reports a sensitive case as the mean of an ensemble with its
+# spread. The column `sensitivity` says which: *regular* (one run, checked), *ensemble* (means ±
+# the members' standard deviation), or *no simulation*; `checked_in` names the tables (and the rows)
+# that carry each run's verdict. `tests/test_claims.py` reads them and fails on a number from a
+# sensitive run that is not an ensemble mean.
 
 # %% [markdown]
 # Parameters (papermill): where the tables are read from.
@@ -45,7 +53,42 @@ sensor_summary = pd.read_csv(T / "x13_summary.csv").set_index(["dataset", "quant
 claims = []
 
 
-def claim(section, words, ours, verdict, reason, notebook):
+def sensitivity_of(checked):
+    """The cases behind a claim, as their notebooks checked them (`sensitivity.check`, notebook 15):
+    ``checked`` lists (table, pandas query or None); every table carries a verdict per case
+    (``sensitivity``, or ``model_sensitivity`` where measured and model rows share it) and the
+    ensemble members behind its numbers. Returns (the column's text, the ``checked_in`` column)."""
+    if isinstance(checked, str):  # a number that needs no run of the model, and why
+        return f"no simulation: {checked}", ""
+    if not checked:
+        return "no simulation", ""
+    verdicts, members = [], []
+    for name, query in checked:
+        t = pd.read_csv(T / f"{name}.csv")
+        t = t.query(query) if query else t
+        col = "sensitivity" if "sensitivity" in t else "model_sensitivity"
+        mem = "members" if "members" in t else "model_members"
+        verdicts += list(t[col])
+        members += list(t[mem])
+    sens = [m for v, m in zip(verdicts, members) if v == "sensitive"]
+    where = "; ".join(f"{name}.csv" + (f"[{query}]" if query else "") for name, query in checked)
+    if not sens:
+        return f"regular: {len(verdicts)} value{'s' if len(verdicts) != 1 else ''}, from runs checked regular", where
+    return (
+        f"ensemble: {len(sens)} of {len(verdicts)} values from sensitive runs, each a mean of {int(min(sens))} members ± SD",
+        where,
+    )
+
+
+def pm(value, sd, members, fmt=".2f", scale=1.0):
+    """A number as the table prints it: ``value`` alone for one run checked regular, ``value ± sd``
+    (the members' standard deviation) for an ensemble mean."""
+    v = f"{value * scale:{fmt}}"
+    return v if members <= 1 else f"{v} ± {sd * scale:.2g}"
+
+
+def claim(section, words, ours, verdict, reason, notebook, checked=()):
+    text, where = sensitivity_of(checked)
     claims.append(
         {
             "section": section,
@@ -54,6 +97,8 @@ def claim(section, words, ours, verdict, reason, notebook):
             "verdict": verdict,
             "reason": reason,
             "notebook": notebook,
+            "sensitivity": text,
+            "checked_in": where,
         }
     )
 
@@ -99,6 +144,7 @@ claim(
     "partly",
     "only the semi-implicit form of Euler's method is stable at the paper's step",
     "04_time_response",
+    [("x04_harmonic_amplitudes", "case in ['healthy', 'defect']")],
 )
 d, hl = h04.loc["defect"], h04.loc["healthy"]
 claim(
@@ -109,6 +155,7 @@ claim(
     "not",
     "the rotor's natural frequency (392 Hz with the paper's K) is near 3xBPFO, which dominates",
     "04_time_response",
+    [("x04_harmonic_amplitudes", "case == 'defect'")],
 )
 claim(
     "5 (1)",
@@ -117,8 +164,9 @@ claim(
     "partly",
     "a healthy bearing with clearance has a BPFO line too (varying compliance); the defect raises it",
     "04_time_response",
+    [("x04_harmonic_amplitudes", "case in ['healthy', 'defect']")],
 )
-pos_um = pos * 1e6  # x_rms_m, x_bpfo_line_m, ... in um for the text
+pos_um = pos.select_dtypes("number") * 1e6  # x_rms_m, x_bpfo_line_m, ... in um for the text
 imax = pos_um.x_rms_m.idxmax()
 mono = bool((pos_um.x_rms_m.loc[imax:90].diff().dropna() <= 0).all())
 bp_mono = bool((pos_um.x_bpfo_line_m.loc[0:90].diff().dropna() <= 0).all())
@@ -133,6 +181,7 @@ claim(
     "true for the overall level; the BPFO line alone is not monotonic; beyond "
     f"{pos.index[(pos.x_rms_m > 1.01 * hl.x_rms_m) & (pos.index <= 180)].max():g} deg (outside the load zone) the defect changes nothing",
     "05_defect_position",
+    [("fig11_amplitude_vs_position", None)],
 )
 lp = load[(load.stiffness == "paper")]
 dl = lp[lp.defective].set_index("load_N")
@@ -146,16 +195,21 @@ claim(
     "partly",
     "the level rises with load to the 3xBPFO resonance and falls past it; most of it is the healthy bearing's",
     "06_radial_load",
+    [("fig13_amplitude_vs_load", "stiffness == 'paper'")],
 )
 sg = size[size.depth_law == "geometric"].set_index("width_m")
-rms_at = lambda mm: sg.x_rms_m.iloc[int((abs(sg.index - mm * 1e-3)).argmin())] * 1e6
+at = lambda mm: sg.iloc[int((abs(sg.index - mm * 1e-3)).argmin())]  # noqa: E731
 claim(
     "3.4, 5 (2)",
     "the amplitude level increases with the increase in defect size",
-    f"RMS of x at 0.5/1.0/1.5 mm: {rms_at(0.5):.2f}/{rms_at(1.0):.2f}/{rms_at(1.5):.2f} um",
+    "RMS of x at 0.5/1.0/1.5 mm: "
+    + "/".join(pm(at(w).x_rms_m, at(w).x_rms_m_sd, at(w).members, scale=1e6) for w in (0.5, 1.0, 1.5))
+    + " um",
     "reproduced",
-    "steeper than the paper's figure: above about 1 mm the geometric depth exceeds the loaded ball's static deflection",
+    "steeper than the paper's figure: above about 1 mm the geometric depth exceeds the loaded ball's static deflection, "
+    "and past it the response is multistable and, at the largest sizes, chaotic (1.5 mm: an ensemble mean)",
     "07_defect_size",
+    [("fig14_amplitude_vs_size", "depth_law == 'geometric'")],
 )
 ratio = two.loc["paper pair"].x_rms_m / two.loc["one"].x_rms_m
 claim(
@@ -165,6 +219,7 @@ claim(
     "not",
     "the defect at 180 deg is outside the load zone (20 um clearance): its balls carry no load",
     "08_two_defects",
+    [("fig15_two_defects", "configuration in ['one', 'paper pair']")],
 )
 clear = exp[(exp.fault == "outer race") & (exp.env_line_to_median > 20)]
 claim(
@@ -175,6 +230,7 @@ claim(
     "reproduced",
     "the kinematic BPFO matches measured lines within 1.4 % (slip), closer than the paper's rig",
     "09_experimental_comparison",
+    "measured lines against the kinematic BPFO (Eqs. 1-3)",
 )
 sz = exp.loc[["cwru_130", "cwru_197", "cwru_234"]]
 claim(
@@ -189,6 +245,7 @@ claim(
     "on CWRU's rig the fault size does not order the signals (Smith & Randall 2015: assembly effects dominate; "
     "the 0.36 mm records are undiagnosable); the paper's rig data are not public",
     "09_experimental_comparison",
+    [("x09_experimental_comparison", "record in ['cwru_130', 'cwru_197', 'cwru_234']")],
 )
 skf = ir_rec[ir_rec.geometry_published]
 claim(
@@ -200,7 +257,8 @@ claim(
     f"{ir_lines.sideband_upper_hz:.2f} Hz (f_s = {ir_lines.shaft_hz:g} Hz) from the load zone alone; modulation index, "
     f"clearance {ir_zone.clearance_m.min() * 1e6:g} to {ir_zone.clearance_m.max() * 1e6:g} um: "
     + ", ".join(
-        f"{sh} {g.modulation_index.iloc[0]:.2f} to {g.modulation_index.iloc[-1]:.2f}"
+        f"{sh} {pm(g.modulation_index.iloc[0], g.modulation_index_sd.iloc[0], g.members.iloc[0])} to "
+        f"{pm(g.modulation_index.iloc[-1], g.modulation_index_sd.iloc[-1], g.members.iloc[-1])}"
         for sh, g in ir_zone.sort_values("clearance_m").groupby("shape", sort=False)
     )
     + "; CWRU SKF inner-race records: BPFI within "
@@ -211,6 +269,7 @@ claim(
     f"{skf.sideband_ratio_model.max():.2f}, measured {skf.sideband_ratio_measured.min():.2f} to {skf.sideband_ratio_measured.max():.2f}): "
     "CWRU's radial load, which sets the load zone, is not published",
     "11_inner_race",
+    [("x11_sensitivity", None), ("x11_load_zone", None), ("x11_inner_race_records", "geometry_published")],
 )
 clear_ball = ball_rec[ball_rec.diagnosable]
 skf_ball = ball_rec[ball_rec.geometry_published]
@@ -226,11 +285,14 @@ claim(
     "the model always shows the line, most records do not; what it leaves out (the ball's wandering spin axis, slip, "
     "the unknown load) may be what hides real ball faults, a hypothesis the model cannot test",
     "12_rolling_element",
+    [("x12_sensitivity", None), ("x12_ball_records", None)],
 )
 pred = sensor[sensor.role == "predict"].set_index(["record", "quantity"])
 near = [f"cwru_{n}" for n in (131, 132, 133)]
 far = pred.xs("env_line", level="quantity")
-mfpt_lines = far[far.dataset == "MFPT"].ratio
+mfpt = far[far.dataset == "MFPT"]
+mfpt_lines = mfpt.ratio
+lo_, hi_ = mfpt.loc[mfpt.ratio.idxmin()], mfpt.loc[mfpt.ratio.idxmax()]
 claim(
     "4",
     "the theoretical model [...] predicts the presence of fault on the outer race",
@@ -244,7 +306,8 @@ claim(
     + "/".join(f"{far.loc[n, 'ratio']:.2g}" for n in ("cwru_144", "cwru_156"))
     + f", 234 (0.53 mm) x{far.loc['cwru_234', 'ratio']:.3g}, inner race 105/209 x"
     + "/".join(f"{far.loc[n, 'ratio']:.2g}" for n in ("cwru_105", "cwru_209"))
-    + f"; MFPT load series line x{mfpt_lines.min():.2g} to x{mfpt_lines.max():.2g}, "
+    + f"; MFPT load series line x{pm(lo_.ratio, lo_.ratio_sd, lo_.members, '.2g')} to "
+    f"x{pm(hi_.ratio, hi_.ratio_sd, hi_.members, '.2g')} (ensemble means: every MFPT case is sensitive), "
     f"RMS median x{sensor_summary.loc[('MFPT', 'rms'), 'median_ratio']:.2g}",
     "extended",
     "in the units of a measurement the model predicts the level of faults like the one it was fitted on, within a factor of "
@@ -254,12 +317,16 @@ claim(
     "assumed) its lines come within a factor of "
     f"{max(max(r, 1 / r) for r in mfpt_lines):.2g} and its RMS is mostly the fault-free record's noise",
     "13_sensor_signal",
+    [("x13_model_vs_measured", "role == 'predict'")],
 )
 table = pd.DataFrame(claims)
 save_table(table, "paper_claims")
 # The README's copy of the table (`make readme` splices it in; a test keeps the two in step)
-md = ["| § | the paper says | this model | verdict |", "|---|---|---|---|"]
-md += [f"| {r.section} | {r.paper_says} | {r.this_model} | **{r.verdict}**: {r.reason} |" for r in table.itertuples()]
+md = ["| § | the paper says | this model | verdict | one run or an ensemble |", "|---|---|---|---|---|"]
+md += [
+    f"| {r.section} | {r.paper_says} | {r.this_model} | **{r.verdict}**: {r.reason} | {r.sensitivity} |"
+    for r in table.itertuples()
+]
 save_text("\n".join(md) + "\n", "paper_claims.md", T)
 
 # %%
@@ -267,6 +334,7 @@ save_text("\n".join(md) + "\n", "paper_claims.md", T)
 for r in table.itertuples():
     print(f"[{r.verdict:10s}] ({r.section}) {r.paper_says[:90]}{'...' if len(r.paper_says) > 90 else ''}")
     print(f"             model: {r.this_model}")
+    print(f"             {r.sensitivity}")
 print(table.verdict.value_counts().to_string())
 
 # %% [markdown]

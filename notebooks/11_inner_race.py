@@ -45,6 +45,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
 from bearingmodel.figures import (
     COLORS,
@@ -52,6 +53,7 @@ from bearingmodel.figures import (
     label_line,
     mark_harmonics,
     mark_sidebands,
+    plot_checked,
     pulse_and_response,
     save_figure,
     save_table,
@@ -130,6 +132,9 @@ assert np.allclose(depths.inner_default_m, depths.inner_m, rtol=0, atol=0)
 
 # %%
 res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="inner")], t_end=t_end)
+# the two runs checked for sensitivity (twins a hair apart, notebook 15): is each one draw of many?
+checked_runs = sv.check(rig, res.cases, t_end=t_end, t_settle=t_discard).rename(columns={"verdict": "sensitivity"})
+save_table(checked_runs.assign(members=1), "x11_sensitivity")
 steady = res.after(t_discard)
 t = steady.t
 theta_s = rig.shaft_speed * t
@@ -312,22 +317,36 @@ lz = bm.sweep(
     clearance=np.array(clearances_um) * 1e-6,
     simulate_kwargs=dict(outputs=("ax",)),
 )
-n_lz = bm.fast_length(lz.sizes["time"])
-env_lz = bm.envelope_spectrum(lz["ax"].values[:, :n_lz], lz.attrs["sample_rate_Hz"], band=band_hz)
-tol = env_lz.resolution
-carrier = env_lz.amplitude_at(f.bpfi, tolerance=tol)[0]
-m_index = (
-    env_lz.amplitude_at(f.bpfi - f.shaft, tolerance=tol)[0] + env_lz.amplitude_at(f.bpfi + f.shaft, tolerance=tol)[0]
-) / carrier
+
+
+def modulation(d):
+    """The envelope's line at BPFI and the modulation index m = (lower + upper sideband) / line."""
+    n = bm.fast_length(d.sizes["time"])
+    env = bm.envelope_spectrum(d["ax"].values[:, :n], d.attrs["sample_rate_Hz"], band=band_hz)
+    at = lambda fr: env.amplitude_at(fr, tolerance=env.resolution)[0]  # noqa: E731
+    carrier = at(f.bpfi)
+    return pd.DataFrame(
+        {"env_bpfi_line_m_s2": carrier, "modulation_index": (at(f.bpfi - f.shaft) + at(f.bpfi + f.shaft)) / carrier}
+    )
+
+
+# each case checked for sensitivity; a sensitive one reports its ensemble's mean (notebook 15)
+lz_m = sv.checked_measures(
+    rig, lz, modulation, t_end=t_discard + lz_t_kept, t_discard=t_discard, simulate_kwargs=dict(outputs=("ax",))
+)
 zone = {c: math.degrees(bm.static_equilibrium(b, rig.load, clearance=c * 1e-6).zone_half_angle) for c in clearances_um}
-lz_table = pd.DataFrame(
-    {
-        "shape": lz["shape"].values,
-        "clearance_m": lz["clearance"].values,
-        "zone_half_angle_deg": [zone[round(c * 1e6, 9)] for c in lz["clearance"].values],
-        "env_bpfi_line_m_s2": carrier,
-        "modulation_index": m_index,
-    }
+lz_table = pd.concat(
+    [
+        pd.DataFrame(
+            {
+                "shape": lz["shape"].values,
+                "clearance_m": lz["clearance"].values,
+                "zone_half_angle_deg": [zone[round(c * 1e6, 9)] for c in lz["clearance"].values],
+            }
+        ),
+        lz_m.drop(columns=[c for c in lz_m.columns if c.endswith("_se")]),
+    ],
+    axis=1,
 )
 save_table(lz_table, "x11_load_zone")
 
@@ -336,7 +355,15 @@ for (sh, name), color, marker in zip(pulses.items(), (COLORS["defect"], "C0"), (
     got = impacts[(impacts["shape"] == sh) & (impacts.impact_n > 0)]
     axes[0].semilogy(got.ball_angle_deg, got.impact_n, marker, ms=3, color=color, alpha=0.7, label=name)
     t = lz_table[lz_table["shape"] == sh]
-    axes[1].plot(t.clearance_m * 1e6, t.modulation_index, marker + "-", color=color, label=f"$m$, {name}")
+    axes[1].errorbar(
+        t.clearance_m * 1e6,
+        t.modulation_index,
+        yerr=t.modulation_index_sd,
+        fmt=marker + "-",
+        capsize=2,
+        color=color,
+        label=f"$m$, {name}",
+    )
 for sign in (-1, 1):
     axes[0].axvline(sign * math.degrees(eq.zone_half_angle), color=COLORS["shaft"], ls="--", lw=1)
     axes[0].axvline(sign * reach, color=COLORS["defect"], ls=":", lw=1)
@@ -372,7 +399,10 @@ for sh in pulses:
     t = lz_table[lz_table["shape"] == sh]
     print(
         f"{sh:9s}: m = "
-        + ", ".join(f"{m:.2f}" for m in t.modulation_index)
+        + ", ".join(
+            f"{m:.2f}" + (f" +- {sd:.2f} (sensitive, mean of {n})" if n > 1 else "")
+            for m, sd, n in zip(t.modulation_index, t.modulation_index_sd, t.members)
+        )
         + f" at {', '.join(f'{c * 1e6:g}' for c in t.clearance_m)} um (zones "
         + ", ".join(f"{z:.0f}" for z in t.zone_half_angle_deg)
         + f" deg); rises at every step: {bool(np.all(np.diff(t.modulation_index) > 0))}; "
@@ -407,9 +437,25 @@ size_ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
-pos_m = amplitude_measures(cut_to_fast_length(pos_ds), f.bpfi, name="bpfi")
-size_m = amplitude_measures(cut_to_fast_length(size_ds), f.bpfi, name="bpfi")
+
+
+def checked(d):
+    """The amplitude measures of sweep ``d``, each case checked for sensitivity (a sensitive case:
+    the mean of an ensemble, notebook 15)."""
+    return sv.checked_measures(
+        rig,
+        d,
+        lambda e: amplitude_measures(cut_to_fast_length(e), f.bpfi, name="bpfi"),
+        t_end=t_end,
+        t_discard=t_discard,
+        simulate_kwargs=dict(outputs=("x", "ax")),
+    )
+
+
+pos_m = checked(pos_ds)
+size_m = checked(size_ds)
 cols = ["x_rms_m", "x_bpfi_line_m", "ax_rms_m_s2", "ax_bpfi_line_m_s2"]
+cols += [c + "_sd" for c in cols] + ["sensitivity", "members"]
 pos_table = measures_table(pos_m, ["position"] + cols).rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)
 size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
@@ -418,29 +464,25 @@ save_table(pos_table, "x11_amplitude_vs_position")
 save_table(size_table, "x11_amplitude_vs_size")
 healthy_m = size_m.sel(defective=False).squeeze()
 
-fig, axes = plt.subplots(1, 2, figsize=(10.0, 3.7))
-axes[0].semilogy(pos_table.position_deg, pos_table.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
-axes[0].semilogy(pos_table.position_deg, pos_table.ax_bpfi_line_m_s2, "s-", color="C0", label="line at BPFI in $a_x$")
+fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.2))
+for ax, x, tab in ((axes[0], pos_table.position_deg, pos_table), (axes[1], size_table.width_m * 1e3, size_table)):
+    plot_checked(ax, x, tab, "ax_rms_m_s2", color=COLORS["defect"], label="RMS of $a_x$", log=True)
+    plot_checked(ax, x, tab, "ax_bpfi_line_m_s2", marker="s", color="C0", label="line at BPFI in $a_x$", log=True)
 axes[0].set_xlabel("defect position on the inner ring at t = 0 [deg]")
 axes[0].set_ylabel("acceleration [m/s²]")
-axes[0].set_ylim(1e-3, 3e2)  # the scale of the size panel
+axes[0].set_ylim(1e-3, 3e3)  # the scale of the size panel
 axes[0].set_xticks(range(0, 361, 60))
-axes[0].legend(loc="lower right")
 axes[0].set_title("position (the ring carries it round)", fontsize=9)
-axes[1].semilogy(size_table.width_m * 1e3, size_table.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
-axes[1].semilogy(
-    size_table.width_m * 1e3, size_table.ax_bpfi_line_m_s2, "s-", color="C0", label="line at BPFI in $a_x$"
-)
 axes[1].axhline(float(healthy_m["ax_rms_m_s2"]), color=COLORS["healthy"], ls="--", label="healthy, RMS")
 axes[1].set_xlabel("defect width $L$ on the inner raceway [mm]")
 axes[1].set_ylabel("acceleration [m/s²]")
-axes[1].legend(loc="lower right")
-axes[1].set_ylim(1e-3, 3e2)
+axes[1].set_ylim(1e-3, 3e3)
+fig.legend(*axes[1].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8, frameon=False)
 axes[1].set_title("size", fontsize=9)
 fig.suptitle(
     f"Inner-race defect: vibration against position and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
 )
-fig.subplots_adjust(wspace=0.3, top=0.85)
+fig.subplots_adjust(wspace=0.3, top=0.86, bottom=0.25)
 save_figure(fig, "x11_position_and_size")
 plt.show()
 

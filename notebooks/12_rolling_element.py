@@ -50,12 +50,14 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
+from bearingmodel import sensitivity as sv
 from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
     mark_harmonics,
     mark_sidebands,
+    plot_checked,
     pulse_and_response,
     save_figure,
     save_table,
@@ -97,6 +99,9 @@ print(
 
 # %%
 res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="ball")], t_end=t_end)
+# the two runs checked for sensitivity (twins a hair apart, notebook 15): is each one draw of many?
+checked_runs = sv.check(rig, res.cases, t_end=t_end, t_settle=t_discard).rename(columns={"verdict": "sensitivity"})
+save_table(checked_runs.assign(members=1), "x12_sensitivity")
 steady = res.after(t_discard)
 t = steady.t
 spin = w_spin * t
@@ -207,12 +212,28 @@ size_ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
+
+
+def checked(d):
+    """The amplitude measures of sweep ``d``, each case checked for sensitivity (a sensitive case:
+    the mean of an ensemble, notebook 15)."""
+    return sv.checked_measures(
+        rig,
+        d,
+        lambda e: amplitude_measures(cut_to_fast_length(e), f.two_bsf, name="2bsf"),
+        t_end=t_end,
+        t_discard=t_discard,
+        simulate_kwargs=dict(outputs=("x", "ax")),
+    )
+
+
 cols = ["x_rms_m", "x_2bsf_line_m", "ax_rms_m_s2", "ax_2bsf_line_m_s2"]
-pos_table = measures_table(amplitude_measures(cut_to_fast_length(pos_ds), f.two_bsf, name="2bsf"), ["position"] + cols)
+cols += [c + "_sd" for c in cols] + ["sensitivity", "members"]
+pos_table = measures_table(checked(pos_ds), ["position"] + cols)
 pos_table = pos_table.rename(columns={"position": "position_rad"})
 pos_table.insert(0, "position_deg", positions_deg)
-ball_table = measures_table(amplitude_measures(cut_to_fast_length(ball_ds), f.two_bsf, name="2bsf"), ["ball"] + cols)
-size_m = amplitude_measures(cut_to_fast_length(size_ds), f.two_bsf, name="2bsf")
+ball_table = measures_table(checked(ball_ds), ["ball"] + cols)
+size_m = checked(size_ds)
 size_table = measures_table(size_m.sel(defective=True), ["width"] + cols).rename(columns={"width": "width_m"})
 size_table["depth_outer_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[0][1] for w in size_table.width_m]
 size_table["depth_inner_m"] = [bm.Defect(0.0, w, location="ball").contacts(b)[1][1] for w in size_table.width_m]
@@ -221,24 +242,24 @@ save_table(ball_table, "x12_amplitude_vs_ball")
 save_table(size_table, "x12_amplitude_vs_size")
 healthy_m = size_m.sel(defective=False).squeeze()
 
-fig, axes = plt.subplots(1, 3, figsize=(11.5, 3.7), sharey=True)
+fig, axes = plt.subplots(1, 3, figsize=(11.5, 4.2), sharey=True)
 for ax, x, tab, xlabel in (
     (axes[0], pos_table.position_deg, pos_table, "defect position on the ball at t = 0 [deg]"),
     (axes[1], ball_table.ball, ball_table, "ball carrying the defect [index]"),
     (axes[2], size_table.width_m * 1e3, size_table, "defect width $L$ on the ball [mm]"),
 ):
-    ax.semilogy(x, tab.ax_rms_m_s2, "o-", color=COLORS["defect"], label="RMS of $a_x$")
-    ax.semilogy(x, tab.ax_2bsf_line_m_s2, "s-", color="C0", label="line at 2×BSF in $a_x$")
+    plot_checked(ax, x, tab, "ax_rms_m_s2", color=COLORS["defect"], label="RMS of $a_x$", log=True)
+    plot_checked(ax, x, tab, "ax_2bsf_line_m_s2", marker="s", color="C0", label="line at 2×BSF in $a_x$", log=True)
     ax.set_xlabel(xlabel)
 axes[2].axhline(float(healthy_m["ax_rms_m_s2"]), color=COLORS["healthy"], ls="--", label="healthy, RMS")
 axes[0].set_xticks(range(0, 361, 90))
 axes[0].set_ylabel("acceleration [m/s²]")
 axes[0].set_ylim(1e-4, 1e3)
-axes[2].legend(loc="lower right")
+fig.legend(*axes[2].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8, frameon=False)
 fig.suptitle(
     f"Ball defect: vibration against position, ball and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
 )
-fig.subplots_adjust(wspace=0.12, top=0.88)
+fig.subplots_adjust(wspace=0.12, top=0.88, bottom=0.25)
 save_figure(fig, "x12_position_ball_and_size")
 plt.show()
 

@@ -59,6 +59,7 @@ from scipy import signal as sps
 import bearingmodel as bm
 from bearingmodel import comparison as cmp
 from bearingmodel import data as bmdata
+from bearingmodel import sensitivity as sv
 from bearingmodel import sensor as bs
 from bearingmodel.figures import COLORS, label_line, mark_harmonics, save_figure, save_table, save_text, use_style
 from bearingmodel.kinematics import slip_deviations
@@ -398,7 +399,67 @@ both = pd.DataFrame(rows)
 stored_kind = {ds: rig.sensor.kind for ds, rig in rigs.items()}
 # the table of the issue: the rigs' stored paths; the other form's rows in x13_path_forms
 table = both[both.path == both.dataset.map(stored_kind)].drop(columns="path").reset_index(drop=True)
+
+# %% [markdown]
+# ### Is each model run one draw?
+#
+# Every record's model case is run beside two twins a hair apart (`sensitivity.check`, notebook
+# 15). For a *sensitive* case one run is one draw of many: its measures in the table become the
+# mean over 16 members started parts in 10⁹ apart (the same slip and noise draws, one batched call
+# per record's rate), with the members' standard deviation (`model_sd`). The rigs' paths were
+# fitted on one run of their fit record; where that record is sensitive, the members' spread of
+# its own ratio, printed below, is how much the fit depends on the draw.
+
+# %%
+ens_rows, check_rows = [], []
+for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
+    groups = {}
+    for n in names:
+        groups.setdefault(float(reg[n]["fs_hz"]), []).append(n)
+    for fs, group in groups.items():
+        width = cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None
+        cases = [cmp.record_case(n, slip=slip, seed=cmp.record_seed(n), width=width) for n in group]
+        chk = sv.check(rigs[ds], cases, t_end=t_end, t_settle=t_discard, dt=bs.sensor_dt(fs)).assign(record=group)
+        check_rows.append(chk)
+        sens = [c for c, v in zip(cases, chk.verdict) if v == "sensitive"]
+        if not sens:
+            continue
+        members = [m for c in sens for m in sv.ensemble(c, sv.MEMBERS)]
+        run = bm.simulate(rigs[ds], members, t_end=t_end, dt=bs.sensor_dt(fs), outputs=("ax",))
+        sig = bs.sensor_signal(run, rigs[ds].sensor, fs, t_discard=t_discard).acceleration.values
+        band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
+        for k in range(len(members)):
+            n = sens[k // sv.MEMBERS].label
+            mod = cmp.signal_measures(sig[k], measured[n].fs, cmp.fault_line_hz(n), band)
+            ens_rows += [{"record": n, "quantity": q, "model": mod[q]} for q in cmp.MEASURE_UNITS]
+checks = pd.concat(check_rows, ignore_index=True).rename(columns={"verdict": "sensitivity"})
+ens = pd.DataFrame(ens_rows).groupby(["record", "quantity"]).model.agg(["mean", "std", "count"]).reset_index()
+table = table.merge(checks[["record", "sensitivity"]], on="record", how="left").merge(
+    ens, on=["record", "quantity"], how="left"
+)
+sensitive = table["count"].notna()
+table["single_run"] = table.model  # the one run behind the signals shown
+table.loc[sensitive, "model"] = table.loc[sensitive, "mean"]
+table["model_sd"] = table["std"].fillna(0.0)
+table["members"] = table["count"].fillna(1).astype(int)
+table["ratio"] = table.model / table.measured
+table["ratio_sd"] = table.model_sd / table.measured
+table = table.drop(columns=["mean", "std", "count"])
 save_table(table, "x13_model_vs_measured")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for ds, g in table.groupby("dataset", sort=False):
+    s_rec = sorted(set(g.record[g.sensitivity == "sensitive"]))
+    print(
+        f"{ds}: {g.record.nunique() - len(s_rec)} of {g.record.nunique()} model cases regular"
+        + (f"; sensitive (ensembles of {sv.MEMBERS}): " + ", ".join(r.split("_", 1)[1] for r in s_rec) if s_rec else "")
+    )
+for r in table[(table.members > 1) & (table.quantity == "env_line")].itertuples():
+    print(
+        f"  {r.record:28s} envelope line model/measured x{r.ratio:.3g} +- {r.ratio_sd:.2g} (members' SD; "
+        f"the run shown: x{r.single_run / r.measured:.3g}){'  <- the fit record' if r.role == 'fit' else ''}"
+    )
 
 
 # %%
@@ -534,6 +595,14 @@ for q, label in QUANTITY_NAMES.items():
         worst = r.worst_record.split("_", 1)[1].replace("OuterRaceFault_", "")
         cells += [f"{r.median_ratio:.3g}", f"{r.worst_ratio:.3g} ({worst})"]
     md.append(f"| {label} | " + " | ".join(cells) + " |")
+for ds, g in pred.groupby("dataset", sort=False):
+    ens_g = g[g.members > 1]
+    if len(ens_g):
+        md.append(
+            f"\n{ds}: {ens_g.record.nunique()} of {g.record.nunique()} predicted cases are sensitive; their ratios are "
+            f"means of {int(ens_g.members.max())} ensemble members, whose SD is at most "
+            f"{100 * float((ens_g.ratio_sd / ens_g.ratio).max()):.0f} % of the mean."
+        )
 save_text("\n".join(md) + "\n", "x13_summary.md")
 forms = pd.concat([summarise(both[both.path == kind])[0].assign(path=kind) for kind in bs.KINDS], ignore_index=True)
 save_table(forms, "x13_path_forms")

@@ -13,8 +13,10 @@
 # 3. the two-defect peaks, at 1° steps, each point the mean of an ensemble with its standard error.
 #
 # A separate notebook rather than a section of 04: the map runs over the studies of notebooks 05
-# to 08, and the ensembles reuse their cases. Revisiting the claims table's verdicts for the
-# sensitive cases is the part of the work still to come (issue 14).
+# to 08, and the ensembles reuse their cases. The studies themselves check every run behind their
+# numbers with the cheaper twin test (`sensitivity.check`, batched) and report a sensitive case as
+# an ensemble mean with its spread (`sensitivity.checked_measures`); the claims table (notebook 10)
+# says for each number which it is.
 
 # %% [markdown]
 # Parameters (papermill):
@@ -316,10 +318,9 @@ plt.show()
 #   linear oscillator gives its closed form (`tests/test_sensitivity.py`).
 # * **The map** (section 2, `x15_lyapunov.csv`) names the sensitive and the marginal cases per study
 #   and stiffness.
-#   Read it against the claims table: a number from a sensitive case is one draw, and it should be
-#   reported as an ensemble mean with its spread. That revision of the claims table's verdicts is
-#   the part of issue 14 still to come; this notebook supplies the verdict regular or sensitive for
-#   the studies' cases.
+#   A number from a sensitive case is one draw; the studies (notebooks 04-13) report such numbers
+#   as ensemble means with their spread, and the claims table's column `sensitivity` says which
+#   numbers those are.
 # * **The two-defect peaks** (section 3): the members of every ensemble agree, so the peaks of
 #   notebook 08 are not chaos. They are a second, much stronger response that coexists with the
 #   ordinary one: at the printed separations some starts reach it and others do not, and at 0.1°

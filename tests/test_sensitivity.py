@@ -5,6 +5,7 @@ against a closed form (damped linear oscillator, the rotor's own decay) and a pu
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from scipy.integrate import solve_ivp
 
@@ -138,3 +139,41 @@ def test_the_velocity_scale_follows_the_stiffness_the_run_uses(rig):
     s = sv.lyapunov(rig, bm.Case(), t_settle=0.2, segment=0.02, n_segments=6, stiffness=k_h)["scales"]
     assert s[2] / s[0] == pytest.approx(bm.linearised_rotor(rig, rig.load, k_h).omega_n, rel=1e-12)
     assert s[2] / s[0] != pytest.approx(bm.linearised_rotor(rig, rig.load).omega_n, rel=1e-3)
+
+
+def test_the_batched_check_gives_the_twin_runs_of_each_case_to_the_bit(rig):
+    """check runs all cases and their twins in two batched calls; each case's arithmetic does not
+    depend on the batch, so its growth is exactly the one twin_runs finds for the case alone."""
+    cases = [bm.Case(defects=(bm.Defect.from_mm_deg(w, 0.0),)) for w in (1.0, 1.5)]
+    batch = sv.check(rig, cases, t_end=1.0, t_settle=0.5)
+    for i, c in enumerate(cases):
+        alone = sv.twin_runs(rig, c, t_end=1.0, t_settle=0.5)
+        for name in ("state", "cage"):
+            tw = alone[name]
+            assert batch[f"growth_{name}"][i] == tw["d"][tw["t"] >= 0.01].max() / tw["d0"]
+    assert list(batch.verdict) == ["regular", "sensitive"]
+
+
+def test_checked_measures_keep_a_regular_run_and_average_a_sensitive_cases_members(rig):
+    """A second way to the same numbers: the regular case's RMS is its one run's; the sensitive
+    case's is the mean (and SD) over the members of sensitivity.ensemble, run here on their own."""
+    ds = bm.sweep(
+        rig,
+        t_end=1.5,
+        t_discard=0.5,
+        defect=bm.Defect.from_mm_deg(1.0, 0.0),
+        width=[1.0e-3, 1.5e-3],
+        simulate_kwargs=dict(outputs=("x",)),
+    )
+
+    def rms(d):
+        return pd.DataFrame({"x_rms_m": d["x"].values.std(axis=1)})
+
+    m = sv.checked_measures(rig, ds, rms, t_end=1.5, t_discard=0.5, members=8, simulate_kwargs=dict(outputs=("x",)))
+    assert list(m.sensitivity) == ["regular", "sensitive"] and list(m.members) == [1, 8]
+    assert m.x_rms_m[0] == pytest.approx(ds["x"].values[0].std(), rel=1e-13) and m.x_rms_m_sd[0] == 0.0
+    c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
+    runs = bm.simulate(rig, sv.ensemble(c, 8), t_end=1.5, outputs=("x",)).after(0.5).x.std(axis=1)
+    assert m.x_rms_m[1] == pytest.approx(runs.mean(), rel=1e-12)
+    assert m.x_rms_m_sd[1] == pytest.approx(runs.std(ddof=1), rel=1e-9)
+    assert m.x_rms_m_sd[1] > 0.01 * m.x_rms_m[1]  # the members do scatter: the case is chaotic

@@ -41,7 +41,8 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
     diagnosable (a clear line, ``clear_ratio`` times the median), smith_randall_2015, the model's
     own line (model_line_hz, model_line_to_median) and the sidebands: their kinematic spacing
     sideband_hz (f_s or FTF), measured (empty where the record shows no clear line) and modelled (sideband_lower_hz,
-    sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}).
+    sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}), and the
+    model run's verdict of :func:`~bearingmodel.sensitivity.check` (model_sensitivity; one run, model_members 1).
     The model case of each record carries one defect of the record's fault diameter at position 0
     (depth: the location's geometric drop) and runs at the record's speed for ``t_end`` [s], of
     which ``t_discard`` is dropped (and the end cut to :func:`~bearingmodel.spectra.fast_length`).
@@ -62,6 +63,9 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         for n in names
     ]
     model = simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
+    from .sensitivity import check
+
+    verdicts = check(rig, cases, t_end=t_end, t_settle=t_discard)["verdict"]  # one run each: is it one draw?
     n_fast = fast_length(model.t.size)  # the model's kept signal, cut to a length that FFTs fast
     rows, spectra = [], {}
     for k, n in enumerate(names):
@@ -100,6 +104,8 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
                 "sideband_spacing_model_hz": sim["spacing_hz"],
                 "sideband_ratio_measured": meas["sideband_ratio"],
                 "sideband_ratio_model": sim["sideband_ratio"],
+                "model_sensitivity": verdicts[k],
+                "model_members": 1,
             }
         )
     return pd.DataFrame(rows), records, spectra

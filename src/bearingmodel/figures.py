@@ -103,6 +103,33 @@ def mark_sidebands(
 TMP_PREFIX = ".tmp-"
 
 
+def plot_checked(ax, x, table, column, *, marker="o", color=None, label=None, log=False):
+    """``table[column]`` against ``x`` as a line, with a study's sensitivity verdicts
+    (:func:`~bearingmodel.sensitivity.checked_measures`): filled markers for runs checked regular,
+    open markers with bars of +- the ensemble's standard deviation (``column + "_sd"``) for the
+    sensitive cases' means. The legend names what the open markers are once per axes."""
+    x = np.asarray(x, float)
+    y = np.asarray(table[column], float)
+    sd = np.asarray(table[column + "_sd"], float)
+    sens = np.asarray(table["sensitivity"]) == "sensitive"
+    (line,) = (ax.semilogy if log else ax.plot)(x, y, "-", color=color, lw=1.0)
+    c = line.get_color()
+    ax.plot(x[~sens], y[~sens], marker, ls="none", ms=4, color=c, label=label)
+    if sens.any():
+        n = int(np.max(np.asarray(table["members"])[sens]))
+        ax.errorbar(
+            x[sens],
+            y[sens],
+            yerr=sd[sens],
+            fmt=marker,
+            mfc="white",
+            ms=5,
+            capsize=2,
+            color=c,
+            label=f"{label}: sensitive, mean ± SD of {n}" if label else None,
+        )
+
+
 def _write_atomically(directory: Path, filename: str, write) -> None:
     """Call ``write(tmp_path)`` on a temporary file in ``directory``, then move it to ``filename``.
 

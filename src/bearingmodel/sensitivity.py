@@ -110,6 +110,48 @@ def _scales(rig, case, x, y, stiffness=None) -> np.ndarray:
     return np.array([spread, spread, spread * wn, spread * wn])
 
 
+def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
+    """The shared core of :func:`twin_runs` and :func:`check`: every case of ``cases`` and its
+    state twin (x0 times 1 + ``eps``) in one batched call, the cage twins (the cage turned by
+    ``eps`` rad) in a second. Returns the base Result and, per twin, d(t) of every case (rows) and
+    its d0 = d(``t_ref``)."""
+    from dataclasses import replace
+
+    from .dynamics import PAPER_X0, simulate
+
+    eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
+    t_end = check_positive("t_end", t_end, " s")
+    kw = dict(simulate_kwargs)
+    x0_call = kw.pop("x0", PAPER_X0)
+    theta0 = kw.pop("cage_angle", 0.0)
+    outputs = ("x", "y", "vx", "vy")
+    kw["outputs"] = outputs
+    # each case's own start (its x0, else the call's), the twins' perturbed from it
+    starts = [x0_call if c.x0 is None else c.x0 for c in cases]
+    base_cases = [replace(c, x0=x) for c, x in zip(cases, starts)]
+    state_twins = [replace(c, x0=x * (1 + eps)) for c, x in zip(cases, starts)]
+    n = len(cases)
+    both = simulate(rig, base_cases + state_twins, t_end=t_end, cage_angle=theta0, **kw)
+    cage = simulate(rig, base_cases, t_end=t_end, cage_angle=theta0 + eps, **kw)
+    base = both._subset(np.arange(n))
+    keep = base.t >= t_settle
+    i_ref = int(np.searchsorted(base.t, t_ref))
+    d = {"state": np.empty((n, base.t.size)), "cage": np.empty((n, base.t.size))}
+    d0 = {"state": np.empty(n), "cage": np.empty(n)}
+    for i, c in enumerate(base_cases):
+        scales = _scales(rig, c, base.x[i][keep], base.y[i][keep], kw.get("stiffness"))
+        a = np.stack([getattr(base, k)[i] for k in outputs])
+        for name, run, j in (("state", both, n + i), ("cage", cage, i)):
+            d[name][i] = distance(a, np.stack([getattr(run, k)[j] for k in outputs]), scales)
+            d0[name][i] = d[name][i, i_ref]
+            if not d0[name][i] > 0:
+                raise ValueError(
+                    f"the {name} twin of case {i} equals the base run at t_ref = {t_ref} s: eps = {eps!r} is below "
+                    "the rounding"
+                )
+    return base, d, d0
+
+
 def twin_runs(
     rig, case, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
 ) -> dict:
@@ -118,39 +160,47 @@ def twin_runs(
     scaled by the base run's spread after ``t_settle``, vx, vy by that spread times omega_n), the
     reference distance d0 = d(``t_ref``) (the cage twin starts from the same state, so its distance
     is 0 until the first ball moves), its :func:`classify` verdict and :func:`growth_rate`."""
-    from .dynamics import PAPER_X0, simulate
-
-    eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
-    t_end = check_positive("t_end", t_end, " s")
-    from dataclasses import replace
-
-    x0 = simulate_kwargs.pop("x0", PAPER_X0) if case.x0 is None else case.x0
-    if case.y0 is not None:
-        simulate_kwargs["y0"] = case.y0
-    case = replace(case, x0=None, y0=None)  # the twins' starts are the call's, not overridden by the case
-    theta0 = simulate_kwargs.pop("cage_angle", 0.0)
-    outputs = ("x", "y", "vx", "vy")
-    base = simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0, outputs=outputs, **simulate_kwargs)
-    twins = {
-        "state": simulate(
-            rig, case, t_end=t_end, x0=x0 * (1 + eps), cage_angle=theta0, outputs=outputs, **simulate_kwargs
-        ),
-        "cage": simulate(rig, case, t_end=t_end, x0=x0, cage_angle=theta0 + eps, outputs=outputs, **simulate_kwargs),
+    base, d, d0 = _twins(
+        rig, [case], t_end=t_end, eps=eps, t_settle=t_settle, t_ref=t_ref, simulate_kwargs=simulate_kwargs
+    )
+    return {
+        name: {
+            "t": base.t,
+            "d": d[name][0],
+            "d0": float(d0[name][0]),
+            "verdict": classify(d[name][0], d0[name][0]),
+            **growth_rate(base.t, d[name][0], d0[name][0]),
+        }
+        for name in ("state", "cage")
     }
-    keep = base.t >= t_settle
-    scales = _scales(rig, case, base.x[0][keep], base.y[0][keep], simulate_kwargs.get("stiffness"))
-    out = {}
-    for name, tw in twins.items():
-        a = np.stack([getattr(base, k)[0] for k in outputs])
-        b = np.stack([getattr(tw, k)[0] for k in outputs])
-        d = distance(a, b, scales)
-        d0 = float(d[np.searchsorted(base.t, t_ref)])
-        if not d0 > 0:
-            raise ValueError(
-                f"the {name} twin equals the base run at t_ref = {t_ref} s: eps = {eps!r} is below the rounding"
-            )
-        out[name] = {"t": base.t, "d": d, "d0": d0, "verdict": classify(d, d0), **growth_rate(base.t, d, d0)}
-    return out
+
+
+def check(
+    rig, cases, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
+):
+    """The twin check of :func:`twin_runs` for many cases at once: the cases and their state twins
+    in one batched call, the cage twins in another (the kernel does each case's arithmetic
+    independently of the batch, so each verdict is the one :func:`twin_runs` gives). ``cases``: a
+    sequence of :class:`~bearingmodel.dynamics.Case` or a Dataset of :func:`~bearingmodel.sweep`
+    (its cases rebuilt). Returns a pandas DataFrame, one row per case in order: label, the growth
+    max d / d0 of each twin, and the verdict, *sensitive* if either grew by
+    :data:`SENSITIVE_GROWTH` or more, else *regular*."""
+    import pandas as pd
+
+    from .dynamics import _check_cases
+    from .results import cases_from_dataset
+
+    if hasattr(cases, "data_vars"):
+        cases = cases_from_dataset(cases)
+    cases = list(_check_cases(cases))
+    base, d, d0 = _twins(
+        rig, cases, t_end=t_end, eps=eps, t_settle=t_settle, t_ref=t_ref, simulate_kwargs=simulate_kwargs
+    )
+    g = {name: d[name][:, base.t >= t_ref].max(axis=1) / d0[name] for name in d}
+    verdicts = np.where((g["state"] >= SENSITIVE_GROWTH) | (g["cage"] >= SENSITIVE_GROWTH), "sensitive", "regular")
+    return pd.DataFrame(
+        {"label": [c.label for c in cases], "growth_state": g["state"], "growth_cage": g["cage"], "verdict": verdicts}
+    )
 
 
 def benettin(advance, state, perturbation, segment: float, n_segments: int, scales) -> dict:
@@ -270,3 +320,124 @@ def ensemble_stats(values) -> dict:
     v = np.asarray(values, float)
     sd = float(v.std(ddof=1))
     return {"mean": float(v.mean()), "std": sd, "stderr": sd / math.sqrt(v.size), "n": int(v.size)}
+
+
+#: Ensemble members per sensitive case, by default: the standard error is then a quarter of the
+#: members' spread.
+MEMBERS = 16
+
+
+def ensemble_measures(rig, cases, measure, *, members: int = MEMBERS, eps: float = 1e-9, t_discard: float = 0.0, **kw):
+    """The ensemble statistics of a measure for each of ``cases``: :func:`ensemble` members of every
+    case, all in one batched :func:`~bearingmodel.dynamics.simulate` call (``kw``: t_end, outputs,
+    ...), the first ``t_discard`` [s] dropped. ``measure(result)`` returns a pandas DataFrame with
+    one row per case of the result and one column per measure. Returns a DataFrame, one row per
+    case in order: for each measure column c, c (the members' mean), c_sd (their standard
+    deviation) and c_se (the standard error of the mean), and ``members``."""
+    import pandas as pd
+
+    from .dynamics import simulate
+
+    cases = list(cases)
+    if not cases:
+        return pd.DataFrame()
+    runs = [m for c in cases for m in ensemble(c, members, eps=eps)]
+    res = simulate(rig, runs, **kw)
+    values = measure(res.after(t_discard) if t_discard else res).reset_index(drop=True)
+    if len(values) != len(runs):
+        raise ValueError(f"measure returned {len(values)} rows for {len(runs)} runs: one row per case is required")
+    group = np.repeat(np.arange(len(cases)), members)
+    g = values.groupby(group)
+    out = pd.concat(
+        [g.mean(), g.std(ddof=1).add_suffix("_sd"), (g.std(ddof=1) / math.sqrt(members)).add_suffix("_se")], axis=1
+    )
+    out = out[[c + s for c in values.columns for s in ("", "_sd", "_se")]]
+    return out.assign(members=members).reset_index(drop=True)
+
+
+def checked_measures(
+    rig,
+    data,
+    measure,
+    *,
+    t_end: float,
+    t_discard: float = 0.0,
+    t_settle: float | None = None,
+    members: int = MEMBERS,
+    eps: float = 1e-9,
+    simulate_kwargs=None,
+):
+    """The measures of a study, each checked for sensitivity (issue 14).
+
+    ``data``: a Dataset of :func:`~bearingmodel.sweep` or a :class:`~bearingmodel.results.Result`
+    of :func:`~bearingmodel.dynamics.simulate` (run with ``t_end`` and ``simulate_kwargs``, the
+    first ``t_discard`` [s] dropped); ``measure(data)``: its measures, one per case, as an
+    :class:`xarray.Dataset` over ``case`` (:func:`~bearingmodel.measures.amplitude_measures`, say)
+    or a pandas DataFrame with one row per case. Every case is :func:`check`-ed (twins after
+    ``t_settle``, default ``t_discard``); for a sensitive case every measure is replaced by the mean
+    of ``members`` ensemble members (one batched call for all of them). Returns the measures with,
+    beside each measure v, v_sd (the members' standard deviation; 0 for a regular case, one run)
+    and v_se (the standard error of the mean), and per case ``sensitivity`` (the verdict),
+    ``growth`` (the twins' larger growth) and ``members`` (1 for a regular case)."""
+    import pandas as pd
+
+    from .results import Result, cases_from_dataset
+
+    kw = dict(simulate_kwargs or {})
+    is_result = isinstance(data, Result)
+    cases = list(data.cases) if is_result else list(cases_from_dataset(data))
+    m = measure(data)
+    frame = isinstance(m, pd.DataFrame)
+    names = list(m.columns) if frame else [v for v in m.data_vars if m[v].dims == ("case",)]
+    numeric = [v for v in names if np.issubdtype(np.asarray(m[v]).dtype, np.number)]
+    chk = check(
+        rig,
+        cases,
+        t_end=t_end,
+        eps=eps,
+        t_settle=t_discard if t_settle is None else t_settle,
+        **{k: v for k, v in kw.items() if k not in ("outputs", "every")},
+    )
+    sens = np.flatnonzero(chk["verdict"].to_numpy() == "sensitive")
+
+    def member_measure(r):
+        v = measure(r if is_result else r.to_xarray())
+        return (v if frame else v.to_dataframe())[numeric].reset_index(drop=True)
+
+    ens = ensemble_measures(
+        rig,
+        [cases[i] for i in sens],
+        member_measure,
+        members=members,
+        eps=eps,
+        t_discard=t_discard,
+        t_end=t_end,
+        **kw,
+    )
+    n = len(cases)
+    columns = {}
+    for v in numeric:
+        mean, sd, se = np.asarray(m[v], float).copy(), np.zeros(n), np.zeros(n)
+        if len(sens):
+            mean[sens], sd[sens], se[sens] = ens[v].values, ens[v + "_sd"].values, ens[v + "_se"].values
+        columns[v] = (mean, sd, se)
+    members_n = np.ones(n, dtype=int)
+    members_n[sens] = members
+    verdicts = chk["verdict"].to_numpy().astype(str)
+    growth = np.maximum(chk["growth_state"].to_numpy(), chk["growth_cage"].to_numpy())
+    if frame:
+        out = m.reset_index(drop=True).copy()
+        for v, (mean, sd, se) in columns.items():
+            out[v], out[v + "_sd"], out[v + "_se"] = mean, sd, se
+        return out.assign(sensitivity=verdicts, growth=growth, members=members_n)
+    out = m.copy()
+    for v, (mean, sd, se) in columns.items():
+        attrs = dict(m[v].attrs)
+        out[v] = ("case", mean, attrs)
+        out[v + "_sd"] = ("case", sd, attrs | {"long_name": f"ensemble standard deviation of {v}"})
+        out[v + "_se"] = ("case", se, attrs | {"long_name": f"standard error of the ensemble mean of {v}"})
+    out["members"] = ("case", members_n, {"long_name": "ensemble members behind each measure (1: one run, regular)"})
+    out["sensitivity"] = ("case", verdicts, {"long_name": "twin-run verdict (sensitivity.check)"})
+    out["growth"] = ("case", growth, {"long_name": "growth of the twins' distance over the run (max d / d0)"})
+    out.attrs.update(sensitive_growth=SENSITIVE_GROWTH, eps=eps)
+    return out
