@@ -143,9 +143,7 @@ def amplitudes(r):
     )
 
 
-amps = sv.checked_measures(
-    rig, steady, amplitudes, t_end=t_end, t_discard=t_discard, simulate_kwargs=dict(dt=dt, outputs=("x", "ax"))
-)
+amps = sv.checked_measures(rig, steady, amplitudes)
 amps.insert(0, "case", [c.label for c in cases])
 save_table(amps, "x04_harmonic_amplitudes")
 

@@ -51,14 +51,7 @@ ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x",)),
 )
-m = sv.checked_measures(
-    rig,
-    ds,
-    lambda d: amplitude_measures(d, bpfo),
-    t_end=t_end,
-    t_discard=t_discard,
-    simulate_kwargs=dict(outputs=("x",)),
-)
+m = sv.checked_measures(rig, ds, lambda d: amplitude_measures(d, bpfo))
 defective, healthy = m.sel(defective=True), m.sel(defective=False).squeeze()  # over position; one case
 cols = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
 table = measures_table(defective, [c + s for c in cols for s in ("", "_sd")] + ["sensitivity", "growth", "members"])

@@ -54,14 +54,7 @@ ds = bm.sweep(
     load=loads,
     simulate_kwargs=dict(outputs=("x",)),
 )
-m = sv.checked_measures(
-    rig,
-    ds,
-    lambda d: amplitude_measures(d, bpfo),
-    t_end=t_end,
-    t_discard=t_discard,
-    simulate_kwargs=dict(outputs=("x",)),
-)
+m = sv.checked_measures(rig, ds, lambda d: amplitude_measures(d, bpfo))
 table = measures_table(
     m,
     [

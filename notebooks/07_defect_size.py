@@ -58,14 +58,7 @@ ds = bm.sweep(
     healthy=True,
     simulate_kwargs=dict(outputs=("x", "ax")),
 )
-m = sv.checked_measures(
-    rig,
-    ds,
-    lambda d: amplitude_measures(d, bpfo),
-    t_end=t_end,
-    t_discard=t_discard,
-    simulate_kwargs=dict(outputs=("x", "ax")),
-)
+m = sv.checked_measures(rig, ds, lambda d: amplitude_measures(d, bpfo))
 reported = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
 reported += ["ax_rms_m_s2", "ax_bpfo_line_m_s2", "ax_2bpfo_line_m_s2", "ax_3bpfo_line_m_s2"]
 table = measures_table(

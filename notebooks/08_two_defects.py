@@ -55,14 +55,7 @@ ds = res.to_xarray().assign_coords(
     configuration=("case", [c for c, _, _ in configs]), separation_deg=("case", [s for _, s, _ in configs])
 )
 ds = ds.set_xindex(["configuration", "separation_deg"])
-m = sv.checked_measures(
-    rig,
-    ds,
-    lambda d: amplitude_measures(d, bpfo),
-    t_end=t_end,
-    t_discard=t_discard,
-    simulate_kwargs=dict(outputs=("x",)),
-)
+m = sv.checked_measures(rig, ds, lambda d: amplitude_measures(d, bpfo))
 cols = ["x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m"]
 save_table(
     measures_table(

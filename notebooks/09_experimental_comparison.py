@@ -225,7 +225,7 @@ def model_measures(rig, cases, band, stiffness=None):
         line, _ = bm.envelope_spectrum(r.ax, r.sample_rate, band=band).amplitude_at(bp, tolerance=3.0)
         return pd.DataFrame({"model_acc_rms_m_s2": r.ax.std(axis=1), "model_env_line_m_s2": line})
 
-    m = sv.checked_measures(rig, res, measure, t_end=t_end, t_discard=t_discard, simulate_kwargs=kw)
+    m = sv.checked_measures(rig, res, measure)
     m = m.rename(columns={"sensitivity": "model_sensitivity", "members": "model_members", "growth": "model_growth"})
     return m.drop(columns=[c for c in m.columns if c.endswith("_se")]).assign(record=[c.label for c in cases])
 

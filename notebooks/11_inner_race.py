@@ -331,9 +331,7 @@ def modulation(d):
 
 
 # each case checked for sensitivity; a sensitive one reports its ensemble's mean (notebook 15)
-lz_m = sv.checked_measures(
-    rig, lz, modulation, t_end=t_discard + lz_t_kept, t_discard=t_discard, simulate_kwargs=dict(outputs=("ax",))
-)
+lz_m = sv.checked_measures(rig, lz, modulation)
 zone = {c: math.degrees(bm.static_equilibrium(b, rig.load, clearance=c * 1e-6).zone_half_angle) for c in clearances_um}
 lz_table = pd.concat(
     [
@@ -442,14 +440,7 @@ size_ds = bm.sweep(
 def checked(d):
     """The amplitude measures of sweep ``d``, each case checked for sensitivity (a sensitive case:
     the mean of an ensemble, notebook 15)."""
-    return sv.checked_measures(
-        rig,
-        d,
-        lambda e: amplitude_measures(cut_to_fast_length(e), f.bpfi, name="bpfi"),
-        t_end=t_end,
-        t_discard=t_discard,
-        simulate_kwargs=dict(outputs=("x", "ax")),
-    )
+    return sv.checked_measures(rig, d, lambda e: amplitude_measures(cut_to_fast_length(e), f.bpfi, name="bpfi"))
 
 
 pos_m = checked(pos_ds)

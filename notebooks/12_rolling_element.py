@@ -217,14 +217,7 @@ size_ds = bm.sweep(
 def checked(d):
     """The amplitude measures of sweep ``d``, each case checked for sensitivity (a sensitive case:
     the mean of an ensemble, notebook 15)."""
-    return sv.checked_measures(
-        rig,
-        d,
-        lambda e: amplitude_measures(cut_to_fast_length(e), f.two_bsf, name="2bsf"),
-        t_end=t_end,
-        t_discard=t_discard,
-        simulate_kwargs=dict(outputs=("x", "ax")),
-    )
+    return sv.checked_measures(rig, d, lambda e: amplitude_measures(cut_to_fast_length(e), f.two_bsf, name="2bsf"))
 
 
 cols = ["x_rms_m", "x_2bsf_line_m", "ax_rms_m_s2", "ax_2bsf_line_m_s2"]

@@ -219,6 +219,9 @@ class Result:
             "mass_kg": self.rig.mass,
             "damping_N_s_per_m": self.rig.damping,
             "cage_angle_rad": float(self.info.get("cage_angle", 0.0)),
+            "x0_m": float(self.info.get("x0", 1e-6)),
+            "y0_m": float(self.info.get("y0", 1e-6)),
+            "every": int(self.info.get("every", 1)),
             "source": "bearingmodel: Kulkarni & Sahasrabudhe (2014) Eqs. 10-11",
         }
         return xr.Dataset(data, coords=coords, attrs=attrs)

@@ -355,13 +355,37 @@ def ensemble_measures(rig, cases, measure, *, members: int = MEMBERS, eps: float
     return out.assign(members=members).reset_index(drop=True)
 
 
+def _run_settings(data) -> tuple[float, float, dict]:
+    """t_end, t_discard and the simulate keywords (dt, integrator, outputs, cage angle, initial
+    state, the call's stiffness) that a Result or a Dataset of it was made with, read from it."""
+    from .dynamics import OUTPUTS
+    from .results import Result
+
+    if isinstance(data, Result):
+        t, info = data.t, data.info
+        kw = dict(dt=data.dt, integrator=data.integrator, outputs=tuple(data.outputs()))
+        kw.update(cage_angle=info.get("cage_angle", 0.0), stiffness=info.get("stiffness"), every=info.get("every", 1))
+        kw.update({k: info[k] for k in ("x0", "y0") if k in info})
+    else:
+        t, a = data["time"].values, data.attrs
+        kw = dict(dt=a["dt"], integrator=a["integrator"], outputs=tuple(o for o in OUTPUTS if o in data.data_vars))
+        kw.update(cage_angle=a.get("cage_angle_rad", 0.0), every=a.get("every", 1))
+        kw.update({k: a[k + "_m"] for k in ("x0", "y0") if k + "_m" in a})
+    if kw.get("stiffness") is None:
+        kw.pop("stiffness", None)
+    every = int(kw.pop("every"))
+    if every != 1:
+        raise ValueError(f"the data keep every {every}-th step: give t_end= (its last sample is not the run's end)")
+    return float(t[-1]), float(t[0]), kw
+
+
 def checked_measures(
     rig,
     data,
     measure,
     *,
-    t_end: float,
-    t_discard: float = 0.0,
+    t_end: float | None = None,
+    t_discard: float | None = None,
     t_settle: float | None = None,
     members: int = MEMBERS,
     eps: float = 1e-9,
@@ -378,12 +402,18 @@ def checked_measures(
     of ``members`` ensemble members (one batched call for all of them). Returns the measures with,
     beside each measure v, v_sd (the members' standard deviation; 0 for a regular case, one run)
     and v_se (the standard error of the mean), and per case ``sensitivity`` (the verdict),
-    ``growth`` (the twins' larger growth) and ``members`` (1 for a regular case)."""
+    ``growth`` (the twins' larger growth) and ``members`` (1 for a regular case).
+
+    ``t_end``, ``t_discard`` and ``simulate_kwargs`` default to what ``data`` records of its run
+    (its last and first sample, dt, integrator, outputs, cage angle, initial state)."""
     import pandas as pd
 
     from .results import Result, cases_from_dataset
 
-    kw = dict(simulate_kwargs or {})
+    end, start, recorded = _run_settings(data) if None in (t_end, t_discard, simulate_kwargs) else (None, None, {})
+    t_end = end if t_end is None else t_end
+    t_discard = start if t_discard is None else t_discard
+    kw = dict(recorded if simulate_kwargs is None else simulate_kwargs)
     is_result = isinstance(data, Result)
     cases = list(data.cases) if is_result else list(cases_from_dataset(data))
     m = measure(data)
