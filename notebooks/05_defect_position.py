@@ -130,6 +130,11 @@ plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
+print(
+    sv.report(
+        m, [f"{p:g} deg" if d else "healthy" for p, d in zip(np.degrees(m["position"].values), m["defective"].values)]
+    )
+)
 um = table.assign(**{c[:-2] + "_um": table[c] * 1e6 for c in table.columns if c.endswith("_m")})  # for printing
 print(f"healthy: x rms {float(healthy.x_rms_m) * 1e6:.3f} um, BPFO line {float(healthy.x_bpfo_line_m) * 1e6:.3f} um")
 for p in (0, 15, 30, 45, 60, 75, 90, 180):  # or the nearest position of the sweep

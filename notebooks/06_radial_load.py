@@ -27,7 +27,7 @@ import numpy as np
 
 import bearingmodel as bm
 from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
+from bearingmodel.figures import COLORS, plot_checked, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
@@ -99,15 +99,15 @@ plt.show()
 # K the rotor is stiffer and the sharp peaks (350 N, 530 N) are other harmonics meeting it.
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.8))
+fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.4))
 for ax, kname, title in (
     (axes[0], "paper", "paper K = 1.57e9 N/m$^{1.5}$"),
     (axes[1], "hertz", f"variant: Hertz K = {K_hertz / 1e9:.2f}e9 N/m$^{{1.5}}$"),
 ):
     d = m.sel(stiffness=kname, defective=True).sortby("load")  # a Dataset over load
     h = m.sel(stiffness=kname, defective=False).sortby("load")
-    ax.plot(d["load"], d.x_rms_m * 1e6, "o-", ms=3, color=COLORS["defect"], label="defective bearing")
-    ax.plot(h["load"], h.x_rms_m * 1e6, "s--", ms=3, color=COLORS["healthy"], label="healthy bearing")
+    plot_checked(ax, d["load"], d, "x_rms_m", color=COLORS["defect"], label="defective bearing", scale=1e6)
+    plot_checked(ax, h["load"], h, "x_rms_m", marker="s", color=COLORS["healthy"], label="healthy bearing", scale=1e6)
     ax.plot(
         d["load"],
         (d.x_rms_m.values - h.x_rms_m.values) * 1e6,
@@ -118,10 +118,12 @@ for ax, kname, title in (
     )
     ax.axhline(0, color="k", lw=0.6)
     ax.set_xlabel("radial load $W$ [N]")
+    ax.set_ylabel("RMS of $x$ about its mean [µm]")
     ax.set_title(title, fontsize=9)
-axes[0].set_ylabel("RMS of $x$ about its mean [µm]")
-axes[0].legend(loc="upper left")
+handles = {lab: h for ax in axes for h, lab in zip(*ax.get_legend_handles_labels())}  # both panels' entries, once
+fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=3, fontsize=8, frameon=False)
 fig.suptitle(f"Vibration level against radial load, {width_mm:g} mm defect at {position_deg:g}° (Fig. 13)", fontsize=10)
+fig.tight_layout(rect=(0, 0.1, 1, 1))
 save_figure(fig, "fig13_amplitude_vs_load")
 plt.show()
 
@@ -146,6 +148,15 @@ plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
+print(
+    sv.report(
+        m,
+        [
+            f"{k} K, {w:g} N, {'defective' if d else 'healthy'}"
+            for k, w, d in zip(m["stiffness"].values, m["load"].values, m["defective"].values)
+        ],
+    )
+)
 for kname in ("paper", "hertz"):
     d = m.sel(stiffness=kname, defective=True).sortby("load")
     h = m.sel(stiffness=kname, defective=False).sortby("load")

@@ -143,6 +143,7 @@ plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
+print(sv.report(m))
 x1, l1 = float(one.x_rms_m), float(one.x_bpfo_line_m)
 x2, l2 = float(pair.x_rms_m), float(pair.x_bpfo_line_m)
 print(f"one defect at {first_deg:g} deg: x rms {x1 * 1e6:.3f} um, BPFO line {l1 * 1e6:.3f} um")

@@ -103,14 +103,14 @@ def mark_sidebands(
 TMP_PREFIX = ".tmp-"
 
 
-def plot_checked(ax, x, table, column, *, marker="o", color=None, label=None, log=False):
+def plot_checked(ax, x, table, column, *, marker="o", color=None, label=None, log=False, scale=1.0):
     """``table[column]`` against ``x`` as a line, with a study's sensitivity verdicts
     (:func:`~bearingmodel.sensitivity.checked_measures`): filled markers for runs checked regular,
     open markers with bars of +- the ensemble's standard deviation (``column + "_sd"``) for the
-    sensitive cases' means. The legend names what the open markers are once per axes."""
+    sensitive cases' means (values times ``scale``). The legend names what the open markers are."""
     x = np.asarray(x, float)
-    y = np.asarray(table[column], float)
-    sd = np.asarray(table[column + "_sd"], float)
+    y = np.asarray(table[column], float) * scale
+    sd = np.asarray(table[column + "_sd"], float) * scale
     sens = np.asarray(table["sensitivity"]) == "sensitive"
     (line,) = (ax.semilogy if log else ax.plot)(x, y, "-", color=color, lw=1.0)
     c = line.get_color()

@@ -471,3 +471,19 @@ def checked_measures(
     out["growth"] = ("case", growth, {"long_name": "growth of the twins' distance over the run (max d / d0)"})
     out.attrs.update(sensitive_growth=SENSITIVE_GROWTH, eps=eps)
     return out
+
+
+def report(measures, labels=None) -> str:
+    """One line on what :func:`checked_measures` found: how many runs were checked regular, and
+    which were sensitive (by ``labels``, one per case, default their index) and reported as
+    ensemble means."""
+    verdicts = np.asarray(measures["sensitivity"]).astype(str)
+    members = np.asarray(measures["members"])
+    labels = [str(i) for i in range(verdicts.size)] if labels is None else [str(v) for v in labels]
+    sens = np.flatnonzero(verdicts == "sensitive")
+    text = f"twin check: {verdicts.size - sens.size} of {verdicts.size} runs regular (one run each)"
+    if sens.size:
+        text += f"; {sens.size} sensitive, reported as the mean of {int(members[sens].max())} members: " + ", ".join(
+            labels[i] for i in sens
+        )
+    return text
