@@ -64,7 +64,7 @@ steady = res.after(t_discard)
 # The mean deflection settles on the static equilibrium of notebook 02: 49.1 µm with ball 1 on the
 # load line, 49.4 µm averaged over the cage angle (the healthy mean printed in section 2;
 # `tests/test_dynamics.py` checks the two agree to 0.5 %). The defect adds a burst each time a
-# ball crosses it, every $1/\mathrm{BPFO}$ = 6.97 ms.
+# ball crosses it, every 1/BPFO (BPFO is printed in section 2).
 
 # %%
 fig, axes = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True)
@@ -74,14 +74,22 @@ for i, color in ((0, COLORS["healthy"]), (1, COLORS["defect"])):
         (steady.t[window] - t_discard) * 1e3, steady.x[i, window] * 1e6, color=color, lw=1.0, label=cases[i].label
     )
     axes[1].plot((steady.t[window] - t_discard) * 1e3, steady.ax[i, window], color=color, lw=0.8, label=cases[i].label)
-for k in range(6):
+# A ball stands over the defect's centre whenever the cage has turned it there: the cage starts at
+# angle 0 and turns at w_c, the balls are 2 pi / Z apart, so at t = (position mod 2 pi / Z) / w_c + k / BPFO.
+w_c = bm.cage_speed(bearing, rig.shaft_speed)
+first = (defect.position % bearing.ball_spacing) / w_c
+passes = (
+    first
+    + np.arange(math.ceil((t_discard - first) * bpfo), math.floor((t_discard + 5 / bpfo - first) * bpfo) + 1) / bpfo
+)
+for tp in passes:
     for ax in axes:
-        ax.axvline(k / bpfo * 1e3, color="0.7", lw=0.6, ls=":", zorder=0)
+        ax.axvline((tp - t_discard) * 1e3, color="0.55", lw=0.7, ls=":", zorder=0)
 axes[0].set_ylabel("displacement $x$ [µm]")
 axes[1].set_ylabel("acceleration $\\ddot x$ [m/s²]")
-axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms] (dotted: ball passes, 1/BPFO)")
-axes[0].legend(loc="upper right", ncol=2)
-axes[0].set_title(f"Time waveform, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N (Fig. 9)")
+axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms]   (dotted: a ball over the defect's centre)")
+axes[0].legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2)
+axes[0].set_title(f"Time waveform, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N (Fig. 9)", loc="left")
 save_figure(fig, "fig09_time_waveform")
 plt.show()
 save_table(
@@ -118,7 +126,7 @@ mark_harmonics(ax, bpfo, n=6)
 ax.set_xlabel("frequency [Hz]")
 ax.set_ylabel("amplitude of $x$ [µm]")
 ax.set_title(f"Spectrum of the rotor displacement, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N")
-ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88), frameon=True, framealpha=0.95, edgecolor="none")
+ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
 save_figure(fig, "x04_spectrum")
 plt.show()
 
@@ -213,8 +221,8 @@ for ax, (i, j, name) in zip(
         if amps.members[j] > 1
         else "regular (twins checked)"
     )
-    ax.set_title(f"{name}; {note}", fontsize=9)
-axes[0].legend(loc="upper right", ncol=2)
+    ax.set_title(f"{name}; {note}", fontsize=9, loc="left")
+fig.legend(*axes[0].get_legend_handles_labels(), loc="upper right", ncol=2)
 axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms]")
 fig.suptitle(f"Fig. 9 under the two readings of K ({width_mm:g} mm at {position_deg:g}°, {rig.load:g} N)", fontsize=10)
 save_figure(fig, "fig09_time_waveform_v2")
@@ -297,7 +305,7 @@ for name, color in (("forward", "C3"), ("semi-implicit", "C0")):
     g = np.array([max(abs(np.linalg.eigvals(euler_map(s, name == "semi-implicit")))) for s in h])
     axes[0].semilogx(h, g, color=color, label=name)
 axes[0].axhline(1, color="k", lw=0.8)
-axes[0].axhline(math.exp(-zeta * wn * dt), color="0.5", lw=0.8, ls="--")
+axes[0].axhline(math.exp(-zeta * wn * dt), color="0.5", lw=0.8, ls="--", label="the exact decay per step")
 axes[0].axvline(dt, color="k", lw=0.8, ls=":")
 axes[0].annotate("paper's step", (dt, 1.004), xytext=(4, 0), textcoords="offset points", fontsize=8)
 axes[0].set_ylim(0.99, 1.006)
@@ -319,7 +327,7 @@ axes[1].loglog(
 axes[1].axvline(dt, color="k", lw=0.8, ls=":")
 axes[1].set_xlabel("time step $\\Delta t$ [s]")
 axes[1].set_ylabel("relative error of $x$ at 20 ms vs RK4 [–]")
-axes[1].set_title("Convergence to the RK4 reference (1.25e-7 s)", fontsize=9)
+axes[1].set_title("Convergence to a reference run (RK4 at a step of 1.25e-7 s)", fontsize=9)
 axes[1].legend(loc="upper left")
 save_figure(fig, "x04_integrators")
 plt.show()

@@ -92,14 +92,23 @@ ax.plot(
     ls="--",
     label=f"two defects, {first_deg:g}° and {second_deg:g}°",
 )
-ax.plot(spec.freq[band], spec.amplitude[row("healthy"), band] * 1e6, color=COLORS["healthy"], lw=0.8, label="healthy")
+ax.fill_between(
+    spec.freq[band], spec.amplitude[row("healthy"), band] * 1e6, color="0.8", lw=0, zorder=0, label="healthy (shaded)"
+)
 ax.set_xlim(0, 1000)
 ax.set_ylim(0, None)
 mark_harmonics(ax, bpfo, n=6, fmax=1000)
 ax.set_xlabel("frequency [Hz]")
 ax.set_ylabel("amplitude of $x$ [µm]")
-ax.set_title(f"Spectra of $x$, {width_mm:g} mm defects, {rig.load:g} N (Fig. 15)")
-ax.legend(loc="upper right", bbox_to_anchor=(1.0, 0.88), frameon=True, framealpha=0.95, edgecolor="none")
+two_one = float(pair.x_rms_m / one.x_rms_m)
+line_ratio = float(pair.x_bpfo_line_m / one.x_bpfo_line_m)
+ax.set_title(
+    f"Spectra of $x$, {width_mm:g} mm defects, {rig.load:g} N (Fig. 15): the two curves coincide,\n"
+    f"two defects / one: RMS x{two_one:.3f}, line at BPFO x{line_ratio:.3f} (the paper: almost doubled)",
+    fontsize=9,
+    loc="left",
+)
+ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
 save_figure(fig, "fig15_two_defects")
 plt.show()
 
@@ -137,7 +146,7 @@ ax.set_ylabel("RMS of $x$, relative to one defect [–]")
 ax.set_xlim(0, 182)
 ax.set_ylim(0, None)
 ax.set_title(f"Two {width_mm:g} mm defects against their separation, {rig.load:g} N")
-ax.legend(loc="upper right", fontsize=7)
+ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
 save_figure(fig, "x08_separation_sweep")
 plt.show()
 

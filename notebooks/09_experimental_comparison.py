@@ -161,7 +161,7 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
         ax.plot(env.freq[sel], env.amplitude[sel], color=c if who == "measured" else COLORS["model"], lw=0.8)
         ax.set_xlim(0, 600)
         ax.set_ylim(0, 1.3 * env.amplitude[sel].max())
-        mark_harmonics(ax, rec.shaft_hz, n=1, fmax=600, label="f_s", color=COLORS["shaft"])
+        mark_harmonics(ax, rec.shaft_hz, n=6, fmax=600, label="f_s", color=COLORS["shaft"])
         mark_harmonics(ax, bpfo_of(rec), n=5, fmax=600)
         ax.set_ylabel("env. [m/s²]")
     row[1].text(1.02, 0.5, f"{sizes_mm[n]:.2f} mm", transform=row[1].transAxes, va="center", fontsize=8)
@@ -247,53 +247,60 @@ TRENDS = {
     "load": load_records,
 }
 trend = {key: table.set_index("record").loc[names] for key, names in TRENDS.items()}
-load_lbf = np.array([float(reg[n]["load"]) for n in load_records])
+load_n = np.array([float(reg[n]["load"]) for n in load_records]) * LBF
 
 
 def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
-    """Measured and model envelope lines at BPFO (and RMS), each divided by its first value."""
+    """Measured and model envelope lines at BPFO (and RMS) of the acceleration, in m/s^2; the model's
+    bars: +- the SD of its ensemble where a case is sensitive (none where it is regular)."""
     for who, color, env, rms in (
         ("measured", COLORS["measured"], "env_line_m_s2", "acc_rms_m_s2"),
         ("model", COLORS["model"], "model_env_line_m_s2", "model_acc_rms_m_s2"),
     ):
-        ax.errorbar(  # model: bars of +- the ensemble's SD where the case is sensitive (0 where regular)
+        ax.errorbar(
             x,
-            t[env] / t[env].iloc[0],
-            yerr=t[env + "_sd"] / t[env].iloc[0] if who == "model" else None,
+            t[env],
+            yerr=t[env + "_sd"] if who == "model" else None,
             fmt=marker + "-",
             capsize=2,
             color=color,
             label=f"{who}, {name or 'envelope line at BPFO'}",
         )
         if with_rms:
-            ax.plot(x, t[rms] / t[rms].iloc[0], "s--", color=color, label=f"{who}, RMS")
+            ax.errorbar(
+                x,
+                t[rms],
+                yerr=t[rms + "_sd"] if who == "model" else None,
+                fmt="s--",
+                capsize=2,
+                color=color,
+                label=f"{who}, RMS",
+            )
+    ax.set_yscale("log")
 
 
-fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6))
+fig, axes = plt.subplots(1, 3, figsize=(11.0, 4.4))
 plot_trend(axes[0], [sizes_mm[n] for n in size_records], trend["size"])
-axes[0].set_yscale("log")
-axes[0].set_xlabel("fault diameter [mm] (CWRU, 6:00, 0 hp)")
-axes[0].set_ylabel("relative to the smallest fault [–]")
+axes[0].set_xlabel(f"fault diameter [mm]\n(CWRU, 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm)")
+axes[0].set_ylabel("acceleration [m/s²]")
 axes[0].set_title("defect size", fontsize=9)
-axes[0].legend(loc="upper left", fontsize=7)
 for key, marker in (("position 0.18 mm", "o"), ("position 0.53 mm", "^")):
     plot_trend(axes[1], [0, 90, 180], trend[key], with_rms=False, marker=marker, name=key.split(" ", 1)[1])
 axes[1].set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
-axes[1].set_ylabel("envelope line at BPFO, relative to 6:00 [–]")
-axes[1].set_yscale("log")
-axes[1].set_title("defect position", fontsize=9)
-axes[1].legend(loc="lower left", fontsize=7)
-plot_trend(axes[2], load_lbf, trend["load"])
-axes[2].set_xlabel("radial load [lbf] (MFPT, 25 Hz)")
-axes[2].set_ylabel("relative to 25 lbf [–]")
+axes[1].set_ylabel("envelope line at BPFO [m/s²]")
+axes[1].set_title("defect position (CWRU, 0 hp)", fontsize=9)
+plot_trend(axes[2], load_n, trend["load"])
+axes[2].set_xlabel("radial load [N]\n(MFPT, shaft 25 Hz; 25-300 lbf)")
+axes[2].set_ylabel("acceleration [m/s²]")
 axes[2].set_title("radial load", fontsize=9)
-axes[2].legend(loc="upper left", fontsize=7)
+for ax in axes:
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), fontsize=7)
 fig.suptitle(
-    "Trends measured beside the model's (each normalised to its first point; acceleration; "
-    "bars: ± SD of the model's ensembles, sensitive cases)",
+    "Trends measured beside the model's (acceleration along the load; bars: ± SD of the model's ensembles, sensitive "
+    "cases)",
     fontsize=10,
 )
-fig.subplots_adjust(wspace=0.38)
+fig.subplots_adjust(wspace=0.42, bottom=0.38)
 save_figure(fig, "x09_trends")
 plt.show()
 

@@ -157,7 +157,7 @@ ax.set_title(
     "(dashed: no-slip height x jitter prediction)",
     fontsize=9,
 )
-ax.legend(loc="lower left", fontsize=7)
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=4, fontsize=7)
 fig.tight_layout()
 save_figure(fig, "x13_slip")
 plt.show()
@@ -516,7 +516,6 @@ def signal_panels(names, title, stem):
             va="center",
             fontsize=7,
         )
-    axes[0, 0].legend(loc="upper right", ncol=2, fontsize=7)
     axes[0, 0].set_title(f"waveform, first {waveform_ms:g} ms", fontsize=9)
     axes[0, 1].set_title("power spectrum (grey: band)", fontsize=9)
     axes[0, 2].set_title("envelope spectrum (dashed: 1-3 x fault line)", fontsize=9)

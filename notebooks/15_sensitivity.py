@@ -136,26 +136,28 @@ paper_points = {
     "radial load [N]": [],  # the paper's load study is another defect (0.5 mm at 60 deg)
     "clearance [µm]": [20.0],
 }
-fig, axes = plt.subplots(1, 4, figsize=(13.0, 3.6), sharey=True)
+fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.6), sharey=True)
+axes = axes.ravel()
 for ax, (axis, g) in zip(axes, lyap.groupby("axis", sort=False)):
     for (kname, h), c in zip(g.groupby("stiffness", sort=False), ("C0", "C3")):
         ax.errorbar(
             h.value, h.lyapunov_1_s, yerr=3 * h.stderr_1_s, marker="o", ms=4, capsize=2, color=c, lw=0.8, label=kname
         )
     ax.axhline(0.0, color="k", lw=0.8)
-    ax.axhline(-rig.damping / (2 * rig.mass), color="0.5", lw=0.8, ls=":")
-    for v in paper_points[axis]:
-        ax.axvline(v, color="0.85", lw=3, zorder=0)
+    ax.axhline(-rig.damping / (2 * rig.mass), color="0.5", lw=0.8, ls=":", label="−C/2M (a regular orbit)")
+    for i, v in enumerate(paper_points[axis]):
+        ax.axvline(v, color="0.85", lw=3, zorder=0, label="the paper's cases" if i == 0 else None)
     ax.set_xlabel(axis)
     ax.set_title(axis.split(" [")[0], fontsize=9)
 axes[0].set_ylabel("largest Lyapunov exponent [1/s]")
-axes[0].legend(loc="upper left", fontsize=7)
+fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=4, frameon=False)
+axes[2].set_ylabel("largest Lyapunov exponent [1/s]")
 fig.suptitle(
-    "Where the model is chaotic (exponent > 0; bars: 3 standard errors, a lower bound; dotted: -C/2M, a regular orbit's "
-    f"with oscillatory linearisation; grey: the paper's cases), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm",
+    f"Where the model is chaotic (exponent > 0), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm, 1 mm at 0° unless varied\n"
+    "(bars: 3 standard errors, a lower bound; −C/2M: a regular orbit's exponent when its linearisation oscillates)",
     fontsize=9,
 )
-fig.tight_layout()
+fig.tight_layout(rect=(0, 0.05, 1, 1))
 save_figure(fig, "x15_sensitivity_map")
 plt.show()
 
@@ -305,7 +307,7 @@ ax.set_title(
     fontsize=9,
 )
 ax.set_ylim(0, None)
-ax.legend(loc="upper right", fontsize=7)
+ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
 fig.tight_layout()
 save_figure(fig, "x15_separation_fine")
 plt.show()

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from pathlib import Path
 
@@ -154,14 +155,125 @@ def _tables_dir(directory: Path | None) -> Path:
     return Path(directory) if directory is not None else results_dir() / "tables"
 
 
+#: The readability rules every saved figure is measured against (tests/test_figures.py reads the
+#: measures from each PNG): the smallest text, as shown at the README's width of the figure
+#: (README_COLUMN_PX times its width="NN%", or the whole column for a figure not in the README),
+#: at least MIN_TEXT_PX pixels; no legend over plotted data.
+README_COLUMN_PX = 880
+MIN_TEXT_PX = 7.0
+
+
+def _segments_hit(points, box, step_px=2.0) -> bool:
+    """Whether the polyline ``points`` (display coordinates, N x 2) enters ``box`` (a Bbox)."""
+    p = points[np.all(np.isfinite(points), axis=1)]
+    if p.size == 0:
+        return False
+    inside = lambda q: (q[:, 0] > box.x0) & (q[:, 0] < box.x1) & (q[:, 1] > box.y0) & (q[:, 1] < box.y1)  # noqa: E731
+    if inside(p).any():
+        return True
+    for a, b in zip(p[:-1], p[1:]):  # long segments can cross the box without a vertex in it
+        n = int(np.hypot(*(b - a)) / step_px)
+        if n > 1 and inside(a + (b - a) * np.linspace(0, 1, n)[:, None]).any():
+            return True
+    return False
+
+
+def readability(fig) -> dict:
+    """The measures of :data:`MIN_TEXT_PX`'s rules for ``fig`` as it will be saved (tight bounding
+    box): its width [in], the smallest font size of any visible text [pt], and the legends that lie
+    over plotted data (lines, markers, scatter points, error bars, reference lines; shaded areas
+    are background), as 'axes k: label' entries."""
+    from matplotlib.collections import LineCollection, PathCollection
+    from matplotlib.lines import Line2D
+    from matplotlib.text import Text
+
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    width = fig.get_tightbbox(r).width + 2 * mpl.rcParams["savefig.pad_inches"]
+    sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
+    over = []
+    axes = fig.get_axes()
+    legends = [(ax.get_legend(), [ax]) for ax in axes if ax.get_legend() is not None]
+    legends += [(leg, axes) for leg in fig.legends]
+    for leg, targets in legends:
+        box = leg.get_window_extent(r).shrunk(0.98, 0.98)
+        for ax in targets:
+            k = axes.index(ax)
+            for art in ax.get_children():
+                if not art.get_visible():
+                    continue
+                if isinstance(art, Line2D):
+                    xy = art.get_transform().transform(np.column_stack(art.get_data()).astype(float))
+                    hit = _segments_hit(xy, box) if art.get_linestyle() not in ("None", "none", "") else False
+                    if not hit and art.get_marker() not in (None, "None", "none", ""):
+                        hit = _segments_hit(xy[:1], box) or any(box.contains(*q) for q in xy if np.all(np.isfinite(q)))
+                elif isinstance(art, (LineCollection, PathCollection)) and len(art.get_offsets()):
+                    xy = art.get_offset_transform().transform(np.asarray(art.get_offsets(), float))
+                    hit = any(box.contains(*q) for q in xy if np.all(np.isfinite(q)))
+                    if not hit:  # error bars: their segments
+                        hit = any(
+                            _segments_hit(art.get_transform().transform(p.vertices), box) for p in art.get_paths()
+                        )
+                else:
+                    continue
+                if hit:
+                    over.append(
+                        f"axes {k}: {art.get_label() if not art.get_label().startswith('_') else type(art).__name__}"
+                    )
+    return {"width_in": float(width), "min_font_pt": float(min(sizes)) if sizes else 0.0, "legend_over_data": over}
+
+
+IMG = re.compile(r'<img src="results/figures/([\w.-]+)\.png"[^>]*?(?:width="(\d+)%")?[^>]*>')
+
+
+def readme_widths(readme: Path) -> dict:
+    """{figure stem: the fraction of the README column it is shown at}: an <img width="NN%">, inside
+    a table cell <td width="MM%"> if it is in one (NN% of MM%)."""
+    text = readme.read_text()
+    out = {}
+    cells = [(m.start(), m.end(), m.group(1)) for m in re.finditer(r"<td([^>]*)>.*?</td>", text, flags=re.S)]
+    for m in IMG.finditer(text):
+        frac = int(m.group(2)) / 100 if m.group(2) else 1.0
+        for start, end, attrs in cells:
+            if start <= m.start() < end:
+                w = re.search(r'width="(\d+)%"', attrs)
+                frac *= int(w.group(1)) / 100 if w else 1.0
+        out[m.group(1)] = min(out.get(m.group(1), 1.0), frac)
+    return out
+
+
+def shown_text(folder: Path, readme: Path):
+    """Per PNG of ``folder``: (stem, the fraction of the README column it is shown at, the height of
+    its smallest text there [px], the legends over data that :func:`readability` found)."""
+    from PIL import Image
+
+    widths = readme_widths(readme)
+    for png in sorted(folder.glob("*.png")):
+        im = Image.open(png)
+        t = im.info
+        width_in = float(t["bearingmodel width_in"])
+        shown_px = min(widths.get(png.stem, 1.0) * README_COLUMN_PX, im.size[0])
+        text_px = float(t["bearingmodel min_font_pt"]) / 72 * shown_px / width_in
+        yield png.stem, widths.get(png.stem, 1.0), text_px, t["bearingmodel legend_over_data"]
+
+
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
 
     Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; written
-    atomically. Returns nothing, so that a notebook cell ending with it displays no path.
+    atomically. The PNG carries the measures of :func:`readability` in its text chunks, which
+    tests/test_figures.py holds against the rules. Returns nothing, so that a notebook cell ending
+    with it displays no path.
     """
     out = Path(directory) if directory is not None else results_dir() / "figures"
-    for ext, meta in (("png", {"Software": None}), ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
+    m = readability(fig)
+    png_meta = {
+        "Software": None,
+        "bearingmodel width_in": f"{m['width_in']:.3f}",
+        "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
+        "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
+    }
+    for ext, meta in (("png", png_meta), ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
         _write_atomically(
             out,
             f"{stem}.{ext}",
