@@ -23,6 +23,7 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
+from bearingmodel.data import registry
 from bearingmodel.figures import COLORS, save_figure, save_table, use_style
 
 use_style()
@@ -101,13 +102,14 @@ for col, label, color in (
     ax.plot(sweep.speed_rpm, sweep[col], label=label, color=color)
 ax.axvline(rig.shaft_speed_rpm, color="k", lw=0.8, ls=":")
 ax.annotate(
-    f"paper: {rig.shaft_speed_rpm:.0f} rpm\nBPFO {f.bpfo:.1f} Hz",
+    f"the paper's {rig.shaft_speed_rpm:.0f} rpm:\nBPFO {f.bpfo:.1f} Hz by Eqs. 1-3\n(the paper states 144 Hz)",
     (rig.shaft_speed_rpm, f.bpfo),
     xytext=(8, -30),
     textcoords="offset points",
     fontsize=8,
 )
-ax.axvspan(1718, 1797, color="0.85", zorder=0, label="CWRU records")
+cwru_rpm = [float(r["shaft_rpm"]) for r in registry().values() if r["dataset"] == "CWRU" and r["shaft_rpm"]]
+ax.axvspan(min(cwru_rpm), max(cwru_rpm), color="0.85", zorder=0, label="CWRU records")
 ax.set_xlabel("shaft speed $n_s$ [rpm]")
 ax.set_ylabel("frequency [Hz]")
 ax.set_title(f"Characteristic frequencies, {bearing.name} (Eqs. 1-3)")
@@ -121,14 +123,14 @@ plt.show()
 # ## Differences from the paper
 #
 # * The paper rounds the cage speed to 100 rad/s and BPFO to 144 Hz; Eqs. (1)-(3) give
-#   100.106 rad/s and 143.39 Hz (0.4 % lower). The model uses the computed values everywhere.
+#   the values printed in section 1 (BPFO a little lower than 144 Hz, by the percentage printed
+#   there). The model uses the computed values everywhere.
 # * Eq. (3) mixes rpm and rad/s; consistent units are used here.
 #
 # ## Summary
 #
 # The kinematics of Eqs. (1)-(3) reproduce CWRU's published multiples for the same bearing to
-# four significant figures. At 2400 rpm: FTF 15.93 Hz, BPFO 143.39 Hz, BPFI 216.61 Hz,
-# 2×BSF 188.54 Hz.
+# four significant figures. The frequencies at the paper's 2400 rpm are printed in section 1.
 #
 # ## References
 # * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 8 (bearing kinematics).

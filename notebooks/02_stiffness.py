@@ -222,9 +222,9 @@ for r in fn_table.itertuples():
 # ## Summary
 #
 # At 424 N and 20 µm clearance only three balls carry load (Q_max 246 N with the paper's K,
-# 328 N with the Hertz K), against 4.39 W/Z = 207 N without clearance (Stribeck: 4.37 W/Z). The
-# rotor's natural frequency at 424 N is 392 Hz with the paper's K (2.7 BPFO) and 696 Hz with the
-# Hertz K (4.9 BPFO): the choice of K moves the resonance from near 3xBPFO to near 5xBPFO.
+# 328 N with the Hertz K), against 4.385 W/Z = 207 N without clearance (Stribeck: 4.37 W/Z). The
+# rotor's natural frequency at 424 N is 392 Hz with the paper's K (2.73 BPFO) and 696 Hz with the
+# Hertz K (4.86 BPFO): the choice of K moves the resonance from near 3xBPFO to near 5xBPFO.
 #
 # ## References
 # * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., chs. 2, 6, 7.

@@ -58,11 +58,11 @@ plt.show()
 # %% [markdown]
 # ## 2. The pulse along a ball's path (Eq. 9c, Fig. 8)
 #
-# The defect spans the angle $L/R_o$ on the outer raceway ($R_o = (d_m + D)/2$ = 23.49 mm). Its
+# The defect spans the angle $L/R_o$ on the outer raceway ($R_o = (d_m + D)/2$). Its
 # physical amplitude is not given in the paper; the model takes the drop of a ball of radius
-# $r = D/2$ into a gap of width $L$, $r - \sqrt{r^2 - L^2/4}$ (31.6 µm for 1 mm). Outside the
+# $r = D/2$ into a gap of width $L$, $r - \sqrt{r^2 - L^2/4}$ (printed below). Outside the
 # defect $\Delta = 0$, the *normal race contact*. The dots are the values the paper's time grid
-# samples (0.1° of cage rotation per step).
+# samples (the cage turns by $\omega_c \Delta t$ per step).
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -77,6 +77,12 @@ print(f"stay instants at dt = {dt} s: {n_stay:.2f} steps (paper Eq. 9d: 23, t st
 print(
     f"pulse duration: {phi / wc * 1e3:.3f} ms; one ball pass (1/BPFO): "
     f"{1e3 / bm.defect_frequencies(bearing, rig.shaft_speed).bpfo:.3f} ms"
+)
+r_o = (bearing.pitch_diameter + bearing.ball_diameter) / 2
+print(
+    f"outer raceway radius R_o = {r_o * 1e3:.2f} mm; 23 stay instants would need R_o = "
+    f"{defect.width / (23 * wc * dt) * 1e3:.1f} mm, or {math.degrees(phi) / 23:.3f} deg of cage rotation per step "
+    f"(the paper's step gives {math.degrees(wc * dt):.3f})"
 )
 
 # %%
@@ -135,8 +141,8 @@ plt.show()
 # ## 4. Stay instants against defect size (Eq. 9d)
 #
 # The paper types in 23 stay instants for 1 mm and says they change linearly with size; here they
-# are derived from the geometry and the step, $(L/R_o)/(\omega_c\,\Delta t)$. 23 would follow
-# from a raceway radius of 24.9 mm, or from 0.106° per step.
+# are derived from the geometry and the step, $(L/R_o)/(\omega_c\,\Delta t)$. The raceway radius
+# or the step that 23 would need is printed in section 2.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -179,9 +185,9 @@ plt.show()
 # %% [markdown]
 # ## Differences from the paper
 #
-# * **Stay instants.** Derived: 24.4 for 1 mm at the paper's step, not 23.
+# * **Stay instants.** Derived: 24.37 for 1 mm at the paper's step, not 23.
 # * **Amplitude.** The paper's pulse is dimensionless (±1). The model scales it by the geometric
-#   drop of the ball into the defect (7.9, 31.6, 71.5 µm for 0.5, 1.0, 1.5 mm), so depth grows
+#   drop of the ball into the defect (7.88, 31.61, 71.49 µm for 0.5, 1.0, 1.5 mm), so depth grows
 #   with the square of the width; a fixed depth is a `Defect(depth=...)` away.
 # * **Sign and edges.** Eq. (9c) is used literally inside Eq. (5b): the pulse jumps from 0 to
 #   $-h$ at entry and from $+h$ back to 0 at exit.
@@ -189,8 +195,8 @@ plt.show()
 #
 # ## Summary
 #
-# The Hermite pulse of a 1 mm defect lasts 0.43 ms (24.4 steps of the paper's grid), about 6 % of
-# the ball-pass period, with a depth of 31.6 µm against 20 µm clearance.
+# The Hermite pulse of a 1 mm defect lasts 0.425 ms (24.37 steps of the paper's grid), a small
+# fraction of the ball-pass period, with a depth of 31.61 µm against the 20 µm clearance.
 #
 # ## References
 # * M. S. Patil et al., Int. J. Mech. Sci. 52 (2010) 1193-1201 (half-sine pulse).

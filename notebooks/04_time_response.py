@@ -61,9 +61,9 @@ res = bm.simulate(rig, cases, t_end=t_end, dt=dt)
 steady = res.after(t_discard)
 
 # %% [markdown]
-# The mean deflection settles on the static equilibrium of notebook 02: 49.1 µm with ball 1 on the
-# load line, 49.4 µm averaged over the cage angle (the healthy mean printed in section 2;
-# `tests/test_dynamics.py` checks the two agree to 0.5 %). The defect adds a burst each time a
+# The mean deflection settles on the static equilibrium of notebook 02: its value averaged over the
+# cage angle is the healthy mean printed in section 2 (`tests/test_dynamics.py` checks the two
+# agree to half a percent). The defect adds a burst each time a
 # ball crosses it, every 1/BPFO (BPFO is printed in section 2).
 
 # %%
@@ -112,7 +112,7 @@ save_table(
 # resolution 1 Hz). The healthy bearing already has a line at BPFO: with clearance the stiffness
 # changes as balls pass the load zone (varying compliance, Sunnersjö 1978). The defect raises
 # BPFO and, much more, the harmonic nearest the rotor's natural frequency (392 Hz with the paper's
-# K, notebook 02): 3xBPFO = 430 Hz.
+# K, notebook 02): 3xBPFO.
 
 # %%
 spec = bm.amplitude_spectrum(steady.x, steady.sample_rate, window="flattop")
@@ -195,7 +195,7 @@ plt.show()
 # ## 4. Variants under the paper's ambiguities (`fig09_time_waveform_v2`)
 #
 # With the Hertz constant of Eqs. 7a-7c (9.3e9 N/m^1.5 at f = 0.52) the rotor is six times
-# stiffer, its natural frequency moves to about 700 Hz, and the 31.6 µm pulse throws it off the
+# stiffer, its natural frequency moves up (notebook 02 prints it), and the same pulse throws it off the
 # balls: the response is an order of magnitude larger and no longer dominated by one harmonic. The
 # sign of the pulse matters little with the paper's K (table above).
 
@@ -263,7 +263,7 @@ except bm.IntegrationDiverged as err:
 # diverged run. Semi-implicit Euler converges to the RK4 reference at first order as the step
 # shrinks (healthy bearing). With the defect, the pulse's jumps at the edges make every fixed-step
 # method first order at best, and the error falls only on average; at the paper's step the error
-# over 20 ms is about 1 % of the displacement.
+# over 20 ms is 7.71e-03 of the displacement (8.70e-03 with the defect; printed below).
 
 # %%
 T = 0.02
@@ -413,7 +413,7 @@ for name, row in wide.iterrows():
 # * **Dominant harmonics.** The paper reports dominant peaks at BPFO and 2xBPFO. With its stated
 #   K the rotor resonates near 3xBPFO and the largest line is 3xBPFO (table above): *not
 #   reproduced*. BPFO and 2xBPFO are present and raised by the defect.
-# * **K.** With the Hertz K the response to the 31.6 µm pulse is violent (the rotor leaves the
+# * **K.** With the Hertz K the response to the same pulse is violent (the rotor leaves the
 #   balls); see `fig09_time_waveform_v2`.
 # * **Pulse shape.** The shape changes the level by a factor of two at the same depth (rectangular
 #   4.0 µm RMS against Hermite 2.0 µm, section 6); the paper compares the shapes only in words.

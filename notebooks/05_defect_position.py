@@ -71,7 +71,7 @@ fig, axes = stacked_spectra(
     [f"{positions[i]:g}°" for i in shown],
     bpfo,
     baselines=spec.amplitude[[i_healthy] * len(shown)],
-    xlabel="frequency [Hz]   (grey: healthy bearing)",
+    xlabel="frequency [Hz]   (up: with the defect; down, grey: the healthy bearing)",
     title=f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)",
 )
 save_figure(fig, "fig10_spectra_by_position")
@@ -165,10 +165,10 @@ print("BPFO line falls monotonically from 0 to 90 deg:", bool(np.all(np.diff(bp_
 # ## Differences from the paper
 #
 # * **Reproduced, for the overall level:** the RMS of the displacement is largest with the defect
-#   on the load line (2.02 µm with its entry edge at 5°, 2.00 µm at 0°: eight times the healthy
-#   0.25 µm) and falls monotonically away from it on both sides.
+#   on the load line (2.017 µm with its entry edge at 5°, 2.005 µm at 0°: eight times the healthy
+#   0.254 µm) and falls monotonically away from it on both sides.
 # * **Not reproduced, for the BPFO line:** its amplitude is not largest at 0° alone and not
-#   monotonic (0.77 µm at 0°, 0.37 at 15°, 0.69 at 45°, 0.13 at 60°); with the paper's K the
+#   monotonic (0.772 µm at 0°, 0.371 at 15°, 0.687 at 45°, 0.130 at 60°); with the paper's K the
 #   largest line is 3xBPFO at every position in the load zone (notebook 04).
 # * **Outside the load zone** the defect changes nothing: the response equals the healthy
 #   bearing's. At 424 N and 20 µm clearance the static load zone spans ±66°; the rotor's motion

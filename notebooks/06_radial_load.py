@@ -81,7 +81,7 @@ fig, axes = stacked_spectra(
     [f"{w:g} N" for w in spectrum_loads_n],
     bpfo,
     baselines=spec.amplitude[rows(False)],
-    xlabel="frequency [Hz]   (grey: healthy bearing at the same load)",
+    xlabel="frequency [Hz]   (up: with the defect; down, grey: the healthy bearing at the same load)",
     title=f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, load on the right (Fig. 12)",
 )
 save_figure(fig, "fig12_spectra_by_load")
@@ -91,12 +91,12 @@ plt.show()
 # ## 3. Amplitude against load (Fig. 13)
 #
 # Total level (RMS of $x$) of the defective and the healthy bearing, and the defect's share,
-# RMS(defective) − RMS(healthy). The peak near 790 N with the paper's K is a resonance: the
-# rotor's linearised natural frequency rises with load (notebook 02: 420 Hz at 636 N, 441 Hz at
-# 848 N) and crosses 3xBPFO = 430 Hz near 740 N, where the bearing's own varying compliance
+# RMS(defective) − RMS(healthy). The peak near 792 N with the paper's K is a resonance: the
+# rotor's linearised natural frequency rises with load (notebook 02 prints it at each load) and
+# crosses 3xBPFO between 636 and 848 N, where the bearing's own varying compliance
 # excites it, defect or not; the nonlinear contact moves the peak of the response a little higher.
 # Near the peak the defect detunes the resonance, so its "share" swings negative. With the Hertz
-# K the rotor is stiffer and the sharp peaks (350 N, 530 N) are other harmonics meeting it.
+# K the rotor is stiffer and its two sharp peaks (right panel) are other harmonics meeting it.
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.4))
@@ -179,12 +179,13 @@ for kname in ("paper", "hertz"):
 # %% [markdown]
 # ## Differences from the paper
 #
-# * **Partly reproduced.** The vibration level rises with load from 212 N to about 790 N with the
+# * **Partly reproduced.** The vibration level rises with load from 212 N to 792 N with the
 #   paper's K, but the rise belongs mostly to the healthy bearing (varying compliance) and peaks at
 #   the resonance where the natural frequency crosses 3xBPFO; above it the level falls again.
 # * **The defect's own contribution is small.** A 0.5 mm defect at 60° has a geometric depth of
-#   7.9 µm, and at 60° the ball carries little load; it changes the RMS by -0.57 to +0.27 µm,
-#   the extremes at the resonance, and by less than 0.05 µm below 600 N. The paper's "significant increase" is not the defect's in this model.
+#   a few µm (notebook 03), and at 60° the ball carries little load; it changes the RMS by -0.568
+#   to +0.268 µm, the extremes at the resonance, and little below it. The paper's "significant
+#   increase" is not the defect's in this model.
 # * **With the Hertz K** the resonance sits near 5xBPFO and the trend differs (right panel).
 #
 # ## Summary

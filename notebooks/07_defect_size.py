@@ -91,7 +91,7 @@ fig, axes = stacked_spectra(
     baselines=spec.amplitude[[i_healthy] * len(paper_widths_mm)],
     shared_y=False,
     panel_height=1.6,
-    xlabel="frequency [Hz]   (grey: healthy bearing; each panel has its own scale)",
+    xlabel="frequency [Hz]   (up: with the defect; down, grey: the healthy bearing; each panel its own scale)",
     title=f"Spectra of $x$, defect at {position_deg:g}°, {rig.load:g} N, size on the right (Fig. 14)",
 )
 save_figure(fig, "fig14_spectra_by_size")

@@ -185,7 +185,7 @@ for prefix in ("symmetric", "from 0"):
 #   instant) or 55° apart, the level is eight times that of one defect, because the coinciding
 #   pulses throw the rotor off the balls. These windows are narrow (the neighbouring separations,
 #   5° away, give 0.71-1.05); a finer sweep would resolve them. With one defect kept at 0° the
-#   ratio stays between 0.7 and 1.7 and never reaches double.
+#   ratio stays at or below 1.70 and never reaches double.
 #
 # ## Summary
 #

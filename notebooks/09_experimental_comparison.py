@@ -356,7 +356,7 @@ print(
 # %% [markdown]
 # ## Differences between model and measurement
 #
-# * **Defect frequency: agrees.** Where a record shows a clear BPFO line, it lies within 0.2-1.4 %
+# * **Defect frequency: agrees.** Where a record shows a clear BPFO line, it lies within 0.21-1.39 %
 #   of the model's kinematic BPFO (CWRU about +0.3 %, MFPT about -1 %: slip), closer than the
 #   paper's 4 %. Records 97 (healthy) and 197 (0.014 in, undiagnosable per Smith & Randall 2015)
 #   show no clear line.
@@ -370,20 +370,22 @@ print(
 #   a fault outside the load zone is silent (its envelope line is that of the healthy bearing). CWRU's load zone is set by the
 #   shaft's weight only and seems to move (looseness, Smith & Randall); the model's 424 N load zone
 #   is sharp.
-# * **Load (MFPT): partly.** The measured line grows with load overall (4.9x from 25 to 300 lbf)
-#   with two reversals (50 and 250 lbf); the model's grows 2.4x with the NICE bearing's own Hertz K,
-#   with one reversal (250 to 300 lbf). With the 6205 paper's K, which the model used here before
-#   the stiffness became the bearing's, it grows steadily (2.65x): the choice of K changes the
-#   shape of the trend, not its size. MFPT's fault size, position, rotor mass and damping are not
+# * **Load (MFPT): partly.** The measured line grows with load overall (4.92x from the lightest to
+#   the heaviest load) with two reversals; the model's grows 2.14x with the NICE bearing's own
+#   Hertz K. These model cases are chaotic: each value is an ensemble mean, and the last step of
+#   the model's trend lies within its members' spread. With the 6205 paper's K, which the model
+#   used here before the stiffness became the bearing's, it grows steadily (2.71x): the choice of K
+#   changes the shape of the trend, not its size. MFPT's fault size, position, rotor mass and damping are not
 #   published, so the model's numbers rest on assumed values (1 mm at 0°, the paper's rotor).
-# * **Amplitudes are not compared absolutely.** The model is a rotor on Hertzian contacts; an
-#   accelerometer on a housing sees structural resonances in the kHz range through a transfer
-#   path the model does not have (the paper's Conclusion 3 says the same).
+# * **Amplitudes in m/s².** The model is a rotor on Hertzian contacts; an accelerometer on a
+#   housing sees structural resonances in the kHz range. The lines above compare the rotor's own
+#   acceleration with the measurement, trends only; figs. 17-18 carry the model's signal to the
+#   sensor through notebook 13's fitted transfer path, where the levels can be compared.
 #
 # ## Summary
 #
 # The model's kinematics hold on real bearings: every record with a clear outer-race signature
-# shows its line within 1.4 % of the model's BPFO. Its amplitude trends hold only in part: the
+# shows its line within 1.39 % of the model's BPFO. Its amplitude trends hold only in part: the
 # measured signals depend on the rig (transfer path, looseness, how the load zone is set) more
 # than on the fault size, and faults outside the model's load zone are not silent on the rigs.
 #

@@ -365,7 +365,7 @@ for r in graded[~graded.agree].itertuples():
 # %% [markdown]
 # Read from the list above, the disagreements fall into four groups:
 #
-# * **Y where they say P or N**: the 0.36 mm outer-race records 197-199 with method 1. The
+# * **Y where they say P or N**: the 0.014 in outer-race records 197-199 with method 1. The
 #   fundamental passes the threshold and its harmonics stand well above their floors, so the rule
 #   grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
 #   clearly above everything else. These records are the benchmark's well-known hard group
@@ -506,7 +506,7 @@ plt.show()
 #   pure noise or in the normal record (section 1, section 3), and finds the wrong location in most
 #   ball records (section 4).
 # * **Speed from the signal.** Searched within a few per cent of each label, the estimated shaft
-#   rates lie close to the labels, except 158.mat, whose harmonics say it ran near 1800 rpm, not the
+#   rates lie close to the labels, except 158.mat, whose harmonics say it ran at 1797 rpm, not the
 #   1773 rpm of its label (section 3). Over a wide range the estimator can take a fault's own comb or
 #   a multiple of the shaft rate for the shaft's, so `diagnose` asks for a range to refine in.
 # * **The methods** follow the description, which is close to, but not the same as, Smith &

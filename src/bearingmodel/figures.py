@@ -315,12 +315,15 @@ def stacked_spectra(
 ):
     """One panel per spectrum of ``rows`` (each an amplitude array over ``freq``), stacked.
 
-    ``baselines`` (same shape, optional) are drawn in the healthy grey behind each row; the rows
-    take the study colours in order; ``side_labels`` go to the right of each panel; the harmonics of
-    ``fundamental`` are marked. ``shared_y``: one y scale set by the tallest line of any panel,
-    else each panel its own. Amplitudes are multiplied by ``scale`` (default: m to µm).
+    ``baselines`` (same shape, optional) are drawn mirrored below the axis, filled in the healthy
+    grey, so that a baseline equal to its row stays visible (the tick labels give magnitudes); the
+    rows take the study colours in order; ``side_labels`` go to the right of each panel; the
+    harmonics of ``fundamental`` are marked. ``shared_y``: one y scale set by the tallest line of
+    any panel, else each panel its own. Amplitudes are multiplied by ``scale`` (default: m to µm).
     Returns (fig, axes).
     """
+    import matplotlib.ticker as mticker
+
     n = len(rows)
     fig, axes = plt.subplots(n, 1, figsize=(7.0, panel_height * n + 0.8), sharex=True, sharey=shared_y, squeeze=False)
     axes = axes[:, 0]
@@ -330,17 +333,20 @@ def stacked_spectra(
         lines = [np.asarray(row)[band] * scale]
         if baselines is not None:
             base = np.asarray(baselines[k])[band] * scale
-            ax.plot(freq[band], base, color=COLORS["healthy"], lw=0.8)
+            ax.fill_between(freq[band], -base, 0, color=COLORS["healthy"], lw=0)
             lines.append(base)
+            ax.axhline(0, color="k", lw=0.5)
+            ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{abs(v):g}"))
         ax.plot(freq[band], lines[0], color=color, lw=1.0)
         tallest.append(max(line.max() for line in lines))
         ax.text(1.01, 0.5, label, transform=ax.transAxes, ha="left", va="center", fontsize=9)
         ax.set_xlim(0, fmax)
+        low = -1.15 if baselines is not None else 0.0
         if not shared_y:
-            ax.set_ylim(0, 1.15 * tallest[-1])
+            ax.set_ylim(low * tallest[-1], 1.15 * tallest[-1])
         mark_harmonics(ax, fundamental, n=n_harmonics, label=harmonic_label, fmax=fmax)
     if shared_y:
-        axes[0].set_ylim(0, 1.15 * max(tallest))
+        axes[0].set_ylim((-1.15 if baselines is not None else 0.0) * max(tallest), 1.15 * max(tallest))
     axes[n // 2].set_ylabel(ylabel)
     axes[-1].set_xlabel(xlabel)
     axes[0].set_title(title, fontsize=9)
