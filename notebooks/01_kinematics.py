@@ -11,7 +11,13 @@
 # how they scale with shaft speed.
 
 # %% [markdown]
-# Parameters (papermill): the bearing and rig are rows of `data/bearings.csv` and `data/rigs.csv`.
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=01_kinematics P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
+#
+# The bearing and rig are rows of `data/bearings.csv` and `data/rigs.csv`.
 
 # %% tags=["parameters"]
 rig_name = "kulkarni2014"  # paper Table 1: SKF 6205, 2400 rpm

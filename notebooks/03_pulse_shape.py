@@ -10,7 +10,11 @@
 # and the number of time steps a ball stays in the defect against the defect size (Eq. 9d).
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=03_pulse_shape P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 rig_name = "kulkarni2014"  # paper Table 1

@@ -10,7 +10,11 @@
 # forward form and in the semi-implicit form the model uses, against an RK4 reference.
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=04_time_response P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 rig_name = "kulkarni2014"  # paper Table 1

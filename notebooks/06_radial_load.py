@@ -8,7 +8,11 @@
 # defect's own contribution (defective minus healthy) beside the totals.
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=06_radial_load P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 rig_name = "kulkarni2014"  # paper Table 1
@@ -95,7 +99,8 @@ plt.show()
 # rotor's linearised natural frequency rises with load (notebook 02 prints it at each load) and
 # crosses 3xBPFO between 636 and 848 N, where the bearing's own varying compliance
 # excites it, defect or not; the nonlinear contact moves the peak of the response a little higher.
-# Near the peak the defect detunes the resonance, so its "share" swings negative. With the Hertz
+# Near the peak the defect detunes the resonance (it changes the contacts' mean stiffness, and so
+# moves the natural frequency off 3xBPFO), so its "share" swings negative. With the Hertz
 # K the rotor is stiffer and its two sharp peaks (right panel) are other harmonics meeting it.
 
 # %%

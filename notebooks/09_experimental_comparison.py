@@ -11,11 +11,23 @@
 # and the trends with size, position and load are set beside the model's, with one amplitude
 # measure for both: acceleration, as an accelerometer measures.
 #
+# Words of the data sets: **EDM** (electro-discharge machining) is how the seeded faults were cut;
+# CWRU gives a fault's place on the outer ring as a clock position seen from the motor, **6:00**
+# straight below the shaft (under the load, the model's 0°), **3:00** at 90°, **12:00** at the
+# top; **0 hp** is the motor's load in horsepower (a torque, not a radial load). MFPT's **NICE
+# bearing** is the name of its test rig's bearing. **line/median** is the height of the envelope
+# line over the median of the envelope spectrum around it: the notebook calls a line clear above
+# 20, a rough rule (notebook 14 grades the records properly).
+#
 # The records are read through `bearingmodel.data` (checksums verified; `BEARINGMODEL_DATA_MIRROR`
 # names a local mirror, otherwise they are downloaded into `data/cache/`).
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=09_experimental_comparison P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 size_records = ["cwru_130", "cwru_197", "cwru_234"]  # 0.007, 0.014, 0.021 in at 6:00, 0 hp

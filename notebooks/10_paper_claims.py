@@ -16,7 +16,13 @@
 # sensitive run that is not an ensemble mean.
 
 # %% [markdown]
-# Parameters (papermill): where the tables are read from.
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=10_paper_claims P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
+#
+# Where the tables are read from.
 
 # %% tags=["parameters"]
 tables_dir = ""  # empty: results/tables (or $BEARINGMODEL_RESULTS/tables)

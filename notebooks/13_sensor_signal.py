@@ -17,7 +17,11 @@
 # 5. **the distance**: `results/tables/x13_model_vs_measured.csv`, one row per record and quantity.
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=13_sensor_signal P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 slip = 0.01  # each ball's wander [fraction of the ball spacing]: Smith & Randall (2015) measure 1-2 % on CWRU

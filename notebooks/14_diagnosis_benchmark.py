@@ -16,7 +16,11 @@
 # 5. the model's signals: detection against the signal-to-noise ratio.
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=14_diagnosis_benchmark P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the data README's, notebooks 09-13)

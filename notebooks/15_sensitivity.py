@@ -19,7 +19,11 @@
 # says for each number which it is.
 
 # %% [markdown]
-# Parameters (papermill):
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=15_sensitivity P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
 width_mm = 1.0  # the defect of the position, load and clearance maps [mm]
