@@ -166,6 +166,50 @@ save_figure(fig, "x15_sensitivity_map")
 plt.show()
 
 # %% [markdown]
+# ### Do the verdicts depend on the integrator?
+#
+# A verdict near zero is soft, and the step and the integrator are choices of this model, not of
+# the bearing. The size map with the paper's K is rerun at half the paper's step and with RK4 at
+# the paper's step; the table `x15_robustness.csv` has every exponent.
+
+# %%
+variants = {"semi-implicit, dt": {}, "semi-implicit, dt/2": {"dt": bm.PAPER_DT / 2}, "rk4, dt": {"integrator": "rk4"}}
+rob = []
+for vname, kw in variants.items():
+    for s in sizes_mm:
+        r = sv.lyapunov(
+            rig,
+            bm.Case(defects=(bm.Defect.from_mm_deg(s, 0.0),)),
+            t_settle=t_settle,
+            segment=segment,
+            n_segments=n_segments,
+            **kw,
+        )
+        rob.append(
+            {
+                "variant": vname,
+                "size_mm": s,
+                "lyapunov_1_s": r["rate"],
+                "stderr_1_s": r["stderr"],
+                "verdict": r["verdict"],
+            }
+        )
+rob = pd.DataFrame(rob)
+save_table(rob, "x15_robustness")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+wide = rob.pivot(index="size_mm", columns="variant", values="verdict")[list(variants)]
+print(wide.to_string())
+same = (wide.nunique(axis=1) == 1).sum()
+print(f"paper K, size map: {same} of {len(wide)} sizes get the same verdict from all three integrations")
+
+# %% [markdown]
+# The 1.5 mm case, which the claims table reports as an ensemble mean, is sensitive under all three
+# integrations. Where a verdict changes (printed above), the case sits near the edge of the chaotic
+# range, and a study there should report ensembles whatever its integrator says.
+
+# %% [markdown]
 # ## 3. The two-defect peaks, at 1° with ensembles
 #
 # Notebook 08 found that two 1 mm defects placed symmetrically about the load line raise the RMS
@@ -323,7 +367,8 @@ plt.show()
 #   own rate (section 1), Ueda's Duffing oscillator gives its published exponent, and a damped
 #   linear oscillator gives its closed form (`tests/test_sensitivity.py`).
 # * **The map** (section 2, `x15_lyapunov.csv`) names the sensitive and the marginal cases per study
-#   and stiffness.
+#   and stiffness; how many of the size map's verdicts survive a halved step and RK4 is printed at
+#   its end.
 #   A number from a sensitive case is one draw; the studies (notebooks 04-13) report such numbers
 #   as ensemble means with their spread, and the claims table's column `sensitivity` says which
 #   numbers those are.
