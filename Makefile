@@ -126,7 +126,9 @@ bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of 
 	$(PY) bench/bench_solver.py
 
 # make lock: every lock from requirements.in with uv, which resolves for another Python and platform
-# than the one it runs on. One line per target: <lock file> <python version> <uv platform>.
+# than the one it runs on. One line per target: <lock file> <python version> <uv platform>. uv starts
+# from each target's current lock, so a new requirement adds its packages without moving the other pins
+# (delete a lock to re-resolve it from scratch).
 UV_VERSION := 0.13.14
 LOCK_TARGETS := environment.lock:3.11:x86_64-manylinux_2_28 \
   locks/py3.12-linux-x86_64.lock:3.12:x86_64-manylinux_2_28 locks/py3.13-linux-x86_64.lock:3.13:x86_64-manylinux_2_28 \
@@ -139,6 +141,7 @@ lock: ## Recompile every lock (3.11-3.13, Linux x86_64 and macOS arm64) from req
 	@mkdir -p locks
 	@for t in $(LOCK_TARGETS); do \
 	  f=$${t%%:*}; rest=$${t#*:}; v=$${rest%%:*}; plat=$${rest#*:}; \
+	  if [ -f $$f ]; then cp $$f build/lock.new; else rm -f build/lock.new; fi; \
 	  build/locktools/bin/uv pip compile --quiet --generate-hashes --no-header --python-version $$v \
 	    --python-platform $$plat -o build/lock.new requirements.in || exit 1; \
 	  { printf '%s\n' \
