@@ -41,7 +41,7 @@ EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick book book-check
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -96,6 +96,18 @@ readme: $(foreach t,$(README_TABLES),results/tables/$(t).md) ## Copy the claims 
 results/tables/x13_summary.md: results/notebooks/13_sensor_signal.ipynb
 results/tables/x14_agreement.md: results/notebooks/14_diagnosis_benchmark.ipynb
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
+
+# The book: the executed notebooks as they are (nothing is re-run here; like readme, it waits for
+# notebooks older than their sources), rendered by tools/build_book.py and checked before it is moved
+# into place. book-check loads pages in headless Chromium (not in make test: CI has no browser).
+BOOK := build/book
+BOOK_PAGES ?= index.html 04_time_response.html
+book: $(BOOK)/index.html ## The executed notebooks as a static HTML site, claims table first: open build/book/index.html
+$(BOOK)/index.html: $(EXECUTED) $(RESULTS)/tables/paper_claims.md tools/build_book.py tools/book_check.py $(STAMP)
+	$(PY) tools/build_book.py $(RESULTS) $(BOOK)
+
+book-check: book ## Load the book's index and one notebook (BOOK_PAGES=) in headless Chromium: fails on an image not shown or a broken link
+	$(PY) tools/book_check.py --browser $(BOOK) $(BOOK_PAGES) --screenshots build/book-check
 
 quick: $(STAMP) ## One notebook with papermill parameters into build/quick (never committed): make quick NB=05_defect_position P="-p step_deg 30"
 	@test -n "$(NB)" || { echo "usage: make quick NB=<notebook stem> [P=\"-p name value ...\"]"; exit 2; }
