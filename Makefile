@@ -41,7 +41,7 @@ EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick book book-check
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -97,6 +97,18 @@ results/tables/x13_summary.md: results/notebooks/13_sensor_signal.ipynb
 results/tables/x14_agreement.md: results/notebooks/14_diagnosis_benchmark.ipynb
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
 
+# The book: the executed notebooks as they are (nothing is re-run here; like readme, it waits for
+# notebooks older than their sources), rendered by tools/build_book.py and checked before it is moved
+# into place. book-check loads pages in headless Chromium (not in make test: CI has no browser).
+BOOK := build/book
+BOOK_PAGES ?= index.html 04_time_response.html
+book: $(BOOK)/index.html ## The executed notebooks as a static HTML site, claims table first: open build/book/index.html
+$(BOOK)/index.html: $(EXECUTED) $(RESULTS)/tables/paper_claims.md tools/build_book.py tools/book_check.py $(STAMP)
+	$(PY) tools/build_book.py $(RESULTS) $(BOOK)
+
+book-check: book ## Load the book's index and one notebook (BOOK_PAGES=) in headless Chromium: fails on an image not shown or a broken link
+	$(PY) tools/book_check.py --browser $(BOOK) $(BOOK_PAGES) --screenshots build/book-check
+
 quick: $(STAMP) ## One notebook with papermill parameters into build/quick (never committed): make quick NB=05_defect_position P="-p step_deg 30"
 	@test -n "$(NB)" || { echo "usage: make quick NB=<notebook stem> [P=\"-p name value ...\"]"; exit 2; }
 	@mkdir -p build/quick/notebooks
@@ -126,7 +138,9 @@ bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of 
 	$(PY) bench/bench_solver.py
 
 # make lock: every lock from requirements.in with uv, which resolves for another Python and platform
-# than the one it runs on. One line per target: <lock file> <python version> <uv platform>.
+# than the one it runs on. One line per target: <lock file> <python version> <uv platform>. uv starts
+# from each target's current lock, so a new requirement adds its packages without moving the other pins
+# (delete a lock to re-resolve it from scratch).
 UV_VERSION := 0.13.14
 LOCK_TARGETS := environment.lock:3.11:x86_64-manylinux_2_28 \
   locks/py3.12-linux-x86_64.lock:3.12:x86_64-manylinux_2_28 locks/py3.13-linux-x86_64.lock:3.13:x86_64-manylinux_2_28 \
@@ -139,6 +153,7 @@ lock: ## Recompile every lock (3.11-3.13, Linux x86_64 and macOS arm64) from req
 	@mkdir -p locks
 	@for t in $(LOCK_TARGETS); do \
 	  f=$${t%%:*}; rest=$${t#*:}; v=$${rest%%:*}; plat=$${rest#*:}; \
+	  if [ -f $$f ]; then cp $$f build/lock.new; else rm -f build/lock.new; fi; \
 	  build/locktools/bin/uv pip compile --quiet --generate-hashes --no-header --python-version $$v \
 	    --python-platform $$plat -o build/lock.new requirements.in || exit 1; \
 	  { printf '%s\n' \
