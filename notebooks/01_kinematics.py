@@ -80,7 +80,8 @@ for row in table.itertuples():
 # ## 3. Frequencies against shaft speed
 #
 # All characteristic frequencies are proportional to the shaft speed (no slip is modelled). The
-# figure marks the paper's 2400 rpm and the CWRU speeds (about 1720-1800 rpm).
+# figure marks the paper's 2400 rpm and the CWRU speeds (about 1720-1800 rpm); its top axis gives the
+# shaft frequency $f_s$ in Hz.
 
 # %%
 rpm = np.linspace(0.0, speeds_rpm_max, 73)[1:]
@@ -97,7 +98,7 @@ sweep = pd.DataFrame(
 )
 save_table(sweep, "x01_frequencies_vs_speed")
 
-fig, ax = plt.subplots(figsize=(6.5, 4.0))
+fig, ax = plt.subplots(figsize=(6.5, 4.6))
 for col, label, color in (
     ("bpfi_Hz", "BPFI", "C0"),
     ("two_bsf_Hz", "2×BSF", "C4"),
@@ -108,15 +109,29 @@ for col, label, color in (
     ax.plot(sweep.speed_rpm, sweep[col], label=label, color=color)
 ax.axvline(rig.shaft_speed_rpm, color="k", lw=0.8, ls=":")
 ax.annotate(
-    f"the paper's {rig.shaft_speed_rpm:.0f} rpm:\nBPFO {f.bpfo:.1f} Hz by Eqs. 1-3\n(the paper states 144 Hz)",
-    (rig.shaft_speed_rpm, f.bpfo),
-    xytext=(8, -30),
+    f"the paper's {rig.shaft_speed_rpm:.0f} rpm = {f.shaft:.0f} Hz",
+    (rig.shaft_speed_rpm, 1.0),
+    xycoords=("data", "axes fraction"),
+    xytext=(-3, -3),
     textcoords="offset points",
+    ha="right",
+    va="top",
+    fontsize=8,
+)
+ax.annotate(
+    f"BPFO {f.bpfo:.1f} Hz by Eqs. 1-3\n  (the paper: 144 Hz)\n"
+    f"cage {bm.cage_speed(bearing, ws):.1f} rad/s by Eq. 2\n  (the paper: 100 rad/s)",
+    (rig.shaft_speed_rpm, f.bpfo),
+    xytext=(4, -8),
+    textcoords="offset points",
+    va="top",
     fontsize=8,
 )
 cwru_rpm = [float(r["shaft_rpm"]) for r in registry().values() if r["dataset"] == "CWRU" and r["shaft_rpm"]]
 ax.axvspan(min(cwru_rpm), max(cwru_rpm), color="0.85", zorder=0, label="CWRU records")
 ax.set_xlabel("shaft speed $n_s$ [rpm]")
+top = ax.secondary_xaxis("top", functions=(lambda n: n / 60.0, lambda fs: 60.0 * fs))  # rpm -> Hz
+top.set_xlabel("shaft frequency $f_s$ [Hz]")
 ax.set_ylabel("frequency [Hz]")
 ax.set_title(f"Characteristic frequencies, {bearing.name} (Eqs. 1-3)")
 ax.set_xlim(0, speeds_rpm_max)

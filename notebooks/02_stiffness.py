@@ -86,15 +86,46 @@ ks = np.array([bm.bearing_stiffness(bearing.with_(conformity_inner=f, conformity
 save_table(pd.DataFrame({"conformity": fs, "K_N_per_m1.5": ks}), "x02_stiffness_vs_conformity")
 
 fig, ax = plt.subplots(figsize=(6.0, 3.8))
-ax.plot(fs, ks / 1e9, color=COLORS["model"], label="Hertz, Eqs. 7a-7c (this model)")
-ax.axhline(bm.PAPER_K / 1e9, color=COLORS["defect"], ls="--", label="paper: 49582 read as N/mm$^{1.5}$")
+ax.plot(fs, ks / 1e9, color=COLORS["model"], label="Hertz value of Eqs. 7a-7c (a variant in the model)")
+ax.axhline(
+    bm.PAPER_K / 1e9,
+    color=COLORS["defect"],
+    ls="--",
+    label="paper's stated K, 49582 read as N/mm$^{1.5}$ (the model's default)",
+)
 ax.axvspan(0.515, 0.53, color="0.88", zorder=0, label="usual deep-groove range")
 ax.axvline(conformity, color="k", lw=0.8, ls=":")
+ax.annotate(
+    f"f = {conformity:g}\n(assumed)",
+    (conformity, 0.3),
+    xycoords=("data", "axes fraction"),
+    xytext=(-3, 0),
+    textcoords="offset points",
+    ha="right",
+    va="center",
+    fontsize=8,
+)
+# the ratio that decides the claims verdict on K, drawn between the two values at the assumed f
+ax.annotate(
+    "",
+    (conformity, K_hertz / 1e9),
+    xytext=(conformity, bm.PAPER_K / 1e9),
+    arrowprops=dict(arrowstyle="<->", color="k", lw=0.8, shrinkA=0, shrinkB=0),
+)
+ax.annotate(
+    f"at f = {conformity:g}:\nHertz K / paper K\n= {K_hertz / bm.PAPER_K:.1f}",
+    (conformity, 0.5 * (K_hertz + bm.PAPER_K) / 1e9),
+    xytext=(4, 0),
+    textcoords="offset points",
+    ha="left",
+    va="center",
+    fontsize=8,
+)
 ax.set_xlabel("groove conformity $f = r_{groove}/D$ (both races) [–]")
 ax.set_ylabel("load-deflection constant $K$ [10$^9$ N/m$^{1.5}$]")
 ax.set_title("Hertz constant of the SKF 6205 against groove conformity")
 ax.set_ylim(0, None)
-ax.legend(loc="upper right")
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=1)
 save_figure(fig, "x02_stiffness_vs_conformity")
 plt.show()
 

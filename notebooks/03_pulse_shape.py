@@ -108,11 +108,11 @@ ax.plot(
     label=f"sampled at the paper's step ({n_stay:.1f} per defect)",
 )
 ax.axhline(0, color=COLORS["healthy"], lw=2, alpha=0.6, zorder=0, label="normal race contact, $\\Delta = 0$")
-ax.axvspan(0, math.degrees(phi), color="0.92", zorder=-1)
+ax.axvspan(0, math.degrees(phi), color="0.92", zorder=-1, label=f"the defect's arc, {math.degrees(phi):.3f}°")
 ax.set_xlabel("ball angle from the defect's entry edge [deg]")
 ax.set_ylabel("additional deflection $\\Delta$ [µm]")
 ax.set_title(f"Simulated pulse of a {width_mm:g} mm outer-race defect (Fig. 8)")
-ax.legend(loc="upper left")
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
 save_figure(fig, "fig08_defect_pulse")
 plt.show()
 save_table(

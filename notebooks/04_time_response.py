@@ -93,7 +93,11 @@ axes[0].set_ylabel("displacement $x$ [µm]")
 axes[1].set_ylabel("acceleration $\\ddot x$ [m/s²]")
 axes[1].set_xlabel(f"time after t = {t_discard:g} s [ms]   (dotted: a ball over the defect's centre)")
 axes[0].legend(loc="lower right", bbox_to_anchor=(1.0, 1.0), ncol=2)
-axes[0].set_title(f"Time waveform, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N (Fig. 9)", loc="left")
+axes[0].set_title(
+    f"Time waveform, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N, {rig.shaft_speed_rpm:.0f} rpm (Fig. 9)",
+    loc="left",
+    fontsize=10,
+)
 save_figure(fig, "fig09_time_waveform")
 plt.show()
 save_table(
@@ -127,9 +131,15 @@ for i, color in ((1, COLORS["defect"]), (0, COLORS["healthy"])):
 ax.set_xlim(0, 1000)
 ax.set_ylim(0, None)
 mark_harmonics(ax, bpfo, n=6)
+f_n = bm.linearised_rotor(rig, rig.load).natural_frequency
+ax.axvline(f_n, color="C2", lw=1.0, ls=":", label=f"the rotor's natural frequency, {f_n:.0f} Hz")
 ax.set_xlabel("frequency [Hz]")
 ax.set_ylabel("amplitude of $x$ [µm]")
-ax.set_title(f"Spectrum of the rotor displacement, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N")
+ax.set_title(
+    f"Spectrum of the rotor displacement, {width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N, "
+    f"{rig.shaft_speed_rpm:.0f} rpm, paper K",
+    fontsize=10,
+)
 ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
 save_figure(fig, "x04_spectrum")
 plt.show()
@@ -190,7 +200,11 @@ for i, color in ((0, COLORS["healthy"]), (1, COLORS["defect"])):
 ax.set_xlabel("$x$ (along the load) [µm]")
 ax.set_ylabel("$y$ [µm]")
 ax.set_aspect("equal", adjustable="datalim")
-ax.set_title("Orbit of the rotor centre over 10 ball passes")
+ax.set_title(
+    f"Orbit of the rotor centre over 10 ball passes\n{width_mm:g} mm defect at {position_deg:g}°, {rig.load:g} N, "
+    f"{rig.shaft_speed_rpm:.0f} rpm, paper K",
+    fontsize=9,
+)
 ax.legend(loc="upper left")
 save_figure(fig, "x04_orbit")
 plt.show()
@@ -223,7 +237,7 @@ for ax, (i, j, name) in zip(
         f"sensitive: one of {int(amps.members[j])} ensemble members shown, their RMS "
         f"{amps.x_rms_m[j] * 1e6:.1f} ± {amps.x_rms_m_sd[j] * 1e6:.1f} µm (SD)"
         if amps.members[j] > 1
-        else "regular (twins checked)"
+        else "regular: twins started a hair apart stay together"
     )
     ax.set_title(f"{name}; {note}", fontsize=9, loc="left")
 fig.legend(*axes[0].get_legend_handles_labels(), loc="upper right", ncol=2)
@@ -309,7 +323,7 @@ for name, color in (("forward", "C3"), ("semi-implicit", "C0")):
     g = np.array([max(abs(np.linalg.eigvals(euler_map(s, name == "semi-implicit")))) for s in h])
     axes[0].semilogx(h, g, color=color, label=name)
 axes[0].axhline(1, color="k", lw=0.8)
-axes[0].axhline(math.exp(-zeta * wn * dt), color="0.5", lw=0.8, ls="--", label="the exact decay per step")
+axes[0].semilogx(h, np.exp(-zeta * wn * h), color="0.5", lw=0.8, ls="--", label="the exact decay per step")
 axes[0].axvline(dt, color="k", lw=0.8, ls=":")
 axes[0].annotate("paper's step", (dt, 1.004), xytext=(4, 0), textcoords="offset points", fontsize=8)
 axes[0].set_ylim(0.99, 1.006)

@@ -76,7 +76,8 @@ fig, axes = stacked_spectra(
     bpfo,
     baselines=spec.amplitude[[i_healthy] * len(shown)],
     xlabel="frequency [Hz]   (up: with the defect; down, grey: the healthy bearing)",
-    title=f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N (Fig. 10)",
+    title=f"Spectra of $x$, {width_mm:g} mm defect at the position on the right, {rig.load:g} N, "
+    f"{rig.shaft_speed_rpm:.0f} rpm (Fig. 10)",
 )
 save_figure(fig, "fig10_spectra_by_position")
 plt.show()
@@ -109,7 +110,10 @@ ax.set_xticks(range(-180, 181, 30))
 ax.set_ylim(0, None)
 ax.set_xlabel("defect position from the load line [deg]")
 ax.set_ylabel("RMS of $x$ about its mean [µm]")
-ax.set_title(f"Vibration level against defect position, {rig.load:g} N (Fig. 11)")
+ax.set_title(
+    f"Vibration level against defect position, {width_mm:g} mm, {rig.load:g} N, {rig.shaft_speed_rpm:.0f} rpm (Fig. 11)",
+    fontsize=10,
+)
 ax.legend(loc="upper right")
 save_figure(fig, "fig11_amplitude_vs_position")
 plt.show()
@@ -127,7 +131,11 @@ ax.set_xticks(range(-180, 181, 30))
 ax.set_ylim(0, None)
 ax.set_xlabel("defect position from the load line [deg]")
 ax.set_ylabel("spectral line amplitude of $x$ [µm]")
-ax.set_title("Variant: spectral lines against defect position (dotted: healthy)")
+ax.set_title(
+    f"Variant: spectral lines against defect position, {width_mm:g} mm, {rig.load:g} N, "
+    f"{rig.shaft_speed_rpm:.0f} rpm\n(dotted: the healthy bearing's, in the colour of the same line)",
+    fontsize=10,
+)
 ax.legend(loc="upper right")
 save_figure(fig, "fig11_amplitude_vs_position_v2")
 plt.show()

@@ -86,7 +86,8 @@ fig, axes = stacked_spectra(
     bpfo,
     baselines=spec.amplitude[rows(False)],
     xlabel="frequency [Hz]   (up: with the defect; down, grey: the healthy bearing at the same load)",
-    title=f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, load on the right (Fig. 12)",
+    title=f"Spectra of $x$, {width_mm:g} mm defect at {position_deg:g}°, {rig.shaft_speed_rpm:.0f} rpm, paper K, "
+    "load on the right (Fig. 12)",
 )
 save_figure(fig, "fig12_spectra_by_load")
 plt.show()
@@ -146,7 +147,11 @@ for col, name, c in (
 ax.set_xlabel("radial load $W$ [N]")
 ax.set_ylabel("spectral line amplitude of $x$ [µm]")
 ax.set_ylim(0, None)
-ax.set_title("Variant: spectral lines against load, paper K (dotted: healthy)")
+ax.set_title(
+    f"Variant: spectral lines against load, {width_mm:g} mm at {position_deg:g}°, {rig.shaft_speed_rpm:.0f} rpm, "
+    "paper K\n(dotted: the healthy bearing's, in the colour of the same line)",
+    fontsize=10,
+)
 ax.legend(loc="upper left")
 save_figure(fig, "fig13_amplitude_vs_load_v2")
 plt.show()

@@ -35,7 +35,7 @@ import numpy as np
 
 import bearingmodel as bm
 from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
+from bearingmodel.figures import COLORS, SCATTER, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
@@ -78,6 +78,11 @@ fixed = m.sel(defective=True, depth="fixed")
 
 # %% [markdown]
 # ## 2. Spectra for the paper's three sizes (Fig. 14)
+#
+# One run each, from the paper's start. The largest size is chaotic (section 3): its panel is one
+# member of an ensemble, a typical broadband spectrum whose line heights are one draw; its level is
+# reported in section 4 as the ensemble's mean. The healthy bearing is drawn mirrored below each
+# panel, on the panel's own scale.
 
 # %%
 spec = bm.amplitude_spectrum(ds["x"].values, ds.attrs["sample_rate_Hz"], window="flattop")
@@ -87,10 +92,15 @@ shown = (
     .values
 )
 i_healthy = int(ds.sel(defective=False)["case_number"].item())
+g_table = table[table.depth_law == "geometric"].set_index("width_m")
+geometric_rows = [g_table.iloc[int(np.argmin(np.abs(g_table.index - w * 1e-3)))] for w in paper_widths_mm]
 fig, axes = stacked_spectra(
     spec.freq,
     spec.amplitude[shown],
-    [f"{w:g} mm" for w in paper_widths_mm],
+    [
+        f"{w:g} mm" + ("\n(sensitive:\none run)" if r.x_rms_m_sd > SCATTER * r.x_rms_m else "")
+        for w, r in zip(paper_widths_mm, geometric_rows)
+    ],
     bpfo,
     baselines=spec.amplitude[[i_healthy] * len(paper_widths_mm)],
     shared_y=False,
@@ -132,7 +142,12 @@ for law in ("geometric", "fixed"):
         + (f" ({int(sens.members.iloc[0])} members each)" if len(sens) else "")
     )
     for r in sens.itertuples():
-        print(f"  {r.width_m * 1e3:.2f} mm: x rms {r.x_rms_m * 1e6:.2f} +- {r.x_rms_m_sd * 1e6:.2f} um (members' SD)")
+        note = (
+            "" if r.x_rms_m_sd > SCATTER * r.x_rms_m else " (the twins drift apart slowly; the members agree: one run)"
+        )
+        print(
+            f"  {r.width_m * 1e3:.2f} mm: x rms {r.x_rms_m * 1e6:.2f} +- {r.x_rms_m_sd * 1e6:.2f} um (members' SD){note}"
+        )
 g = table[table.depth_law == "geometric"].set_index("width_m")
 spread = others.groupby("width_m").x_rms_m.agg(["min", "max"])
 multi = spread[spread["max"] > 1.5 * spread["min"]]
@@ -146,8 +161,9 @@ print(
 #
 # Once the geometric depth exceeds the static deflection of the most loaded ball (printed below:
 # from about 1 mm), the ball on the load line is unloaded completely while it crosses the defect.
-# From there the response is no longer unique. At some widths two responses coexist, and which
-# one a run settles on depends on its start (grey dots: other starts, section 3). That is the
+# Past that width the response is not always unique. At some widths two responses coexist, and
+# which one a run settles on depends on its start (grey dots: other starts, section 3; the widths
+# are printed there). That is the
 # spike at 1.25 mm: the paper's start lands on the stronger of two responses there. The largest
 # widths are sensitive (open markers: ensemble means, bars ± the members' standard deviation). The
 # level spans two decades, hence the logarithmic axis.
@@ -167,7 +183,8 @@ for ax, col, ylabel in (
     ):
         d = table[table.depth_law == law]
         ax.semilogy(d.width_m * 1e3, d[col] * 1e6, "-", color=color, lw=1.0, zorder=2)
-        reg, sen = d[d.sensitivity == "regular"], d[d.sensitivity == "sensitive"]
+        scatter = (d.sensitivity == "sensitive") & (d[col + "_sd"] > SCATTER * d[col])  # members that spread
+        reg, sen = d[~scatter], d[scatter]
         ax.plot(reg.width_m * 1e3, reg[col] * 1e6, "o", ms=3, color=color, zorder=3, label=name)
         if len(sen):
             ax.errorbar(
@@ -180,7 +197,7 @@ for ax, col, ylabel in (
                 capsize=2,
                 color=color,
                 zorder=3,
-                label=f"{name}: sensitive, mean ± SD of {int(sen.members.iloc[0])}",
+                label=f"{name}: sensitive, mean ± SD of {int(sen.members.iloc[0])} members",
             )
     ax.axhline(float(healthy[col]) * 1e6, color=COLORS["healthy"], ls="--", label="healthy bearing")
     for w in paper_widths_mm:

@@ -26,6 +26,7 @@ t_discard = 1.0  # start-up transient dropped [s]
 
 # %%
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import numpy as np
 
 import bearingmodel as bm
@@ -97,10 +98,18 @@ ax.plot(
     label=f"two defects, {first_deg:g}° and {second_deg:g}°",
 )
 ax.fill_between(
-    spec.freq[band], spec.amplitude[row("healthy"), band] * 1e6, color="0.8", lw=0, zorder=0, label="healthy (shaded)"
+    spec.freq[band],
+    -spec.amplitude[row("healthy"), band] * 1e6,
+    0,
+    color=COLORS["healthy"],
+    lw=0,
+    label="healthy (mirrored below)",
 )
+ax.axhline(0, color="k", lw=0.5)
+ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{abs(v):g}"))
 ax.set_xlim(0, 1000)
-ax.set_ylim(0, None)
+top = 1.15 * float(spec.amplitude[row("one"), band].max()) * 1e6
+ax.set_ylim(-1.6 * float(spec.amplitude[row("healthy"), band].max()) * 1e6, top)
 mark_harmonics(ax, bpfo, n=6, fmax=1000)
 ax.set_xlabel("frequency [Hz]")
 ax.set_ylabel("amplitude of $x$ [µm]")
@@ -133,6 +142,17 @@ for config, color, name in (
     ax.plot(d["separation_deg"], d.x_rms_m / float(one.x_rms_m), "o-", ms=3, color=color, label=name)
 ax.axhline(1, color=COLORS["defect"], lw=0.8, label="one defect at 0°")
 ax.axhline(2, color="k", lw=0.8, ls="--", label="double")
+strong = m.sel(configuration="symmetric")
+strong = strong.where(strong.x_rms_m / float(one.x_rms_m) > 2.0, drop=True)
+ax.plot(
+    strong["separation_deg"],
+    strong.x_rms_m / float(one.x_rms_m),
+    "o",
+    ms=9,
+    mfc="none",
+    color="C1",
+    label="a second response some starts reach (notebook 15)",
+)
 ax.plot(
     [second_deg - first_deg],
     [float(pair.x_rms_m / one.x_rms_m)],
@@ -187,8 +207,10 @@ for prefix in ("symmetric", "from 0"):
 # * Two defects inside the load zone can add up, and far beyond double: placed symmetrically
 #   about the load line 40° apart (one ball spacing, so two loaded balls strike them at the same
 #   instant) or 55° apart, the level is eight times that of one defect, because the coinciding
-#   pulses throw the rotor off the balls. These windows are narrow (the neighbouring separations,
-#   5° away, give 0.71-1.05); a finer sweep would resolve them. With one defect kept at 0° the
+#   pulses throw the rotor off the balls. The neighbouring separations, 5° away, give 0.71-1.05.
+#   Notebook 15 sweeps them at finer steps and from other starts: the strong response is a second
+#   one that coexists with the ordinary one, reached from the paper's start at these separations
+#   and from few other starts, isolated points rather than windows (circled in the figure). With one defect kept at 0° the
 #   ratio stays at or below 1.70 and never reaches double.
 #
 # ## Summary

@@ -45,6 +45,7 @@ sensor_t_end = 3.0  # and its run length [s], as notebook 13's
 import math
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import numpy as np
 import pandas as pd
 
@@ -148,8 +149,14 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
         ax.text(
             0.99, 0.95, f"{who}, RMS {sig.std():.3g} m/s²", transform=ax.transAxes, ha="right", va="top", fontsize=7
         )
+    fit = " (fit record:\nthe path is\nfitted on it)" if n == "cwru_130" else ""
     row[1].text(
-        1.02, 0.5, f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat)", transform=row[1].transAxes, va="center", fontsize=8
+        1.02,
+        0.5,
+        f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat){fit}",
+        transform=row[1].transAxes,
+        va="center",
+        fontsize=8,
     )
 for ax in axes[-1]:
     ax.set_xlabel("time [ms]")
@@ -160,7 +167,7 @@ fig.suptitle(
     "(the paper's rig: 2400 rpm) (cf. Fig. 17)",
     fontsize=10,
 )
-fig.tight_layout(rect=(0, 0, 0.94, 1))
+fig.tight_layout(rect=(0, 0, 0.91, 1))
 save_figure(fig, "fig17_measured_waveforms")
 plt.show()
 
@@ -173,7 +180,9 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
         ax.plot(env.freq[sel], env.amplitude[sel], color=c if who == "measured" else COLORS["model"], lw=0.8)
         ax.set_xlim(0, 600)
         ax.set_ylim(0, 1.3 * env.amplitude[sel].max())
-        mark_harmonics(ax, rec.shaft_hz, n=6, fmax=600, label="f_s", color=COLORS["shaft"])
+        mark_harmonics(ax, rec.shaft_hz, n=1, fmax=600, label="$f_s$", color=COLORS["shaft"])
+        for k in range(2, 7):  # the shaft's harmonics, unlabelled (green, as f_s)
+            ax.axvline(k * rec.shaft_hz, color=COLORS["shaft"], lw=0.8, ls="--", alpha=0.7, zorder=0)
         mark_harmonics(ax, bpfo_of(rec), n=5, fmax=600)
         ax.set_ylabel("env. [m/s²]")
     row[1].text(1.02, 0.5, f"{sizes_mm[n]:.2f} mm", transform=row[1].transAxes, va="center", fontsize=8)
@@ -183,7 +192,7 @@ axes[0, 0].set_title("measured", fontsize=9)
 axes[0, 1].set_title("model at the sensor", fontsize=9)
 fig.suptitle(
     f"Envelope spectra for growing defect size, CWRU, 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm; "
-    "red: BPFO and harmonics, green: the shaft rate f_s (cf. Fig. 18)",
+    "red: BPFO and harmonics, green: the shaft rate f_s and its first multiples (cf. Fig. 18)",
     fontsize=10,
 )
 fig.tight_layout(rect=(0, 0, 0.94, 1))
@@ -294,25 +303,29 @@ def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
 fig, axes = plt.subplots(1, 3, figsize=(11.0, 4.4))
 plot_trend(axes[0], [sizes_mm[n] for n in size_records], trend["size"])
 axes[0].set_xlabel(f"fault diameter [mm]\n(CWRU, 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm)")
-axes[0].set_ylabel("acceleration [m/s²]")
+axes[0].set_ylabel("acceleration [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[0].set_title("defect size", fontsize=9)
 for key, marker in (("position 0.18 mm", "o"), ("position 0.53 mm", "^")):
     plot_trend(axes[1], [0, 90, 180], trend[key], with_rms=False, marker=marker, name=key.split(" ", 1)[1])
 axes[1].set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
-axes[1].set_ylabel("envelope line at BPFO [m/s²]")
+axes[1].set_ylabel("envelope line at BPFO [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[1].set_title("defect position (CWRU, 0 hp)", fontsize=9)
 plot_trend(axes[2], load_n, trend["load"])
 axes[2].set_xlabel("radial load [N]\n(MFPT, shaft 25 Hz; 25-300 lbf)")
-axes[2].set_ylabel("acceleration [m/s²]")
+axes[2].set_ylabel("acceleration [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[2].set_title("radial load", fontsize=9)
 for ax in axes:
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), fontsize=7)
+    ax.yaxis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 5.0), numticks=30))
+    ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(mticker.NullFormatter())
 fig.suptitle(
-    "Trends measured beside the model's (acceleration along the load; bars: ± SD of the model's ensembles, sensitive "
-    "cases)",
+    "Trends measured beside the model's: compare the slopes, not the levels (the model's rotor acceleration is not the "
+    "accelerometer's;\nnotebook 13 carries it to the sensor and compares levels; bars: ± SD of the model's ensembles, "
+    "sensitive cases)",
     fontsize=10,
 )
-fig.subplots_adjust(wspace=0.42, bottom=0.38)
+fig.subplots_adjust(wspace=0.5, bottom=0.38, top=0.8)
 save_figure(fig, "x09_trends")
 plt.show()
 

@@ -246,7 +246,7 @@ claim(
     + "/".join(f"{v:.2g}" for v in sz.env_line_m_s2)
     + " m/s^2 measured, "
     + "/".join(f"{v:.2g}" for v in sz.model_env_line_m_s2)
-    + " m/s^2 model",
+    + " m/s^2 model (the rotor's acceleration, not at the sensor: trends only; notebook 13 compares levels)",
     "not",
     "on CWRU's rig the fault size does not order the signals (Smith & Randall 2015: assembly effects dominate; "
     "the 0.36 mm records are undiagnosable); the paper's rig data are not public",

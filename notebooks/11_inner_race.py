@@ -156,7 +156,7 @@ fig, axes = pulse_and_response(
     steady.ax[1][show],
     delta_label="Δ of the balls [µm]",
     defect_label="inner-race defect",
-    title=f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: the pulses every 1/BPFI\n"
+    title=f"Inner-race defect {width_mm:g} mm, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm): the pulses every 1/BPFI\n"
     f"(shaded: defect inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
     xlabel=f"time after {t_discard:g} s [ms]   (one shaft turn = {1e3 / f.shaft:g} ms)",
 )
@@ -189,11 +189,16 @@ shaft_line = bm.find_line(env_one, f.shaft, 0.2 * f.shaft)
 
 fig, axes = spectrum_and_envelope(spec, env, defect_label="inner-race defect", band=band_hz, env_fmax=700.0)
 mark_harmonics(axes[0], f.bpfi, n=5, label="BPFI", fmax=1200)
-mark_sidebands(axes[0], f.bpfi, f.shaft, n=2)
+mark_sidebands(axes[0], f.bpfi, f.shaft, n=2, top=0.8)
 mark_harmonics(axes[1], f.bpfi, n=3, label="BPFI", fmax=700)
-mark_sidebands(axes[1], f.bpfi, f.shaft, n=2)
+mark_sidebands(axes[1], f.bpfi, f.shaft, n=2, top=0.8)
 mark_harmonics(axes[1], f.shaft, n=2, label="$f_s$", color=COLORS["shaft"], fmax=90)
-fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, inner-race defect", fontsize=10)
+fig.suptitle(
+    "Spectrum (top) and envelope spectrum (bottom) of the acceleration, inner-race defect\n"
+    f"{width_mm:g} mm wide, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm)",
+    fontsize=10,
+)
+fig.subplots_adjust(top=0.84)
 save_figure(fig, "x11_spectra")
 plt.show()
 
@@ -467,15 +472,16 @@ axes[0].set_xlabel("defect position on the inner ring at t = 0 [deg]")
 axes[0].set_ylabel("acceleration [m/s²]")
 axes[0].set_ylim(1e-3, 3e3)  # the scale of the size panel
 axes[0].set_xticks(range(0, 361, 60))
-axes[0].set_title("position (the ring carries it round)", fontsize=9)
+axes[0].set_title(f"position ({width_mm:g} mm wide; the ring carries it round)", fontsize=9)
 axes[1].axhline(float(healthy_m["ax_rms_m_s2"]), color=COLORS["healthy"], ls="--", label="healthy, RMS")
 axes[1].set_xlabel("defect width $L$ on the inner raceway [mm]")
 axes[1].set_ylabel("acceleration [m/s²]")
 axes[1].set_ylim(1e-3, 3e3)
 fig.legend(*axes[1].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8, frameon=False)
-axes[1].set_title("size", fontsize=9)
+axes[1].set_title(f"size (at {position_deg:g}°)", fontsize=9)
 fig.suptitle(
-    f"Inner-race defect: vibration against position and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
+    f"Inner-race defect: vibration against position and size, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm)",
+    fontsize=10,
 )
 fig.subplots_adjust(wspace=0.3, top=0.86, bottom=0.25)
 save_figure(fig, "x11_position_and_size")

@@ -59,6 +59,7 @@ from bearingmodel.comparison import compare_with_records, envelope_rows, marked_
 from bearingmodel.figures import (
     COLORS,
     envelope_pairs,
+    label_line,
     mark_harmonics,
     mark_sidebands,
     plot_checked,
@@ -122,7 +123,7 @@ fig, axes = pulse_and_response(
     steady.ax[1][show],
     delta_label=f"Δ of ball {ball} [µm]",
     defect_label="ball defect",
-    title=f"Ball defect {width_mm:g} mm, {rig.load:g} N, {f.shaft * 60:g} rpm: pulses every 1/(2·BSF), outer and inner race in turn\n"
+    title=f"Ball defect {width_mm:g} mm, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm): pulses every 1/(2·BSF), outer and inner race in turn\n"
     f"(shaded: its ball inside the static load zone, ±{math.degrees(eq.zone_half_angle):.0f}°)",
     xlabel=f"time after {t_discard:g} s [ms]   (one cage turn = {1e3 / f.ftf:.1f} ms)",
     lw=0.6,
@@ -160,11 +161,16 @@ ftf_line = bm.find_line(bm.Spectrum(env.freq, env.amplitude[1], env.window), f.f
 
 fig, axes = spectrum_and_envelope(spec, env, defect_label="ball defect", band=band_hz, env_fmax=600.0)
 mark_harmonics(axes[0], f.bsf, label="BSF", fmax=1200, orders=(2, 4, 6, 8, 10, 12))
-mark_sidebands(axes[0], f.two_bsf, f.ftf, n=2, label="FTF")
+mark_sidebands(axes[0], f.two_bsf, f.ftf, n=2, label="FTF", top=0.8)
 mark_harmonics(axes[1], f.bsf, label="BSF", fmax=600, orders=(2, 4, 6))
-mark_sidebands(axes[1], f.two_bsf, f.ftf, n=2, label="FTF")
+mark_sidebands(axes[1], f.two_bsf, f.ftf, n=2, label="FTF", top=0.8)
 mark_harmonics(axes[1], f.ftf, n=1, label="FTF", color=COLORS["shaft"], fmax=40)
-fig.suptitle("Spectrum (top) and envelope spectrum (bottom) of the acceleration, ball defect", fontsize=10)
+fig.suptitle(
+    "Spectrum (top) and envelope spectrum (bottom) of the acceleration, ball defect\n"
+    f"{width_mm:g} mm wide on ball {ball}, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm)",
+    fontsize=10,
+)
+fig.subplots_adjust(top=0.84)
 save_figure(fig, "x12_spectra")
 plt.show()
 
@@ -253,10 +259,14 @@ axes[0].set_xticks(range(0, 361, 90))
 axes[0].set_ylabel("acceleration [m/s²]")
 axes[0].set_ylim(1e-4, 1e3)
 fig.legend(*axes[2].get_legend_handles_labels(), loc="lower center", ncol=3, fontsize=8, frameon=False)
+axes[0].set_title(f"position ({width_mm:g} mm wide, on ball {ball})", fontsize=9)
+axes[1].set_title(f"ball ({width_mm:g} mm wide, at {position_deg:g}°)", fontsize=9)
+axes[2].set_title(f"size (on ball {ball}, at {position_deg:g}°)", fontsize=9)
 fig.suptitle(
-    f"Ball defect: vibration against position, ball and size, {rig.load:g} N, {f.shaft * 60:g} rpm", fontsize=10
+    f"Ball defect: vibration against position, ball and size, {rig.load:g} N, {f.shaft:g} Hz ({f.shaft * 60:g} rpm)",
+    fontsize=10,
 )
-fig.subplots_adjust(wspace=0.12, top=0.88, bottom=0.25)
+fig.subplots_adjust(wspace=0.12, top=0.84, bottom=0.25)
 save_figure(fig, "x12_position_ball_and_size")
 plt.show()
 
@@ -425,8 +435,17 @@ fig, axes = envelope_pairs(
     line_label="BSF",
     spacing_label="FTF",
     orders=(2, 4),
+    sideband_top=0.78,  # the dotted sideband lines stop below the labels at the top (2×BSF)
 )
-fig.suptitle("Ball faults: envelope spectra, 2×BSF ± k·FTF marked", fontsize=10)
+# the measured records' strongest lines are at the shaft rate f_s and its multiples: marked there
+# (dash-dot; the multiples short, below the other labels), f_s labelled once per panel
+shaft_hz = table.set_index("record").shaft_hz
+for ax, row in zip(axes[:, 0], pairs):
+    fs_rec = float(shaft_hz[row["record"]])
+    for k in range(1, int(ax.get_xlim()[1] // fs_rec) + 1):
+        ax.axvline(k * fs_rec, ymax=0.92 if k == 1 else 0.72, color="C4", lw=0.8, ls="-.", alpha=0.8, zorder=0)
+    label_line(ax, fs_rec, 0.92, "$f_s$", "C4")
+fig.suptitle("Ball faults: envelope spectra, 2×BSF ± k·FTF marked; measured: also k·$f_s$ (shaft rate)", fontsize=10)
 save_figure(fig, "x12_cwru_envelopes")
 save_table(marked_lines(pairs, (2, 4), "BSF", "FTF"), "x12_cwru_envelopes")
 plt.show()

@@ -29,7 +29,7 @@ slips_compared = [0.0, 0.01, 0.02]  # section 1
 slip_demo_t_end = 4.0  # simulated time of the slip study [s] (3 s kept: 0.33 Hz bins)
 t_end = 3.0  # simulated time of each record's model run [s]
 t_discard = 1.0  # start-up transient dropped [s]
-goal_factor = 3.0  # the issue's goal: the predicted line and RMS within this factor of the measured
+goal_factor = 3.0  # this notebook's goal: the predicted line and RMS within this factor of the measured
 cwru_records = [
     "cwru_130",
     "cwru_131",
@@ -56,6 +56,7 @@ env_fmax = 600.0  # envelope spectra shown up to [Hz]
 import math
 
 import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
 import numpy as np
 import pandas as pd
 from scipy import signal as sps
@@ -401,7 +402,7 @@ for n in cwru_records + mfpt_records:
             )
 both = pd.DataFrame(rows)
 stored_kind = {ds: rig.sensor.kind for ds, rig in rigs.items()}
-# the table of the issue: the rigs' stored paths; the other form's rows in x13_path_forms
+# the table of the stored paths of the rigs; the other form's rows in x13_path_forms
 table = both[both.path == both.dataset.map(stored_kind)].drop(columns="path").reset_index(drop=True)
 
 # %% [markdown]
@@ -515,7 +516,8 @@ def signal_panels(names, title, stem):
             )
             + f"\nRMS {t_row.loc['rms', 'measured']:.2f} / {t_row.loc['rms', 'model']:.2f}"
             + f"\nkurt. {t_row.loc['kurtosis', 'measured']:.1f} / {t_row.loc['kurtosis', 'model']:.1f}"
-            + f"\nline {t_row.loc['env_line', 'measured']:.2g} / {t_row.loc['env_line', 'model']:.2g}",
+            + f"\nline {t_row.loc['env_line', 'measured']:.2g} / {t_row.loc['env_line', 'model']:.2g}"
+            + ("\n(model: mean of 16;\ncurves: one run)" if t_row.members.iloc[0] > 1 else ""),
             transform=row[2].transAxes,
             va="center",
             fontsize=7,
@@ -526,7 +528,9 @@ def signal_panels(names, title, stem):
     axes[-1, 0].set_xlabel("time [ms]")
     axes[-1, 1].set_xlabel("frequency [Hz]")
     axes[-1, 2].set_xlabel("frequency [Hz]")
-    fig.suptitle(title + "   (text: measured / model; RMS and line in m/s²)", fontsize=10)
+    fig.suptitle(
+        title + "   (text: measured / model over the model's length of the record; RMS and line in m/s²)", fontsize=10
+    )
     fig.tight_layout(rect=(0, 0, 0.9, 1))
     save_figure(fig, stem)
     plt.show()
@@ -550,7 +554,7 @@ signal_panels(
 #
 # `ratio` is model over measured. For the records the paths were *not* fitted on (`role` =
 # predict): the median and the worst ratio of each quantity (worst: the farthest from 1 on a log
-# scale), how many lie within the goal's factor, and the issue's goal itself, the envelope line and
+# scale), how many lie within the goal's factor, and the goal itself (`goal_factor`), the envelope line and
 # the RMS of CWRU 131-133 (the fit record's fault at the other motor loads: a near test, the others
 # are the far ones). Two quantities are weak tests: any two band centroids inside CWRU's band lie
 # within its edges' ratio of each other, and a model signal that is only noise has a kurtosis of 3.
@@ -641,7 +645,10 @@ for label, names in (
 
 # %%
 # NBVAL_CHECK_OUTPUT
-print("what the form of the resonance changes (median model/measured ratio of the predicted records):")
+print(
+    "what the form of the resonance changes (median model/measured ratio of the predicted records; "
+    "one run each, also where the summary above uses ensembles):"
+)
 pivot = forms.pivot_table(index=["dataset", "quantity"], columns="path", values="median_ratio", sort=False)
 print(pivot.to_string(float_format=lambda v: f"{v:.3g}"))
 
@@ -663,7 +670,21 @@ for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records)
     for j, (q, mk) in enumerate(markers.items()):
         g = table[(table.dataset == ds) & (table.quantity == q)].set_index("record").loc[names]
         x = np.arange(len(names)) + (j - 2) * 0.12
-        ax.semilogy(x, g.ratio, mk, ms=5, ls="none", label=names_q[q], color=f"C{j}")
+        ens = g.members.to_numpy() > 1  # ensemble means (sensitive cases): open markers with the members' SD
+        ax.semilogy(x[~ens], g.ratio[~ens], mk, ms=5, ls="none", label=names_q[q], color=f"C{j}")
+        ax.errorbar(
+            x[ens],
+            g.ratio[ens],
+            yerr=g.ratio_sd[ens],
+            fmt=mk,
+            ms=5,
+            mfc="white",
+            capsize=2,
+            color=f"C{j}",
+            label=f"{names_q[q]}, ensemble mean ± SD" if ens.any() else None,
+        )
+    ax.set_yscale("log")
+    ax.yaxis.set_major_locator(mticker.LogLocator(numticks=30))
     ax.set_xticks(
         np.arange(len(names)),
         [
@@ -675,7 +696,11 @@ for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records)
         rotation=0,
     )
     ax.set_ylabel("model / measured [-]")
-    ax.set_title(f"{ds}: model over measurement, record by record", fontsize=9)
+    ax.set_title(
+        f"{ds}: model over measurement, record by record"
+        + ("\n(every MFPT case is sensitive: open markers are means of 16 members)" if ds == "MFPT" else ""),
+        fontsize=9,
+    )
 axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
 fig.tight_layout()
 save_figure(fig, "x13_ratios")
@@ -701,8 +726,8 @@ plt.show()
 #   magnet-mounted on the housing the force drives.
 # * **The distance** (section 5, `x13_model_vs_measured.csv`), read from the printouts and
 #   `x13_ratios`: on CWRU's 0.18 mm records at 6:00 (131-133, the fit record's fault at the other
-#   motor loads) the level, the envelope lines and the ringing band carry over, and the issue's
-#   goal is met; but that is a near test. The far ones fail, each in a way the model explains:
+#   motor loads) the level, the envelope lines and the ringing band carry over, and the goal
+#   (`goal_factor`) is met; but that is a near test. The far ones fail, each in a way the model explains:
 #   out of the load zone (144, 156) the model's defect is unloaded and its signal is mostly the
 #   noise's, while the records show clear BPFO lines (Smith & Randall's moving load zone and
 #   looseness); the 0.53 mm faults (234 outer, 209 inner race) come out one to two orders of

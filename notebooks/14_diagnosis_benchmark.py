@@ -312,6 +312,13 @@ print(
 
 # %%
 order = {"outer race": 0, "inner race": 1, "ball": 2, "none": 3}
+
+
+def size_label(inches):
+    """A fault diameter as CWRU gives it, in inches (a string; empty for the normal record), in mm."""
+    return f"{float(inches) * cmp.INCH * 1e3:.2f} mm ({inches} in)" if str(inches).strip() else ""
+
+
 recs = sorted(records, key=lambda n: (order[reg[n]["fault"]], int(n.split("_")[1])))
 half = (len(recs) + 1) // 2
 fig, axes = plt.subplots(1, 2, figsize=(11.0, 0.22 * half + 1.4))
@@ -336,7 +343,7 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
     ax.set_yticks(
         range(len(part)),
         [
-            f"{n.split('_')[1]}  {reg[n]['fault']} {reg[n]['fault_diameter_in']} {reg[n]['fault_position']}".strip()
+            f"{n.split('_')[1]}  {reg[n]['fault']} {size_label(reg[n]['fault_diameter_in'])} {reg[n]['fault_position']}".strip()
             for n in part
         ],
         fontsize=6.5,

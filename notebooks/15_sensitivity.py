@@ -60,7 +60,8 @@ K = {"paper K": bm.PAPER_K, "Hertz K": bm.bearing_stiffness(rig.bearing)}
 #
 # The healthy rig has a periodic response that attracts its neighbours. They approach it at the
 # linear rotor's decay rate C/(2M), so its largest exponent must be that rate, negative. The
-# paper's 1.5 mm case is the one the issue found scattering with perturbations of 1e-12. Ueda's
+# paper's 1.5 mm case scatters: runs whose initial displacement differs in its twelfth digit end at
+# different levels (notebook 07 reports its ensemble). Ueda's
 # Duffing oscillator and a damped linear oscillator are checked in `tests/test_sensitivity.py`:
 # the first against its published exponent, the second against its closed form.
 
@@ -85,13 +86,13 @@ print(f"1.5 mm at 0 deg, paper K: {big['rate']:.1f} +- {big['stderr']:.1f} 1/s (
 # first, then the twins are followed for `n_segments` renormalisation intervals. A case is
 # *sensitive* when its exponent lies more than three standard errors above zero, *regular* when
 # it lies more than three below, and *marginal* otherwise. The standard error treats correlated
-# segments as independent, so it is a lower bound, and verdicts near zero are soft: a reader's
-# check found one of them (Hertz K, 0.75 mm) changing with the step and the integrator. Each point
+# segments as independent, so it is a lower bound, and verdicts near zero are soft (the end of this
+# section reruns the size map at half the step and with RK4). Each point
 # starts from the paper's initial state, so it describes the attractor reached from there.
 # Section 3 shows that this can matter. The paper's studies are marked where a map runs the
 # paper's cases: defect sizes 0.5, 1.0 and 1.5 mm (its Fig. 14), positions 0-90° (Figs. 10-11,
-# 1 mm), and its clearance of 20 µm. The load map runs the 1 mm defect at 0°. The paper's load
-# study (notebook 06) used 0.5 mm at 60°, so none of its points is marked.
+# 1 mm), its clearance of 20 µm and its load of Table 1. The load map runs the 1 mm defect at 0°;
+# the paper's load study (notebook 06) used 0.5 mm at 60°, which the map does not run.
 
 # %%
 grids = {
@@ -137,7 +138,7 @@ for (axis, kname), g in lyap.groupby(["axis", "stiffness"], sort=False):
 paper_points = {
     "defect size [mm]": [0.5, 1.0, 1.5],
     "defect position [deg]": positions_deg,
-    "radial load [N]": [],  # the paper's load study is another defect (0.5 mm at 60 deg)
+    "radial load [N]": [rig.load],  # Table 1's load (the paper's load study is another defect, 0.5 mm at 60 deg)
     "clearance [µm]": [20.0],
 }
 fig, axes = plt.subplots(2, 2, figsize=(9.0, 6.6), sharey=True)
@@ -157,8 +158,9 @@ axes[0].set_ylabel("largest Lyapunov exponent [1/s]")
 fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=4, frameon=False)
 axes[2].set_ylabel("largest Lyapunov exponent [1/s]")
 fig.suptitle(
-    f"Where the model is chaotic (exponent > 0), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm, 1 mm at 0° unless varied\n"
-    "(bars: 3 standard errors, a lower bound; −C/2M: a regular orbit's exponent when its linearisation oscillates)",
+    f"Where the model is chaotic (exponent > 0), {rig.bearing.name}, {rig.shaft_speed_rpm:.0f} rpm; 1 mm at 0°, "
+    f"{rig.load:g} N, {rig.bearing.clearance * 1e6:g} µm clearance unless varied\n"
+    "(bars: 3 standard errors, a lower bound; −C/2M: the exponent of a regular orbit whose small perturbations oscillate)",
     fontsize=9,
 )
 fig.tight_layout(rect=(0, 0.05, 1, 1))
@@ -217,8 +219,7 @@ print(f"paper K, size map: {same} of {len(wide)} sizes get the same verdict from
 # grid. Here each separation from 30° to 65° is run `members` times from initial displacements that
 # differ by parts in 10⁹, all in one batched call. Each point is the ensemble's mean RMS relative
 # to one defect's (itself an ensemble), with its standard error. If a peak survives as a mean with
-# a small error, it is a resonance of the geometry. If the members scatter, the single run was a
-# draw.
+# a small error, it is not chaos. If the members scatter, the single run was a draw.
 
 # %%
 D = lambda deg: bm.Defect.from_mm_deg(width_mm, deg)  # noqa: E731
@@ -348,10 +349,19 @@ for i, p in enumerate(peaks):
     ax.plot(
         z.separation_deg, z.rms_ratio, "^", color="C2", ms=3, label="0.1° steps about the peaks" if i == 0 else None
     )
+ax.plot(
+    multi.separation_deg,
+    multi.rms_ratio,
+    "x",
+    color="C1",
+    ms=5,
+    label=f"other starts: x0 {min(starts) * 1e6:g}-{max(starts) * 1e6:g} µm, cage turned 0 or 0.05°",
+)
 ax.set_xlabel("separation s of two defects at ±s/2 about the load line [deg]   (grey: the ball spacing)")
 ax.set_ylabel("RMS of x relative to one defect [–]")
 ax.set_title(
-    f"Two {width_mm:g} mm defects at 1° steps, ensembles, paper K, {rig.load:g} N (from the paper's initial state)",
+    f"Two {width_mm:g} mm defects at 1° steps (ensembles from the paper's start), paper K, {rig.load:g} N, "
+    f"{rig.shaft_speed_rpm:.0f} rpm;\nat the peaks, most other starts stay on the ordinary response",
     fontsize=9,
 )
 ax.set_ylim(0, None)
@@ -378,8 +388,6 @@ plt.show()
 #   steps it comes and goes from one step to the next. The factor of eight of notebook 08 holds for
 #   the paper's initial state at those separations only. It is a property of that start's basin, not
 #   of the geometry, and a study that reports it should report the fraction of starts that reach it.
-#   The reader's check also found that the integrator and the step can move a separation from one
-#   basin to the other.
 #
 # ## References
 # * G. Benettin, L. Galgani, A. Giorgilli, J.-M. Strelcyn, Meccanica 15 (1980) 9-20 (Lyapunov exponents).

@@ -90,29 +90,54 @@ def label_line(ax, f: float, height: float, text: str, color: str) -> None:
 
 
 def mark_sidebands(
-    ax, center: float, spacing: float, n: int = 2, label: str = "$f_s$", color: str | None = None
+    ax,
+    center: float,
+    spacing: float,
+    n: int = 2,
+    label: str = "$f_s$",
+    color: str | None = None,
+    top: float | None = None,
 ) -> None:
-    """Dotted vertical lines at ``center`` +- k ``spacing`` (k = 1..n), the outermost pair labelled."""
+    """Dotted vertical lines at ``center`` +- k ``spacing`` (k = 1..n), the outermost pair labelled.
+    ``top`` (an axes fraction): the lines stop there, below the harmonics' labels, and the label
+    sits just above their ends (default: full height, the label at 0.85)."""
     color = color or COLORS["shaft"]
     for k in range(1, n + 1):
         for sign in (-1, 1):
-            ax.axvline(center + sign * k * spacing, color=color, lw=0.8, ls=":", alpha=0.9, zorder=0)
-    label_line(ax, center + n * spacing, 0.85, f"±{label}" if n == 1 else f"±k·{label}", color)
+            ax.axvline(
+                center + sign * k * spacing,
+                ymax=1.0 if top is None else top,
+                color=color,
+                lw=0.8,
+                ls=":",
+                alpha=0.9,
+                zorder=0,
+            )
+    label_line(
+        ax, center + n * spacing, 0.85 if top is None else top + 0.05, f"±{label}" if n == 1 else f"±k·{label}", color
+    )
 
 
 #: Prefix of the temporary files that every save_* function moves into place.
 TMP_PREFIX = ".tmp-"
 
 
+#: The members' spread, relative to their mean, below which plot_checked draws a sensitive case as one
+#: run (its twins drift apart, slowly, but its ensemble members agree).
+SCATTER = 1e-3
+
+
 def plot_checked(ax, x, table, column, *, marker="o", color=None, label=None, log=False, scale=1.0):
     """``table[column]`` against ``x`` as a line, with a study's sensitivity verdicts
     (:func:`~bearingmodel.sensitivity.checked_measures`): filled markers for runs checked regular,
     open markers with bars of +- the ensemble's standard deviation (``column + "_sd"``) for the
-    sensitive cases' means (values times ``scale``). The legend names what the open markers are."""
+    sensitive cases whose members scatter (by more than :data:`SCATTER` of their mean) (values times ``scale``). The legend names what the open markers are."""
     x = np.asarray(x, float)
     y = np.asarray(table[column], float) * scale
     sd = np.asarray(table[column + "_sd"], float) * scale
-    sens = np.asarray(table["sensitivity"]) == "sensitive"
+    # open markers where the members do scatter; a sensitive case whose members agree to within
+    # SCATTER of the mean (a slow divergence of the twins) is its one run, drawn as one
+    sens = (np.asarray(table["sensitivity"]) == "sensitive") & (sd > SCATTER * np.abs(y))
     (line,) = (ax.semilogy if log else ax.plot)(x, y, "-", color=color, lw=1.0)
     c = line.get_color()
     ax.plot(x[~sens], y[~sens], marker, ls="none", ms=4, color=c, label=label)
@@ -127,7 +152,7 @@ def plot_checked(ax, x, table, column, *, marker="o", color=None, label=None, lo
             ms=5,
             capsize=2,
             color=c,
-            label=f"{label}: sensitive, mean ± SD of {n}" if label else None,
+            label=f"{label}: sensitive, mean ± SD of {n} members" if label else None,
         )
 
 
@@ -353,7 +378,9 @@ def stacked_spectra(
     return fig, axes
 
 
-def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$", orders=(1, 2, 3)):
+def envelope_pairs(
+    rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$f_s$", orders=(1, 2, 3), sideband_top=None
+):
     """Measured beside model envelope spectra, one row per record (notebooks 11, 12).
 
     ``rows``: a list of dicts with ``measured`` and ``model`` (each an envelope Spectrum), ``line``
@@ -371,7 +398,7 @@ def envelope_pairs(rows, titles, fmax=600.0, line_label="BPFI", spacing_label="$
             ax.set_xlim(0, fmax)
             ax.set_ylim(0, 1.3 * e.amplitude[sel].max())
             mark_harmonics(ax, row["line"], label=line_label, fmax=fmax, orders=orders)
-            mark_sidebands(ax, orders[0] * row["line"], row["spacing"], n=2, label=spacing_label)
+            mark_sidebands(ax, orders[0] * row["line"], row["spacing"], n=2, label=spacing_label, top=sideband_top)
             mark_harmonics(ax, row["spacing"], n=1, label=spacing_label, color=COLORS["shaft"], fmax=fmax)
             ax.set_ylabel("env. [m/s²]")
         ax_row[1].text(1.02, 0.5, row["label"], transform=ax_row[1].transAxes, va="center", fontsize=8)
