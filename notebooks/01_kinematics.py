@@ -80,7 +80,7 @@ for row in table.itertuples():
 # ## 3. Frequencies against shaft speed
 #
 # All characteristic frequencies are proportional to the shaft speed (no slip is modelled). The
-# figure marks the paper's 2400 rpm and the CWRU speeds (about 1720-1800 rpm); its top axis gives the
+# figure marks the paper's 2400 rpm and the CWRU records' speeds (shaded); its top axis gives the
 # shaft frequency $f_s$ in Hz.
 
 # %%

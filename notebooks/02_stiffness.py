@@ -39,7 +39,7 @@ bearing = rig.bearing.with_(conformity_inner=conformity, conformity_outer=confor
 # %% [markdown]
 # ## 1. The Hertz constant from the geometry (Eqs. 7a-7c)
 #
-# The paper's constant 3.587e7 in Eqs. (7b)-(7c) is Harris's in English units (lb/in^1.5 with
+# The paper's constant in Eqs. (7b)-(7c) is Harris's in English units (lb/in^1.5 with
 # $\sum\rho$ in 1/in), labelled N/mm^1.5: a units slip. In SI the same Hertz law gives
 # $K = 2.15\times10^5(\sum\rho)^{-1/2}(\delta^*)^{-3/2}$ N/mm^1.5 ($\sum\rho$ in 1/mm) for steel;
 # the package computes it from $E$ and $\nu$ and checks it against this constant and against
@@ -247,12 +247,12 @@ for r in fn_table.itertuples():
 #
 # * **Units of K.** The paper states K = 49582 "N/mm" for the 6205 and prints Harris's
 #   English-unit constant with SI labels in Eqs. (7b)-(7c). Eqs. (7a)-(7c) evaluated in SI give
-#   about 9.3e9 N/m^1.5 at f = 0.52, six times the paper's value read as N/mm^1.5 (1.57e9). The
+#   9.282e+09 N/m^1.5 at f = 0.52 (section 1), six times the paper's value read as N/mm^1.5 (1.568e+09). The
 #   reproduction notebooks use the paper's value (what its results were computed with, as far as
 #   we can tell) and show the Hertz value as a variant where it changes a conclusion.
 # * **Eq. 4's load-distribution factor** is printed with $\gamma/2\delta_{max}$; with the radial
 #   clearance of Eq. (5a) the consistent form is $\tfrac12(1-\gamma/\delta_r)$ (checked: Eq. 4 then
-#   reproduces the ball loads of the direct equilibrium to 1e-9).
+#   reproduces the ball loads of the direct equilibrium to rounding, `tests/test_load_distribution.py`).
 #
 # ## Summary
 #

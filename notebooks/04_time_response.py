@@ -212,7 +212,7 @@ plt.show()
 # %% [markdown]
 # ## 4. Variants under the paper's ambiguities (`fig09_time_waveform_v2`)
 #
-# With the Hertz constant of Eqs. 7a-7c (9.3e9 N/m^1.5 at f = 0.52) the rotor is six times
+# With the Hertz constant of Eqs. 7a-7c (notebook 02) the rotor is six times
 # stiffer, its natural frequency moves up (notebook 02 prints it), and the same pulse throws it off the
 # balls: the response is an order of magnitude larger and no longer dominated by one harmonic. The
 # sign of the pulse matters little with the paper's K (table above).

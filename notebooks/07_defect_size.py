@@ -150,9 +150,11 @@ for law in ("geometric", "fixed"):
         )
 g = table[table.depth_law == "geometric"].set_index("width_m")
 spread = others.groupby("width_m").x_rms_m.agg(["min", "max"])
+regular = g.index[(g.sensitivity == "regular").to_numpy()]  # at a sensitive width the starts scatter anyway
+spread = spread[np.isin(spread.index, regular)]
 multi = spread[spread["max"] > 1.5 * spread["min"]]
 print(
-    "geometric depth, widths whose starts reach responses more than 1.5x apart: "
+    "geometric depth, regular widths whose starts reach responses more than 1.5x apart: "
     + ", ".join(f"{w * 1e3:.2f} mm ({lo * 1e6:.2f} to {hi * 1e6:.2f} um)" for w, lo, hi in multi.itertuples())
 )
 

@@ -12,8 +12,8 @@
 # twins started a hair apart) and reports a sensitive case as the mean of an ensemble with its
 # spread. The column `sensitivity` says which: *regular* (one run, checked), *ensemble* (means ±
 # the members' standard deviation), or *no simulation*; `checked_in` names the tables (and the rows)
-# that carry each run's verdict. `tests/test_claims.py` reads them and fails on a number from a
-# sensitive run that is not an ensemble mean.
+# that carry each run's verdict. `tests/test_claims.py` reads them and fails on a claim whose
+# numbers come from sensitive runs but carry no spread (it checks each claim as a whole).
 
 # %% [markdown]
 # Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
@@ -323,7 +323,7 @@ claim(
     "assumed) its lines come within a factor of "
     f"{max(max(r, 1 / r) for r in mfpt_lines):.2g} and its RMS is mostly the fault-free record's noise",
     "13_sensor_signal",
-    [("x13_model_vs_measured", "role == 'predict'")],
+    [("x13_model_vs_measured", None)],  # the predictions and the fit record whose one run set the path
 )
 table = pd.DataFrame(claims)
 save_table(table, "paper_claims")

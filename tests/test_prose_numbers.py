@@ -15,8 +15,10 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 EXECUTED = ROOT / "results" / "notebooks"
 UNITS = r"%|µm|um|Hz|kHz|N\b|rpm|mm|ms|s\b|°|deg|m/s²|dB|rad/s|x\b|×"
-WITH_UNIT = re.compile(rf"(?<![\w.\-/^])(\d+(?:\.\d+)?)\s?(?:{UNITS})")
-DECIMAL = re.compile(r"(?<![\w.\-/^])(\d+\.\d+)(?![\w.])")
+# a number starts after a space, a bracket, a sign, a range's dash or a factor's x; "e" notation too
+START = r"(?:(?<=[x×])|(?<![\w.^/]))"
+WITH_UNIT = re.compile(rf"{START}(\d+(?:\.\d+)?(?:e[-+]?\d+)?)\s?(?:{UNITS})")
+DECIMAL = re.compile(rf"{START}(\d+\.\d+(?:e[-+]?\d+)?|\d+e[-+]?\d+)(?![\w.])")
 # what a number right after these words refers to is not a result
 REFERENCE = re.compile(
     r"(Eqs?\.|Figs?\.|Sections?|Table|§|notebooks?|Conclusions?|pp?\.|vol\.|issue|[(,]\s*\d{4}[),])\s*[\d.,\s\-–]*$"

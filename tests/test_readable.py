@@ -44,6 +44,11 @@ def test_the_legend_check_finds_a_legend_on_a_line_and_passes_one_beside_it():
     ax.legend(loc="lower right")
     assert readability(fig)["legend_over_data"] == []
     plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.bar([0, 1, 2], [0.5, 1.0, 0.5], label="tall bars")  # the middle bar reaches under the legend
+    ax.legend(loc="upper center")
+    assert readability(fig)["legend_over_data"] == ["axes 0: tall bars"]
+    plt.close(fig)
 
 
 def test_the_text_measure_is_the_font_size_scaled_to_the_width_shown(tmp_path):

@@ -177,3 +177,34 @@ def test_checked_measures_keep_a_regular_run_and_average_a_sensitive_cases_membe
     assert m.x_rms_m[1] == pytest.approx(runs.mean(), rel=1e-12)
     assert m.x_rms_m_sd[1] == pytest.approx(runs.std(ddof=1), rel=1e-9)
     assert m.x_rms_m_sd[1] > 0.01 * m.x_rms_m[1]  # the members do scatter: the case is chaotic
+
+
+def test_checked_measures_reads_the_runs_settings_and_orders_its_ensembles(rig):
+    """A run with a call-level step, stiffness, cage angle, start and speed, checked without
+    restating any of them: each regular case keeps its run's measure, and each sensitive case's
+    mean, SD and standard error equal those of its members run on their own with the same settings
+    (two sensitive cases between regular ones: the means must land on the right rows)."""
+    settings = dict(dt=1.5e-5, stiffness=1.2 * bm.PAPER_K, cage_angle=0.3, x0=2e-6, speed=1.05 * rig.shaft_speed)
+    widths = (1.0, 1.6, 0.5, 1.5)
+    cases = [bm.Case(defects=(bm.Defect.from_mm_deg(w, 0.0),)) for w in widths]
+    run = bm.simulate(rig, cases, t_end=1.5, outputs=("x",), **settings).after(0.5)
+
+    def rms(r):
+        return pd.DataFrame({"x_rms_m": r.x.std(axis=1)})
+
+    m = sv.checked_measures(rig, run, rms, members=4)
+    assert list(m.sensitivity) == ["regular", "sensitive", "regular", "sensitive"]
+    for i in (0, 2):
+        assert m.x_rms_m[i] == pytest.approx(run.x[i].std(), rel=1e-12) and m.members[i] == 1
+    for i in (1, 3):
+        alone = bm.simulate(rig, sv.ensemble(cases[i], 4, x0=settings["x0"]), t_end=1.5, outputs=("x",), **settings)
+        v = alone.after(0.5).x.std(axis=1)
+        assert m.x_rms_m[i] == pytest.approx(v.mean(), rel=1e-12)
+        assert m.x_rms_m_sd[i] == pytest.approx(v.std(ddof=1), rel=1e-9)
+        assert m.x_rms_m_se[i] == pytest.approx(v.std(ddof=1) / 2.0, rel=1e-9)  # SD / sqrt(4)
+        assert m.members[i] == 4
+
+
+def test_an_ensemble_from_a_start_at_rest_still_spreads():
+    members = sv.ensemble(bm.Case(x0=0.0), 4)
+    assert [c.x0 for c in members][0] == 0.0 and len({c.x0 for c in members}) == 4

@@ -753,6 +753,7 @@ def simulate(
         "cage_angle": theta0,
         "x0": x0,
         "y0": y0,
+        "v0": v0,
         "stiffness": K0,
         "speed_profiles": tuple(profiles),
     }

@@ -206,8 +206,8 @@ def _segments_hit(points, box, step_px=2.0) -> bool:
 def readability(fig) -> dict:
     """The measures of :data:`MIN_TEXT_PX`'s rules for ``fig`` as it will be saved (tight bounding
     box): its width [in], the smallest font size of any visible text [pt], and the legends that lie
-    over plotted data (lines, markers, scatter points, error bars, reference lines; shaded areas
-    are background), as 'axes k: label' entries."""
+    over plotted data (lines, markers, scatter points, error bars, bars, reference lines; shaded
+    areas are background), as 'axes k: label' entries."""
     from matplotlib.collections import LineCollection, PathCollection
     from matplotlib.lines import Line2D
     from matplotlib.text import Text
@@ -245,6 +245,11 @@ def readability(fig) -> dict:
                     over.append(
                         f"axes {k}: {art.get_label() if not art.get_label().startswith('_') else type(art).__name__}"
                     )
+            for bars in ax.containers:  # bar charts: their bars are data
+                if hasattr(bars, "patches") and any(
+                    p.get_visible() and p.get_window_extent(r).overlaps(box) for p in bars.patches
+                ):
+                    over.append(f"axes {k}: {bars.get_label() or 'bars'}")
     return {"width_in": float(width), "min_font_pt": float(min(sizes)) if sizes else 0.0, "legend_over_data": over}
 
 

@@ -222,6 +222,8 @@ class Result:
             "x0_m": float(self.info.get("x0", 1e-6)),
             "y0_m": float(self.info.get("y0", 1e-6)),
             "every": int(self.info.get("every", 1)),
+            "vx0_m_s": float(self.info.get("v0", (0.0, 0.0))[0]),
+            "vy0_m_s": float(self.info.get("v0", (0.0, 0.0))[1]),
             "source": "bearingmodel: Kulkarni & Sahasrabudhe (2014) Eqs. 10-11",
         }
         return xr.Dataset(data, coords=coords, attrs=attrs)

@@ -41,6 +41,7 @@ Checked (tests/test_sensitivity.py) on Ueda's chaotic Duffing oscillator, x'' + 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -129,7 +130,8 @@ def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
     # each case's own start (its x0, else the call's), the twins' perturbed from it
     starts = [x0_call if c.x0 is None else c.x0 for c in cases]
     base_cases = [replace(c, x0=x) for c, x in zip(cases, starts)]
-    state_twins = [replace(c, x0=x * (1 + eps)) for c, x in zip(cases, starts)]
+    # relative to the start; from a start at rest (x0 = 0), eps of the paper's start
+    state_twins = [replace(c, x0=x * (1 + eps) if x else eps * PAPER_X0) for c, x in zip(cases, starts)]
     n = len(cases)
     both = simulate(rig, base_cases + state_twins, t_end=t_end, cage_angle=theta0, **kw)
     cage = simulate(rig, base_cases, t_end=t_end, cage_angle=theta0 + eps, **kw)
@@ -302,7 +304,7 @@ def lyapunov(
 def ensemble(case, n: int, eps: float = 1e-9, x0: float | None = None) -> list:
     """``n`` members of ``case`` whose initial displacement is x0 (1 + eps k/n), k = 0..n-1 (member 0
     is the case itself), to run in one batch: for a sensitive case, every amplitude is reported as
-    the members' mean with its standard error."""
+    the members' mean with their standard deviation (and the standard error of the mean)."""
     from dataclasses import replace
 
     from .dynamics import PAPER_X0
@@ -312,7 +314,9 @@ def ensemble(case, n: int, eps: float = 1e-9, x0: float | None = None) -> list:
         raise ValueError(f"an ensemble needs n >= 2 members; got {n}")
     eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
     base = (PAPER_X0 if x0 is None else x0) if case.x0 is None else case.x0
-    return [replace(case, x0=base * (1.0 + eps * k / n), label=f"{case.label} member {k}".strip()) for k in range(n)]
+    # from a start at rest (x0 = 0): k/n of eps times the paper's start
+    starts = [base * (1.0 + eps * k / n) if base else PAPER_X0 * eps * k / n for k in range(n)]
+    return [replace(case, x0=x, label=f"{case.label} member {k}".strip()) for k, x in enumerate(starts)]
 
 
 def ensemble_stats(values) -> dict:
@@ -341,7 +345,8 @@ def ensemble_measures(rig, cases, measure, *, members: int = MEMBERS, eps: float
     cases = list(cases)
     if not cases:
         return pd.DataFrame()
-    runs = [m for c in cases for m in ensemble(c, members, eps=eps)]
+    x0 = kw.pop("x0", None)  # the call's start: the members of a case without its own start spread about it
+    runs = [m for c in cases for m in ensemble(c, members, eps=eps, x0=x0)]
     res = simulate(rig, runs, **kw)
     values = measure(res.after(t_discard) if t_discard else res).reset_index(drop=True)
     if len(values) != len(runs):
@@ -365,17 +370,22 @@ def _run_settings(data) -> tuple[float, float, dict]:
         t, info = data.t, data.info
         kw = dict(dt=data.dt, integrator=data.integrator, outputs=tuple(data.outputs()))
         kw.update(cage_angle=info.get("cage_angle", 0.0), stiffness=info.get("stiffness"), every=info.get("every", 1))
-        kw.update({k: info[k] for k in ("x0", "y0") if k in info})
+        kw.update({k: info[k] for k in ("x0", "y0", "v0") if k in info})
     else:
         t, a = data["time"].values, data.attrs
         kw = dict(dt=a["dt"], integrator=a["integrator"], outputs=tuple(o for o in OUTPUTS if o in data.data_vars))
         kw.update(cage_angle=a.get("cage_angle_rad", 0.0), every=a.get("every", 1))
         kw.update({k: a[k + "_m"] for k in ("x0", "y0") if k + "_m" in a})
+        if "vx0_m_s" in a:
+            kw["v0"] = (a["vx0_m_s"], a["vy0_m_s"])
     if kw.get("stiffness") is None:
         kw.pop("stiffness", None)
     every = int(kw.pop("every"))
     if every != 1:
-        raise ValueError(f"the data keep every {every}-th step: give t_end= (its last sample is not the run's end)")
+        raise ValueError(
+            f"the data keep every {every}-th step, so their last sample is not the run's end: give t_end=, "
+            "t_discard= and simulate_kwargs= (with every=) explicitly"
+        )
     return float(t[-1]), float(t[0]), kw
 
 
@@ -416,6 +426,8 @@ def checked_measures(
     kw = dict(recorded if simulate_kwargs is None else simulate_kwargs)
     is_result = isinstance(data, Result)
     cases = list(data.cases) if is_result else list(cases_from_dataset(data))
+    if is_result and "speed_profiles" in data.info:  # a call-level speed: each case carries its own
+        cases = [c if c.speed is not None else replace(c, speed=p) for c, p in zip(cases, data.info["speed_profiles"])]
     m = measure(data)
     frame = isinstance(m, pd.DataFrame)
     names = list(m.columns) if frame else [v for v in m.data_vars if m[v].dims == ("case",)]
@@ -432,7 +444,7 @@ def checked_measures(
 
     def member_measure(r):
         v = measure(r if is_result else r.to_xarray())
-        return (v if frame else v.to_dataframe())[numeric].reset_index(drop=True)
+        return (v if frame else v[numeric].to_dataframe())[numeric].reset_index(drop=True)
 
     ens = ensemble_measures(
         rig,
