@@ -159,7 +159,8 @@ claim(
     f"1 mm at 0 deg: BPFO {d.x_bpfo_line_m * 1e6:.2f} um, 2xBPFO {d.x_2bpfo_line_m * 1e6:.2f} um, "
     f"3xBPFO {d.x_3bpfo_line_m * 1e6:.2f} um",
     "not",
-    "the rotor's natural frequency (392 Hz with the paper's K) is near 3xBPFO, which dominates",
+    f"the rotor's natural frequency ({bm.linearised_rotor(rig, rig.load).natural_frequency:.0f} Hz with the paper's K) "
+    "is near 3xBPFO, which dominates",
     "04_time_response",
     [("x04_harmonic_amplitudes", "case == 'defect'")],
 )
@@ -223,7 +224,8 @@ claim(
     "the vibration amplitude is almost doubled in case of two defects 180 deg apart as compared to a single defect",
     f"RMS ratio two/one = {ratio:.3f}",
     "not",
-    "the defect at 180 deg is outside the load zone (20 um clearance): its balls carry no load",
+    f"the defect at 180 deg is outside the load zone ({rig.bearing.clearance * 1e6:g} um clearance): its balls carry "
+    "no load",
     "08_two_defects",
     [("fig15_two_defects", "configuration in ['one', 'paper pair']")],
 )
@@ -234,7 +236,8 @@ claim(
     f"CWRU and MFPT records with a clear envelope line: {clear.difference_percent.abs().min():.1f} to "
     f"{clear.difference_percent.abs().max():.1f} % ({len(clear)} records)",
     "reproduced",
-    "the kinematic BPFO matches measured lines within 1.4 % (slip), closer than the paper's rig",
+    f"the kinematic BPFO matches measured lines within {clear.difference_percent.abs().max():.1f} % (slip), closer than "
+    "the paper's rig",
     "09_experimental_comparison",
     "measured lines against the kinematic BPFO (Eqs. 1-3)",
 )
