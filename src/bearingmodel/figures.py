@@ -188,19 +188,35 @@ README_COLUMN_PX = 880
 MIN_TEXT_PX = 7.0
 
 
-def _segments_hit(points, box, step_px=2.0) -> bool:
-    """Whether the polyline ``points`` (display coordinates, N x 2) enters ``box`` (a Bbox)."""
-    p = points[np.all(np.isfinite(points), axis=1)]
+def _inside(points, box) -> np.ndarray:
+    """Which of ``points`` (display coordinates, N x 2) lie inside ``box`` (a Bbox)."""
+    q = np.asarray(points, float).reshape(-1, 2)
+    return (q[:, 0] > box.x0) & (q[:, 0] < box.x1) & (q[:, 1] > box.y0) & (q[:, 1] < box.y1)
+
+
+def _segments_hit(points, box) -> bool:
+    """Whether the polyline ``points`` (display coordinates, N x 2) enters ``box`` (a Bbox): a
+    vertex inside, or a segment that crosses it (its bounding box overlaps the box and the box's
+    corners do not all lie on one side of its line), for all segments at once."""
+    p = np.asarray(points, float).reshape(-1, 2)
+    p = p[np.all(np.isfinite(p), axis=1)]
     if p.size == 0:
         return False
-    inside = lambda q: (q[:, 0] > box.x0) & (q[:, 0] < box.x1) & (q[:, 1] > box.y0) & (q[:, 1] < box.y1)  # noqa: E731
-    if inside(p).any():
+    if _inside(p, box).any():
         return True
-    for a, b in zip(p[:-1], p[1:]):  # long segments can cross the box without a vertex in it
-        n = int(np.hypot(*(b - a)) / step_px)
-        if n > 1 and inside(a + (b - a) * np.linspace(0, 1, n)[:, None]).any():
-            return True
-    return False
+    a, b = p[:-1], p[1:]
+    near = (
+        (np.minimum(a[:, 0], b[:, 0]) < box.x1)
+        & (np.maximum(a[:, 0], b[:, 0]) > box.x0)
+        & (np.minimum(a[:, 1], b[:, 1]) < box.y1)
+        & (np.maximum(a[:, 1], b[:, 1]) > box.y0)
+    )
+    a, d = a[near], (b - a)[near]
+    if not a.size:
+        return False
+    corners = np.array([[box.x0, box.y0], [box.x1, box.y0], [box.x0, box.y1], [box.x1, box.y1]])
+    side = d[:, None, 0] * (corners[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (corners[None, :, 0] - a[:, None, 0])
+    return bool(np.any((side.max(axis=1) > 0) & (side.min(axis=1) < 0)))
 
 
 def readability(fig) -> dict:
@@ -231,10 +247,10 @@ def readability(fig) -> dict:
                     xy = art.get_transform().transform(np.column_stack(art.get_data()).astype(float))
                     hit = _segments_hit(xy, box) if art.get_linestyle() not in ("None", "none", "") else False
                     if not hit and art.get_marker() not in (None, "None", "none", ""):
-                        hit = _segments_hit(xy[:1], box) or any(box.contains(*q) for q in xy if np.all(np.isfinite(q)))
+                        hit = bool(_inside(xy, box).any())
                 elif isinstance(art, (LineCollection, PathCollection)) and len(art.get_offsets()):
                     xy = art.get_offset_transform().transform(np.asarray(art.get_offsets(), float))
-                    hit = any(box.contains(*q) for q in xy if np.all(np.isfinite(q)))
+                    hit = bool(_inside(xy, box).any())
                     if not hit:  # error bars: their segments
                         hit = any(
                             _segments_hit(art.get_transform().transform(p.vertices), box) for p in art.get_paths()
