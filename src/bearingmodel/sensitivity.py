@@ -170,19 +170,26 @@ def twin_runs(
             "t": base.t,
             "d": d[name][0],
             "d0": float(d0[name][0]),
-            "verdict": classify(d[name][0], d0[name][0]),
+            "verdict": classify(d[name][0][base.t >= t_ref], d0[name][0]),  # as check: growth after t_ref
             **growth_rate(base.t, d[name][0], d0[name][0]),
         }
         for name in ("state", "cage")
     }
 
 
+#: Cases whose twins :func:`check` runs in one pair of calls: it keeps four outputs of three runs
+#: of each over the whole run (at the paper's step, 2 s: about 11 MB a case), so a study of a
+#: hundred cases runs in chunks.
+CHECK_CHUNK = 32
+
+
 def check(
     rig, cases, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
 ):
-    """The twin check of :func:`twin_runs` for many cases at once: the cases and their state twins
-    in one batched call, the cage twins in another (the kernel does each case's arithmetic
-    independently of the batch, so each verdict is the one :func:`twin_runs` gives). ``cases``: a
+    """The twin check of :func:`twin_runs` for many cases at once: per chunk of :data:`CHECK_CHUNK`
+    cases, the cases and their state twins in one batched call, the cage twins in another (the
+    kernel does each case's arithmetic independently of the batch, so each verdict is the one
+    :func:`twin_runs` gives). ``cases``: a
     sequence of :class:`~bearingmodel.dynamics.Case` or a Dataset of :func:`~bearingmodel.sweep`
     (its cases rebuilt). Returns a pandas DataFrame, one row per case in order: label, the growth
     max d / d0 of each twin, and the verdict, *sensitive* if either grew by
@@ -195,11 +202,22 @@ def check(
     if hasattr(cases, "data_vars"):
         cases = cases_from_dataset(cases)
     cases = list(_check_cases(cases))
-    base, d, d0 = _twins(
-        rig, cases, t_end=t_end, eps=eps, t_settle=t_settle, t_ref=t_ref, simulate_kwargs=simulate_kwargs
-    )
-    g = {name: d[name][:, base.t >= t_ref].max(axis=1) / d0[name] for name in d}
-    verdicts = np.where((g["state"] >= SENSITIVE_GROWTH) | (g["cage"] >= SENSITIVE_GROWTH), "sensitive", "regular")
+    g = {"state": [], "cage": []}
+    for k in range(0, len(cases), CHECK_CHUNK):  # memory: the twins' states of a chunk at a time
+        base, d, d0 = _twins(
+            rig,
+            cases[k : k + CHECK_CHUNK],
+            t_end=t_end,
+            eps=eps,
+            t_settle=t_settle,
+            t_ref=t_ref,
+            simulate_kwargs=simulate_kwargs,
+        )
+        for name in g:
+            g[name].append(d[name][:, base.t >= t_ref].max(axis=1) / d0[name])
+    g = {name: np.concatenate(v) for name, v in g.items()}
+    # classify's rule, for all cases at once: either twin grew by SENSITIVE_GROWTH after t_ref
+    verdicts = np.where(np.maximum(g["state"], g["cage"]) >= SENSITIVE_GROWTH, "sensitive", "regular")
     return pd.DataFrame(
         {"label": [c.label for c in cases], "growth_state": g["state"], "growth_cage": g["cage"], "verdict": verdicts}
     )
