@@ -35,7 +35,7 @@ import numpy as np
 
 import bearingmodel as bm
 from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, SCATTER, save_figure, save_table, stacked_spectra, use_style
+from bearingmodel.figures import COLORS, SCATTER, plot_checked, save_figure, save_table, stacked_spectra, use_style
 from bearingmodel.measures import amplitude_measures, measures_table
 
 use_style()
@@ -184,23 +184,7 @@ for ax, col, ylabel in (
         ("fixed", "C0", f"depth fixed at {fixed_depth_um:g} µm"),
     ):
         d = table[table.depth_law == law]
-        ax.semilogy(d.width_m * 1e3, d[col] * 1e6, "-", color=color, lw=1.0, zorder=2)
-        scatter = (d.sensitivity == "sensitive") & (d[col + "_sd"] > SCATTER * d[col])  # members that spread
-        reg, sen = d[~scatter], d[scatter]
-        ax.plot(reg.width_m * 1e3, reg[col] * 1e6, "o", ms=3, color=color, zorder=3, label=name)
-        if len(sen):
-            ax.errorbar(
-                sen.width_m * 1e3,
-                sen[col] * 1e6,
-                yerr=sen[col + "_sd"] * 1e6,
-                fmt="o",
-                mfc="white",
-                ms=4,
-                capsize=2,
-                color=color,
-                zorder=3,
-                label=f"{name}: sensitive, mean ± SD of {int(sen.members.iloc[0])} members",
-            )
+        plot_checked(ax, d.width_m * 1e3, d, col, color=color, label=name, log=True, scale=1e6)
     ax.axhline(float(healthy[col]) * 1e6, color=COLORS["healthy"], ls="--", label="healthy bearing")
     for w in paper_widths_mm:
         ax.axvline(w, color="0.85", lw=0.8, zorder=0)

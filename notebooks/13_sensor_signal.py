@@ -358,8 +358,23 @@ plt.show()
 # fault frequency and its double (within the slip's tolerance), and the centroid of the power
 # spectrum over the band (where the ringing sits).
 
+
 # %%
+def record_measures(ds, fs):
+    """The measures of every case of a run at the sensor through ``ds``'s stored path, one row per
+    case; an ensemble member carries its case's label (`sensitivity.ensemble`: "label member k")."""
+    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
+
+    def measure(r):
+        sig = bs.sensor_signal(r, rigs[ds].sensor, fs, t_discard=t_discard).acceleration.values
+        names = [c.label.split(" member ")[0] for c in r.cases]
+        return pd.DataFrame([cmp.signal_measures(x, fs, cmp.fault_line_hz(n), band) for x, n in zip(sig, names)])
+
+    return measure
+
+
 models = {}  # record -> {form of the resonance: the model's sensor signal}
+checked = []  # each record's stored-path measures, checked for sensitivity (section 4's table)
 for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
     groups = {}
     for n in names:  # the model runs at a multiple of each record's rate
@@ -372,6 +387,8 @@ for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
             sig = bs.sensor_signal(run, path, fs, t_discard=t_discard)
             for k, n in enumerate(group):
                 models.setdefault(n, {})[kind] = sig.acceleration.values[k]
+        m = sv.checked_measures(rigs[ds], run, record_measures(ds, fs), t_settle=t_discard)
+        checked.append(m.assign(record=group))
 measured = {n: bmdata.load_record(n) for n in cwru_records + mfpt_records}
 
 rows = []
@@ -416,40 +433,23 @@ table = both[both.path == both.dataset.map(stored_kind)].drop(columns="path").re
 # its own ratio, printed below, is how much the fit depends on the draw.
 
 # %%
-ens_rows, check_rows = [], []
-for ds, names in (("CWRU", cwru_records), ("MFPT", mfpt_records)):
-    groups = {}
-    for n in names:
-        groups.setdefault(float(reg[n]["fs_hz"]), []).append(n)
-    for fs, group in groups.items():
-        width = cmp.MFPT_ASSUMED_WIDTH if ds == "MFPT" else None
-        cases = [cmp.record_case(n, slip=slip, seed=cmp.record_seed(n), width=width) for n in group]
-        chk = sv.check(rigs[ds], cases, t_end=t_end, t_settle=t_discard, dt=bs.sensor_dt(fs)).assign(record=group)
-        check_rows.append(chk)
-        sens = [c for c, v in zip(cases, chk.verdict) if v == "sensitive"]
-        if not sens:
-            continue
-        members = [m for c in sens for m in sv.ensemble(c, sv.MEMBERS)]
-        run = bm.simulate(rigs[ds], members, t_end=t_end, dt=bs.sensor_dt(fs), outputs=("ax",))
-        sig = bs.sensor_signal(run, rigs[ds].sensor, fs, t_discard=t_discard).acceleration.values
-        band = cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["band"]
-        for k in range(len(members)):
-            n = sens[k // sv.MEMBERS].label
-            mod = cmp.signal_measures(sig[k], measured[n].fs, cmp.fault_line_hz(n), band)
-            ens_rows += [{"record": n, "quantity": q, "model": mod[q]} for q in cmp.MEASURE_UNITS]
-checks = pd.concat(check_rows, ignore_index=True).rename(columns={"verdict": "sensitivity"})
-ens = pd.DataFrame(ens_rows).groupby(["record", "quantity"]).model.agg(["mean", "std", "count"]).reset_index()
-table = table.merge(checks[["record", "sensitivity"]], on="record", how="left").merge(
-    ens, on=["record", "quantity"], how="left"
+checked = pd.concat(checked, ignore_index=True)
+ens = pd.concat(
+    [
+        checked[["record", "sensitivity", "members", q, q + "_sd"]]
+        .rename(columns={q: "mean", q + "_sd": "model_sd"})
+        .assign(quantity=q)
+        for q in cmp.MEASURE_UNITS
+    ],
+    ignore_index=True,
 )
-sensitive = table["count"].notna()
+columns = list(table.columns) + ["sensitivity", "single_run", "model_sd", "members", "ratio_sd"]
+table = table.merge(ens, on=["record", "quantity"], how="left")
 table["single_run"] = table.model  # the one run behind the signals shown
-table.loc[sensitive, "model"] = table.loc[sensitive, "mean"]
-table["model_sd"] = table["std"].fillna(0.0)
-table["members"] = table["count"].fillna(1).astype(int)
+table["model"] = table["mean"]  # the ensemble's mean for a sensitive case, the run itself for a regular one
 table["ratio"] = table.model / table.measured
 table["ratio_sd"] = table.model_sd / table.measured
-table = table.drop(columns=["mean", "std", "count"])
+table = table[columns]
 save_table(table, "x13_model_vs_measured")
 
 # %%
