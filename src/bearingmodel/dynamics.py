@@ -498,7 +498,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
         state[lo + b, 3] = vy[b]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over steps k0..k1-1: case innermost for chunks of BATCH_MIN cases or more."""
     if hi - lo >= BATCH_MIN:
@@ -646,43 +646,17 @@ def _run_group(
         else:
             table = _angle_table(bearing, profile, slip, seed, t)[None]
         ang = Angles(base, table)
-        _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+        if n_chunks == 1:  # the same arithmetic without the threading layer (safe from several Python threads)
+            _integrate_cases(0, B, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+        else:
+            _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
         if status.stop[0]:
             break
     return rec.out, status.bad, cs
 
 
-def simulate(
-    rig: Rig,
-    cases=None,
-    *,
-    t_end: float,
-    dt: float = PAPER_DT,
-    integrator: str = "semi-implicit",
-    stiffness: float | None = None,
-    speed=None,
-    cage_angle: float = 0.0,
-    x0: float = PAPER_X0,
-    y0: float = PAPER_X0,
-    v0: tuple = (0.0, 0.0),
-    outputs=OUTPUTS,
-    every: int = 1,
-) -> Result:
-    """Integrate Eqs. (10)-(11) for every case in ``cases`` over [0, ``t_end``] in one call.
-
-    ``cases``: a :class:`Case`, a sequence of them, or None (one healthy case at the rig's load).
-    ``stiffness``: K [N/m^1.5] for cases that do not set their own (default: the bearing's own,
-    :attr:`~bearingmodel.bearing.Bearing.load_deflection_constant`: the paper's stated value for
-    the paper's 6205, the Hertz value for a bearing that states none). ``speed``: a shaft speed
-    [rad/s] or :class:`~bearingmodel.kinematics.SpeedProfile` for cases that do not set their own
-    (default: the rig's constant ``shaft_speed``). ``cage_angle`` theta_0 [rad]; ``x0``, ``y0`` [m]
-    and ``v0`` = (vx0, vy0) [m/s] the initial state (the paper's: 1 um, 1 um, at rest). ``outputs``: which
-    of x, y, vx, vy, ax, ay to keep; ``every``: keep every k-th step. Memory is
-    len(outputs) x cases x (steps/every + 1) x 8 bytes.
-
-    Raises ValueError for bad input and :class:`IntegrationDiverged` (with the step, the time, the
-    case and the estimated stable step) when the solution leaves the physical range.
-    """
+def _prepare(rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every):
+    """Every input of :func:`simulate` checked, and what the run is: (cases, settings, info, sample times)."""
     if not isinstance(rig, Rig):
         raise ValueError(f"rig must be a Rig (see bearingmodel.load_rig); got {type(rig).__name__}")
     cases = _check_cases(cases)
@@ -720,10 +694,94 @@ def simulate(
         check_choice("outputs", o, OUTPUTS)
     if not outputs:
         raise ValueError(f"outputs must name at least one of {list(OUTPUTS)}")
-
     n_steps = int(round(t_end / dt))
     n_out = n_steps // every + 1
-    kept = [o for o in OUTPUTS if o in outputs]
+    info = {
+        "n_steps": n_steps,
+        "every": every,
+        "cage_angle": theta0,
+        "x0": x0,
+        "y0": y0,
+        "v0": v0,
+        "stiffness": K0,
+        "speed_profiles": tuple(profiles),
+    }
+    if len(set(profiles)) == 1 and profiles[0].kind == "constant":
+        info.update(
+            cage_speed=cage_speed(bearing, profiles[0].speed_value),
+            bpfo=defect_frequencies(bearing, profiles[0].speed_value).bpfo,
+        )
+    kept = tuple(o for o in OUTPUTS if o in outputs)
+    return cases, (integrator, dt, K0, theta0, x0, y0, v0, every, kept), info, np.arange(n_out) * (every * dt)
+
+
+def describe(
+    rig: Rig,
+    cases=None,
+    *,
+    t_end: float,
+    dt: float = PAPER_DT,
+    integrator: str = "semi-implicit",
+    stiffness: float | None = None,
+    speed=None,
+    cage_angle: float = 0.0,
+    x0: float = PAPER_X0,
+    y0: float = PAPER_X0,
+    v0: tuple = (0.0, 0.0),
+    outputs=OUTPUTS,
+    every: int = 1,
+) -> Result:
+    """The :class:`Result` that :func:`simulate` with the same arguments returns, without its outputs
+    (all None) and without integrating: its sample times, cases and settings, every input checked as
+    :func:`simulate` checks it. Its ``to_xarray()`` gives the cases' coordinates (used to lay out a
+    store before a sweep is run, :mod:`bearingmodel.scale`)."""
+    cases, (integrator, dt, *_), info, t = _prepare(
+        rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every
+    )
+    for c in cases:
+        for d in c.defects:
+            d.check_fits(rig.bearing)
+    return Result(t=t, cases=cases, dt=dt, integrator=integrator, rig=rig, info=info)
+
+
+def simulate(
+    rig: Rig,
+    cases=None,
+    *,
+    t_end: float,
+    dt: float = PAPER_DT,
+    integrator: str = "semi-implicit",
+    stiffness: float | None = None,
+    speed=None,
+    cage_angle: float = 0.0,
+    x0: float = PAPER_X0,
+    y0: float = PAPER_X0,
+    v0: tuple = (0.0, 0.0),
+    outputs=OUTPUTS,
+    every: int = 1,
+) -> Result:
+    """Integrate Eqs. (10)-(11) for every case in ``cases`` over [0, ``t_end``] in one call.
+
+    ``cases``: a :class:`Case`, a sequence of them, or None (one healthy case at the rig's load).
+    ``stiffness``: K [N/m^1.5] for cases that do not set their own (default: the bearing's own,
+    :attr:`~bearingmodel.bearing.Bearing.load_deflection_constant`: the paper's stated value for
+    the paper's 6205, the Hertz value for a bearing that states none). ``speed``: a shaft speed
+    [rad/s] or :class:`~bearingmodel.kinematics.SpeedProfile` for cases that do not set their own
+    (default: the rig's constant ``shaft_speed``). ``cage_angle`` theta_0 [rad]; ``x0``, ``y0`` [m]
+    and ``v0`` = (vx0, vy0) [m/s] the initial state (the paper's: 1 um, 1 um, at rest). ``outputs``: which
+    of x, y, vx, vy, ax, ay to keep; ``every``: keep every k-th step. Memory is
+    len(outputs) x cases x (steps/every + 1) x 8 bytes.
+
+    Raises ValueError for bad input and :class:`IntegrationDiverged` (with the step, the time, the
+    case and the estimated stable step) when the solution leaves the physical range.
+    """
+    cases, settings, info, t = _prepare(
+        rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every
+    )
+    integrator, dt, K0, theta0, x0, y0, v0, every, kept = settings
+    bearing = rig.bearing
+    profiles = info["speed_profiles"]
+    n_steps, n_out = info["n_steps"], len(t)
     slot = np.array([kept.index(o) if o in kept else -1 for o in OUTPUTS], dtype=np.int64)
     limit = 0.1 * bearing.ball_diameter
     method = INTEGRATORS[integrator]
@@ -746,22 +804,6 @@ def simulate(
                 store = np.zeros((len(kept), len(cases), n_out))
             store[:, idx] = out
     arrays = {o: store[i] for i, o in enumerate(kept)}
-    t = np.arange(n_out) * (every * dt)
-    info = {
-        "n_steps": n_steps,
-        "every": every,
-        "cage_angle": theta0,
-        "x0": x0,
-        "y0": y0,
-        "v0": v0,
-        "stiffness": K0,
-        "speed_profiles": tuple(profiles),
-    }
-    if len(set(profiles)) == 1 and profiles[0].kind == "constant":
-        info.update(
-            cage_speed=cage_speed(bearing, profiles[0].speed_value),
-            bpfo=defect_frequencies(bearing, profiles[0].speed_value).bpfo,
-        )
     return Result(t=t, cases=cases, dt=dt, integrator=integrator, rig=rig, info=info, **arrays)
 
 

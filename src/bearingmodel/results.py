@@ -162,8 +162,11 @@ class Result:
             else {}
         )
 
-    def to_xarray(self):
-        """An :class:`xarray.Dataset`: outputs on (case, time), case parameters as coordinates, SI units."""
+    def to_xarray(self, defect_slots: int | None = None):
+        """An :class:`xarray.Dataset`: outputs on (case, time), case parameters as coordinates, SI units.
+
+        ``defect_slots``: the length of the ``defect`` dimension (default: the most defects of a case,
+        at least one; a sweep run in chunks gives every chunk the sweep's)."""
         import xarray as xr
 
         if self.rig is None:
@@ -171,6 +174,8 @@ class Result:
         bearing = self.rig.bearing
         values = self.case_values()
         n_def = max([len(c.defects) for c in self.cases] + [1])
+        if defect_slots is not None:
+            n_def = check_int("defect_slots", defect_slots, lo=n_def)
         B = len(self.cases)
         dvals = {
             "defect_location": np.full((B, n_def), "", dtype=object),
@@ -282,9 +287,12 @@ def cases_from_dataset(ds) -> tuple:
 AXIS_UNITS = {k: u for k, (u, _) in CASE_COORDS.items()} | {
     k[len("defect_") :]: u for k, (u, _) in DEFECT_COORDS.items()
 }
-#: Sweep axes that set a field of the case, and those that set a field of the defect template.
+#: Sweep axes that set a field of the case, and those that set a field of the defect template
+#: (``location="none"``: no defect), and those of the sensor's signal (with ``sensor=``).
 CASE_AXES = ("load", "clearance", "stiffness", "speed", "slip", "seed")
 DEFECT_AXES = ("position", "width", "depth", "shape", "location", "ball")
+SIGNAL_AXES = ("noise_density",)
+AXIS_UNITS["noise_density"] = "(m/s^2)/sqrt(Hz)"
 
 
 def grid(axes: dict, zipped: bool = False) -> list[dict]:
@@ -313,6 +321,78 @@ def grid(axes: dict, zipped: bool = False) -> list[dict]:
     return [{name: pair for (name, _), pair in zip(items, combo)} for combo in combos]
 
 
+def sweep_cases(axes: dict, defect=None, zipped: bool = False, healthy: bool = False, sensor: bool = False):
+    """The cases of a sweep over ``axes`` (see :func:`sweep`) and one index row per case.
+
+    Returns (cases, index rows {axis: label}, noise densities per case or None). A ``location`` of
+    ``"none"`` makes a case without defect; its defect axes are indexed as missing (NaN, "none").
+    """
+    from .defects import Defect
+    from .dynamics import Case
+
+    allowed = CASE_AXES + DEFECT_AXES + (SIGNAL_AXES if sensor else ())
+    unknown = [k for k in axes if k not in allowed]
+    if unknown:
+        extra = f" ({list(SIGNAL_AXES)} need sensor=)" if any(k in SIGNAL_AXES for k in unknown) else ""
+        raise ValueError(f"sweep axes {unknown} are not allowed; allowed: {list(allowed)}{extra}")
+    if not axes:
+        raise ValueError(f"sweep needs at least one axis; allowed: {list(allowed)}")
+    if defect is not None and not isinstance(defect, Defect):
+        raise ValueError(f"defect must be a Defect template or None; got {type(defect).__name__}")
+    if defect is None and any(k in DEFECT_AXES for k in axes):
+        raise ValueError(
+            f"sweep axes {[k for k in axes if k in DEFECT_AXES]} change the defect: give a defect template"
+        )
+    combos = grid(axes, zipped)
+    cases, index, noise = [], [], []
+    for combo in combos:
+        case_fields = {k: v for k, (_, v) in combo.items() if k in CASE_AXES}
+        defect_fields = {k: v for k, (_, v) in combo.items() if k in DEFECT_AXES}
+        none = defect_fields.get("location") == "none"
+        defects = (replace(defect, **defect_fields),) if defect is not None and not none else ()
+        cases.append(Case(defects=defects, **case_fields))
+        row = {
+            k: (_missing(lab) if none and k in DEFECT_AXES and k != "location" else lab)
+            for k, (lab, _) in combo.items()
+        }
+        index.append(row | ({"defective": not none} if healthy else {}))
+        noise.append(combo["noise_density"][1] if "noise_density" in combo else None)
+    if healthy:
+        seen = {}
+        for combo in combos:
+            key = tuple((k, combo[k][0]) for k in combo if k not in DEFECT_AXES)
+            if key not in seen:
+                seen[key] = {k: v for k, (_, v) in combo.items() if k in CASE_AXES}
+                cases.append(Case(**seen[key]))
+                index.append(
+                    {k: (_missing(combo[k][0]) if k in DEFECT_AXES else combo[k][0]) for k in combo}
+                    | {"defective": False}
+                )
+                noise.append(combo["noise_density"][1] if "noise_density" in combo else None)
+    return tuple(cases), index, (None if "noise_density" not in axes else np.array(noise, float))
+
+
+def label_cases(ds, index: list, dict_axes=(), label_axes=()):
+    """``ds`` (a Dataset of :meth:`Result.to_xarray`) with one coordinate per sweep axis, from the
+    index rows; an axis in ``dict_axes`` keeps its numbers in ``<axis>_value``, an axis in
+    ``label_axes`` is written as strings. No index is set (:func:`sweep` sets it)."""
+    for k in index[0]:
+        if k in dict_axes and k in ds.coords:  # labels in the index, the numbers beside them
+            ds = ds.rename_vars({k: f"{k}_value"})
+        col = [row[k] for row in index]
+        labels = k in label_axes
+        if labels:
+            col = [str(v) for v in col]
+        units = "" if labels else AXIS_UNITS.get(k, "")  # labels carry none; their numbers keep them
+        ds = ds.assign_coords({k: ("case", np.array(col), {"units": units, "long_name": f"swept {k}"})})
+    return ds
+
+
+def label_axes_of(index: list) -> tuple:
+    """The axes whose index values are written as strings: those with any string among them."""
+    return tuple(k for k in index[0] if k in ("shape", "location") or any(isinstance(row[k], str) for row in index))
+
+
 def sweep(
     rig,
     *,
@@ -322,13 +402,19 @@ def sweep(
     healthy: bool = False,
     t_discard: float = 0.0,
     simulate_kwargs=None,
+    sensor=None,
+    fs: float | None = None,
+    executor=None,
+    store=None,
+    chunk: int = 256,
+    progress=None,
     **axes,
 ):
-    """Simulate a grid of parameters in one call and return the labelled :class:`xarray.Dataset`.
+    """Simulate a grid of parameters and return the labelled :class:`xarray.Dataset`.
 
     ``axes``: case parameters (:data:`CASE_AXES`: load [N], clearance [m], stiffness [N/m^1.5],
     speed [rad/s or SpeedProfile], slip [ball spacings], seed) and fields of the ``defect`` template (:data:`DEFECT_AXES`,
-    in the Defect's SI units), each a sequence of values or a {label: value} dict. The full product
+    in the Defect's SI units; ``location="none"`` for a case without defect), each a sequence of values or a {label: value} dict. The full product
     is simulated (element by element with ``zipped=True``). ``healthy=True`` adds one healthy case
     for each combination of the case axes and a ``defective`` index level. ``case`` is indexed by
     the swept axes (a pandas MultiIndex), so ``ds.sel(load=636.0, defective=True)`` selects by value;
@@ -336,53 +422,31 @@ def sweep(
     coordinate as ``ds["load"]``: ``ds.load`` is the Dataset's own load method.)
     ``t_discard`` [s]: the start-up transient dropped (:meth:`Result.after`). ``simulate_kwargs`` go
     to :func:`~bearingmodel.dynamics.simulate` (dt, outputs, every, ...).
-    """
-    from .defects import Defect
-    from .dynamics import Case, simulate
 
-    unknown = [k for k in axes if k not in CASE_AXES + DEFECT_AXES]
-    if unknown:
-        raise ValueError(f"sweep axes {unknown} are not allowed; allowed: {list(CASE_AXES + DEFECT_AXES)}")
-    if not axes:
-        raise ValueError(f"sweep needs at least one axis; allowed: {list(CASE_AXES + DEFECT_AXES)}")
-    if defect is not None and not isinstance(defect, Defect):
-        raise ValueError(f"defect must be a Defect template or None; got {type(defect).__name__}")
-    if defect is None and any(k in DEFECT_AXES for k in axes):
-        raise ValueError(
-            f"sweep axes {[k for k in axes if k in DEFECT_AXES]} change the defect: give a defect template"
-        )
-    combos = grid(axes, zipped)
-    cases, index = [], []
-    for combo in combos:
-        case_fields = {k: v for k, (_, v) in combo.items() if k in CASE_AXES}
-        defect_fields = {k: v for k, (_, v) in combo.items() if k in DEFECT_AXES}
-        defects = (replace(defect, **defect_fields),) if defect is not None else ()
-        cases.append(Case(defects=defects, **case_fields))
-        index.append({k: lab for k, (lab, _) in combo.items()} | ({"defective": True} if healthy else {}))
-    if healthy:
-        seen = {}
-        for combo in combos:
-            key = tuple((k, combo[k][0]) for k in combo if k in CASE_AXES)
-            if key not in seen:
-                seen[key] = {k: v for k, (_, v) in combo.items() if k in CASE_AXES}
-                cases.append(Case(**seen[key]))
-                index.append(
-                    {k: (combo[k][0] if k in CASE_AXES else _missing(combo[k][0])) for k in combo}
-                    | {"defective": False}
-                )
-    res = simulate(rig, cases, t_end=t_end, **(simulate_kwargs or {}))
-    ds = (res.after(t_discard) if t_discard else res).to_xarray()
-    names = list(index[0])
-    for k in names:
-        if isinstance(axes.get(k), dict) and k in ds.coords:  # labels in the index, the numbers beside them
-            ds = ds.rename_vars({k: f"{k}_value"})
-        col = [row[k] for row in index]
-        labels = any(isinstance(v, str) for v in col) or k in ("shape", "location")
-        if labels:
-            col = [str(v) for v in col]
-        units = "" if labels else AXIS_UNITS.get(k, "")  # labels carry none; their numbers keep them
-        ds = ds.assign_coords({k: ("case", np.array(col), {"units": units, "long_name": f"swept {k}"})})
-    return ds.set_xindex(names)
+    ``sensor``: a :class:`~bearingmodel.sensor.TransferPath` (or True for the rig's): the Dataset is
+    the accelerometer's signal at ``fs`` [Hz] (:func:`~bearingmodel.sensor.sensor_signal`; dt
+    defaults to :func:`~bearingmodel.sensor.sensor_dt` (fs)), and ``noise_density`` may be an axis.
+
+    At scale (:mod:`bearingmodel.scale`): ``executor`` (None: in this process; a
+    ``concurrent.futures.Executor``; a ``dask.distributed.Client``) runs the cases in chunks of
+    ``chunk``; ``store`` (a folder) receives the time series as Zarr and the per-case features and
+    labels as Parquet as they are computed, records the chunks done, and resumes a run left unfinished.
+    ``progress``: a progress bar and a summary line (default: when the terminal shows them).
+    """
+    from . import scale
+
+    cases, index, noise = sweep_cases(axes, defect, zipped, healthy, sensor=sensor is not None)
+    job = scale.Job.make(
+        rig,
+        t_end=t_end,
+        t_discard=t_discard,
+        simulate_kwargs=simulate_kwargs,
+        sensor=sensor,
+        fs=fs,
+        dict_axes=tuple(k for k in axes if isinstance(axes[k], dict)),
+        label_axes=label_axes_of(index),
+    )
+    return scale.run(job, cases, index, noise, executor=executor, store=store, chunk=chunk, progress=progress)
 
 
 def _missing(label):

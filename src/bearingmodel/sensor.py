@@ -169,6 +169,14 @@ def resample_to(x, model_fs: float, fs: float) -> np.ndarray:
     return np.asarray(x, float) if q == 1 else signal.resample_poly(x, 1, q, axis=-1)
 
 
+def output_times(t, model_fs: float, fs: float, t_discard: float = 0.0) -> np.ndarray:
+    """The sample times [s] of :func:`sensor_signal` for a run sampled at ``t`` (rate ``model_fs``):
+    every q-th (q = model_fs / fs), those from ``t_discard`` on."""
+    t = np.asarray(t)[:: _factor(model_fs, fs)]
+    t0 = check_real("t_discard", t_discard, lo=0.0, hi=float(t[-1]), hi_open=True, unit=" s")
+    return t[t >= t0 - 1e-12 * max(1.0, t0)]
+
+
 def noise(seed: int, n: int, rms: float) -> np.ndarray:
     """White Gaussian noise of RMS ``rms`` [m/s^2], ``n`` samples, from the case seed's noise stream."""
     seed = check_int("seed", seed, lo=0)
@@ -177,7 +185,14 @@ def noise(seed: int, n: int, rms: float) -> np.ndarray:
 
 
 def sensor_signal(
-    result, path: TransferPath, fs: float, *, snr_db: float | None = None, noise_density=None, t_discard: float = 0.0
+    result,
+    path: TransferPath,
+    fs: float,
+    *,
+    snr_db: float | None = None,
+    noise_density=None,
+    t_discard: float = 0.0,
+    defect_slots: int | None = None,
 ):
     """The accelerometer's signal of every case of ``result`` at the rate ``fs`` [Hz], as a Dataset.
 
@@ -185,10 +200,10 @@ def sensor_signal(
     :func:`sensor_dt` (fs), its start-up transient still in it: the path is run from the start and
     the first ``t_discard`` [s] dropped at the end (after the noise is drawn, so that a case's noise
     does not depend on how much is dropped). Noise: ``path.noise_density`` unless
-    ``noise_density`` [(m/s^2)/sqrt(Hz)] or ``snr_db`` (RMS of the noiseless signal over the noise's,
-    in dB) is given; each case's noise comes from its own ``seed``. Returns ``acceleration``
+    ``noise_density`` [(m/s^2)/sqrt(Hz)] (one value, or one per case) or ``snr_db`` (RMS of the
+    noiseless signal over the noise's, in dB) is given; each case's noise comes from its own ``seed``. Returns ``acceleration``
     [m/s^2] and ``acceleration_g`` [g] on (case, time), and ``noiseless`` [m/s^2], with the cases'
-    coordinates of :meth:`~bearingmodel.results.Result.to_xarray`.
+    coordinates of :meth:`~bearingmodel.results.Result.to_xarray` (``defect_slots`` as there).
     """
     import xarray as xr
 
@@ -199,8 +214,12 @@ def sensor_signal(
         raise ValueError("give snr_db or noise_density, not both")
     if snr_db is not None:
         snr_db = check_real("snr_db", snr_db, lo=-60.0, hi=200.0, unit=" dB")
+    B = len(result.cases)
+    if noise_density is not None and (np.ndim(noise_density) > 1 or np.size(noise_density) not in (1, B)):
+        raise ValueError(f"noise_density must be one value or one per case ({B}); got shape {np.shape(noise_density)}")
+    density = np.broadcast_to(path.noise_density if noise_density is None else noise_density, (B,))
     if noise_density is not None:
-        noise_density = check_real("noise_density", noise_density, lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+        density = [check_real("noise_density", v, lo=0.0, unit=" (m/s^2)/sqrt(Hz)") for v in density]
     model_fs = result.sample_rate
     q = _factor(model_fs, fs)
     clean = resample_to(path.apply(housing_force(result), model_fs), model_fs, fs)
@@ -211,11 +230,14 @@ def sensor_signal(
         if snr_db is not None:
             rms = float(np.sqrt(np.mean(clean[b] ** 2))) / 10.0 ** (snr_db / 20.0)
         else:
-            rms = (path.noise_density if noise_density is None else noise_density) * math.sqrt(0.5 * fs)
+            rms = float(density[b]) * math.sqrt(0.5 * fs)
         level[b] = rms
         out[b] = clean[b] + noise(case.seed, n, rms) if rms > 0 else clean[b]
-    cases = replace(result, **{k: None for k in result.outputs()}).to_xarray().drop_vars("time")  # the coordinates
-    t = result.t[::q][:n]
+    cases = (
+        replace(result, **{k: None for k in result.outputs()}).to_xarray(defect_slots).drop_vars("time")
+    )  # the coordinates
+    t = result.t[::q]
+    assert len(t) == n  # resample_poly(x, 1, q) keeps ceil(N / q) samples: those at t[::q]
     coords = {k: v for k, v in cases.coords.items()}
     coords["time"] = ("time", t, {"units": "s", "long_name": "time"})
     ds = xr.Dataset(
@@ -239,8 +261,7 @@ def sensor_signal(
             "chain": "force -M x'' -> one housing mode (bearingmodel.sensor) -> resample_poly -> white noise",
         },
     )
-    t0 = check_real("t_discard", t_discard, lo=0.0, hi=float(t[-1]), hi_open=True, unit=" s")
-    return ds.isel(time=t >= t0 - 1e-12 * max(1.0, t0))
+    return ds.sel(time=output_times(result.t, model_fs, fs, t_discard))
 
 
 def fit_transfer_path(

@@ -1,0 +1,459 @@
+"""Sweeps at scale: chunks of cases on an executor or a Dask cluster, streamed to Zarr and Parquet.
+
+:func:`~bearingmodel.results.sweep` builds the cases of a grid and hands them here. :func:`run`
+splits them into chunks of ``chunk`` cases (hundreds per task: one task per case would drown a
+scheduler) and runs each chunk as one batched :func:`~bearingmodel.dynamics.simulate` call:
+
+* in this process (``executor=None``), with the kernel on every core;
+* on any :class:`concurrent.futures.Executor`, or on a ``dask.distributed.Client`` (a local or a
+  remote cluster), with the kernel on one thread per task (the cluster's workers are the parallelism).
+
+The kernel's arithmetic does not depend on how cases are batched or on the number of threads
+(tested to the bit), so every way gives the same values.
+
+A **store** is a folder:
+
+* ``sweep.json``: what was asked (the settings, the number of cases and chunks, the package's
+  version) and a fingerprint of the grid; a rerun with another grid is refused before anything is
+  written;
+* ``signals.zarr``: the time series on (case, time), every case coordinate written with the
+  template before the first chunk runs; each chunk then writes its own region, so memory stays
+  bounded by a chunk whatever the number of cases;
+* ``features/part-<chunk>.parquet``: the per-case features and labels (:mod:`bearingmodel.features`);
+* ``done/chunk-<chunk>.json``: written when a chunk's signals and features are both in place.
+
+A rerun computes only the chunks without their ``done`` record. A chunk killed half-way is
+rewritten whole (its region and its part file are replaced, never appended), so an interrupted and
+resumed store holds the same values as an uninterrupted one. Readable without this package:
+``xarray.open_zarr(store / "signals.zarr")`` and ``pandas.read_parquet(store / "features")``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ._checks import check_int, check_positive
+
+#: Version of the store's layout; a store of another version is refused.
+STORE_VERSION = 1
+SIGNALS, FEATURES, DONE, SPEC = "signals.zarr", "features", "done", "sweep.json"
+
+
+@dataclass(frozen=True)
+class Job:
+    """What every chunk of a sweep shares: the rig, the run's settings and the sensor (picklable)."""
+
+    rig: object
+    t_end: float
+    t_discard: float = 0.0
+    simulate_kwargs: tuple = ()
+    sensor: object = None
+    fs: float | None = None
+    dict_axes: tuple = ()
+    label_axes: tuple = ()
+    dtype: str = "float64"
+    kwargs: dict = field(init=False, repr=False, compare=False, default=None)
+
+    def __post_init__(self):
+        object.__setattr__(self, "kwargs", dict(self.simulate_kwargs))
+
+    @classmethod
+    def make(cls, rig, *, t_end, t_discard=0.0, simulate_kwargs=None, sensor=None, fs=None, dtype="float64", **kw):
+        """A Job with its inputs checked: ``sensor`` True means the rig's transfer path; with a
+        sensor, ``fs`` [Hz] is required, dt defaults to :func:`~bearingmodel.sensor.sensor_dt` (fs)
+        and the acceleration ``ax`` is the output kept."""
+        from .sensor import TransferPath, sensor_dt
+
+        kwargs = dict(simulate_kwargs or {})
+        if sensor is True:
+            sensor = rig.sensor
+            if sensor is None:
+                raise ValueError(f"sensor=True: rig {rig.name!r} has no sensor transfer path (data/rigs.csv)")
+        if sensor is not None:
+            if not isinstance(sensor, TransferPath):
+                raise ValueError(f"sensor must be a TransferPath, True or None; got {type(sensor).__name__}")
+            if fs is None:
+                raise ValueError("sensor= needs fs, the sensor's sample rate [Hz]")
+            fs = sensor.check_rate(check_positive("fs", fs, " Hz"), "fs")
+            kwargs.setdefault("dt", sensor_dt(fs))
+            kwargs["outputs"] = ("ax",)
+        elif fs is not None:
+            raise ValueError("fs is the sensor's sample rate: give it with sensor=")
+        if dtype not in ("float64", "float32"):
+            raise ValueError(f"dtype = {dtype!r}: allowed 'float64' or 'float32'")
+        return cls(rig, float(t_end), float(t_discard), tuple(sorted(kwargs.items())), sensor, fs, dtype=dtype, **kw)
+
+    @property
+    def variables(self) -> tuple:
+        """The data variables of the sweep's Dataset and store."""
+        if self.sensor is not None:
+            return ("acceleration", "noise_rms")
+        from .results import OUTPUTS
+
+        return tuple(o for o in OUTPUTS if o in tuple(self.kwargs.get("outputs", OUTPUTS)))
+
+
+def chunk_bounds(n: int, chunk: int) -> list[tuple[int, int]]:
+    """(start, stop) of each chunk of ``chunk`` cases over ``n`` cases."""
+    return [(a, min(a + chunk, n)) for a in range(0, n, chunk)]
+
+
+def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: int | None = None):
+    """The labelled Dataset of ``cases`` (one simulate call), positions ``start``.. in the sweep."""
+    from .dynamics import simulate
+    from .results import label_cases
+    from .sensor import sensor_signal
+
+    res = simulate(job.rig, cases, t_end=job.t_end, **job.kwargs)
+    if job.sensor is None:
+        ds = (res.after(job.t_discard) if job.t_discard else res).to_xarray(defect_slots)
+    else:
+        ds = sensor_signal(
+            res, job.sensor, job.fs, noise_density=noise, t_discard=job.t_discard, defect_slots=defect_slots
+        )
+    ds = ds.drop_vars([v for v in ds.data_vars if v not in job.variables])
+    ds = ds.assign_coords(case_number=("case", start + np.arange(len(cases)), ds["case_number"].attrs))
+    return label_cases(ds, index, job.dict_axes, job.label_axes)
+
+
+def template(job: Job, cases, index, defect_slots: int):
+    """The sweep's Dataset without its values: every coordinate of every case, the time axis and the
+    attributes a chunk will have, from :func:`~bearingmodel.dynamics.describe` (nothing integrated)."""
+    from dataclasses import replace
+
+    import xarray as xr
+
+    from .dynamics import describe
+    from .results import label_cases
+    from .sensor import sensor_signal
+
+    desc = describe(job.rig, cases, t_end=job.t_end, **job.kwargs)
+    if job.sensor is None:
+        coords = (desc.after(job.t_discard) if job.t_discard else desc).to_xarray(defect_slots)
+        attrs, time = coords.attrs, coords["time"]
+    else:  # the sensor's time axis and attributes: those of one silent case through the same chain
+        probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))))
+        probe = sensor_signal(probe, job.sensor, job.fs, noise_density=0.0, t_discard=job.t_discard)
+        coords = desc.to_xarray(defect_slots).drop_vars("time")
+        attrs, time = probe.attrs, probe["time"]
+    coords = label_cases(coords, index, job.dict_axes, job.label_axes)
+    out = xr.Dataset(coords=dict(coords.coords) | {"time": time}, attrs=dict(attrs))
+    # strings as variable-length: Zarr 3 has a specification for those, not for fixed-width ones
+    return out.assign_coords({k: v.astype(object) for k, v in out.coords.items() if v.dtype.kind == "U"})
+
+
+def fingerprint(job: Job, cases, index, noise, chunk: int) -> str:
+    """A hash of everything that makes a store's values: the job, every case, the index, the chunking."""
+    with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
+        text = repr((STORE_VERSION, job, cases, index, None if noise is None else noise.tolist(), chunk))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _atomic_write(path: Path, write) -> None:
+    """``write(tmp)`` to a hidden file beside ``path``, then rename it into place (readers never see
+    half a file; pyarrow and zarr skip names starting with '.')."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _spec(job, cases, index, noise, chunk, fp) -> dict:
+    from importlib.metadata import version
+
+    return {
+        "format": "bearingmodel sweep store",
+        "store_version": STORE_VERSION,
+        "fingerprint": fp,
+        "cases": len(cases),
+        "chunk": chunk,
+        "chunks": len(chunk_bounds(len(cases), chunk)),
+        "index": list(index[0]),
+        "variables": list(job.variables),
+        "package_version": version("bearingmodel"),
+        "rig": job.rig.name,
+        "t_end_s": job.t_end,
+        "t_discard_s": job.t_discard,
+        "simulate": {k: repr(v) for k, v in job.kwargs.items()},
+        "sensor": repr(job.sensor),
+        "fs_Hz": job.fs,
+        "dtype": job.dtype,
+    }
+
+
+def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
+    """Lay out a new store (the template, no values), or check that an existing one is this sweep's.
+
+    The new store is written in a hidden folder and renamed into place: a store is whole or absent.
+    Raises ValueError, touching nothing, for a store of another grid or a folder that is no store.
+    """
+    import dask.array as da
+
+    store = Path(store)
+    fp = fingerprint(job, cases, index, noise, chunk)
+    if store.exists():
+        spec_path = store / SPEC
+        if not spec_path.is_file():
+            if store.is_dir() and not any(store.iterdir()):
+                store.rmdir()
+            else:
+                raise ValueError(f"store = {store}: exists and is not a sweep store (no {SPEC}); give a new folder")
+        else:
+            spec = json.loads(spec_path.read_text())
+            if spec.get("fingerprint") != fp:
+                raise ValueError(
+                    f"store = {store} holds another sweep ({spec.get('cases')} cases in chunks of "
+                    f"{spec.get('chunk')}, rig {spec.get('rig')!r}, t_end {spec.get('t_end_s')} s, package "
+                    f"{spec.get('package_version')}): its grid, settings or chunking differ from this one's. "
+                    "Nothing was written; give another store, or delete that one to replace it"
+                )
+            return store
+    n_slots = max([len(c.defects) for c in cases] + [1])
+    tmpl = template(job, cases, index, n_slots)
+    n_t = tmpl.sizes["time"]
+    for v in job.variables:
+        if v == "noise_rms":
+            tmpl[v] = ("case", da.zeros(len(cases), chunks=chunk, dtype="float64"), _attrs(job, v))
+        else:
+            tmpl[v] = (
+                ("case", "time"),
+                da.zeros((len(cases), n_t), chunks=(chunk, n_t), dtype=job.dtype),
+                _attrs(job, v),
+            )
+    store.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{store.name}.", dir=store.parent))
+    try:
+        tmpl.to_zarr(tmp / SIGNALS, compute=False, mode="w-", consolidated=False)
+        (tmp / FEATURES).mkdir()
+        (tmp / DONE).mkdir()
+        (tmp / SPEC).write_text(json.dumps(_spec(job, cases, index, noise, chunk, fp), indent=1) + "\n")
+        os.rename(tmp, store)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return store
+
+
+def _attrs(job, v) -> dict:
+    from .results import OUTPUT_ATTRS
+
+    if v == "acceleration":
+        return {"units": "m/s^2", "long_name": "sensor acceleration along the load line"}
+    if v == "noise_rms":
+        return {"units": "m/s^2", "long_name": "RMS of the added noise"}
+    return {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]}
+
+
+def done_chunks(store) -> set:
+    """The chunks of a store whose signals and features are complete."""
+    return {int(p.stem.split("-")[1]) for p in (Path(store) / DONE).glob("chunk-*.json")}
+
+
+def _one_thread():
+    """The kernel on one thread in this (worker) thread; returns the count to restore."""
+    import numba
+
+    n = numba.get_num_threads()
+    numba.set_num_threads(1)
+    return n
+
+
+def run_chunk(job: Job, k: int, start: int, cases, index, noise, defect_slots: int, store=None, one_thread=True):
+    """Chunk ``k`` (cases ``start``.. of the sweep): computed, and with ``store`` written to its
+    region, its features to their part file, then its ``done`` record. Returns the Dataset (no
+    store) or a small summary (store)."""
+    import numba
+
+    t0 = time.perf_counter()
+    restore = _one_thread() if one_thread else None
+    try:
+        ds = compute_chunk(job, cases, index, noise, start, defect_slots)
+    finally:
+        if restore is not None:
+            numba.set_num_threads(restore)
+    if store is None:
+        return ds
+    from .features import case_features
+
+    store = Path(store)
+    feats = case_features(ds, job.rig)
+    expected = np.asarray(_store_time(store))
+    if ds.sizes["time"] != expected.size or not np.array_equal(ds["time"].values, expected):
+        raise RuntimeError(f"chunk {k}: its time axis differs from the store's template ({store})")
+    part = ds.reset_coords(drop=True).drop_vars("time")
+    for v in part.data_vars:
+        part[v].attrs = {}
+        part[v].encoding = {}
+    part.to_zarr(store / SIGNALS, region={"case": slice(start, start + len(cases))}, consolidated=False)
+    _atomic_write(store / FEATURES / f"part-{k:06d}.parquet", lambda tmp: feats.to_parquet(tmp, index=False))
+    seconds = time.perf_counter() - t0
+    record = {"chunk": k, "cases": [start, start + len(cases)], "seconds": round(seconds, 3)}
+    _atomic_write(store / DONE / f"chunk-{k:06d}.json", lambda tmp: Path(tmp).write_text(json.dumps(record)))
+    return record
+
+
+_TIMES = {}
+
+
+def _store_time(store: Path):
+    """The time axis of a store's template (read once per process)."""
+    key = str(store.resolve())
+    if key not in _TIMES:
+        import zarr
+
+        _TIMES[key] = zarr.open_array(store / SIGNALS / "time", mode="r")[:]
+    return _TIMES[key]
+
+
+def _is_dask(executor) -> bool:
+    return type(executor).__module__.split(".")[0] == "distributed"
+
+
+def _show_progress(progress) -> bool:
+    return sys.stderr.isatty() if progress is None else bool(progress)
+
+
+def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int = 256, progress=None):
+    """Run the sweep's ``cases`` (index rows ``index``, noise densities ``noise`` or None): the
+    Dataset, indexed by the swept axes; from the store (lazily, dask-backed) when ``store`` is given."""
+    import xarray as xr
+
+    chunk = check_int("chunk", chunk, lo=1, hi=1_000_000)
+    names = list(index[0])
+    if executor is None and store is None:  # one batched call, everything in memory
+        return compute_chunk(job, cases, index, noise).set_xindex(names)
+    if executor is not None and not hasattr(executor, "submit"):
+        raise ValueError(
+            f"executor must be None, a concurrent.futures.Executor or a dask.distributed.Client; got {type(executor).__name__}"
+        )
+    bounds = chunk_bounds(len(cases), chunk)
+    n_slots = max([len(c.defects) for c in cases] + [1])
+    if store is not None:
+        store = create_or_check(store, job, cases, index, noise, chunk)
+        todo = [k for k in range(len(bounds)) if k not in done_chunks(store)]
+    else:
+        todo = list(range(len(bounds)))
+
+    def args(k):
+        a, b = bounds[k]
+        return (job, k, a, cases[a:b], index[a:b], None if noise is None else noise[a:b], n_slots, store)
+
+    show = _show_progress(progress)
+    t0 = time.perf_counter()
+    results = {}
+    bar = None
+    if show:
+        from tqdm.auto import tqdm
+
+        bar = tqdm(total=len(bounds), initial=len(bounds) - len(todo), unit="chunk", desc="sweep", file=sys.stderr)
+    if executor is None:
+        for k in todo:
+            results[k] = run_chunk(*args(k), one_thread=False)
+            if bar is not None:
+                bar.update(1)
+    else:
+        if _is_dask(executor):
+            import uuid
+
+            from distributed import as_completed
+
+            run_id = uuid.uuid4().hex[:12]  # a key of this run's own: never a stale result of another
+            futures = {
+                executor.submit(run_chunk, *args(k), key=f"bearing-sweep-{run_id}-{k}", retries=3): k for k in todo
+            }
+        else:
+            from concurrent.futures import as_completed
+
+            futures = {executor.submit(run_chunk, *args(k)): k for k in todo}
+        try:
+            for fut in as_completed(futures):
+                results[futures[fut]] = fut.result()
+                if bar is not None:
+                    bar.update(1)
+        except BaseException:
+            for fut in futures:
+                fut.cancel()
+            raise
+    if bar is not None:
+        bar.close()
+    seconds = time.perf_counter() - t0
+    if show:
+        n_run = sum(bounds[k][1] - bounds[k][0] for k in todo)
+        print(
+            f"sweep: {len(cases)} cases in {len(bounds)} chunks ({len(todo)} run now, {len(bounds) - len(todo)} "
+            f"already in the store) in {seconds:.1f} s: {n_run * job.t_end / max(seconds, 1e-9):.3g} case x "
+            "simulated s per s",
+            file=sys.stderr,
+        )
+    if store is None:
+        return xr.concat([results[k] for k in range(len(bounds))], dim="case").set_xindex(names)
+    return open_store(store)
+
+
+def open_store(store):
+    """The signals of a store as a lazily loaded (dask-backed) Dataset, ``case`` indexed by the swept
+    axes. Refuses a store with chunks not yet done (rerun the sweep to complete it)."""
+    import xarray as xr
+
+    store = Path(store)
+    spec = _read_spec(store)
+    missing = spec["chunks"] - len(done_chunks(store))
+    if missing:
+        raise ValueError(
+            f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to complete it"
+        )
+    ds = xr.open_zarr(store / SIGNALS, consolidated=False)
+    return ds.set_xindex(spec["index"])
+
+
+def read_features(store):
+    """The features and labels of every case of a store (pandas), ordered by case."""
+    import pandas as pd
+
+    store = Path(store)
+    _read_spec(store)
+    table = pd.read_parquet(store / FEATURES)
+    return table.sort_values("case", kind="stable").reset_index(drop=True)
+
+
+def _read_spec(store: Path) -> dict:
+    path = store / SPEC
+    if not path.is_file():
+        raise ValueError(f"store = {store}: not a sweep store (no {SPEC})")
+    spec = json.loads(path.read_text())
+    if spec.get("store_version") != STORE_VERSION:
+        raise ValueError(
+            f"store = {store}: layout version {spec.get('store_version')}; this package reads version {STORE_VERSION}"
+        )
+    return spec
+
+
+def checksum(store) -> str:
+    """SHA-256 of a store's values: every variable and coordinate of the signals (name, dtype, shape,
+    bytes, in name order) and the features table as CSV. Independent of compression and of which
+    chunks ran where."""
+    h = hashlib.sha256()
+    ds = open_store(store).reset_index(_read_spec(Path(store))["index"])
+    for name in sorted(ds.variables):
+        v = ds[name].values
+        h.update(f"{name}|{v.dtype}|{v.shape}|".encode())
+        if v.dtype.kind in "OTU":
+            h.update("\x00".join(str(e) for e in v.ravel()).encode())
+        else:
+            h.update(np.ascontiguousarray(v).tobytes())
+    h.update(read_features(store).to_csv(index=False).encode())
+    return h.hexdigest()

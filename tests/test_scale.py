@@ -1,0 +1,234 @@
+"""Sweeps at scale (bearingmodel.scale): the same values in process, on a thread pool and on a Dask
+LocalCluster; a store that survives a killed worker or a killed run; a store of another grid refused;
+Parquet features equal to those of the in-memory Dataset; the features against closed forms."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+
+import bearingmodel as bm
+from bearingmodel import features, scale
+from bearingmodel.dynamics import describe
+
+# A small labelled grid through the CWRU sensor chain: four locations, two loads, slip seeds, two
+# noise levels, 16 cases of 0.25 s (the first 0.1 s dropped); chunks of 3 leave a short last chunk.
+GRID = dict(
+    t_end=0.25,
+    t_discard=0.1,
+    defect=bm.Defect.from_mm_deg(1.0, 0.0),
+    sensor=True,
+    fs=12000.0,
+    zipped=True,
+    location=["outer", "inner", "ball", "none"] * 4,
+    load=[200.0, 400.0] * 8,
+    seed=list(range(16)),
+    slip=[0.01] * 16,
+    noise_density=[0.0, 0.002] * 8,
+)
+CHUNK = 3
+
+
+@pytest.fixture(scope="module")
+def cwru():
+    return bm.load_rig("cwru_de")
+
+
+@pytest.fixture(scope="module")
+def reference(cwru):
+    """The grid in one batched call, in memory: what every other way must equal."""
+    return bm.sweep(cwru, **GRID)
+
+
+@pytest.fixture(scope="module")
+def stored(cwru, tmp_path_factory):
+    path = tmp_path_factory.mktemp("stores") / "uninterrupted"
+    bm.sweep(cwru, store=path, chunk=CHUNK, progress=False, **GRID)
+    return path
+
+
+def same_values(a, b):
+    """Every data variable equal to the bit, every coordinate equal value for value (strings as str)."""
+    assert sorted(a.data_vars) == sorted(b.data_vars)
+    for v in a.data_vars:
+        np.testing.assert_array_equal(np.asarray(a[v].values), np.asarray(b[v].values), err_msg=v)
+    assert sorted(a.coords) == sorted(b.coords)
+    for c in a.coords:
+        x, y = np.asarray(a[c].values), np.asarray(b[c].values)
+        if x.dtype.kind in "OUT" or y.dtype.kind in "OUT":
+            assert x.astype(object).tolist() == y.astype(object).tolist(), c
+        else:
+            np.testing.assert_array_equal(x, y, err_msg=c)
+    assert a.attrs == b.attrs
+
+
+def test_the_grid_is_labelled_with_every_location_and_noise(reference):
+    ds = reference
+    assert ds.sizes["case"] == 16
+    assert sorted(set(ds["location"].values.tolist())) == ["ball", "inner", "none", "outer"]
+    none = ds.sel(location="none")
+    assert (none["n_defects"].values == 0).all() and np.isnan(none["defect_position"].values).all()
+    # the noise RMS is the density spread over the band: density x sqrt(fs / 2) (sensor.sensor_signal)
+    np.testing.assert_allclose(ds["noise_rms"].values, ds["noise_density"].values * np.sqrt(6000.0), rtol=1e-15)
+
+
+def test_describe_gives_the_coordinates_simulate_gives(cwru):
+    cases = [bm.Case(load=300.0, slip=0.01, seed=3), bm.Case(defects=(bm.Defect.from_mm_deg(0.5, 10.0),))]
+    kw = dict(t_end=0.05, outputs=("x",), every=2)
+    ran = bm.simulate(cwru, cases, **kw).to_xarray()
+    xr.testing.assert_identical(describe(cwru, cases, **kw).to_xarray(), ran.drop_vars("x"))
+
+
+def test_in_process_store_thread_pool_and_local_clusters_give_identical_values(cwru, reference, stored):
+    from distributed import Client, LocalCluster
+
+    same_values(reference, scale.open_store(stored).load())
+    with ThreadPoolExecutor(2) as pool:
+        same_values(reference, bm.sweep(cwru, executor=pool, chunk=CHUNK, progress=False, **GRID))
+    for processes in (True, False):
+        with LocalCluster(n_workers=2, threads_per_worker=1, processes=processes, dashboard_address=None) as cl:
+            with Client(cl) as client:
+                same_values(reference, bm.sweep(cwru, executor=client, chunk=CHUNK, progress=False, **GRID))
+
+
+def test_a_killed_worker_is_replaced_and_the_store_equals_the_uninterrupted_one(cwru, stored, tmp_path):
+    from distributed import Client, LocalCluster
+
+    path = tmp_path / "killed-worker"
+    grid = dict(GRID)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
+        with Client(cl) as client:
+            out = {}
+            run = threading.Thread(
+                target=lambda: out.setdefault(
+                    "ds", bm.sweep(cwru, executor=client, store=path, chunk=CHUNK, progress=False, **grid)
+                )
+            )
+            run.start()
+            deadline = time.monotonic() + 120
+            while len(scale.done_chunks(path) if (path / scale.DONE).is_dir() else ()) < 1:
+                assert time.monotonic() < deadline, "no chunk finished within 120 s"
+                time.sleep(0.02)
+            victim = next(iter(client.run(os.getpid).values()))
+            os.kill(victim, signal.SIGKILL)
+            run.join(timeout=300)
+            assert not run.is_alive()
+    assert "ds" in out, "the sweep did not finish after a worker was killed"
+    assert scale.checksum(path) == scale.checksum(stored)
+    pd.testing.assert_frame_equal(scale.read_features(path), scale.read_features(stored))
+
+
+def test_a_killed_run_resumes_with_only_the_missing_chunks(stored, tmp_path):
+    path = tmp_path / "killed-run"
+    script = textwrap.dedent(
+        f"""
+        import bearingmodel as bm, test_scale as t
+        bm.sweep(bm.load_rig("cwru_de"), store={str(path)!r}, chunk=t.CHUNK, progress=False, **t.GRID)
+        """
+    )
+    env = dict(os.environ, PYTHONPATH=str(Path(__file__).parent), NUMBA_NUM_THREADS="1")
+    proc = subprocess.Popen([sys.executable, "-c", script], env=env)
+    try:
+        deadline = time.monotonic() + 120
+        while not ((path / scale.DONE).is_dir() and scale.done_chunks(path)):
+            assert proc.poll() is None, "the sweep ended before it could be killed"
+            assert time.monotonic() < deadline, "no chunk finished within 120 s"
+            time.sleep(0.005)
+    finally:
+        proc.kill()
+        proc.wait()
+    n_chunks = json.loads((path / scale.SPEC).read_text())["chunks"]
+    first = scale.done_chunks(path)
+    assert 0 < len(first) < n_chunks, f"the kill came too late to test a resume: {len(first)} of {n_chunks} done"
+    with pytest.raises(ValueError, match="chunks are not done"):
+        scale.open_store(path)
+    before = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
+    bm.sweep(bm.load_rig("cwru_de"), store=path, chunk=CHUNK, progress=False, **GRID)
+    after = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
+    assert before == after, "a chunk already done was run again"
+    assert scale.done_chunks(path) == set(range(n_chunks))
+    assert scale.checksum(path) == scale.checksum(stored)
+
+
+def test_a_store_of_another_grid_is_refused_and_left_as_it_was(cwru, stored, tmp_path):
+    files = {p: p.stat().st_mtime_ns for p in stored.rglob("*")}
+    total = scale.checksum(stored)
+    for change in (dict(load=[250.0, 400.0] * 8), dict(t_end=0.3)):
+        with pytest.raises(ValueError, match="holds another sweep"):
+            bm.sweep(cwru, store=stored, chunk=CHUNK, progress=False, **(GRID | change))
+    with pytest.raises(ValueError, match="holds another sweep"):  # the chunking makes the store too
+        bm.sweep(cwru, store=stored, chunk=CHUNK + 1, progress=False, **GRID)
+    assert {p: p.stat().st_mtime_ns for p in stored.rglob("*")} == files
+    assert scale.checksum(stored) == total
+    other = tmp_path / "not-a-store"
+    other.mkdir()
+    (other / "notes.txt").write_text("mine")
+    with pytest.raises(ValueError, match="is not a sweep store"):
+        bm.sweep(cwru, store=other, chunk=CHUNK, progress=False, **GRID)
+    assert [p.name for p in other.iterdir()] == ["notes.txt"]
+
+
+def test_the_store_reads_without_the_package_and_its_features_equal_the_in_memory_ones(cwru, reference, stored):
+    ds = xr.open_zarr(stored / "signals.zarr", consolidated=False)  # plain xarray, no bearingmodel
+    np.testing.assert_array_equal(ds["acceleration"].values, reference["acceleration"].values)
+    table = pd.read_parquet(stored / "features").sort_values("case").reset_index(drop=True)
+    expected = features.case_features(reference, cwru)
+    pd.testing.assert_frame_equal(table, expected, check_dtype=False)
+    assert len(table) == 16 and table["case"].tolist() == list(range(16))
+    assert {"location", "load", "seed", "noise_density", "defect_width", "env_ratio_bpfo"} <= set(table.columns)
+
+
+def test_features_of_known_signals_match_their_closed_forms(cwru):
+    """A sine of amplitude A at BPFO: the flat-top line reads A (flat-top scalloping < 0.01 dB),
+    RMS A/sqrt 2, kurtosis 3/2 and crest factor sqrt 2 of a sine; Gaussian noise: kurtosis 3 within
+    its sampling error (sd sqrt(24/n)), and no clear envelope line (ratio ~ 1)."""
+    fs, n = 12000.0, 12000
+    t = np.arange(n) / fs
+    speed = cwru.shaft_speed
+    bpfo = bm.defect_frequencies(cwru.bearing, speed).bpfo
+    rng = np.random.default_rng(1)
+    x = np.stack([0.5 * np.sin(2 * np.pi * bpfo * t), rng.standard_normal(n)])
+    ds = xr.Dataset(
+        {"acceleration": (("case", "time"), x)},
+        coords={"time": t, "case_number": ("case", [0, 1]), "speed": ("case", [speed, speed])},
+        attrs={"sample_rate_Hz": fs, "resonance_Hz": 3000.0},
+    )
+    f = features.case_features(ds, cwru)
+    sine, noise = f.iloc[0], f.iloc[1]
+    assert sine["line_bpfo_1_m_s2"] == pytest.approx(0.5, rel=2e-3)
+    assert sine["rms_m_s2"] == pytest.approx(0.5 / np.sqrt(2), rel=1e-3)
+    assert sine["kurtosis"] == pytest.approx(1.5, rel=1e-3)
+    # a sine over a fractional number of periods has a mean of at most A / (pi f T): removing it moves
+    # the peak by as much
+    assert sine["crest_factor"] == pytest.approx(np.sqrt(2), rel=1.0 / (np.pi * bpfo * n / fs))
+    assert noise["kurtosis"] == pytest.approx(3.0, abs=4 * np.sqrt(24 / n))
+    assert noise["env_ratio_bpfo"] < 5.0
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(executor=object()), "executor must be None"),
+        (dict(chunk=0), "chunk"),
+        (dict(fs=None), "needs fs"),
+    ],
+)
+def test_bad_input_is_refused_by_name(cwru, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        bm.sweep(cwru, **(GRID | kwargs))
+
+
+def test_noise_needs_a_sensor(cwru):
+    with pytest.raises(ValueError, match="need sensor="):
+        bm.sweep(cwru, t_end=0.1, load=[100.0], noise_density=[0.0])
