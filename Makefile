@@ -41,7 +41,7 @@ EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
 SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick book book-check
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick book book-check dataset
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -134,8 +134,19 @@ test: $(STAMP) lint ## Lint, unit tests, notebook/source sync, nbval over the ex
 unit: $(STAMP) ## Unit tests only
 	$(PY) -m pytest -q tests
 
-bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench
+bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, and of sweeps at scale
 	$(PY) bench/bench_solver.py
+	$(PY) bench/bench_sweep.py
+
+# The labelled synthetic fault data set (bearingmodel.dataset, notebook 16): signals as Zarr, features
+# and labels as Parquet, a data card with the command and the checksum. Resumes an unfinished store;
+# refuses a folder holding another data set. WORKERS=0 runs in this process.
+DATASET ?= build/dataset/synthetic
+CASES ?= 4096
+SEED ?= 0
+WORKERS ?= $(JOBS)
+dataset: $(STAMP) ## The labelled synthetic fault data set in $(DATASET) (CASES=4096 SEED=0 WORKERS=<cores>; DATACARD.md inside)
+	$(PY) -m bearingmodel.dataset --out $(DATASET) --cases $(CASES) --seed $(SEED) --workers $(WORKERS)
 
 # make lock: every lock from requirements.in with uv, which resolves for another Python and platform
 # than the one it runs on. One line per target: <lock file> <python version> <uv platform>. uv starts

@@ -14,3 +14,13 @@ def test_benchmark_quick_run(capsys):
     out = capsys.readouterr().out
     assert "(a) 1 case" in out and "(b) 64 cases" in out and "(e) peak memory" in out and "scaling:" in out
     assert "OVER" not in out  # the memory target (2 x returned + 150 MB) holds
+
+
+def test_sweep_benchmark_quick_run(capsys):
+    """`make bench`'s part (f) runs end to end on small counts (the figures it prints are not asserted)."""
+    spec = importlib.util.spec_from_file_location("bench_sweep", ROOT / "bench" / "bench_sweep.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.main(["--quick"])
+    out = capsys.readouterr().out
+    assert "(f1)" in out and "overhead" in out and "(f2)" in out and "driver memory" in out

@@ -408,6 +408,7 @@ def sweep(
     store=None,
     chunk: int = 256,
     progress=None,
+    dtype: str = "float64",
     **axes,
 ):
     """Simulate a grid of parameters and return the labelled :class:`xarray.Dataset`.
@@ -432,6 +433,7 @@ def sweep(
     ``chunk``; ``store`` (a folder) receives the time series as Zarr and the per-case features and
     labels as Parquet as they are computed, records the chunks done, and resumes a run left unfinished.
     ``progress``: a progress bar and a summary line (default: when the terminal shows them).
+    ``dtype``: of the stored signals, "float64" or "float32" (the in-memory Dataset is float64).
     """
     from . import scale
 
@@ -443,6 +445,7 @@ def sweep(
         simulate_kwargs=simulate_kwargs,
         sensor=sensor,
         fs=fs,
+        dtype=dtype,
         dict_axes=tuple(k for k in axes if isinstance(axes[k], dict)),
         label_axes=label_axes_of(index),
     )

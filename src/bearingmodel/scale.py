@@ -152,11 +152,21 @@ def template(job: Job, cases, index, defect_slots: int):
     return out.assign_coords({k: v.astype(object) for k, v in out.coords.items() if v.dtype.kind == "U"})
 
 
+def source_hash() -> str:
+    """SHA-256 of the package's own source files: a store made by other code is another store."""
+    h = hashlib.sha256()
+    root = Path(__file__).resolve().parent
+    for path in sorted(root.rglob("*.py")):
+        h.update(path.relative_to(root).as_posix().encode() + b"\0" + path.read_bytes())
+    return h.hexdigest()
+
+
 def fingerprint(job: Job, cases, index, noise, chunk: int) -> str:
-    """A hash of everything that makes a store's values: the job, every case, the index, the chunking."""
+    """A hash of everything that makes a store's values: the job, every case, the index, the
+    chunking and the model's code (:func:`source_hash`)."""
     with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
         text = repr((STORE_VERSION, job, cases, index, None if noise is None else noise.tolist(), chunk))
-    return hashlib.sha256(text.encode()).hexdigest()
+    return hashlib.sha256((text + source_hash()).encode()).hexdigest()
 
 
 def _atomic_write(path: Path, write) -> None:
@@ -185,6 +195,7 @@ def _spec(job, cases, index, noise, chunk, fp) -> dict:
         "index": list(index[0]),
         "variables": list(job.variables),
         "package_version": version("bearingmodel"),
+        "source_sha256": source_hash(),
         "rig": job.rig.name,
         "t_end_s": job.t_end,
         "t_discard_s": job.t_discard,
@@ -444,16 +455,25 @@ def _read_spec(store: Path) -> dict:
 
 def checksum(store) -> str:
     """SHA-256 of a store's values: every variable and coordinate of the signals (name, dtype, shape,
-    bytes, in name order) and the features table as CSV. Independent of compression and of which
-    chunks ran where."""
+    then its bytes in C order, read a chunk of cases at a time; strings NUL-separated), in name order,
+    then the features table as CSV. Independent of compression and of which chunks ran where."""
+    import xarray as xr
+
+    store = Path(store)
+    spec = _read_spec(store)
+    if spec["chunks"] - len(done_chunks(store)):
+        raise ValueError(f"store = {store}: not every chunk is done; no checksum of a partial store")
+    ds = xr.open_zarr(store / SIGNALS, consolidated=False)
     h = hashlib.sha256()
-    ds = open_store(store).reset_index(_read_spec(Path(store))["index"])
     for name in sorted(ds.variables):
-        v = ds[name].values
-        h.update(f"{name}|{v.dtype}|{v.shape}|".encode())
-        if v.dtype.kind in "OTU":
-            h.update("\x00".join(str(e) for e in v.ravel()).encode())
-        else:
-            h.update(np.ascontiguousarray(v).tobytes())
+        var = ds[name].variable
+        h.update(f"{name}|{var.dtype}|{var.shape}|".encode())
+        step = spec["chunk"] if var.dims[:1] == ("case",) else max(var.shape[:1] or (1,))
+        for a in range(0, max(var.shape[:1] or (1,)), step):
+            v = np.asarray(var[a : a + step].values if var.ndim else var.values)
+            if v.dtype.kind in "OTU":
+                h.update("\x00".join(str(e) for e in v.ravel()).encode() + b"\x00")
+            else:
+                h.update(np.ascontiguousarray(v).tobytes())
     h.update(read_features(store).to_csv(index=False).encode())
     return h.hexdigest()

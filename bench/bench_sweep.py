@@ -1,0 +1,159 @@
+"""`make bench`, part (f): sweeps at scale (bearingmodel.scale), in process and on a Dask LocalCluster.
+
+The workload: cases through the CWRU sensor chain at 12 kHz (rig cwru_de), the four locations in
+turn (outer, inner, ball 1 mm, none), loads 200-800 N, 0.5 s simulated with the first 0.1 s dropped,
+written to a Zarr and Parquet store (float32 signals) in chunks of 256 cases, features included.
+Printed: (f1) the same 1,024 cases in process (the kernel on every core) and on a 2-worker
+LocalCluster (one kernel thread per worker), the cluster's overhead in percent (target < 20 %);
+(f2) throughput against the number of cases (256 to 16,384), each count in a fresh driver process on
+a fresh cluster, with the peak memory (resident set, getrusage) of the driver and of the busiest
+worker (target: the driver's at 16,384 cases within 1.5 x its at 1,024). Medians of ``--repeats``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import bearingmodel as bm
+
+RIG_NAME = "cwru_de"
+FS = 12000.0
+T_END, T_DISCARD = 0.5, 0.1
+CHUNK = 256
+LOCATIONS = ("outer", "inner", "ball", "none")
+
+
+DEFECT = bm.Defect.from_mm_deg(1.0, 0.0)
+
+
+def axes(n: int) -> dict:
+    """The zipped sweep axes of ``n`` cases."""
+    return dict(
+        location=[LOCATIONS[i % 4] for i in range(n)],
+        load=list(200.0 + 600.0 * np.arange(n) / max(n - 1, 1)),
+        seed=list(range(n)),
+    )
+
+
+def run_sweep(n: int, store: Path, executor=None, chunk: int = CHUNK) -> float:
+    """Seconds to run ``n`` cases into a new ``store`` (the sweep of bm.sweep, signals in float32)."""
+    from bearingmodel import scale
+    from bearingmodel.results import label_axes_of, sweep_cases
+
+    cases, index, noise = sweep_cases(axes(n), DEFECT, zipped=True, sensor=True)
+    job = scale.Job.make(
+        bm.load_rig(RIG_NAME),
+        t_end=T_END,
+        t_discard=T_DISCARD,
+        sensor=True,
+        fs=FS,
+        dtype="float32",
+        label_axes=label_axes_of(index),
+    )
+    t0 = time.perf_counter()
+    scale.run(job, cases, index, noise, executor=executor, store=store, chunk=chunk, progress=False)
+    return time.perf_counter() - t0
+
+
+def peak_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # kB on Linux
+
+
+def cluster(workers: int = 2):
+    from distributed import Client, LocalCluster
+
+    cl = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+    return cl, Client(cl)
+
+
+def warm(tmp: Path, executor, chunk: int) -> None:
+    """Two chunks' worth first, so that every process has loaded the kernel (both of its paths) and scipy."""
+    run_sweep(2 * chunk, tmp / f"warm-{id(executor)}", executor, chunk=chunk)
+
+
+def child(n: int, chunk: int) -> None:
+    """One case count in this fresh process on a fresh cluster: prints a JSON line."""
+    tmp = Path(tempfile.mkdtemp(prefix="bench-sweep-"))
+    cl, client = cluster()
+    try:
+        warm(tmp, client, chunk)
+        seconds = run_sweep(n, tmp / "store", client, chunk=chunk)
+        workers = client.run(lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)
+        print(json.dumps({"n": n, "seconds": seconds, "driver_mb": peak_rss_mb(), "worker_mb": max(workers.values())}))
+    finally:
+        client.close()
+        cl.close()
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def main(argv=None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3, help="runs per timing of (f1); the median is reported")
+    ap.add_argument("--quick", action="store_true", help="small counts and chunks (a smoke test)")
+    ap.add_argument("--child", type=int, help=argparse.SUPPRESS)
+    ap.add_argument("--chunk", type=int, default=CHUNK, help=argparse.SUPPRESS)
+    args = ap.parse_args(argv)
+    if args.child:
+        child(args.child, args.chunk)
+        return
+    chunk = 16 if args.quick else CHUNK
+    n_over = 64 if args.quick else 1024
+    counts = (32, 128) if args.quick else (256, 1024, 4096, 16384)
+    rep = 1 if args.quick else args.repeats
+    print(
+        f"\n(f) sweeps at scale: rig {RIG_NAME}, sensor chain at {FS:g} Hz, {T_END} s per case ({T_DISCARD} s dropped), "
+        f"chunks of {chunk}, Zarr + Parquet store"
+    )
+    tmp = Path(tempfile.mkdtemp(prefix="bench-sweep-"))
+    try:
+        warm(tmp, None, chunk)
+        local = statistics.median(run_sweep(n_over, tmp / f"local-{i}", None, chunk) for i in range(rep))
+        t0 = time.perf_counter()
+        cl, client = cluster()
+        start = time.perf_counter() - t0
+        try:
+            warm(tmp, client, chunk)
+            on = statistics.median(run_sweep(n_over, tmp / f"cluster-{i}", client, chunk) for i in range(rep))
+        finally:
+            client.close()
+            cl.close()
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print(
+        f"(f1) {n_over} cases: in process {local:.2f} s, on a 2-worker LocalCluster {on:.2f} s "
+        f"(cluster start {start:.1f} s, not counted): overhead {100 * (on / local - 1):+.0f} % (target < 20 %)"
+    )
+    print("(f2) against the number of cases, 2-worker LocalCluster, a fresh driver each")
+    rows = []
+    for n in counts:
+        cmd = [sys.executable, str(Path(__file__).resolve()), "--child", str(n), "--chunk", str(chunk)]
+        out = subprocess.run(cmd, check=True, capture_output=True, text=True, env=dict(os.environ)).stdout
+        row = json.loads(out.strip().splitlines()[-1])
+        rows.append(row)
+        print(
+            f"    {n:6d} cases: {row['seconds']:7.2f} s, {n * T_END / row['seconds']:6.1f} case x simulated s per s, "
+            f"peak memory driver {row['driver_mb']:6.0f} MB, worker {row['worker_mb']:6.0f} MB"
+        )
+    ref = next(r for r in rows if r["n"] == (128 if args.quick else 1024))
+    big = rows[-1]
+    ratio = big["driver_mb"] / ref["driver_mb"]
+    print(
+        f"    driver memory at {big['n']} cases = {ratio:.2f} x that at {ref['n']} (target <= 1.5: "
+        f"{'ok' if ratio <= 1.5 else 'OVER'}); worker {big['worker_mb'] / ref['worker_mb']:.2f} x"
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,294 @@
+# %% [markdown]
+# # 16 · A labelled synthetic fault data set: what `make dataset` makes, on a sample of it
+#
+# Diagnosis methods are trained and tested on labelled signals, and measured ones are scarce: the
+# CWRU benchmark has a few dozen records per fault location, each at one of four loads. The model
+# can make as many as are wanted, each with its label known exactly. `make dataset` runs the design of
+# `bearingmodel.dataset` (a few thousand cases by default; `CASES=` for more, `WORKERS=` for a Dask
+# cluster) into a store: the sensor's acceleration as Zarr, per-case features and every label as
+# Parquet, and a data card with the exact command, the package version and a checksum of the values.
+#
+# This notebook draws the same design at a smaller size, runs it the same way and looks at it:
+#
+# 1. the design: which labels, over which ranges, and why;
+# 2. the sample run into a store, and its data card;
+# 3. one signal per location, with its envelope spectrum and its fault lines marked;
+# 4. whether the labels are in the signals: the envelope-line ratios of each location, and what a
+#    fixed rule that nobody fitted makes of them.
+#
+# The labels come from the model: everything the model leaves out (notebook 13's single housing
+# mode, notebook 09's and 13's distance from the measured levels, the chaotic cases of notebook 15)
+# is in these signals too. A method that works here works on the model; the CWRU benchmark of
+# notebook 14 says how far that carries.
+
+# %% [markdown]
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=16_synthetic_dataset P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
+
+# %% tags=["parameters"]
+n_cases = 256  # the sample: the design of make dataset drawn at this size
+seed = 0  # the design's seed (make dataset's default)
+chunk = 64  # cases per chunk of the store
+trace_s = 0.25  # the length of signal drawn per example [s]
+env_fmax = 600.0  # the envelope spectra's upper limit [Hz]
+
+# %%
+import shutil
+import tempfile
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel import dataset, diagnosis, features, scale
+from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, save_text, use_style
+
+use_style()
+rig = bm.load_rig(dataset.RIG)
+
+# %% [markdown]
+# ## 1. The design
+#
+# Each case draws its labels independently: a location (a quarter of the cases each, in a shuffled
+# order), then uniformly a defect width, a position, a load and a speed, a slip seed of its own,
+# and a noise density log-uniformly around that of CWRU's fault-free record, so that the data
+# hold signals buried in noise as well as clear ones. The ranges and their reasons, as the
+# package states them:
+
+# %%
+# NBVAL_CHECK_OUTPUT
+ranges = pd.DataFrame(
+    [(k, lo, hi, unit, why) for k, (lo, hi, unit, why) in dataset.RANGES.items()],
+    columns=["label", "from", "to", "unit", "why"],
+)
+print(ranges.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+print(
+    f"\nslip {dataset.SLIP:g} ball spacings for every case, a seed of its own; rig {dataset.RIG}, fs {dataset.FS:g} Hz"
+)
+print(f"{dataset.T_END:g} s simulated per case, the first {dataset.T_DISCARD:g} s dropped")
+print(f"CWRU's noise density: {rig.sensor.noise_density:.4g} (m/s^2)/sqrt(Hz)")
+
+# %% [markdown]
+# ## 2. The sample, run into a store
+#
+# `dataset.generate` is `bm.sweep` over the zipped design with `sensor=True` and `store=`: the
+# store's template (every label of every case, no values) is written first, then each chunk of
+# cases writes its own region of `signals.zarr` and its own Parquet part, then a record that it is
+# done. Here it runs in this process into a temporary folder; `make dataset` runs the default size
+# on a Dask LocalCluster into `build/dataset/synthetic`. The data card below is the one `make dataset`
+# writes, for this sample; its command reproduces the checksum.
+
+# %%
+folder = Path(tempfile.mkdtemp(prefix="nb16-"))
+store = folder / "sample"
+ds = dataset.generate(store, n_cases, seed, chunk=chunk, progress=False)
+table = scale.read_features(store)
+command = f"python -m bearingmodel.dataset --out build/dataset/sample --cases {n_cases} --seed {seed} --chunk {chunk}"
+card = dataset.data_card(store, command)
+save_text(card, "x16_datacard.md")
+save_table(table, "x16_features")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(f"{ds.sizes['case']} cases x {ds.sizes['time']} samples; chunks done: {len(scale.done_chunks(store))}")
+print("cases per location:", table["location"].value_counts().reindex(list(dataset.LOCATIONS)).to_dict())
+print(command)
+print(f"checksum of the values (bearingmodel.scale.checksum): {scale.checksum(store)}")
+
+# %% [markdown]
+# Read without this package: the store is plain Zarr and Parquet.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+import xarray as xr  # noqa: E402
+
+plain = xr.open_zarr(store / "signals.zarr", consolidated=False)
+parts = pd.read_parquet(store / "features")
+print(plain["acceleration"].dims, plain["acceleration"].dtype, plain["acceleration"].attrs["units"])
+print(f"{len(parts)} feature rows, {parts.shape[1]} columns; first labels: {list(parts.columns[:6])}")
+
+# %% [markdown]
+# ## 3. One signal per location
+#
+# The first case of each location in the sample: its acceleration at the sensor and the envelope
+# spectrum of the band where the impacts ring (`features.envelope_band`, around the sensor's
+# resonance). Each location's fault frequency is marked with its harmonics: BPFO for the outer
+# race, BPFI for the inner race, twice the ball-spin frequency for a ball, at the case's own speed.
+# The fault-free case's panel marks BPFO.
+
+# %%
+# each location's line: (DefectFrequencies field, label, the harmonics marked, the feature's name)
+line_of = {
+    "none": ("bpfo", "BPFO", (1, 2, 3, 4), "bpfo"),
+    "outer": ("bpfo", "BPFO", (1, 2, 3, 4), "bpfo"),
+    "inner": ("bpfi", "BPFI", (1, 2, 3, 4), "bpfi"),
+    "ball": ("bsf", "BSF", (2, 4, 6, 8), "2bsf"),
+}
+band = features.envelope_band(ds)
+fs = float(ds.attrs["sample_rate_Hz"])
+fig, axes = plt.subplots(len(dataset.LOCATIONS), 2, figsize=(7.2, 7.0), gridspec_kw={"width_ratios": [1.0, 1.3]})
+picked = []
+for row, loc in zip(axes, dataset.LOCATIONS):
+    i = int(table.loc[table["location"] == loc, "case"].iloc[0])
+    case = ds.isel(case=i)
+    x = case["acceleration"].values.astype(float)
+    t = case["time"].values - case["time"].values[0]
+    keep = t <= trace_s
+    color = COLORS["healthy"] if loc == "none" else COLORS["defect"]
+    row[0].plot(t[keep] * 1e3, x[keep], color=color, lw=0.5)
+    row[0].set_ylabel("accel. [m/s²]")
+    env = bm.envelope_spectrum(x, fs, band=band)
+    sel = env.freq <= env_fmax
+    row[1].plot(env.freq[sel], env.amplitude[sel], color=color, lw=0.7)
+    name, label, orders, feature = line_of[loc]
+    f0 = getattr(bm.defect_frequencies(rig.bearing, float(case["speed"])), name)
+    mark_harmonics(row[1], f0, label=label, color=COLORS["reference"], fmax=env_fmax, orders=orders)
+    row[1].set_xlim(0, env_fmax)
+    row[1].set_ylabel("envelope [m/s²]")
+    width = float(case["defect_width"].values[0])
+    what = "no defect" if loc == "none" else f"{loc}, {width * 1e3:.2f} mm"
+    row[0].set_title(
+        f"{what}; {float(case['load']):.0f} N, {float(case['speed']) * 30 / np.pi:.0f} rpm, "
+        f"noise {float(case['noise_density']):.2g} (m/s²)/√Hz",
+        loc="left",
+        fontsize=8,
+    )
+    picked.append(
+        {
+            "location": loc,
+            "case": i,
+            "rms_m_s2": float(table.loc[i, "rms_m_s2"]),
+            "kurtosis": float(table.loc[i, "kurtosis"]),
+            "line": feature,
+            "env_ratio": float(table.loc[i, f"env_ratio_{feature}"]),
+        }
+    )
+axes[-1, 0].set_xlabel("time from the first kept sample [ms]")
+axes[-1, 1].set_xlabel("frequency [Hz]")
+fig.suptitle(f"Model signals at the CWRU sensor, {fs / 1e3:g} kHz: one case per fault location", fontsize=10)
+fig.tight_layout()
+save_figure(fig, "x16_examples")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(pd.DataFrame(picked).to_string(index=False, float_format=lambda v: f"{v:.3g}"))
+print(f"envelope band: {band[0]:.0f}-{band[1]:.0f} Hz")
+
+# %% [markdown]
+# ## 4. Are the labels in the signals?
+#
+# For each location, the envelope spectrum's line at each of the three fault frequencies over its
+# median level (`env_ratio_*`, about one where there is no line). A defect should raise its own
+# ratio and leave the others near one. The line at the threshold is the one the diagnosis methods of
+# notebook 14 grade a line by (`diagnosis.THRESHOLD`, set for the CWRU benchmark, not for these
+# data).
+
+# %%
+ratios = [("bpfo", "BPFO"), ("bpfi", "BPFI"), ("2bsf", "2×BSF")]
+fig, axes = plt.subplots(1, len(dataset.LOCATIONS), figsize=(7.2, 2.9), sharey=True)
+for ax, loc in zip(axes, dataset.LOCATIONS):
+    sub = table[table["location"] == loc]
+    ax.boxplot(
+        [sub[f"env_ratio_{k}"] for k, _ in ratios],
+        tick_labels=[lab for _, lab in ratios],
+        widths=0.6,
+        flierprops={"markersize": 2},
+    )
+    ax.axhline(diagnosis.THRESHOLD, color=COLORS["reference"], lw=0.8, ls="--")
+    ax.set_yscale("log")
+    ax.set_title("no defect" if loc == "none" else f"{loc} defect", fontsize=9)
+    ax.tick_params(axis="x", labelsize=7)
+axes[0].set_ylabel("envelope line / median level")
+axes[-1].annotate(
+    "threshold",
+    (1.0, diagnosis.THRESHOLD),
+    xycoords=("axes fraction", "data"),
+    xytext=(2, 2),
+    textcoords="offset points",
+    fontsize=7,
+    ha="right",
+    va="bottom",
+)
+fig.suptitle(f"Envelope-line ratios of the sample's {len(table)} cases, by fault location", fontsize=10)
+fig.tight_layout()
+save_figure(fig, "x16_ratios")
+plt.show()
+
+# %% [markdown]
+# A rule with nothing fitted: a case is called by its largest ratio if that ratio reaches the
+# threshold, else "none". Its confusion table (rows: the label, columns: the call) says how much of
+# the label a plain envelope reading recovers; a method worth its name should beat it.
+
+# %%
+names = {"bpfo": "outer", "bpfi": "inner", "2bsf": "ball"}
+r = table[[f"env_ratio_{k}" for k in names]].to_numpy()
+call = np.where(r.max(axis=1) >= diagnosis.THRESHOLD, np.array(list(names.values()))[r.argmax(axis=1)], "none")
+confusion = pd.crosstab(
+    pd.Categorical(table["location"], dataset.LOCATIONS),
+    pd.Categorical(call, dataset.LOCATIONS),
+    rownames=["label"],
+    colnames=["call"],
+    dropna=False,
+)
+save_table(confusion.reset_index(), "x16_rule_confusion")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(confusion.to_string())
+print(f"\ncalled right: {np.mean(call == table['location'].to_numpy()):.1%} of {len(table)} cases")
+for loc in dataset.LOCATIONS:
+    sub = table["location"] == loc
+    print(f"  {loc:6s}: {np.mean(call[sub] == loc):.0%}")
+
+# %% [markdown]
+# Two of the misses are physics, not noise. An outer-race defect is fixed in space: where it sits
+# outside the load zone, the balls pass it unloaded and strike nothing (the paper's Fig. 11, notebook
+# 05), so its hits depend on where the design put it. And a fault-free bearing is not silent: as the
+# balls pass the load line the bearing's stiffness varies at BPFO (the varying compliance of the
+# healthy spectra of notebooks 04 and 09), which the rule reads as an outer-race line where the noise
+# is low. Both, counted on the sample:
+
+# %%
+# NBVAL_CHECK_OUTPUT
+outer = table[table["location"] == "outer"]
+in_zone = np.cos(outer["position"]) > 0.0  # the leading edge on the loaded half, |angle from the load| < 90 deg
+hit = outer["env_ratio_bpfo"] >= diagnosis.THRESHOLD
+print(f"outer race, edge on the loaded half:   {hit[in_zone].mean():.0%} called outer of {in_zone.sum()}")
+print(f"outer race, edge on the unloaded half: {hit[~in_zone].mean():.0%} called outer of {(~in_zone).sum()}")
+none = table[table["location"] == "none"]
+quiet = none["noise_density"] < np.median(none["noise_density"])
+for name, sub in (("below", none[quiet]), ("above", none[~quiet])):
+    print(
+        f"no defect, noise {name} the median: BPFO ratio median {sub['env_ratio_bpfo'].median():.2f}, "
+        f"{(sub['env_ratio_bpfo'] >= diagnosis.THRESHOLD).mean():.0%} over the threshold of {len(sub)}"
+    )
+
+# %%
+shutil.rmtree(folder)
+
+# %% [markdown]
+# ## Summary
+#
+# * `make dataset` writes the design's cases (a few thousand by default) as Zarr signals and Parquet
+#   features with every label, and a data card with its command and the checksum of its values; this
+#   notebook's sample is the same design at a smaller size, and its card (`results/tables/x16_datacard.md`)
+#   reproduces with the command it prints.
+# * The store is resumable and refuses another grid (`bearingmodel.scale`, tested in
+#   `tests/test_scale.py`); `make bench` prints its throughput and memory in process and on a cluster.
+# * The confusion table above is what a fixed envelope rule makes of the labels; the printed rates
+#   are the model's, not a measurement's.
+#
+# ## References
+#
+# * Kulkarni, P. G. & Sahasrabudhe, A. D. (2014). A dynamic model of ball bearing for simulating
+#   localized defects on outer race using cubic hermite spline. *J. Mech. Sci. Technol.* 28(9), 3433-3442.
+# * Randall, R. B. & Antoni, J. (2011). Rolling element bearing diagnostics: a tutorial. *MSSP* 25, 485-520.
+# * Smith, W. A. & Randall, R. B. (2015). Rolling element bearing diagnostics using the Case Western
+#   Reserve University data: a benchmark study. *MSSP* 64-65, 100-131.
+# * CWRU Bearing Data Center, 12 kHz drive-end records (shared/data/README.md).
