@@ -6,8 +6,9 @@ written to a Zarr and Parquet store (float32 signals) in chunks of 256 cases, fe
 Printed: (f1) the same 1,024 cases in process (the kernel on every core) and on a 2-worker
 LocalCluster (one kernel thread per worker), the cluster's overhead in percent (target < 20 %);
 (f2) throughput against the number of cases (256 to 16,384), each count in a fresh driver process on
-a fresh cluster, with the peak memory (resident set, getrusage) of the driver and of the busiest
-worker (target: the driver's at 16,384 cases within 1.5 x its at 1,024). Medians of ``--repeats``.
+a fresh cluster, with the driver's resident set before the sweep and its largest during it (psutil,
+sampled), and the busiest worker's peak (getrusage) (target: the driver's at 16,384 cases within
+1.5 x its at 1,024). Medians of ``--repeats``.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -67,8 +69,27 @@ def run_sweep(n: int, store: Path, executor=None, chunk: int = CHUNK) -> float:
     return time.perf_counter() - t0
 
 
-def peak_rss_mb() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # kB on Linux
+class RssWatch:
+    """The largest resident set of this process while it runs, sampled every 20 ms (psutil): the
+    process's peak since its start (getrusage) would be its imports' and warm-up's, whatever the sweep."""
+
+    def __init__(self):
+        import psutil
+
+        self.proc, self.peak, self.stop = psutil.Process(), 0, threading.Event()
+        self.start_mb = self.proc.memory_info().rss / 2**20
+        self.thread = threading.Thread(target=self.watch, daemon=True)
+        self.thread.start()
+
+    def watch(self):
+        while not self.stop.is_set():
+            self.peak = max(self.peak, self.proc.memory_info().rss)
+            self.stop.wait(0.02)
+
+    def done(self) -> float:
+        self.stop.set()
+        self.thread.join()
+        return max(self.peak, self.proc.memory_info().rss) / 2**20
 
 
 def cluster(workers: int = 2):
@@ -89,9 +110,12 @@ def child(n: int, chunk: int) -> None:
     cl, client = cluster()
     try:
         warm(tmp, client, chunk)
+        watch = RssWatch()
         seconds = run_sweep(n, tmp / "store", client, chunk=chunk)
-        workers = client.run(lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)
-        print(json.dumps({"n": n, "seconds": seconds, "driver_mb": peak_rss_mb(), "worker_mb": max(workers.values())}))
+        driver = watch.done()
+        workers = client.run(lambda: resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0)  # kB on Linux
+        row = {"n": n, "seconds": seconds, "driver_before_mb": watch.start_mb, "driver_mb": driver}
+        print(json.dumps(row | {"worker_mb": max(workers.values())}))
     finally:
         client.close()
         cl.close()
@@ -144,9 +168,10 @@ def main(argv=None) -> None:
         rows.append(row)
         print(
             f"    {n:6d} cases: {row['seconds']:7.2f} s, {n * T_END / row['seconds']:6.1f} case x simulated s per s, "
-            f"peak memory driver {row['driver_mb']:6.0f} MB, worker {row['worker_mb']:6.0f} MB"
+            f"driver {row['driver_before_mb']:4.0f} MB before, {row['driver_mb']:4.0f} MB at most during it; "
+            f"a worker's peak {row['worker_mb']:4.0f} MB"
         )
-    ref = next(r for r in rows if r["n"] == (128 if args.quick else 1024))
+    ref = rows[0] if args.quick else next(r for r in rows if r["n"] == 1024)
     big = rows[-1]
     ratio = big["driver_mb"] / ref["driver_mb"]
     print(

@@ -8,7 +8,7 @@ sweep has one, else the rotor's ``ax``, else ``x``):
   (largest |x - mean| over the RMS);
 * ``line_<f>_<k>``: the amplitude of the spectral line at k x f, k = 1..3, for each fault frequency f
   of the case's speed (:data:`FREQUENCIES`: BPFO, BPFI, 2 x BSF, the frequencies at which an outer-race,
-  inner-race and rolling-element defect strike, Eqs. 1-3), the largest bin of the flat-top
+  inner-race and rolling-element defect strike, Eqs. 1-3; at the mean speed of a varying one), the largest bin of the flat-top
   amplitude spectrum within +- :data:`SLIP` of k x f (the slip of real bearings; at least 1.5 bins);
 * ``env_line_<f>`` and ``env_ratio_<f>``: the same line in the envelope spectrum of the signal
   band-passed around the band where impacts ring (:func:`envelope_band`), and its ratio to the

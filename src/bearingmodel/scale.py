@@ -317,17 +317,11 @@ def run_chunk(job: Job, k: int, start: int, cases, index, noise, defect_slots: i
     return record
 
 
-_TIMES = {}
-
-
 def _store_time(store: Path):
-    """The time axis of a store's template (read once per process)."""
-    key = str(store.resolve())
-    if key not in _TIMES:
-        import zarr
+    """The time axis of a store's template."""
+    import zarr
 
-        _TIMES[key] = zarr.open_array(store / SIGNALS / "time", mode="r")[:]
-    return _TIMES[key]
+    return zarr.open_array(store / SIGNALS / "time", mode="r")[:]
 
 
 def _is_dask(executor) -> bool:
@@ -368,7 +362,7 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
     results = {}
     bar = None
     if show:
-        from tqdm.auto import tqdm
+        from tqdm import tqdm  # the terminal's bar (tqdm.auto would want ipywidgets in a notebook)
 
         bar = tqdm(total=len(bounds), initial=len(bounds) - len(todo), unit="chunk", desc="sweep", file=sys.stderr)
     if executor is None:
