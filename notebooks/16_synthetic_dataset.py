@@ -55,16 +55,17 @@ rig = bm.load_rig(dataset.RIG)
 # ## 1. The design
 #
 # Each case draws its labels independently: a location (a quarter of the cases each, in a shuffled
-# order), then uniformly a defect width, a position, a load and a speed, a slip seed of its own,
-# and a noise density log-uniformly around that of CWRU's fault-free record, so that the data
-# hold signals buried in noise as well as clear ones. The ranges and their reasons, as the
+# order), then uniformly a defect width, a position, a load and a speed, a slip seed of its own
+# (from the design's seed and the case's number, so that data sets of other design seeds share no
+# random stream), and a noise density log-uniformly around that of CWRU's fault-free record, so that
+# the data hold signals buried in noise as well as clear ones. The ranges and their reasons, as the
 # package states them:
 
 # %%
 # NBVAL_CHECK_OUTPUT
 ranges = pd.DataFrame(
     [(k, lo, hi, unit, why) for k, (lo, hi, unit, why) in dataset.RANGES.items()],
-    columns=["label", "from", "to", "unit", "why"],
+    columns=["drawn", "from", "to", "unit", "why"],
 )
 print(ranges.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
 print(
@@ -110,7 +111,9 @@ import xarray as xr  # noqa: E402
 plain = xr.open_zarr(store / "signals.zarr", consolidated=False)
 parts = pd.read_parquet(store / "features")
 print(plain["acceleration"].dims, plain["acceleration"].dtype, plain["acceleration"].attrs["units"])
-print(f"{len(parts)} feature rows, {parts.shape[1]} columns; first labels: {list(parts.columns[:6])}")
+print(f"{len(parts)} feature rows, {parts.shape[1]} columns")
+print("labels:", [c for c in parts.columns if c in ds.coords or c in ("case", "noise_rms")])
+print("features:", [c for c in parts.columns if c not in ds.coords and c not in ("case", "noise_rms")])
 
 # %% [markdown]
 # ## 3. One signal per location

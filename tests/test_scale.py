@@ -107,12 +107,14 @@ def test_a_killed_worker_is_replaced_and_the_store_equals_the_uninterrupted_one(
 
     path = tmp_path / "killed-worker"
     grid = dict(GRID)
+    # one case per chunk: 16 tasks, so the kill lands while most are still to run (the checksum is of
+    # the values, whatever the chunking)
     with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cl:
         with Client(cl) as client:
             out = {}
             run = threading.Thread(
                 target=lambda: out.setdefault(
-                    "ds", bm.sweep(cwru, executor=client, store=path, chunk=CHUNK, progress=False, **grid)
+                    "ds", bm.sweep(cwru, executor=client, store=path, chunk=1, progress=False, **grid)
                 )
             )
             run.start()
@@ -122,6 +124,8 @@ def test_a_killed_worker_is_replaced_and_the_store_equals_the_uninterrupted_one(
                 time.sleep(0.02)
             victim = next(iter(client.run(os.getpid).values()))
             os.kill(victim, signal.SIGKILL)
+            at_kill = len(scale.done_chunks(path))
+            assert at_kill < 16, "every chunk was done before the kill: nothing was left to recover"
             run.join(timeout=300)
             assert not run.is_alive()
     assert "ds" in out, "the sweep did not finish after a worker was killed"
@@ -134,7 +138,7 @@ def test_a_killed_run_resumes_with_only_the_missing_chunks(stored, tmp_path):
     script = textwrap.dedent(
         f"""
         import bearingmodel as bm, test_scale as t
-        bm.sweep(bm.load_rig("cwru_de"), store={str(path)!r}, chunk=t.CHUNK, progress=False, **t.GRID)
+        bm.sweep(bm.load_rig("cwru_de"), store={str(path)!r}, chunk=1, progress=False, **t.GRID)
         """
     )
     env = dict(os.environ, PYTHONPATH=str(Path(__file__).parent), NUMBA_NUM_THREADS="1")
@@ -153,8 +157,11 @@ def test_a_killed_run_resumes_with_only_the_missing_chunks(stored, tmp_path):
     assert 0 < len(first) < n_chunks, f"the kill came too late to test a resume: {len(first)} of {n_chunks} done"
     with pytest.raises(ValueError, match="chunks are not done"):
         scale.open_store(path)
+    with pytest.raises(ValueError, match="chunks are not done"):
+        scale.read_features(path)
+    assert len(scale.read_features(path, partial=True)) == len(first)
     before = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
-    bm.sweep(bm.load_rig("cwru_de"), store=path, chunk=CHUNK, progress=False, **GRID)
+    bm.sweep(bm.load_rig("cwru_de"), store=path, chunk=1, progress=False, **GRID)
     after = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
     assert before == after, "a chunk already done was run again"
     assert scale.done_chunks(path) == set(range(n_chunks))
@@ -184,7 +191,8 @@ def test_the_store_reads_without_the_package_and_its_features_equal_the_in_memor
     np.testing.assert_array_equal(ds["acceleration"].values, reference["acceleration"].values)
     table = pd.read_parquet(stored / "features").sort_values("case").reset_index(drop=True)
     expected = features.case_features(reference, cwru)
-    pd.testing.assert_frame_equal(table, expected, check_dtype=False)
+    # exact: a case's features do not depend on the chunk it was computed in (C-ordered input)
+    pd.testing.assert_frame_equal(table, expected, check_dtype=False, check_exact=True)
     assert len(table) == 16 and table["case"].tolist() == list(range(16))
     assert {"location", "load", "seed", "noise_density", "defect_width", "env_ratio_bpfo"} <= set(table.columns)
 
@@ -232,3 +240,36 @@ def test_bad_input_is_refused_by_name(cwru, kwargs, match):
 def test_noise_needs_a_sensor(cwru):
     with pytest.raises(ValueError, match="need sensor="):
         bm.sweep(cwru, t_end=0.1, load=[100.0], noise_density=[0.0])
+
+
+def test_sweep_axes_for_data_sets(cwru):
+    """A fault-free case is made once whatever the defect axes; 'none' beside healthy=True, an unknown
+    location, a negative noise density and outputs other than ax with a sensor are refused by name;
+    a speed axis with a profile indexes its repr and keeps the mean speeds in speed_value."""
+    from bearingmodel.results import sweep_cases
+
+    d = bm.Defect.from_mm_deg(0.3, 0.0)
+    cases, index, _ = sweep_cases(dict(location=["none", "outer"], width=[0.3e-3, 0.5e-3]), d)
+    assert [c.defects == () for c in cases] == [True, False, False]
+    assert len({repr(sorted(r.items())) for r in index}) == len(index)
+    with pytest.raises(ValueError, match="healthy=True"):
+        sweep_cases(dict(location=["none", "outer"]), d, healthy=True)
+    with pytest.raises(ValueError, match="location = 'outr' is not a location: allowed"):
+        sweep_cases(dict(location=["outr"]), d)
+    with pytest.raises(ValueError, match="noise_density"):
+        sweep_cases(dict(load=[200.0], noise_density=[0.001, -0.001]), d, sensor=True)
+    with pytest.raises(ValueError, match="outputs"):
+        bm.sweep(cwru, **(GRID | dict(simulate_kwargs=dict(outputs=("x",)))))
+    ramp = bm.LinearRamp(start=150.0, end=170.0, duration=0.2)
+    ds = bm.sweep(cwru, t_end=0.2, speed=[ramp, 160.0], simulate_kwargs=dict(outputs=("x",), every=10))
+    assert ds["speed"].values.tolist() == [repr(ramp), "160.0"]
+    t_last = float(ds["time"].values[-1])  # the mean over the samples kept
+    np.testing.assert_allclose(ds["speed_value"].values, [ramp.mean_speed(t_last), 160.0], rtol=1e-12)
+
+
+def test_data_set_designs_of_other_seeds_share_no_random_stream():
+    from bearingmodel import dataset
+
+    a, b = dataset.design(64, 0), dataset.design(64, 1)
+    assert not set(a["seed"]) & set(b["seed"])
+    assert [a["location"].count(k) for k in dataset.LOCATIONS] == [16] * 4

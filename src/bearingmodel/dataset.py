@@ -57,7 +57,8 @@ DEFAULT_CASES = 4096
 def design(n_cases: int, seed: int = 0, rig=None) -> dict:
     """The zipped sweep axes of ``n_cases`` cases drawn with ``seed`` (numpy PCG64): each location
     on a quarter of the cases (in a shuffled order), the other values uniformly in :data:`RANGES`,
-    the slip seed = the case's number, the noise density log-uniformly around the rig's."""
+    the noise density log-uniformly around the rig's, and the seed of the case's slip and noise
+    streams ``seed`` x 2^32 + the case's number: data sets of other design seeds share no stream."""
     n = check_int("n_cases", n_cases, lo=4, hi=10_000_000)
     rig = load_rig(RIG) if rig is None else rig
     rng = np.random.Generator(np.random.PCG64(check_int("seed", seed, lo=0)))
@@ -72,7 +73,7 @@ def design(n_cases: int, seed: int = 0, rig=None) -> dict:
         "load": draw["load"].tolist(),
         "speed": draw["speed"].tolist(),
         "slip": [SLIP] * n,
-        "seed": list(range(n)),
+        "seed": [seed * 2**32 + i for i in range(n)],
         "noise_density": noise.tolist(),
     }
 
@@ -118,7 +119,7 @@ LABELS = {
     "load": "radial load W along the sensor's axis",
     "speed": "shaft speed (constant)",
     "slip": "standard deviation of each ball's wander about its kinematic position, in ball spacings",
-    "seed": "seed of the slip's and of the noise's random streams",
+    "seed": "seed of the slip's and of the noise's random streams: design seed x 2^32 + case",
     "noise_density": "spectral density of the sensor's white noise",
     "noise_rms": "RMS of the noise added, noise_density x sqrt(fs / 2)",
 }
@@ -138,6 +139,7 @@ def data_card(store, command: str) -> str:
     table = scale.read_features(store)
     counts = table["location"].value_counts().reindex(list(LOCATIONS), fill_value=0)
     fs = float(ds.attrs["sample_rate_Hz"])
+    band = feats.envelope_band(ds)
     lines = [
         "# Data card: synthetic rolling-bearing fault signals (bearingmodel)",
         "",
@@ -173,8 +175,20 @@ def data_card(store, command: str) -> str:
         f"From the float64 signal before storage (`bearingmodel.features`): `rms_m_s2`, `kurtosis`, "
         f"`crest_factor`; `line_<f>_<k>_m_s2`, the line at k x f (k = 1..{feats.N_HARMONICS}) of the flat-top spectrum "
         f"within +-{feats.SLIP:.0%} for f = BPFO, BPFI, 2xBSF at the case's speed; `env_line_<f>_m_s2` and "
-        "`env_ratio_<f>`, the line in the envelope spectrum (band 0.6-1.6 x the sensor's resonance) and its "
-        "ratio to the median level from 5 Hz to 4 f.",
+        f"`env_ratio_<f>`, the line in the envelope spectrum of the band {band[0]:.0f}-{band[1]:.0f} Hz "
+        "(0.6-1.6 x the sensor's resonance, at most 0.45 x the rate) and its ratio to the median level "
+        "from 5 Hz to 4 f.",
+        "",
+        "## Read before use",
+        "",
+        "* An outer-race defect is fixed in space, and its position is drawn over the whole circle: on the "
+        "unloaded half (cos(position) < 0, position measured from the load direction) the balls pass it "
+        "unloaded and it leaves little or no trace. Filter on `position` for a set of visible outer-race "
+        "faults. Inner-race and ball defects turn through the load zone every shaft or cage turn.",
+        "* A fault-free bearing is not silent: its stiffness varies at BPFO as the balls pass the load "
+        "line (varying compliance), a BPFO line that shows where the noise is low.",
+        "* The levels are the model's through one fitted housing mode (notebook 13), not a measurement's; "
+        "some cases of this model are chaotic (notebook 15): a signal is one run, not an ensemble mean.",
         "",
         "## How it was generated",
         "",
@@ -190,7 +204,7 @@ def data_card(store, command: str) -> str:
     for k, (lo, hi, unit, why) in RANGES.items():
         lines.append(f"  * `{k}` {lo:.4g} to {hi:.4g} {unit}: {why}")
     lines += [
-        f"  * `slip` {SLIP:g} ball spacings for every case; `seed` = `case`.",
+        f"  * `slip` {SLIP:g} ball spacings for every case; `seed` = design seed x 2^32 + `case`.",
         "",
         "## Reproduce",
         "",

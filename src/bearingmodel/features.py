@@ -80,7 +80,9 @@ def case_features(ds, rig, band: tuple[float, float] | None = None):
     suffix = unit_suffix(SIGNAL_UNITS[sig])
     fs = check_positive("sample_rate_Hz", float(ds.attrs["sample_rate_Hz"]), " Hz")
     band = envelope_band(ds) if band is None else band
-    x = np.asarray(ds[sig].values, float)
+    # C order: numpy's reductions and FFTs then give a case the same bits in any batch (an
+    # F-ordered array, as xarray may hand over, sums in another order)
+    x = np.ascontiguousarray(ds[sig].values, dtype=float)
     if not np.all(np.isfinite(x)):
         raise ValueError(f"the signal {sig!r} holds NaN or infinite values: no features are computed from it")
     dev = x - x.mean(axis=-1, keepdims=True)

@@ -325,9 +325,10 @@ def sweep_cases(axes: dict, defect=None, zipped: bool = False, healthy: bool = F
     """The cases of a sweep over ``axes`` (see :func:`sweep`) and one index row per case.
 
     Returns (cases, index rows {axis: label}, noise densities per case or None). A ``location`` of
-    ``"none"`` makes a case without defect; its defect axes are indexed as missing (NaN, "none").
+    ``"none"`` makes a case without defect; its defect axes are indexed as missing (NaN, "none"),
+    and a fault-free case that another combination already gave is not repeated.
     """
-    from .defects import Defect
+    from .defects import LOCATIONS, Defect
     from .dynamics import Case
 
     allowed = CASE_AXES + DEFECT_AXES + (SIGNAL_AXES if sensor else ())
@@ -344,17 +345,32 @@ def sweep_cases(axes: dict, defect=None, zipped: bool = False, healthy: bool = F
             f"sweep axes {[k for k in axes if k in DEFECT_AXES]} change the defect: give a defect template"
         )
     combos = grid(axes, zipped)
-    cases, index, noise = [], [], []
+    if "location" in axes:
+        allowed_loc = [*LOCATIONS, "none"]
+        for v in {c["location"][1] for c in combos}:
+            if v not in allowed_loc:
+                raise ValueError(f"sweep axis location = {v!r} is not a location: allowed {allowed_loc}")
+        if healthy and any(c["location"][1] == "none" for c in combos):
+            raise ValueError("location 'none' and healthy=True both add the fault-free cases: use one of them")
+    if "noise_density" in axes:
+        for c in combos:
+            check_real("noise_density", c["noise_density"][1], lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+    cases, index, noise, seen_none = [], [], [], set()
     for combo in combos:
         case_fields = {k: v for k, (_, v) in combo.items() if k in CASE_AXES}
         defect_fields = {k: v for k, (_, v) in combo.items() if k in DEFECT_AXES}
         none = defect_fields.get("location") == "none"
-        defects = (replace(defect, **defect_fields),) if defect is not None and not none else ()
-        cases.append(Case(defects=defects, **case_fields))
         row = {
             k: (_missing(lab) if none and k in DEFECT_AXES and k != "location" else lab)
             for k, (lab, _) in combo.items()
         }
+        if none:  # the same fault-free case whatever the defect axes say: once
+            key = repr(sorted(row.items(), key=lambda kv: kv[0]))
+            if key in seen_none:
+                continue
+            seen_none.add(key)
+        defects = (replace(defect, **defect_fields),) if defect is not None and not none else ()
+        cases.append(Case(defects=defects, **case_fields))
         index.append(row | ({"defective": not none} if healthy else {}))
         noise.append(combo["noise_density"][1] if "noise_density" in combo else None)
     if healthy:
@@ -377,7 +393,7 @@ def label_cases(ds, index: list, dict_axes=(), label_axes=()):
     index rows; an axis in ``dict_axes`` keeps its numbers in ``<axis>_value``, an axis in
     ``label_axes`` is written as strings. No index is set (:func:`sweep` sets it)."""
     for k in index[0]:
-        if k in dict_axes and k in ds.coords:  # labels in the index, the numbers beside them
+        if (k in dict_axes or k in label_axes) and k in ds.coords:  # labels in the index, the numbers beside them
             ds = ds.rename_vars({k: f"{k}_value"})
         col = [row[k] for row in index]
         labels = k in label_axes
@@ -389,8 +405,12 @@ def label_cases(ds, index: list, dict_axes=(), label_axes=()):
 
 
 def label_axes_of(index: list) -> tuple:
-    """The axes whose index values are written as strings: those with any string among them."""
-    return tuple(k for k in index[0] if k in ("shape", "location") or any(isinstance(row[k], str) for row in index))
+    """The axes whose index values are written as strings: those with any value that is not a
+    number (a string, a speed profile: its repr)."""
+    number = (int, float, bool, np.integer, np.floating, np.bool_)
+    return tuple(
+        k for k in index[0] if k in ("shape", "location") or any(not isinstance(row[k], number) for row in index)
+    )
 
 
 def sweep(

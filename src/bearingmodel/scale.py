@@ -86,6 +86,12 @@ class Job:
                 raise ValueError("sensor= needs fs, the sensor's sample rate [Hz]")
             fs = sensor.check_rate(check_positive("fs", fs, " Hz"), "fs")
             kwargs.setdefault("dt", sensor_dt(fs))
+            asked = kwargs.get("outputs", ("ax",))
+            if tuple((asked,) if isinstance(asked, str) else asked) != ("ax",):
+                raise ValueError(
+                    f"simulate_kwargs outputs = {asked!r}: with sensor= the run keeps the acceleration 'ax' "
+                    "only (the sensor's input); leave outputs out"
+                )
             kwargs["outputs"] = ("ax",)
         elif fs is not None:
             raise ValueError("fs is the sensor's sample rate: give it with sensor=")
@@ -164,9 +170,12 @@ def source_hash() -> str:
 def fingerprint(job: Job, cases, index, noise, chunk: int) -> str:
     """A hash of everything that makes a store's values: the job, every case, the index, the
     chunking and the model's code (:func:`source_hash`)."""
+    h = hashlib.sha256(f"{STORE_VERSION}|{chunk}|{source_hash()}|".encode())
     with np.printoptions(threshold=sys.maxsize, floatmode="unique"):
-        text = repr((STORE_VERSION, job, cases, index, None if noise is None else noise.tolist(), chunk))
-    return hashlib.sha256((text + source_hash()).encode()).hexdigest()
+        h.update(repr(job).encode())
+        for k, (case, row) in enumerate(zip(cases, index)):  # case by case: no string of every case at once
+            h.update(f"|{k}|{case!r}|{row!r}|{None if noise is None else repr(float(noise[k]))}".encode())
+    return h.hexdigest()
 
 
 def _atomic_write(path: Path, write) -> None:
@@ -347,8 +356,8 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
         )
     bounds = chunk_bounds(len(cases), chunk)
     n_slots = max([len(c.defects) for c in cases] + [1])
-    if store is not None:
-        store = create_or_check(store, job, cases, index, noise, chunk)
+    if store is not None:  # absolute: the workers of a cluster may run in other folders (a shared filesystem)
+        store = create_or_check(Path(store).resolve(), job, cases, index, noise, chunk)
         todo = [k for k in range(len(bounds)) if k not in done_chunks(store)]
     else:
         todo = list(range(len(bounds)))
@@ -425,13 +434,23 @@ def open_store(store):
     return ds.set_xindex(spec["index"])
 
 
-def read_features(store):
-    """The features and labels of every case of a store (pandas), ordered by case."""
+def read_features(store, partial: bool = False):
+    """The features and labels of every case of a store (pandas), ordered by case. Refuses a store
+    with chunks not yet done, unless ``partial`` (then: the cases done so far)."""
     import pandas as pd
 
     store = Path(store)
-    _read_spec(store)
-    table = pd.read_parquet(store / FEATURES)
+    spec = _read_spec(store)
+    missing = spec["chunks"] - len(done_chunks(store))
+    if missing and not partial:
+        raise ValueError(
+            f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to "
+            "complete it (or read_features(store, partial=True) for the cases done so far)"
+        )
+    parts = [store / FEATURES / f"part-{k:06d}.parquet" for k in sorted(done_chunks(store))]
+    if not parts:
+        raise ValueError(f"store = {store}: no chunk is done yet")
+    table = pd.concat([pd.read_parquet(p) for p in parts], ignore_index=True)
     return table.sort_values("case", kind="stable").reset_index(drop=True)
 
 
@@ -461,7 +480,8 @@ def checksum(store) -> str:
     h = hashlib.sha256()
     for name in sorted(ds.variables):
         var = ds[name].variable
-        h.update(f"{name}|{var.dtype}|{var.shape}|".encode())
+        kind = "str" if var.dtype.kind in "OTU" else str(var.dtype)  # one name for strings, whatever holds them
+        h.update(f"{name}|{kind}|{var.shape}|".encode())
         step = spec["chunk"] if var.dims[:1] == ("case",) else max(var.shape[:1] or (1,))
         for a in range(0, max(var.shape[:1] or (1,)), step):
             v = np.asarray(var[a : a + step].values if var.ndim else var.values)
