@@ -118,26 +118,47 @@ print("features:", [c for c in parts.columns if c not in ds.coords and c not in 
 # %% [markdown]
 # ## 3. One signal per location
 #
-# The first case of each location in the sample: its acceleration at the sensor and the envelope
-# spectrum of the band where the impacts ring (`features.envelope_band`, around the sensor's
-# resonance). Each location's fault frequency is marked with its harmonics: BPFO for the outer
-# race, BPFI for the inner race, twice the ball-spin frequency for a ball, at the case's own speed.
-# The fault-free case's panel marks BPFO.
+# The first case of each location in the sample, except for the outer race: the first outer-race
+# case whose defect lies in the load zone at its load (section 4 shows why the others can be blank).
+# For each, the acceleration at the sensor and the envelope spectrum of the band where the impacts
+# ring (`features.envelope_band`, around the sensor's resonance). Each location's fault frequency is
+# marked with its harmonics: BPFO for the outer race, BPFI for the inner race, twice the ball-spin
+# frequency (and its multiples) for a ball, at the case's own speed. The fault-free case's panel
+# marks BPFO. The largest lines of the inner-race and ball spectra are the shaft and cage
+# frequencies, at which their defects pass through the load zone (the modulation seen in the traces).
 
 # %%
 # each location's line: (DefectFrequencies field, label, the harmonics marked, the feature's name)
 line_of = {
-    "none": ("bpfo", "BPFO", (1, 2, 3, 4), "bpfo"),
-    "outer": ("bpfo", "BPFO", (1, 2, 3, 4), "bpfo"),
-    "inner": ("bpfi", "BPFI", (1, 2, 3, 4), "bpfi"),
-    "ball": ("bsf", "BSF", (2, 4, 6, 8), "2bsf"),
+    "none": ("bpfo", "BPFO", (1, 2, 3), "bpfo"),
+    "outer": ("bpfo", "BPFO", (1, 2, 3), "bpfo"),
+    "inner": ("bpfi", "BPFI", (1, 2, 3), "bpfi"),
+    "ball": ("bsf", "BSF", (2, 4, 6), "2bsf"),
 }
+
+
+def from_load_deg(position):
+    """The angle of a leading edge from the load direction, wrapped to (-180, 180] deg."""
+    return np.degrees(np.angle(np.exp(1j * np.asarray(position, float))))
+
+
+def zone_deg(load):
+    """The static load zone's half-angle [deg] at ``load`` [N] (Eq. 4, bearingmodel.static_equilibrium)."""
+    return np.degrees(bm.static_equilibrium(rig.bearing, float(load)).zone_half_angle)
+
+
+table["from_load_deg"] = from_load_deg(table["position"])
+table["zone_deg"] = [zone_deg(w) for w in table["load"]]
+table["in_zone"] = np.abs(table["from_load_deg"]) < table["zone_deg"]
 band = features.envelope_band(ds)
 fs = float(ds.attrs["sample_rate_Hz"])
 fig, axes = plt.subplots(len(dataset.LOCATIONS), 2, figsize=(7.2, 7.0), gridspec_kw={"width_ratios": [1.0, 1.3]})
 picked = []
 for row, loc in zip(axes, dataset.LOCATIONS):
-    i = int(table.loc[table["location"] == loc, "case"].iloc[0])
+    rows = table["location"] == loc
+    if loc == "outer":
+        rows &= table["in_zone"]
+    i = int(table.loc[rows, "case"].iloc[0])
     case = ds.isel(case=i)
     x = case["acceleration"].values.astype(float)
     t = case["time"].values - case["time"].values[0]
@@ -150,11 +171,14 @@ for row, loc in zip(axes, dataset.LOCATIONS):
     row[1].plot(env.freq[sel], env.amplitude[sel], color=color, lw=0.7)
     name, label, orders, feature = line_of[loc]
     f0 = getattr(bm.defect_frequencies(rig.bearing, float(case["speed"])), name)
-    mark_harmonics(row[1], f0, label=label, color=COLORS["reference"], fmax=env_fmax, orders=orders)
+    # the first marked line named in full, the others by their multiple only (the lines lie close at low speed)
+    mark_harmonics(row[1], f0, label=label, color=COLORS["reference"], fmax=env_fmax, orders=orders[:1])
+    mark_harmonics(row[1], f0 * orders[0], label="", color=COLORS["reference"], fmax=env_fmax, orders=(2, 3))
     row[1].set_xlim(0, env_fmax)
     row[1].set_ylabel("envelope [m/s²]")
     width = float(case["defect_width"].values[0])
-    what = "no defect" if loc == "none" else f"{loc}, {width * 1e3:.2f} mm"
+    where = f" at {from_load_deg(float(case['position'])):.0f}° from the load" if loc == "outer" else ""
+    what = "no defect" if loc == "none" else f"{loc}, {width * 1e3:.2f} mm{where}"
     row[0].set_title(
         f"{what}; {float(case['load']):.0f} N, {float(case['speed']) * 30 / np.pi:.0f} rpm, "
         f"noise {float(case['noise_density']):.2g} (m/s²)/√Hz",
@@ -187,10 +211,14 @@ print(f"envelope band: {band[0]:.0f}-{band[1]:.0f} Hz")
 # ## 4. Are the labels in the signals?
 #
 # For each location, the envelope spectrum's line at each of the three fault frequencies over its
-# median level (`env_ratio_*`, about one where there is no line). A defect should raise its own
-# ratio and leave the others near one. The line at the threshold is the one the diagnosis methods of
-# notebook 14 grade a line by (`diagnosis.THRESHOLD`, set for the CWRU benchmark, not for these
-# data).
+# median level (`env_ratio_*`, about one where there is no line), as boxes: the quartiles, the median
+# (the line across), whiskers to the last point within one and a half box heights, the points beyond.
+# A race defect raises its own ratio and leaves the others near one. A ball defect raises all three:
+# its envelope is a comb of lines at the cage frequency around twice the ball-spin frequency, and
+# BPFO is exactly the number of balls times the cage frequency, so it falls on a tooth of that
+# comb (BPFI lies within the search window of another). The dashed line is the threshold the diagnosis
+# methods of notebook 14 grade a line by (`diagnosis.THRESHOLD`, set for the CWRU benchmark, not for
+# these data; printed below the figure).
 
 # %%
 ratios = [("bpfo", "BPFO"), ("bpfi", "BPFI"), ("2bsf", "2×BSF")]
@@ -223,6 +251,13 @@ fig.tight_layout()
 save_figure(fig, "x16_ratios")
 plt.show()
 
+# %%
+# NBVAL_CHECK_OUTPUT
+print(f"threshold (diagnosis.THRESHOLD): {diagnosis.THRESHOLD:g}")
+print(
+    f"BPFO / FTF = {bm.defect_frequencies(rig.bearing, rig.shaft_speed).bpfo / bm.defect_frequencies(rig.bearing, rig.shaft_speed).ftf:.6f}"
+)
+
 # %% [markdown]
 # A rule with nothing fitted: a case is called by its largest ratio if that ratio reaches the
 # threshold, else "none". Its confusion table (rows: the label, columns: the call) says how much of
@@ -250,20 +285,47 @@ for loc in dataset.LOCATIONS:
     print(f"  {loc:6s}: {np.mean(call[sub] == loc):.0%}")
 
 # %% [markdown]
-# Two of the misses are physics, not noise. An outer-race defect is fixed in space: where it sits
-# outside the load zone, the balls pass it unloaded and strike nothing (the paper's Fig. 11, notebook
-# 05), so its hits depend on where the design put it. And a fault-free bearing is not silent: as the
-# balls pass the load line the bearing's stiffness varies at BPFO (the varying compliance of the
-# healthy spectra of notebooks 04 and 09), which the rule reads as an outer-race line where the noise
-# is low. Both, counted on the sample:
+# Two of the misses are physics, not noise. An outer-race defect is fixed in space: outside the load
+# zone the balls pass it nearly unloaded and strike little (the paper's Fig. 11, notebook 05), so its
+# hits depend on where the design put it. Below, each outer-race case's BPFO ratio against the angle
+# of its leading edge from the load direction, with the static load zone's half-angle at the sample's
+# lightest and heaviest loads (Eq. 4). And a fault-free bearing is not silent: as the balls pass the
+# load line its stiffness varies at BPFO (the varying compliance of the healthy spectra of notebooks
+# 04 and 09), which the rule reads as an outer-race line where the noise is low. Both, counted:
+
+# %%
+outer = table[table["location"] == "outer"]
+fig, ax = plt.subplots(figsize=(7.2, 3.0))
+points = ax.scatter(outer["from_load_deg"], outer["env_ratio_bpfo"], c=outer["load"], cmap="viridis", s=14, zorder=3)
+lo, hi = zone_deg(outer["load"].min()), zone_deg(outer["load"].max())
+for sign in (-1, 1):
+    ax.axvspan(sign * lo, sign * hi, color="0.85", zorder=0)
+ax.axvspan(-lo, lo, color="0.94", zorder=0)
+ax.axhline(diagnosis.THRESHOLD, color=COLORS["reference"], lw=0.8, ls="--")
+ax.set_yscale("log")
+ax.set_xlim(-180, 180)
+ax.set_xticks(range(-180, 181, 45))
+ax.set_xlabel(
+    "leading edge from the load direction [deg] (shaded: the static load zone; darker: its edge over the loads)"
+)
+ax.set_ylabel("BPFO envelope line / median")
+fig.colorbar(points, ax=ax, label="load [N]", pad=0.01)
+ax.set_title(f"Outer-race cases of the sample: visible inside the load zone ({len(outer)} cases)", fontsize=9)
+fig.tight_layout()
+save_figure(fig, "x16_outer_position")
+plt.show()
 
 # %%
 # NBVAL_CHECK_OUTPUT
-outer = table[table["location"] == "outer"]
-in_zone = np.cos(outer["position"]) > 0.0  # the leading edge on the loaded half, |angle from the load| < 90 deg
 hit = outer["env_ratio_bpfo"] >= diagnosis.THRESHOLD
-print(f"outer race, edge on the loaded half:   {hit[in_zone].mean():.0%} called outer of {in_zone.sum()}")
-print(f"outer race, edge on the unloaded half: {hit[~in_zone].mean():.0%} called outer of {(~in_zone).sum()}")
+inside = outer["in_zone"]
+print(
+    f"static load zone half-angle: {lo:.1f} deg at {outer['load'].min():.0f} N to {hi:.1f} deg at {outer['load'].max():.0f} N"
+)
+print(f"outer race, leading edge inside the zone at its load: {hit[inside].mean():.0%} called outer of {inside.sum()}")
+print(
+    f"outer race, leading edge outside it:                  {hit[~inside].mean():.0%} called outer of {(~inside).sum()}"
+)
 none = table[table["location"] == "none"]
 quiet = none["noise_density"] < np.median(none["noise_density"])
 for name, sub in (("below", none[quiet]), ("above", none[~quiet])):

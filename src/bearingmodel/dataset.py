@@ -113,12 +113,16 @@ def generate(
 #: What each label means (the data card's first table); units from the store's attributes.
 LABELS = {
     "case": "the case's number in the data set (its row in signals.zarr)",
+    "label": "a case's own label (empty here: the labels are the other fields)",
     "location": "fault location: none, outer (race), inner (race), ball (rolling element)",
     "width": "defect width L along the surface (NaN for none)",
-    "position": "the defect's leading edge (NaN for none)",
+    "position": "the defect's leading edge (NaN for none): outer race, from the load direction in the "
+    "sense of the cage's rotation; inner race, on the ring from the load direction at shaft angle 0 (t = 0, "
+    "before the dropped start); ball, on the ball from its outer contact at spin angle 0",
     "load": "radial load W along the sensor's axis",
-    "speed": "shaft speed (constant)",
-    "slip": "standard deviation of each ball's wander about its kinematic position, in ball spacings",
+    "speed": "shaft speed (constant; in Hz: speed / 2 pi)",
+    "slip": "standard deviation of each ball's wander about its kinematic position, in ball spacings "
+    "(a smooth zero-mean wander that does not drift: a seeded cubic B-spline, knots one spacing apart)",
     "seed": "seed of the slip's and of the noise's random streams: design seed x 2^32 + case",
     "noise_density": "spectral density of the sensor's white noise",
     "noise_rms": "RMS of the noise added, noise_density x sqrt(fs / 2)",
@@ -132,6 +136,8 @@ def data_card(store, command: str) -> str:
 
     from . import features as feats
     from . import scale
+    from .kinematics import defect_frequencies
+    from .load_distribution import static_equilibrium
 
     store = Path(store)
     spec = json.loads((store / scale.SPEC).read_text())
@@ -140,11 +146,16 @@ def data_card(store, command: str) -> str:
     counts = table["location"].value_counts().reindex(list(LOCATIONS), fill_value=0)
     fs = float(ds.attrs["sample_rate_Hz"])
     band = feats.envelope_band(ds)
+    rig = load_rig(spec["rig"])
+    b = rig.bearing
+    orders = defect_frequencies(b, 2.0 * math.pi).orders()
+    zone = [math.degrees(static_equilibrium(b, w).zone_half_angle) for w in RANGES["load"][:2]]
     lines = [
         "# Data card: synthetic rolling-bearing fault signals (bearingmodel)",
         "",
         f"{spec['cases']} cases, {ds.sizes['time']} samples each at {fs:g} Hz "
-        f"({ds.sizes['time'] / fs:g} s), the sensor's acceleration in m/s^2. Cases per location: "
+        f"(from t = {float(ds['time'].values[0]):g} s to {float(ds['time'].values[-1]):g} s of the run, both "
+        "ends included), the sensor's acceleration in m/s^2. Cases per location: "
         + ", ".join(f"{k} {v}" for k, v in counts.items())
         + ".",
         "",
@@ -170,9 +181,15 @@ def data_card(store, command: str) -> str:
         "`defect_width` [m], `defect_depth` [m, NaN: the geometric drop], `defect_amplitude` [m], `defect_shape`, "
         "`defect_ball`).",
         "",
+        f"Bearing {b.name}: {b.n_balls} balls of {b.ball_diameter * 1e3:.2f} mm on a {b.pitch_diameter * 1e3:.2f} mm "
+        "pitch circle, contact angle 0. Fault frequencies as multiples of the shaft frequency (speed / 2 pi): "
+        + ", ".join(f"{k} {v:.4f}" for k, v in orders.items())
+        + ".",
+        "",
         "## Features (features/, one row per case)",
         "",
-        f"From the float64 signal before storage (`bearingmodel.features`): `rms_m_s2`, `kurtosis`, "
+        f"From the float64 signal before storage (`bearingmodel.features`; line values are amplitudes, "
+        f"peak, in m/s^2): `rms_m_s2`, `kurtosis`, "
         f"`crest_factor`; `line_<f>_<k>_m_s2`, the line at k x f (k = 1..{feats.N_HARMONICS}) of the flat-top spectrum "
         f"within +-{feats.SLIP:.0%} for f = BPFO, BPFI, 2xBSF at the case's speed; `env_line_<f>_m_s2` and "
         f"`env_ratio_<f>`, the line in the envelope spectrum of the band {band[0]:.0f}-{band[1]:.0f} Hz "
@@ -181,14 +198,23 @@ def data_card(store, command: str) -> str:
         "",
         "## Read before use",
         "",
-        "* An outer-race defect is fixed in space, and its position is drawn over the whole circle: on the "
-        "unloaded half (cos(position) < 0, position measured from the load direction) the balls pass it "
-        "unloaded and it leaves little or no trace. Filter on `position` for a set of visible outer-race "
-        "faults. Inner-race and ball defects turn through the load zone every shaft or cage turn.",
+        "* An outer-race defect is fixed in space, and its position is drawn over the whole circle. Outside "
+        f"the load zone (a static half-angle of {zone[0]:.0f} deg at {RANGES['load'][0]:.0f} N to {zone[1]:.0f} deg "
+        f"at {RANGES['load'][1]:.0f} N either side of the load direction, bearingmodel.static_equilibrium) the balls "
+        "pass it nearly unloaded and it leaves little or no trace: filter on `position` for a set of visible "
+        "outer-race faults (notebook 16 plots the ratio against the angle). Inner-race and ball defects turn "
+        "through the load zone every shaft or cage turn.",
+        "* A ball defect's envelope is a comb at the cage frequency around 2xBSF; BPFO is exactly "
+        f"{b.n_balls} x FTF, so it raises the BPFO (and near-lying BPFI) ratios too: a method that reads one "
+        "line at a time will find several.",
         "* A fault-free bearing is not silent: its stiffness varies at BPFO as the balls pass the load "
         "line (varying compliance), a BPFO line that shows where the noise is low.",
         "* The levels are the model's through one fitted housing mode (notebook 13), not a measurement's; "
         "some cases of this model are chaotic (notebook 15): a signal is one run, not an ensemble mean.",
+        "* Not in the data: other channels (CWRU also records fan end and base), a tachometer, shaft "
+        "unbalance, misalignment or electrical lines, speed changes, more than one defect per case, "
+        "non-white noise. A ball defect stays on the ball's contact track (the ball spins about a fixed "
+        "axis), which makes it far easier to find than most of CWRU's ball faults (notebook 12).",
         "",
         "## How it was generated",
         "",
@@ -212,7 +238,9 @@ def data_card(store, command: str) -> str:
         command,
         "```",
         "",
-        f"* package: bearingmodel {spec['package_version']}, source SHA-256 `{spec['source_sha256'][:16]}...`",
+        f"* package: bearingmodel {spec['package_version']}, source SHA-256 `{spec['source_sha256']}`",
+        "* the checksum holds in the reference environment (environment.lock: CPython 3.11, Linux "
+        "x86_64); other platforms may round differently in the last digits",
         f"* checksum of the values (bearingmodel.scale.checksum): `{scale.checksum(store)}`",
         "",
     ]
