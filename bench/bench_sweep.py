@@ -50,22 +50,23 @@ def axes(n: int) -> dict:
 
 
 def run_sweep(n: int, store: Path, executor=None, chunk: int = CHUNK) -> float:
-    """Seconds to run ``n`` cases into a new ``store`` (the sweep of bm.sweep, signals in float32)."""
-    from bearingmodel import scale
-    from bearingmodel.results import label_axes_of, sweep_cases
-
-    cases, index, noise = sweep_cases(axes(n), DEFECT, zipped=True, sensor=True)
-    job = scale.Job.make(
+    """Seconds to run ``n`` cases into a new ``store`` (bm.sweep, signals stored in float32)."""
+    t0 = time.perf_counter()
+    bm.sweep(
         bm.load_rig(RIG_NAME),
         t_end=T_END,
         t_discard=T_DISCARD,
+        defect=DEFECT,
+        zipped=True,
         sensor=True,
         fs=FS,
+        executor=executor,
+        store=store,
+        chunk=chunk,
+        progress=False,
         dtype="float32",
-        label_axes=label_axes_of(index),
+        **axes(n),
     )
-    t0 = time.perf_counter()
-    scale.run(job, cases, index, noise, executor=executor, store=store, chunk=chunk, progress=False)
     return time.perf_counter() - t0
 
 

@@ -656,7 +656,8 @@ def _run_group(
 
 
 def _prepare(rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every):
-    """Every input of :func:`simulate` checked, and what the run is: (cases, settings, info, sample times)."""
+    """Every input of :func:`simulate` checked, and what the run is: (cases, integrator, dt, outputs
+    kept, info, sample times); ``info`` holds the rest of the settings, as the Result carries them."""
     if not isinstance(rig, Rig):
         raise ValueError(f"rig must be a Rig (see bearingmodel.load_rig); got {type(rig).__name__}")
     cases = _check_cases(cases)
@@ -712,32 +713,19 @@ def _prepare(rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0
             bpfo=defect_frequencies(bearing, profiles[0].speed_value).bpfo,
         )
     kept = tuple(o for o in OUTPUTS if o in outputs)
-    return cases, (integrator, dt, K0, theta0, x0, y0, v0, every, kept), info, np.arange(n_out) * (every * dt)
+    return cases, integrator, dt, kept, info, np.arange(n_out) * (every * dt)
 
 
-def describe(
-    rig: Rig,
-    cases=None,
-    *,
-    t_end: float,
-    dt: float = PAPER_DT,
-    integrator: str = "semi-implicit",
-    stiffness: float | None = None,
-    speed=None,
-    cage_angle: float = 0.0,
-    x0: float = PAPER_X0,
-    y0: float = PAPER_X0,
-    v0: tuple = (0.0, 0.0),
-    outputs=OUTPUTS,
-    every: int = 1,
-) -> Result:
+def describe(rig: Rig, cases=None, **kwargs) -> Result:
     """The :class:`Result` that :func:`simulate` with the same arguments returns, without its outputs
     (all None) and without integrating: its sample times, cases and settings, every input checked as
     :func:`simulate` checks it. Its ``to_xarray()`` gives the cases' coordinates (used to lay out a
     store before a sweep is run, :mod:`bearingmodel.scale`)."""
-    cases, (integrator, dt, *_), info, t = _prepare(
-        rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every
-    )
+    import inspect
+
+    args = inspect.signature(simulate).bind(rig, cases, **kwargs)  # simulate's signature, its defaults
+    args.apply_defaults()
+    cases, integrator, dt, _, info, t = _prepare(**args.arguments)
     for c in cases:
         for d in c.defects:
             d.check_fits(rig.bearing)
@@ -775,10 +763,10 @@ def simulate(
     Raises ValueError for bad input and :class:`IntegrationDiverged` (with the step, the time, the
     case and the estimated stable step) when the solution leaves the physical range.
     """
-    cases, settings, info, t = _prepare(
+    cases, integrator, dt, kept, info, t = _prepare(
         rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every
     )
-    integrator, dt, K0, theta0, x0, y0, v0, every, kept = settings
+    K0, theta0, x0, y0, v0, every = (info[k] for k in ("stiffness", "cage_angle", "x0", "y0", "v0", "every"))
     bearing = rig.bearing
     profiles = info["speed_profiles"]
     n_steps, n_out = info["n_steps"], len(t)

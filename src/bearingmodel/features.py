@@ -26,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from ._checks import check_positive
+from .diagnosis import SLIP as DIAGNOSIS_SLIP
 from .kinematics import defect_frequencies
 from .results import CASE_COORDS, DEFECT_COORDS, OUTPUT_ATTRS, unit_suffix
 from .spectra import amplitude_spectrum, envelope_spectrum, find_line
@@ -34,9 +35,9 @@ from .spectra import amplitude_spectrum, envelope_spectrum, find_line
 FREQUENCIES = ("bpfo", "bpfi", "two_bsf")
 #: Harmonics read of each fault frequency in the plain spectrum.
 N_HARMONICS = 3
-#: Half-width of the window a line is looked for in, as a fraction of its frequency: the 1-2 % slip
-#: of rolling elements (Randall & Antoni 2011, Section 2.3) is within it.
-SLIP = 0.02
+#: Half-width of the window a line is looked for in, as a fraction of its frequency: the slip of
+#: rolling elements, the diagnosis methods' own window (diagnosis.SLIP)
+SLIP = DIAGNOSIS_SLIP
 #: Units of the signals a feature table may be computed from.
 SIGNAL_UNITS = {"acceleration": "m/s^2"} | {k: u for k, (u, _) in OUTPUT_ATTRS.items()}
 
@@ -96,11 +97,12 @@ def case_features(ds, rig, band: tuple[float, float] | None = None):
     env = envelope_spectrum(x, fs, band=band)
     res = spec.resolution
     B = x.shape[0]
+    freqs = [defect_frequencies(rig.bearing, w) for w in _speeds(ds)]  # once per case
     for f_name in FREQUENCIES:
         lines = np.empty((B, N_HARMONICS))
         env_line, env_ratio = np.empty(B), np.empty(B)
-        for b, w in enumerate(_speeds(ds)):
-            f0 = getattr(defect_frequencies(rig.bearing, w), f_name)
+        for b, fr in enumerate(freqs):
+            f0 = getattr(fr, f_name)
             for k in range(N_HARMONICS):
                 win = _window(spec.freq, (k + 1) * f0, max(SLIP * (k + 1) * f0, 1.5 * res))
                 lines[b, k] = spec.amplitude[b, win].max()

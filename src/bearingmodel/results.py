@@ -284,15 +284,16 @@ def cases_from_dataset(ds) -> tuple:
 
 
 #: Units of every sweep axis, from the coordinates they set (defect_position -> position, ...).
-AXIS_UNITS = {k: u for k, (u, _) in CASE_COORDS.items()} | {
-    k[len("defect_") :]: u for k, (u, _) in DEFECT_COORDS.items()
-}
+AXIS_UNITS = (
+    {k: u for k, (u, _) in CASE_COORDS.items()}
+    | {k[len("defect_") :]: u for k, (u, _) in DEFECT_COORDS.items()}
+    | {"noise_density": "(m/s^2)/sqrt(Hz)"}  # the sensor's noise (sweep with sensor=)
+)
 #: Sweep axes that set a field of the case, and those that set a field of the defect template
 #: (``location="none"``: no defect), and those of the sensor's signal (with ``sensor=``).
 CASE_AXES = ("load", "clearance", "stiffness", "speed", "slip", "seed")
 DEFECT_AXES = ("position", "width", "depth", "shape", "location", "ball")
 SIGNAL_AXES = ("noise_density",)
-AXIS_UNITS["noise_density"] = "(m/s^2)/sqrt(Hz)"
 
 
 def grid(axes: dict, zipped: bool = False) -> list[dict]:

@@ -37,7 +37,7 @@ import shutil
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -62,10 +62,11 @@ class Job:
     dict_axes: tuple = ()
     label_axes: tuple = ()
     dtype: str = "float64"
-    kwargs: dict = field(init=False, repr=False, compare=False, default=None)
 
-    def __post_init__(self):
-        object.__setattr__(self, "kwargs", dict(self.simulate_kwargs))
+    @property
+    def kwargs(self) -> dict:
+        """The arguments of every chunk's :func:`~bearingmodel.dynamics.simulate` call."""
+        return dict(self.simulate_kwargs)
 
     @classmethod
     def make(cls, rig, *, t_end, t_discard=0.0, simulate_kwargs=None, sensor=None, fs=None, dtype="float64", **kw):
@@ -132,28 +133,43 @@ def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: i
     return label_cases(ds, index, job.dict_axes, job.label_axes)
 
 
-def template(job: Job, cases, index, defect_slots: int):
+def template(job: Job, cases, index, defect_slots: int, chunk: int):
     """The sweep's Dataset without its values: every coordinate of every case, the time axis and the
-    attributes a chunk will have, from :func:`~bearingmodel.dynamics.describe` (nothing integrated)."""
+    attributes a chunk will have, from :func:`~bearingmodel.dynamics.describe` (nothing integrated),
+    and the variables as lazy zeros in chunks of ``chunk`` cases (nothing allocated)."""
     from dataclasses import replace
 
+    import dask.array as da
     import xarray as xr
 
     from .dynamics import describe
-    from .results import label_cases
+    from .results import OUTPUT_ATTRS, label_cases
     from .sensor import sensor_signal
 
     desc = describe(job.rig, cases, t_end=job.t_end, **job.kwargs)
     if job.sensor is None:
         coords = (desc.after(job.t_discard) if job.t_discard else desc).to_xarray(defect_slots)
         attrs, time = coords.attrs, coords["time"]
+        var_attrs = {v: {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]} for v in job.variables}
     else:  # the sensor's time axis and attributes: those of one silent case through the same chain
         probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))))
         probe = sensor_signal(probe, job.sensor, job.fs, noise_density=0.0, t_discard=job.t_discard)
         coords = desc.to_xarray(defect_slots).drop_vars("time")
         attrs, time = probe.attrs, probe["time"]
+        var_attrs = {v: probe[v].attrs for v in job.variables}
     coords = label_cases(coords, index, job.dict_axes, job.label_axes)
-    out = xr.Dataset(coords=dict(coords.coords) | {"time": time}, attrs=dict(attrs))
+    B, n_t = len(cases), len(time)
+    data = {
+        v: (
+            ("case", "time"),
+            da.zeros((B, n_t), chunks=(chunk, n_t), dtype=job.dtype),
+            var_attrs[v],
+        )
+        if v != "noise_rms"
+        else ("case", da.zeros(B, chunks=chunk, dtype="float64"), var_attrs[v])
+        for v in job.variables
+    }
+    out = xr.Dataset(data, coords=dict(coords.coords) | {"time": time}, attrs=dict(attrs))
     # strings as variable-length: Zarr 3 has a specification for those, not for fixed-width ones
     return out.assign_coords({k: v.astype(object) for k, v in out.coords.items() if v.dtype.kind == "U"})
 
@@ -221,7 +237,6 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
     The new store is written in a hidden folder and renamed into place: a store is whole or absent.
     Raises ValueError, touching nothing, for a store of another grid or a folder that is no store.
     """
-    import dask.array as da
 
     store = Path(store)
     fp = fingerprint(job, cases, index, noise, chunk)
@@ -243,17 +258,7 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
                 )
             return store
     n_slots = max([len(c.defects) for c in cases] + [1])
-    tmpl = template(job, cases, index, n_slots)
-    n_t = tmpl.sizes["time"]
-    for v in job.variables:
-        if v == "noise_rms":
-            tmpl[v] = ("case", da.zeros(len(cases), chunks=chunk, dtype="float64"), _attrs(job, v))
-        else:
-            tmpl[v] = (
-                ("case", "time"),
-                da.zeros((len(cases), n_t), chunks=(chunk, n_t), dtype=job.dtype),
-                _attrs(job, v),
-            )
+    tmpl = template(job, cases, index, n_slots, chunk)
     store.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{store.name}.", dir=store.parent))
     try:
@@ -266,16 +271,6 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return store
-
-
-def _attrs(job, v) -> dict:
-    from .results import OUTPUT_ATTRS
-
-    if v == "acceleration":
-        return {"units": "m/s^2", "long_name": "sensor acceleration along the load line"}
-    if v == "noise_rms":
-        return {"units": "m/s^2", "long_name": "RMS of the added noise"}
-    return {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]}
 
 
 def done_chunks(store) -> set:
@@ -418,18 +413,25 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
     return open_store(store)
 
 
+def _complete_spec(store: Path, partial: bool = False) -> dict:
+    """The store's settings, after checking that every chunk is done (unless ``partial``)."""
+    spec = _read_spec(store)
+    missing = spec["chunks"] - len(done_chunks(store))
+    if missing and not partial:
+        raise ValueError(
+            f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to "
+            "complete it (read_features(store, partial=True) reads the cases done so far)"
+        )
+    return spec
+
+
 def open_store(store):
     """The signals of a store as a lazily loaded (dask-backed) Dataset, ``case`` indexed by the swept
     axes. Refuses a store with chunks not yet done (rerun the sweep to complete it)."""
     import xarray as xr
 
     store = Path(store)
-    spec = _read_spec(store)
-    missing = spec["chunks"] - len(done_chunks(store))
-    if missing:
-        raise ValueError(
-            f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to complete it"
-        )
+    spec = _complete_spec(store)
     ds = xr.open_zarr(store / SIGNALS, consolidated=False)
     return ds.set_xindex(spec["index"])
 
@@ -440,13 +442,7 @@ def read_features(store, partial: bool = False):
     import pandas as pd
 
     store = Path(store)
-    spec = _read_spec(store)
-    missing = spec["chunks"] - len(done_chunks(store))
-    if missing and not partial:
-        raise ValueError(
-            f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to "
-            "complete it (or read_features(store, partial=True) for the cases done so far)"
-        )
+    _complete_spec(store, partial)
     parts = [store / FEATURES / f"part-{k:06d}.parquet" for k in sorted(done_chunks(store))]
     if not parts:
         raise ValueError(f"store = {store}: no chunk is done yet")
@@ -473,9 +469,7 @@ def checksum(store) -> str:
     import xarray as xr
 
     store = Path(store)
-    spec = _read_spec(store)
-    if spec["chunks"] - len(done_chunks(store)):
-        raise ValueError(f"store = {store}: not every chunk is done; no checksum of a partial store")
+    spec = _complete_spec(store)
     ds = xr.open_zarr(store / SIGNALS, consolidated=False)
     h = hashlib.sha256()
     for name in sorted(ds.variables):
