@@ -18,7 +18,7 @@ RUNS_MODEL = re.compile(
 def claims():
     path = TABLES / "paper_claims.csv"
     if not path.exists():
-        pytest.skip("no results/tables/paper_claims.csv yet: run make figures")
+        pytest.fail("no results/tables/paper_claims.csv: the results are committed; run make figures")
     return pd.read_csv(path, keep_default_na=False)
 
 

@@ -63,7 +63,7 @@ def typed_numbers(nb: Path, allowed_extra: str = ""):
 def test_no_notebook_types_a_number_its_code_does_not_give():
     notebooks = sorted(EXECUTED.glob("*.ipynb"))
     if not notebooks:
-        pytest.skip("no executed notebooks yet: run make figures")
+        pytest.fail("no executed notebooks: the results are committed; run make figures")
     extra = inputs()
     bad = {nb.stem: typed_numbers(nb, extra) for nb in notebooks}
     bad = {k: v for k, v in bad.items() if v}

@@ -23,7 +23,7 @@ FIGURES = ROOT / "results" / "figures"
 def test_every_committed_figure_keeps_the_rules():
     pngs = sorted(FIGURES.glob("*.png"))
     if not pngs:
-        pytest.skip("no results/figures yet: run make figures")
+        pytest.fail("no results/figures: the results are committed; run make figures")
     rows = list(shown_text(FIGURES, ROOT / "README.md"))
     assert len(rows) == len(pngs)
     small = [f"{s} ({px:.1f} px at {frac:.0%} of the README)" for s, frac, px, _ in rows if px < MIN_TEXT_PX]

@@ -180,7 +180,7 @@ def _tables_dir(directory: Path | None) -> Path:
     return Path(directory) if directory is not None else results_dir() / "tables"
 
 
-#: The readability rules every saved figure is measured against (tests/test_figures.py reads the
+#: The readability rules every saved figure is measured against (tests/test_readable.py reads the
 #: measures from each PNG): the smallest text, as shown at the README's width of the figure
 #: (README_COLUMN_PX times its width="NN%", or the whole column for a figure not in the README),
 #: at least MIN_TEXT_PX pixels; no legend over plotted data.
@@ -228,7 +228,7 @@ def readability(fig) -> dict:
     from matplotlib.lines import Line2D
     from matplotlib.text import Text
 
-    fig.canvas.draw()
+    fig.draw_without_rendering()  # the layout, as a draw computes it, without painting the pixels
     r = fig.canvas.get_renderer()
     width = fig.get_tightbbox(r).width + 2 * mpl.rcParams["savefig.pad_inches"]
     sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
@@ -295,12 +295,12 @@ def shown_text(folder: Path, readme: Path):
 
     widths = readme_widths(readme)
     for png in sorted(folder.glob("*.png")):
-        im = Image.open(png)
-        t = im.info
-        width_in = float(t["bearingmodel width_in"])
-        shown_px = min(widths.get(png.stem, 1.0) * README_COLUMN_PX, im.size[0])
-        text_px = float(t["bearingmodel min_font_pt"]) / 72 * shown_px / width_in
-        yield png.stem, widths.get(png.stem, 1.0), text_px, t["bearingmodel legend_over_data"]
+        with Image.open(png) as im:
+            t, width_px = im.info, im.size[0]
+        fraction = widths.get(png.stem, 1.0)
+        shown_px = min(fraction * README_COLUMN_PX, width_px)
+        text_px = float(t["bearingmodel min_font_pt"]) / 72 * shown_px / float(t["bearingmodel width_in"])
+        yield png.stem, fraction, text_px, t["bearingmodel legend_over_data"]
 
 
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
@@ -308,7 +308,7 @@ def save_figure(fig, stem: str, directory: Path | None = None) -> None:
 
     Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; written
     atomically. The PNG carries the measures of :func:`readability` in its text chunks, which
-    tests/test_figures.py holds against the rules. Returns nothing, so that a notebook cell ending
+    tests/test_readable.py holds against the rules. Returns nothing, so that a notebook cell ending
     with it displays no path.
     """
     out = Path(directory) if directory is not None else results_dir() / "figures"

@@ -116,8 +116,6 @@ def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
     state twin (x0 times 1 + ``eps``) in one batched call, the cage twins (the cage turned by
     ``eps`` rad) in a second. Returns the base Result and, per twin, d(t) of every case (rows) and
     its d0 = d(``t_ref``)."""
-    from dataclasses import replace
-
     from .dynamics import PAPER_X0, simulate
 
     eps = check_real("eps", eps, lo=0.0, hi=1e-3, lo_open=True)
@@ -277,8 +275,6 @@ def lyapunov(
             "lyapunov restarts the model segment by segment and carries only the cage angle on: it needs a "
             "constant speed, no slip and outer-race defects (or none); use twin_runs for other cases"
         )
-    from dataclasses import replace
-
     from .dynamics import PAPER_DT
 
     theta0 = simulate_kwargs.pop("cage_angle", 0.0)
@@ -323,8 +319,6 @@ def ensemble(case, n: int, eps: float = 1e-9, x0: float | None = None) -> list:
     """``n`` members of ``case`` whose initial displacement is x0 (1 + eps k/n), k = 0..n-1 (member 0
     is the case itself), to run in one batch: for a sensitive case, every amplitude is reported as
     the members' mean with their standard deviation (and the standard error of the mean)."""
-    from dataclasses import replace
-
     from .dynamics import PAPER_X0
 
     n = int(n)
@@ -371,9 +365,8 @@ def ensemble_measures(rig, cases, measure, *, members: int = MEMBERS, eps: float
         raise ValueError(f"measure returned {len(values)} rows for {len(runs)} runs: one row per case is required")
     group = np.repeat(np.arange(len(cases)), members)
     g = values.groupby(group)
-    out = pd.concat(
-        [g.mean(), g.std(ddof=1).add_suffix("_sd"), (g.std(ddof=1) / math.sqrt(members)).add_suffix("_se")], axis=1
-    )
+    sd = g.std(ddof=1)
+    out = pd.concat([g.mean(), sd.add_suffix("_sd"), (sd / math.sqrt(members)).add_suffix("_se")], axis=1)
     out = out[[c + s for c in values.columns for s in ("", "_sd", "_se")]]
     return out.assign(members=members).reset_index(drop=True)
 
