@@ -69,8 +69,17 @@ JOBS ?= $(shell env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || 
 
 # With several notebooks at once, each runs its compiled kernel on one thread (the results do not
 # depend on the number of threads: tested to the bit); JOBS=1 keeps numba's default.
+# The notebook runs and their kernels start as forks of one warm process (tools/warm.py: the imports
+# done once, not twice per notebook; the executed notebooks are the same bytes); WARM=0 turns it off.
+WARM ?= 1
 figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
-	@$(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) notebooks
+	@$(if $(filter 1,$(JOBS)),,export NUMBA_NUM_THREADS=1;) \
+	if [ "$(WARM)" = 1 ] && ! $(MAKE) -q notebooks 2>/dev/null; then \
+	  dir=$$(mktemp -d); $(PY) tools/warm.py serve $$dir/socket & server=$$!; \
+	  trap 'kill $$server 2>/dev/null; wait $$server 2>/dev/null; rm -rf $$dir' EXIT; \
+	  export BEARINGMODEL_WARM=$$dir/socket; \
+	fi; \
+	$(MAKE) --no-print-directory -j$(JOBS) notebooks
 
 # The slowest first, so that the last to finish are short ones.
 FIRST := 14_diagnosis_benchmark 15_sensitivity 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load

@@ -9,13 +9,18 @@ directory notebooks/, papermill's cell timeout); nbstripout keeps the outputs an
 counts and drops the volatile metadata (EXTRA_KEYS, space-separated, as its --extra-keys); then
 consecutive stream outputs are merged (tools/coalesce_streams.py). The result is written to
 OUTPUT.ipynb; the caller moves it into results/ only when this exits 0.
+
+Under `make figures` a fork server (tools/warm.py) is running: this script then hands its run to a
+child of that server, and the kernel starts from it too, with the imports already done.
 """
 
 import logging
+import os
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+WARM_ENV = "BEARINGMODEL_WARM"
 
 
 def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
@@ -29,6 +34,11 @@ def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
     src_ipynb = str(Path(output).with_suffix(".src.ipynb"))
     jupytext_cli(["--quiet", "--to", "ipynb", "--set-kernel", "python3", "-o", src_ipynb, source])
     logging.getLogger("papermill").setLevel(logging.WARNING)
+    warm = {}
+    if os.environ.get(WARM_ENV):
+        from warm import kernel_manager_class
+
+        warm["kernel_manager_class"] = kernel_manager_class()
     papermill.execute_notebook(
         src_ipynb,
         output,
@@ -37,6 +47,7 @@ def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
         execution_timeout=int(timeout),
         progress_bar=False,
         request_save_on_cell_execute=False,  # written once at the end, not after every cell (0.1-0.3 s each)
+        **warm,
     )
     argv = sys.argv
     sys.argv = ["nbstripout", "--keep-output", "--keep-count", "--extra-keys", extra_keys, output]
@@ -51,4 +62,11 @@ def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
 
 
 if __name__ == "__main__":
+    if os.environ.get(WARM_ENV):
+        sys.path.insert(0, str(ROOT / "tools"))
+        from warm import delegate
+
+        code = delegate("notebook", sys.argv[1:5])
+        if code is not None:
+            sys.exit(code)
     main(*sys.argv[1:5])
