@@ -137,7 +137,10 @@ assert np.allclose(depths.inner_default_m, depths.inner_m, rtol=0, atol=0)
 # %%
 res = bm.simulate(rig, [bm.Case(label="healthy"), bm.Case(defects=(defect,), label="inner")], t_end=t_end)
 # the two runs checked for sensitivity (twins a hair apart, notebook 15): is each one draw of many?
-checked_runs = sv.check(rig, res.cases, t_end=t_end, t_settle=t_discard).rename(columns={"verdict": "sensitivity"})
+# (base=res: the runs just made are the twins' reference, not run again)
+checked_runs = sv.check(rig, res.cases, t_end=t_end, t_settle=t_discard, base=res).rename(
+    columns={"verdict": "sensitivity"}
+)
 save_table(checked_runs.assign(members=1), "x11_sensitivity")
 steady = res.after(t_discard)
 t = steady.t

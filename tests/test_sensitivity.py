@@ -2,6 +2,7 @@
 against a closed form (damped linear oscillator, the rotor's own decay) and a published value
 (Ueda's Duffing oscillator)."""
 
+import functools
 import math
 
 import numpy as np
@@ -152,6 +153,35 @@ def test_the_batched_check_gives_the_twin_runs_of_each_case_to_the_bit(rig):
             tw = alone[name]
             assert batch[f"growth_{name}"][i] == tw["d"][tw["t"] >= 0.01].max() / tw["d0"]
     assert list(batch.verdict) == ["regular", "sensitive"]
+
+
+def test_a_check_on_the_run_at_hand_runs_only_the_twins_and_gives_the_same_verdicts(rig, monkeypatch):
+    """check(base=run): the base run is not made again (the kernel integrates 2 of the 3 runs per
+    case: counted), and every growth equals, to the bit, the one of the check that runs its own
+    base (the kernel does each case's arithmetic independently of the batch). A base of another
+    step or another case set is refused, naming what differs."""
+    from bearingmodel import dynamics
+
+    cases = [bm.Case(label="healthy"), bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),), label="outer")]
+    run = bm.simulate(rig, cases, t_end=1.0)
+    alone = sv.check(rig, cases, t_end=1.0, t_settle=0.5)
+    counted = []
+    real = dynamics.simulate
+
+    @functools.wraps(real)  # describe() binds simulate's signature
+    def counting(rig_, cases_, **kw):
+        counted.append(len(cases_))
+        return real(rig_, cases_, **kw)
+
+    monkeypatch.setattr(dynamics, "simulate", counting)
+    reused = sv.check(rig, cases, t_end=1.0, t_settle=0.5, base=run)
+    assert sum(counted) == 2 * len(cases)  # the state twins and the cage twins, not the base again
+    pd.testing.assert_frame_equal(reused, alone, check_exact=True)
+    monkeypatch.setattr(dynamics, "simulate", real)
+    with pytest.raises(ValueError, match="dt"):
+        sv.check(rig, cases, t_end=1.0, base=bm.simulate(rig, cases, t_end=1.0, dt=0.5 * PAPER_DT))
+    with pytest.raises(ValueError, match="cases"):
+        sv.check(rig, cases[::-1], t_end=1.0, base=run)
 
 
 def test_checked_measures_keep_a_regular_run_and_average_a_sensitive_cases_members(rig):

@@ -62,10 +62,12 @@ def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0
         )
         for n in names
     ]
-    model = simulate(rig, cases, t_end=t_end, outputs=("ax",)).after(t_discard)
     from .sensitivity import check
 
-    verdicts = check(rig, cases, t_end=t_end, t_settle=t_discard)["verdict"]  # one run each: is it one draw?
+    # one run each: is it one draw? (the run keeps what the twins are compared on, so it is their base)
+    run = simulate(rig, cases, t_end=t_end, outputs=("x", "y", "vx", "vy", "ax"))
+    verdicts = check(rig, cases, t_end=t_end, t_settle=t_discard, base=run)["verdict"]
+    model = run.after(t_discard)
     n_fast = fast_length(model.t.size)  # the model's kept signal, cut to a length that FFTs fast
     rows, spectra = [], {}
     for k, n in enumerate(names):

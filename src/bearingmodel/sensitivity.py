@@ -111,10 +111,11 @@ def _scales(rig, case, x, y, stiffness=None) -> np.ndarray:
     return np.array([spread, spread, spread * wn, spread * wn])
 
 
-def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
+def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs, base=None):
     """The shared core of :func:`twin_runs` and :func:`check`: every case of ``cases`` and its
     state twin (x0 times 1 + ``eps``) in one batched call, the cage twins (the cage turned by
-    ``eps`` rad) in a second. Returns the base Result and, per twin, d(t) of every case (rows) and
+    ``eps`` rad) in a second; with ``base`` (the cases' own run, checked by :func:`_base_mismatch`)
+    only the twins are run. Returns the base Result and, per twin, d(t) of every case (rows) and
     its d0 = d(``t_ref``)."""
     from .dynamics import PAPER_X0, simulate
 
@@ -131,9 +132,12 @@ def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
     # relative to the start; from a start at rest (x0 = 0), eps of the paper's start
     state_twins = [replace(c, x0=x * (1 + eps) if x else eps * PAPER_X0) for c, x in zip(cases, starts)]
     n = len(cases)
-    both = simulate(rig, base_cases + state_twins, t_end=t_end, cage_angle=theta0, **kw)
+    if base is None:
+        both = simulate(rig, base_cases + state_twins, t_end=t_end, cage_angle=theta0, **kw)
+        base, j0 = both._subset(np.arange(n)), n
+    else:  # the kernel does each case's arithmetic independently of the batch: the same base run
+        both, j0 = simulate(rig, state_twins, t_end=t_end, cage_angle=theta0, **kw), 0
     cage = simulate(rig, base_cases, t_end=t_end, cage_angle=theta0 + eps, **kw)
-    base = both._subset(np.arange(n))
     keep = base.t >= t_settle
     i_ref = int(np.searchsorted(base.t, t_ref))
     d = {"state": np.empty((n, base.t.size)), "cage": np.empty((n, base.t.size))}
@@ -141,7 +145,7 @@ def _twins(rig, cases, *, t_end, eps, t_settle, t_ref, simulate_kwargs):
     for i, c in enumerate(base_cases):
         scales = _scales(rig, c, base.x[i][keep], base.y[i][keep], kw.get("stiffness"))
         a = np.stack([getattr(base, k)[i] for k in outputs])
-        for name, run, j in (("state", both, n + i), ("cage", cage, i)):
+        for name, run, j in (("state", both, j0 + i), ("cage", cage, i)):
             d[name][i] = distance(a, np.stack([getattr(run, k)[j] for k in outputs]), scales)
             d0[name][i] = d[name][i, i_ref]
             if not d0[name][i] > 0:
@@ -181,8 +185,45 @@ def twin_runs(
 CHECK_CHUNK = 32
 
 
+def _base_mismatch(base, rig, cases, t_end, simulate_kwargs) -> str | None:
+    """Why ``base`` is not the run :func:`check` would make of ``cases`` (None if it is): its rig,
+    cases, sample times, step, integrator and settings must be those of
+    ``simulate(rig, cases, t_end=t_end, **simulate_kwargs)``, with x, y, vx, vy kept."""
+    from .dynamics import describe
+    from .results import Result
+
+    if not isinstance(base, Result):
+        return f"base must be a Result of simulate; got {type(base).__name__}"
+    missing = [o for o in ("x", "y", "vx", "vy") if getattr(base, o) is None]
+    if missing:
+        return f"base lacks the outputs {missing} the twins are compared on"
+    kw = {k: v for k, v in simulate_kwargs.items() if k != "outputs"}
+    would = describe(rig, list(cases), t_end=t_end, **kw)
+    try:
+        checks = {
+            "rig": base.rig == rig,
+            "cases": tuple(base.cases) == tuple(would.cases),
+            "t": np.array_equal(base.t, would.t),
+            "dt": base.dt == would.dt,
+            "integrator": base.integrator == would.integrator,
+            **{f"info[{k!r}]": bool(base.info.get(k) == v) for k, v in would.info.items()},
+        }
+    except (ValueError, TypeError) as e:  # settings that do not compare (arrays inside): not reused
+        return f"base's settings cannot be compared with the call's ({e})"
+    bad = [k for k, ok in checks.items() if not ok]
+    return f"base was not run with the call's settings: {', '.join(bad)} differ" if bad else None
+
+
 def check(
-    rig, cases, *, t_end: float, eps: float = 1e-9, t_settle: float = 0.0, t_ref: float = 0.01, **simulate_kwargs
+    rig,
+    cases,
+    *,
+    t_end: float,
+    eps: float = 1e-9,
+    t_settle: float = 0.0,
+    t_ref: float = 0.01,
+    base=None,
+    **simulate_kwargs,
 ):
     """The twin check of :func:`twin_runs` for many cases at once: per chunk of :data:`CHECK_CHUNK`
     cases, the cases and their state twins in one batched call, the cage twins in another (the
@@ -191,7 +232,11 @@ def check(
     sequence of :class:`~bearingmodel.dynamics.Case` or a Dataset of :func:`~bearingmodel.sweep`
     (its cases rebuilt). Returns a pandas DataFrame, one row per case in order: label, the growth
     max d / d0 of each twin, and the verdict, *sensitive* if either grew by
-    :data:`SENSITIVE_GROWTH` or more, else *regular*."""
+    :data:`SENSITIVE_GROWTH` or more, else *regular*.
+
+    ``base``: the Result of ``simulate(rig, cases, t_end=t_end, **simulate_kwargs)`` already at hand
+    (with x, y, vx, vy): then only the twins are run, a third less work, and the verdicts are the
+    same to the bit. A ``base`` of other settings is refused (ValueError naming them)."""
     import pandas as pd
 
     from .dynamics import _check_cases
@@ -200,9 +245,14 @@ def check(
     if hasattr(cases, "data_vars"):
         cases = cases_from_dataset(cases)
     cases = list(_check_cases(cases))
+    if base is not None:
+        why = _base_mismatch(base, rig, cases, t_end, simulate_kwargs)
+        if why:
+            raise ValueError(why)
     g = {"state": [], "cage": []}
     for k in range(0, len(cases), CHECK_CHUNK):  # memory: the twins' states of a chunk at a time
-        base, d, d0 = _twins(
+        rows = np.arange(k, min(k + CHECK_CHUNK, len(cases)))
+        run, d, d0 = _twins(
             rig,
             cases[k : k + CHECK_CHUNK],
             t_end=t_end,
@@ -210,9 +260,10 @@ def check(
             t_settle=t_settle,
             t_ref=t_ref,
             simulate_kwargs=simulate_kwargs,
+            base=None if base is None else base._subset(rows),
         )
         for name in g:
-            g[name].append(d[name][:, base.t >= t_ref].max(axis=1) / d0[name])
+            g[name].append(d[name][:, run.t >= t_ref].max(axis=1) / d0[name])
     g = {name: np.concatenate(v) for name, v in g.items()}
     # classify's rule, for all cases at once: either twin grew by SENSITIVE_GROWTH after t_ref
     verdicts = np.where(np.maximum(g["state"], g["cage"]) >= SENSITIVE_GROWTH, "sensitive", "regular")
@@ -443,13 +494,11 @@ def checked_measures(
     frame = isinstance(m, pd.DataFrame)
     names = list(m.columns) if frame else [v for v in m.data_vars if m[v].dims == ("case",)]
     numeric = [v for v in names if np.issubdtype(np.asarray(m[v]).dtype, np.number)]
+    run_kw = {k: v for k, v in kw.items() if k not in ("outputs", "every")}
+    # a Result is its cases' own base run when it was made with these settings: the twins only
+    base = data if is_result and _base_mismatch(data, rig, cases, t_end, run_kw) is None else None
     chk = check(
-        rig,
-        cases,
-        t_end=t_end,
-        eps=eps,
-        t_settle=t_discard if t_settle is None else t_settle,
-        **{k: v for k, v in kw.items() if k not in ("outputs", "every")},
+        rig, cases, t_end=t_end, eps=eps, t_settle=t_discard if t_settle is None else t_settle, base=base, **run_kw
     )
     sens = np.flatnonzero(chk["verdict"].to_numpy() == "sensitive")
 
