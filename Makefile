@@ -30,6 +30,15 @@ export NUMBA_CACHE_DIR := $(CURDIR)/build/numba
 export SOURCE_DATE_EPOCH := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
+# ... and of machine-to-machine noise on x86-64: numpy and OpenBLAS choose their vector code when
+# they start, by the CPU, and their AVX-512 paths round differently in the last bit. (Two machines
+# of the reference environment gave two checksums of notebook 16's data set and two drawings of
+# notebook 13's transfer-path fit, all else equal; these paths are the likely cause, not proven: the
+# machine without AVX-512 was the only one at hand.) Where AVX2 is there, both keep to their AVX2 code.
+ifneq ($(shell grep -qw avx2 /proc/cpuinfo 2>/dev/null && echo yes),)
+export NPY_DISABLE_CPU_FEATURES := X86_V4 AVX512_ICL AVX512_SPR
+export OPENBLAS_CORETYPE := Haswell
+endif
 
 # Where figures, tables and executed notebooks go: results/ (committed). `make reproducible` and the
 # interruption test rebuild into other folders with RESULTS=... .

@@ -43,7 +43,7 @@ import sys
 
 #: Variables read at import time by the preloaded modules (or fixing interpreter-wide state): a
 #: request must carry the server's values of every variable with one of these prefixes.
-PINNED = ("NUMBA_", "MPL", "OMP_", "OPENBLAS_", "MKL_", "NUMEXPR_", "PYTHON")
+PINNED = ("NUMBA_", "NPY_", "MPL", "OMP_", "OPENBLAS_", "MKL_", "NUMEXPR_", "PYTHON")
 #: What the server imports before its first fork (matplotlib stays out: see the module docstring).
 PRELOAD = (
     "numpy",
