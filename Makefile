@@ -80,12 +80,13 @@ JOBS ?= $(shell env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || 
 # depend on the number of threads: tested to the bit); JOBS=1 keeps numba's default.
 # The notebook runs and their kernels start as forks of one warm process (tools/warm.py: the imports
 # done once, not twice per notebook; the executed notebooks are the same bytes); WARM=0 turns it off.
-WARM ?= 1
+# Linux only by default: forking a process that has loaded these libraries is tested there, not on macOS.
+WARM ?= $(if $(filter Linux,$(shell uname -s 2>/dev/null)),1,0)
 figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
 	@$(if $(filter 1,$(JOBS)),,export NUMBA_NUM_THREADS=1;) \
 	if [ "$(WARM)" = 1 ] && ! $(MAKE) -q notebooks 2>/dev/null; then \
 	  dir=$$(mktemp -d); $(PY) tools/warm.py serve $$dir/socket & server=$$!; \
-	  trap 'kill $$server 2>/dev/null; wait $$server 2>/dev/null; rm -rf $$dir' EXIT; \
+	  trap 'kill $$server 2>/dev/null || :; wait $$server 2>/dev/null || :; rm -rf $$dir' EXIT; \
 	  export BEARINGMODEL_WARM=$$dir/socket; \
 	fi; \
 	$(MAKE) --no-print-directory -j$(JOBS) notebooks
