@@ -85,6 +85,13 @@ def run(d, name, src, env_extra=None, warm_sock=None, popen=False):
     return done.returncode, done.stderr, out
 
 
+def ran(d, name, src, **kw):
+    """The output of a run that must succeed."""
+    code, err, out = run(d, name, src, **kw)
+    assert code == 0, f"{name}: run_notebook.py exited {code}:\n{err[-3000:]}"
+    return out
+
+
 def events(log, since=0):
     return (log.read_text().splitlines() if log.exists() else [])[since:]
 
@@ -92,11 +99,9 @@ def events(log, since=0):
 def test_warm_run_is_the_cold_run_byte_for_byte(server):
     d, sock, log = server
     src = source(d)
-    code, err, cold = run(d, "cold", src)
-    assert code == 0, err[-3000:]
+    cold = ran(d, "cold", src)
     before = len(events(log))
-    code, err, warm = run(d, "warm", src, warm_sock=sock)
-    assert code == 0, err[-3000:]
+    warm = ran(d, "warm", src, warm_sock=sock)
     new = events(log, before)
     # the runner and its kernel both started as children of the server, and both ended cleanly
     assert sum(" started notebook " in e for e in new) == 1 and sum(" started kernel " in e for e in new) == 1, new
@@ -121,13 +126,11 @@ def test_a_failing_notebook_fails_through_the_server_as_it_does_cold(server):
 def test_other_environment_is_refused_and_runs_cold(server):
     d, sock, log = server
     src = source(d)
-    code, err, cold = run(d, "cold_other", src)
-    assert code == 0, err[-3000:]
+    cold = ran(d, "cold_other", src)
     before = len(events(log))
     # NUMBA_NUM_THREADS is read when numba is imported: the server's import holds another value
     other_threads = "1" if os.environ.get("NUMBA_NUM_THREADS") != "1" else "2"
-    code, err, other = run(d, "other", src, env_extra={"NUMBA_NUM_THREADS": other_threads}, warm_sock=sock)
-    assert code == 0, err[-3000:]
+    other = ran(d, "other", src, env_extra={"NUMBA_NUM_THREADS": other_threads}, warm_sock=sock)
     new = events(log, before)
     # the runner is refused, and so is the kernel the (now cold) runner starts
     assert [e.split(" refused ")[1].split(":")[0] for e in new] == ["notebook", "kernel"], new
