@@ -146,9 +146,22 @@ reproducible: $(STAMP) ## Rebuild results/ twice from clean into build/repro and
 test: $(STAMP) lint ## Lint, unit tests, notebook/source sync, nbval over the executed notebooks
 	$(PY) -m pytest -q tests
 	@if ls results/notebooks/*.ipynb >/dev/null 2>&1; then \
-	  $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
-	    --nbval-sanitize-with tests/nbval-sanitize.cfg results/notebooks; \
+	  $(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) nbval; \
 	else echo "no executed notebooks in results/notebooks yet: nbval skipped"; fi
+
+# nbval re-executes each executed notebook in a pytest of its own, JOBS at a time, the slowest first
+# (one pytest over all of them ran them one by one); each prints one line, or its log if it fails.
+NBVAL_RUNS := $(patsubst results/notebooks/%.ipynb,nbval-%,$(wildcard results/notebooks/*.ipynb))
+.PHONY: nbval $(NBVAL_RUNS)
+nbval: $(foreach n,$(FIRST),$(filter nbval-$(n),$(NBVAL_RUNS))) $(filter-out $(foreach n,$(FIRST),nbval-$(n)),$(NBVAL_RUNS))
+$(NBVAL_RUNS): nbval-%: $(STAMP)
+	@mkdir -p build/nbval
+	@start=$${EPOCHREALTIME}; \
+	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
+	  --nbval-sanitize-with tests/nbval-sanitize.cfg results/notebooks/$*.ipynb > build/nbval/$*.log 2>&1 \
+	  || { echo "nbval FAILED  $* (log: build/nbval/$*.log)"; tail -n 40 build/nbval/$*.log; exit 1; }; \
+	printf "nbval ok %-28s %6.1f s  %s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')" \
+	  "$$(tail -n 1 build/nbval/$*.log | tr -d '=')"
 
 unit: $(STAMP) ## Unit tests only
 	$(PY) -m pytest -q tests
