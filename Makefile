@@ -84,7 +84,7 @@ JOBS ?= $(shell env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc 2>/dev/null || 
 WARM ?= $(if $(filter Linux,$(shell uname -s 2>/dev/null)),1,0)
 figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/figures, tables, notebooks
 	@$(if $(filter 1,$(JOBS)),,export NUMBA_NUM_THREADS=1;) \
-	if [ "$(WARM)" = 1 ] && ! $(MAKE) -q notebooks 2>/dev/null; then \
+	if [ "$(WARM)" = 1 ] && ! $(MAKE) --no-print-directory -q notebooks 2>/dev/null; then \
 	  dir=$$(mktemp -d); $(PY) tools/warm.py serve $$dir/socket & server=$$!; \
 	  trap 'kill $$server 2>/dev/null || :; wait $$server 2>/dev/null || :; rm -rf $$dir' EXIT; \
 	  export BEARINGMODEL_WARM=$$dir/socket; \
