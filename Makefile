@@ -91,9 +91,13 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 	fi; \
 	$(MAKE) --no-print-directory -j$(JOBS) notebooks
 
-# The slowest first, so that the last to finish are short ones.
+# The slowest first, so that the last to finish are short ones: $(call slowest_first,PATTERN,LIST)
+# orders LIST by FIRST, PATTERN naming a notebook's item with @ for its stem (the rest after them).
 FIRST := 14_diagnosis_benchmark 15_sensitivity 11_inner_race 12_rolling_element 13_sensor_signal 09_experimental_comparison 04_time_response 06_radial_load
-notebooks: $(foreach n,$(FIRST),$(filter %/$(n).ipynb,$(EXECUTED))) $(filter-out $(foreach n,$(FIRST),%/$(n).ipynb),$(EXECUTED))
+slowest_first = $(foreach n,$(FIRST),$(filter $(subst @,$(n),$(1)),$(2))) $(filter-out $(foreach n,$(FIRST),$(subst @,$(n),$(1))),$(2))
+# Seconds since the shell variable start=$${EPOCHREALTIME} was set, in a recipe.
+ELAPSED = $$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')
+notebooks: $(call slowest_first,%/@.ipynb,$(EXECUTED))
 
 # jupytext source -> build/NN.ipynb -> papermill -> normalised -> moved into results/ on success only
 # (tools/run_notebook.py: the three steps in one process).
@@ -103,7 +107,7 @@ $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 	$(PY) tools/run_notebook.py $< $(WORK)/$*.run.ipynb $(TIMEOUT) "$(STRIP_KEYS)" \
 	  > $(WORK)/$*.log 2>&1 || { echo "FAILED  $* (log: $(WORK)/$*.log)"; tail -n 30 $(WORK)/$*.log; exit 1; }; \
 	mv $(WORK)/$*.run.ipynb $@; \
-	printf "ok      %-28s %6.1f s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')"
+	printf "ok      %-28s %6.1f s\n" "$*" "$(ELAPSED)"
 
 # The claims table reads the tables of every other notebook: it runs last.
 $(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))
@@ -153,14 +157,14 @@ test: $(STAMP) lint ## Lint, unit tests, notebook/source sync, nbval over the ex
 # (one pytest over all of them ran them one by one); each prints one line, or its log if it fails.
 NBVAL_RUNS := $(patsubst results/notebooks/%.ipynb,nbval-%,$(wildcard results/notebooks/*.ipynb))
 .PHONY: nbval $(NBVAL_RUNS)
-nbval: $(foreach n,$(FIRST),$(filter nbval-$(n),$(NBVAL_RUNS))) $(filter-out $(foreach n,$(FIRST),nbval-$(n)),$(NBVAL_RUNS))
+nbval: $(call slowest_first,nbval-@,$(NBVAL_RUNS))
 $(NBVAL_RUNS): nbval-%: $(STAMP)
 	@mkdir -p build/nbval
 	@start=$${EPOCHREALTIME}; \
 	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval-sanitize.cfg results/notebooks/$*.ipynb > build/nbval/$*.log 2>&1 \
 	  || { echo "nbval FAILED  $* (log: build/nbval/$*.log)"; tail -n 40 build/nbval/$*.log; exit 1; }; \
-	printf "nbval ok %-28s %6.1f s  %s\n" "$*" "$$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')" \
+	printf "nbval ok %-28s %6.1f s  %s\n" "$*" "$(ELAPSED)" \
 	  "$$(tail -n 1 build/nbval/$*.log | tr -d '=')"
 
 unit: $(STAMP) ## Unit tests only

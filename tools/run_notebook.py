@@ -20,25 +20,21 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-WARM_ENV = "BEARINGMODEL_WARM"
+sys.path.insert(0, str(ROOT / "tools"))  # coalesce_streams, warm
+
+import warm  # noqa: E402  (standard library only: cheap to import before the delegation)
 
 
 def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
     import papermill
+    from coalesce_streams import coalesce
     from jupytext.cli import jupytext as jupytext_cli
     from nbstripout._nbstripout import main as nbstripout_main
-
-    sys.path.insert(0, str(ROOT / "tools"))
-    from coalesce_streams import coalesce
 
     src_ipynb = str(Path(output).with_suffix(".src.ipynb"))
     jupytext_cli(["--quiet", "--to", "ipynb", "--set-kernel", "python3", "-o", src_ipynb, source])
     logging.getLogger("papermill").setLevel(logging.WARNING)
-    warm = {}
-    if os.environ.get(WARM_ENV):
-        from warm import kernel_manager_class
-
-        warm["kernel_manager_class"] = kernel_manager_class()
+    warm_kernels = {"kernel_manager_class": warm.kernel_manager_class()} if os.environ.get(warm.ENV) else {}
     papermill.execute_notebook(
         src_ipynb,
         output,
@@ -47,7 +43,7 @@ def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
         execution_timeout=int(timeout),
         progress_bar=False,
         request_save_on_cell_execute=False,  # written once at the end, not after every cell (0.1-0.3 s each)
-        **warm,
+        **warm_kernels,
     )
     argv = sys.argv
     sys.argv = ["nbstripout", "--keep-output", "--keep-count", "--extra-keys", extra_keys, output]
@@ -62,11 +58,7 @@ def main(source: str, output: str, timeout: str, extra_keys: str) -> None:
 
 
 if __name__ == "__main__":
-    if os.environ.get(WARM_ENV):
-        sys.path.insert(0, str(ROOT / "tools"))
-        from warm import delegate
-
-        code = delegate("notebook", sys.argv[1:5])
-        if code is not None:
-            sys.exit(code)
+    code = warm.delegate("notebook", sys.argv[1:5])  # None: no server (or a refusal): run it here
+    if code is not None:
+        sys.exit(code)
     main(*sys.argv[1:5])

@@ -494,11 +494,13 @@ def checked_measures(
     frame = isinstance(m, pd.DataFrame)
     names = list(m.columns) if frame else [v for v in m.data_vars if m[v].dims == ("case",)]
     numeric = [v for v in names if np.issubdtype(np.asarray(m[v]).dtype, np.number)]
-    run_kw = {k: v for k, v in kw.items() if k not in ("outputs", "every")}
-    # a Result is its cases' own base run when it was made with these settings: the twins only
-    base = data if is_result and _base_mismatch(data, rig, cases, t_end, run_kw) is None else None
     chk = check(
-        rig, cases, t_end=t_end, eps=eps, t_settle=t_discard if t_settle is None else t_settle, base=base, **run_kw
+        rig,
+        cases,
+        t_end=t_end,
+        eps=eps,
+        t_settle=t_discard if t_settle is None else t_settle,
+        **{k: v for k, v in kw.items() if k not in ("outputs", "every")},
     )
     sens = np.flatnonzero(chk["verdict"].to_numpy() == "sensitive")
 
