@@ -224,12 +224,16 @@ def readability(fig) -> dict:
     box): its width [in], the smallest font size of any visible text [pt], and the legends that lie
     over plotted data (lines, markers, scatter points, error bars, bars, reference lines; shaded
     areas are background), as 'axes k: label' entries."""
+    fig.draw_without_rendering()  # the layout, as a draw computes it, without painting the pixels
+    return _measures(fig, fig.canvas.get_renderer())
+
+
+def _measures(fig, r) -> dict:
+    """:func:`readability`'s measures of ``fig`` laid out by the renderer ``r``."""
     from matplotlib.collections import LineCollection, PathCollection
     from matplotlib.lines import Line2D
     from matplotlib.text import Text
 
-    fig.draw_without_rendering()  # the layout, as a draw computes it, without painting the pixels
-    r = fig.canvas.get_renderer()
     width = fig.get_tightbbox(r).width + 2 * mpl.rcParams["savefig.pad_inches"]
     sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
     over = []
@@ -304,27 +308,69 @@ def shown_text(folder: Path, readme: Path):
 
 
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
-    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``).
+    """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``), and
+    in a notebook with the inline backend show that PNG as the cell's figure (and close ``fig``).
 
     Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; written
     atomically. The PNG carries the measures of :func:`readability` in its text chunks, which
-    tests/test_readable.py holds against the rules. Returns nothing, so that a notebook cell ending
-    with it displays no path.
+    tests/test_readable.py holds against the rules. Returns nothing, so that a cell ending with it
+    displays no path.
+
+    The figure is laid out once, at the PNG's dpi: that layout gives the measures and the tight
+    bounding box [in] both files are cut to (matplotlib's ``bbox_inches="tight"`` lays the figure
+    out again for every file, and the inline backend draws it once more at its own dpi: seven
+    passes over every artist where three do). The PDF is cut to the PNG's box; the PDF renderer
+    measures text a little differently, so its own tight box would lie a few points off (less than
+    the padding, savefig.pad_inches: tests/test_save_figure.py).
     """
+    from matplotlib.layout_engine import PlaceHolderLayoutEngine
+
     out = Path(directory) if directory is not None else results_dir() / "figures"
-    m = readability(fig)
-    png_meta = {
-        "Software": None,
-        "bearingmodel width_in": f"{m['width_in']:.3f}",
-        "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
-        "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
-    }
-    for ext, meta in (("png", png_meta), ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
-        _write_atomically(
-            out,
-            f"{stem}.{ext}",
-            lambda tmp, ext=ext, meta=meta: fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches="tight"),
-        )
+    dpi, engine = fig.dpi, fig.get_layout_engine()
+    try:
+        fig.dpi = DPI
+        fig.draw_without_rendering()
+        r = fig.canvas.get_renderer()
+        m = _measures(fig, r)
+        bbox = fig.get_tightbbox(r).padded(mpl.rcParams["savefig.pad_inches"])
+        if isinstance(engine, PlaceHolderLayoutEngine):  # left by tight_layout(); it lays out nothing,
+            fig.set_layout_engine("none")  # but savefig would lay the figure out again for it
+        png_meta = {
+            "Software": None,
+            "bearingmodel width_in": f"{m['width_in']:.3f}",
+            "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
+            "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
+        }
+        for ext, meta in (("png", png_meta), ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
+            _write_atomically(
+                out,
+                f"{stem}.{ext}",
+                lambda tmp, ext=ext, meta=meta: fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches=bbox),
+            )
+    finally:
+        fig.dpi = dpi
+        if fig.get_layout_engine() is not engine:
+            fig.set_layout_engine(engine)
+    _show_saved(fig, out / f"{stem}.png")
+
+
+def _show_saved(fig, png: Path) -> None:
+    """Under IPython's inline backend: display the saved ``png`` as the figure (at the size the
+    backend would draw it, figure.dpi) and close ``fig``, so that neither plt.show() nor the end of
+    the cell draws it again. Anywhere else (a script, an interactive backend) nothing happens."""
+    if "inline" not in mpl.get_backend():
+        return
+    try:
+        from IPython import get_ipython
+        from IPython.display import Image, display
+    except ImportError:
+        return
+    if get_ipython() is None:
+        return
+    data = png.read_bytes()
+    width_px = int.from_bytes(data[16:20], "big")  # the PNG's IHDR chunk: width, then height
+    display(Image(data=data, width=round(width_px * fig.dpi / DPI)))
+    plt.close(fig)
 
 
 def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> None:
