@@ -93,6 +93,36 @@ def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_remo
     assert np.std(e) == pytest.approx(1.0, rel=0.1)
 
 
+def test_the_kurtogram_computes_each_band_as_its_own_envelope_does_to_the_bit():
+    # the bands of one length are transformed in one call: each must be what band_envelope gives alone
+    from bearingmodel.kurtogram import _levels, band_envelope, spectral_kurtosis
+
+    x = ringing_impulses(90.0, n=121991) + np.random.default_rng(4).standard_normal(121991)  # CWRU 130's length
+    kg = fast_kurtogram(x, FS)
+    X = np.fft.rfft(x - x.mean())
+    for (label, nb), sk in zip(_levels(len(kg.levels) // 2), kg.sk):
+        w = 0.5 * FS / nb
+        alone = [spectral_kurtosis(band_envelope(X, x.size, FS, j * w, (j + 1) * w)) for j in range(nb)]
+        assert np.array_equal(sk, alone), label
+
+
+def test_the_linear_predictor_is_the_one_of_the_autocorrelation_summed_directly():
+    # the autocorrelation comes from an FFT of a padded length; the predictor of the plain sums
+    # r_k = sum x_i x_(i+k) / n must give the same residual (to rounding: 1e-9 of its RMS)
+    from scipy import linalg, signal
+
+    rng = np.random.default_rng(5)
+    x = signal.lfilter([1.0], [1.0, -1.2, 0.6], rng.standard_normal(12007))  # an AR(2) process, prime length
+    p = 20
+    xc = x - x.mean()
+    r = np.array([xc[: xc.size - k] @ xc[k:] for k in range(p + 1)]) / xc.size
+    a = linalg.solve_toeplitz(r[:p], r[1 : p + 1])
+    direct = signal.lfilter(np.concatenate(([1.0], -a)), [1.0], xc)[p:]
+    e = dg.linear_prediction_residual(x, order=p)
+    assert np.max(np.abs(e - direct)) < 1e-9 * np.std(direct)
+    assert a[:2] == pytest.approx([1.2, -0.6], abs=0.05)  # and it finds the process's own coefficients
+
+
 @pytest.mark.parametrize("bearing_name", ["SKF6205", "SKF6203"])
 @pytest.mark.parametrize("method", [1, 2, 3])
 def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name, method):

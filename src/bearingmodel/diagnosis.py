@@ -91,13 +91,16 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     (scipy.linalg.solve_toeplitz); the residual e_k = x_k - prediction keeps what the past does not
     predict. The first ``order`` samples, without a full past, are dropped.
     """
-    from scipy import linalg, signal
+    from scipy import fft, linalg, signal
 
     x = np.asarray(x, float)
     x = x - x.mean()
     p = check_int("order", order, lo=1, hi=x.size // 10)
     n = x.size
-    r = np.fft.irfft(np.abs(np.fft.rfft(x, 2 * n)) ** 2, 2 * n)[: p + 1] / n  # biased autocorrelation
+    # the biased autocorrelation: |FFT|^2 of x zero-padded to any length >= 2n - 1 (no wrap-around),
+    # the next one that FFTs fast (2n of a record's length can hold a large prime: 0.13 s against 4 ms)
+    m = fft.next_fast_len(2 * n - 1, real=True)
+    r = np.fft.irfft(np.abs(np.fft.rfft(x, m)) ** 2, m)[: p + 1] / n
     a = linalg.solve_toeplitz(r[:p], r[1 : p + 1])
     return signal.lfilter(np.concatenate(([1.0], -a)), [1.0], x)[p:]
 
