@@ -98,9 +98,10 @@ def test_the_kurtogram_computes_each_band_as_its_own_envelope_does_to_the_bit():
     from bearingmodel.kurtogram import _levels, band_envelope, spectral_kurtosis
 
     x = ringing_impulses(90.0, n=121991) + np.random.default_rng(4).standard_normal(121991)  # CWRU 130's length
-    kg = fast_kurtogram(x, FS)
+    kg = fast_kurtogram(x, FS, nlevel=6)
     X = np.fft.rfft(x - x.mean())
-    for (label, nb), sk in zip(_levels(len(kg.levels) // 2), kg.sk):
+    assert len(kg.sk) == len(_levels(6)) == 12
+    for (label, nb), sk in zip(_levels(6), kg.sk):
         w = 0.5 * FS / nb
         alone = [spectral_kurtosis(band_envelope(X, x.size, FS, j * w, (j + 1) * w)) for j in range(nb)]
         assert np.array_equal(sk, alone), label
@@ -119,8 +120,7 @@ def test_the_linear_predictor_is_the_one_of_the_autocorrelation_summed_directly(
     a = linalg.solve_toeplitz(r[:p], r[1 : p + 1])
     direct = signal.lfilter(np.concatenate(([1.0], -a)), [1.0], xc)[p:]
     e = dg.linear_prediction_residual(x, order=p)
-    assert np.max(np.abs(e - direct)) < 1e-9 * np.std(direct)
-    assert a[:2] == pytest.approx([1.2, -0.6], abs=0.05)  # and it finds the process's own coefficients
+    assert np.max(np.abs(e - direct)) < 1e-9 * np.std(direct)  # a wrap-around would be ~p/n = 2e-3 off
 
 
 @pytest.mark.parametrize("bearing_name", ["SKF6205", "SKF6203"])

@@ -1,10 +1,10 @@
 """A killed `make figures` leaves only complete files; the next run recovers and rebuilds results/
 byte for byte.
 
-One rebuild serves three checks, because it is the expensive part (about a minute):
-* interrupted runs: the run is killed (SIGKILL, no clean-up) in the middle of a notebook; every file
-  in the results folder must then be complete: identical to the committed version, since a rebuild
-  gives the same bytes (old and new versions coincide);
+One rebuild serves three checks, because it is the expensive part (two to three minutes here):
+* interrupted runs: the run is killed (SIGKILL, no clean-up) when its first notebook is done and
+  others are mid-run; every file in the results folder must then be complete: identical to the
+  committed version, since a rebuild gives the same bytes (old and new versions coincide);
 * recovery: a second `make figures` finishes the work;
 * committed results are current: the rebuilt folder (every notebook re-executed from the current
   code) must equal the committed results/ file for file, figures and tables included. When it does
@@ -14,6 +14,7 @@ One rebuild serves three checks, because it is the expensive part (about a minut
 
 import filecmp
 import os
+import selectors
 import shutil
 import signal
 import subprocess
@@ -24,7 +25,9 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-KILL_AFTER_S = 30.0  # past the first notebooks to finish (about 15 s), well before the last (about 70 s)
+#: The kill comes when the first notebook has finished (the longest run first, so the first to end
+#: takes 35-50 s here and the others are mid-run); a run that prints no such line within this is a failure.
+FIRST_DONE_WITHIN_S = 600.0
 
 
 def tree(folder, temporary=False):
@@ -49,11 +52,19 @@ def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
         os.utime(p, (0, 0))  # older than every source: make re-executes every notebook
     cmd = ["make", "-C", str(ROOT), "--no-print-directory", "figures", f"RESULTS={scratch}"]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    time.sleep(KILL_AFTER_S)
-    assert proc.poll() is None, "make figures finished before it could be interrupted"
+    printed, deadline = [], time.monotonic() + FIRST_DONE_WITHIN_S
+    with selectors.DefaultSelector() as sel:  # read make's lines until a notebook is done
+        sel.register(proc.stdout, selectors.EVENT_READ)
+        while not any(line.startswith("ok ") for line in printed) and time.monotonic() < deadline:
+            if sel.select(timeout=1.0):
+                line = proc.stdout.readline()
+                if not line:  # make ended
+                    break
+                printed.append(line)
+    assert proc.poll() is None, "make figures finished before it could be interrupted: " + "".join(printed)[-2000:]
     os.killpg(proc.pid, signal.SIGKILL)
-    done_before_kill = proc.communicate()[0]
-    assert "ok " in done_before_kill, "the kill came before the first notebook finished: nothing was tested"
+    done_before_kill = "".join(printed) + proc.communicate()[0]
+    assert "ok " in done_before_kill, "no notebook finished before the kill: nothing was tested"
 
     complete = differences(scratch, RESULTS)  # temporary files of the killed save are not results
     assert complete == [], (

@@ -97,9 +97,10 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     x = x - x.mean()
     p = check_int("order", order, lo=1, hi=x.size // 10)
     n = x.size
-    # the biased autocorrelation: |FFT|^2 of x zero-padded to any length >= 2n - 1 (no wrap-around),
-    # the next one that FFTs fast (2n of a record's length can hold a large prime: 0.13 s against 4 ms)
-    m = fft.next_fast_len(2 * n - 1, real=True)
+    # the biased autocorrelation to lag p: |FFT|^2 of x zero-padded to a length m >= n + p (lags up to
+    # p then wrap no sample round), the next one that FFTs fast (2n of a record's length, used before,
+    # can hold a large prime: 0.13 s against 4 ms)
+    m = fft.next_fast_len(n + p, real=True)
     r = np.fft.irfft(np.abs(np.fft.rfft(x, m)) ** 2, m)[: p + 1] / n
     a = linalg.solve_toeplitz(r[:p], r[1 : p + 1])
     return signal.lfilter(np.concatenate(([1.0], -a)), [1.0], x)[p:]

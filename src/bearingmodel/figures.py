@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import re
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 import matplotlib as mpl
@@ -224,17 +225,34 @@ def readability(fig) -> dict:
     box): its width [in], the smallest font size of any visible text [pt], and the legends that lie
     over plotted data (lines, markers, scatter points, error bars, bars, reference lines; shaded
     areas are background), as 'axes k: label' entries."""
-    fig.draw_without_rendering()  # the layout, as a draw computes it, without painting the pixels
-    return _measures(fig, fig.canvas.get_renderer())
+    with _laid_out(fig) as r:
+        return _measures(fig, r, fig.get_tightbbox(r))
 
 
-def _measures(fig, r) -> dict:
-    """:func:`readability`'s measures of ``fig`` laid out by the renderer ``r``."""
+@contextmanager
+def _laid_out(fig):
+    """``fig`` at the PNG's dpi, laid out as a draw lays it out (without painting the pixels);
+    yields the renderer. The dpi is restored after, and a figure's window is not resized meanwhile
+    (its manager set aside, as savefig does)."""
+    canvas = fig.canvas
+    manager, dpi = canvas.manager, fig.dpi
+    canvas.manager = None
+    try:
+        fig.dpi = DPI
+        fig.draw_without_rendering()
+        yield canvas.get_renderer()
+    finally:
+        fig.dpi = dpi
+        canvas.manager = manager
+
+
+def _measures(fig, r, tight) -> dict:
+    """:func:`readability`'s measures of ``fig`` laid out by the renderer ``r``, ``tight`` its tight box."""
     from matplotlib.collections import LineCollection, PathCollection
     from matplotlib.lines import Line2D
     from matplotlib.text import Text
 
-    width = fig.get_tightbbox(r).width + 2 * mpl.rcParams["savefig.pad_inches"]
+    width = tight.width + 2 * mpl.rcParams["savefig.pad_inches"]
     sizes = [t.get_fontsize() for t in fig.findobj(Text) if t.get_visible() and t.get_text().strip()]
     over = []
     axes = fig.get_axes()
@@ -309,55 +327,64 @@ def shown_text(folder: Path, readme: Path):
 
 def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     """Save ``fig`` as ``<stem>.png`` and ``<stem>.pdf`` in results/figures (or ``directory``), and
-    in a notebook with the inline backend show that PNG as the cell's figure (and close ``fig``).
+    in a notebook with the inline backend show that PNG as the cell's figure and close ``fig``
+    (what is drawn on it after saving is not shown; save it again to show it).
 
     Fixed dpi and no timestamps or software tags, so a rebuild gives the same bytes; written
     atomically. The PNG carries the measures of :func:`readability` in its text chunks, which
     tests/test_readable.py holds against the rules. Returns nothing, so that a cell ending with it
     displays no path.
 
-    The figure is laid out once, at the PNG's dpi: that layout gives the measures and the tight
-    bounding box [in] both files are cut to (matplotlib's ``bbox_inches="tight"`` lays the figure
-    out again for every file, and the inline backend draws it once more at its own dpi: seven
-    passes over every artist where three do). The PDF is cut to the PNG's box; the PDF renderer
-    measures text a little differently, so its own tight box would lie a few points off (less than
-    the padding, savefig.pad_inches: tests/test_save_figure.py).
+    The PNG is laid out once: that layout at its dpi gives the measures and the tight box it is
+    cut to, the same pixels as ``bbox_inches="tight"``, which would lay it out again. The PDF keeps
+    ``bbox_inches="tight"`` (its renderer measures text otherwise, so its box is its own). With the
+    inline backend's own drawing replaced by the saved PNG, a figure is laid out or drawn four times
+    instead of seven.
     """
     from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
     out = Path(directory) if directory is not None else results_dir() / "figures"
-    dpi, engine = fig.dpi, fig.get_layout_engine()
-    try:
-        fig.dpi = DPI
-        fig.draw_without_rendering()
-        r = fig.canvas.get_renderer()
-        m = _measures(fig, r)
-        bbox = fig.get_tightbbox(r).padded(mpl.rcParams["savefig.pad_inches"])
-        if isinstance(engine, PlaceHolderLayoutEngine):  # left by tight_layout(); it lays out nothing,
-            fig.set_layout_engine("none")  # but savefig would lay the figure out again for it
-        png_meta = {
-            "Software": None,
-            "bearingmodel width_in": f"{m['width_in']:.3f}",
-            "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
-            "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
-        }
-        for ext, meta in (("png", png_meta), ("pdf", {"Creator": None, "Producer": None, "CreationDate": None})):
+    with _laid_out(fig) as r:
+        tight = fig.get_tightbbox(r)
+        m = _measures(fig, r, tight)
+    png_meta = {
+        "Software": None,
+        "bearingmodel width_in": f"{m['width_in']:.3f}",
+        "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
+        "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
+    }
+    files = (
+        ("png", png_meta, tight.padded(mpl.rcParams["savefig.pad_inches"])),
+        ("pdf", {"Creator": None, "Producer": None, "CreationDate": None}, "tight"),
+    )
+    engine = fig.get_layout_engine()
+    # tight_layout() leaves a placeholder engine that lays nothing out, for which savefig would lay
+    # the figure out again: set aside while the PNG is written (unless the rc would put another in)
+    idle = isinstance(engine, PlaceHolderLayoutEngine) and not (
+        mpl.rcParams["figure.autolayout"] or mpl.rcParams["figure.constrained_layout.use"]
+    )
+    for ext, meta, bbox in files:
+        if idle and ext == "png":
+            fig.set_layout_engine(None)
+        try:
             _write_atomically(
                 out,
                 f"{stem}.{ext}",
-                lambda tmp, ext=ext, meta=meta: fig.savefig(tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches=bbox),
+                lambda tmp, ext=ext, meta=meta, bbox=bbox: fig.savefig(
+                    tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches=bbox
+                ),
             )
-    finally:
-        fig.dpi = dpi
-        if fig.get_layout_engine() is not engine:
-            fig.set_layout_engine(engine)
+        finally:
+            if fig.get_layout_engine() is not engine:
+                fig.set_layout_engine(engine)
     _show_saved(fig, out / f"{stem}.png")
 
 
 def _show_saved(fig, png: Path) -> None:
     """Under IPython's inline backend: display the saved ``png`` as the figure (at the size the
     backend would draw it, figure.dpi) and close ``fig``, so that neither plt.show() nor the end of
-    the cell draws it again. Anywhere else (a script, an interactive backend) nothing happens."""
+    the cell draws it again; the closed figure gets a canvas of its own back, so that it can be
+    saved again. Anywhere else (a script, an interactive backend) nothing happens."""
     if "inline" not in mpl.get_backend():
         return
     try:
@@ -367,10 +394,13 @@ def _show_saved(fig, png: Path) -> None:
         return
     if get_ipython() is None:
         return
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     data = png.read_bytes()
     width_px = int.from_bytes(data[16:20], "big")  # the PNG's IHDR chunk: width, then height
     display(Image(data=data, width=round(width_px * fig.dpi / DPI)))
     plt.close(fig)
+    FigureCanvasAgg(fig)  # close() left a bare canvas, which cannot draw
 
 
 def save_table(df, name: str, directory: Path | None = None, float_format: str = "%.6g") -> None:
