@@ -253,7 +253,11 @@ save_table(fine, "x15_separation_fine")
 
 # %%
 # NBVAL_CHECK_OUTPUT
-print(f"one defect: RMS {one['mean'] * 1e6:.3f} um, spread over {one['n']} members {one['std'] * 1e6:.2g} um")
+# a spread at the rounding's level is printed as such: its digits depend on the order of the sums
+spread = (
+    f"{one['std'] * 1e6:.2g} um" if one["std"] >= 1e-9 * one["mean"] else "below 1e-9 of it (they agree to rounding)"
+)
+print(f"one defect: RMS {one['mean'] * 1e6:.3f} um, spread over {one['n']} members {spread}")
 top = fine.sort_values("rms_ratio_mean", ascending=False).head(4)
 for r in top.itertuples():
     print(
