@@ -82,3 +82,22 @@ def test_under_the_inline_backend_the_saved_png_is_shown_and_the_figure_can_be_s
     with Image.open(tmp_path / "a.png") as png:  # shown at the inline backend's own size (figure.dpi)
         assert shown[0].width == round(png.size[0] * matplotlib.rcParams["figure.dpi"] / DPI)
     assert _same_pixels(tmp_path / "a.png", tmp_path / "b.png")
+
+
+def test_a_figure_is_drawn_four_times_where_bbox_inches_tight_draws_it_five(tmp_path, monkeypatch):
+    # what save_figure's docstring and the README claim: one layout (measures, PNG box), the PNG's
+    # draw, the PDF's layout and draw; readability + two tight saves did 1 + 2 + 2
+    import matplotlib.figure
+
+    draws = []
+    plain = matplotlib.figure.Figure.draw
+    monkeypatch.setattr(matplotlib.figure.Figure, "draw", lambda self, r: (draws.append(1), plain(self, r))[1])
+    fig = _figure()
+    save_figure(fig, "counted", directory=tmp_path)
+    assert len(draws) == 4
+    draws.clear()
+    readability(fig)
+    for ext in ("png", "pdf"):
+        fig.savefig(tmp_path / f"tight.{ext}", dpi=DPI, bbox_inches="tight")
+    assert len(draws) == 5
+    plt.close(fig)

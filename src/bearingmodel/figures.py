@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 import re
 import tempfile
-from contextlib import contextmanager
 from pathlib import Path
 
 import matplotlib as mpl
@@ -225,22 +224,22 @@ def readability(fig) -> dict:
     box): its width [in], the smallest font size of any visible text [pt], and the legends that lie
     over plotted data (lines, markers, scatter points, error bars, bars, reference lines; shaded
     areas are background), as 'axes k: label' entries."""
-    with _laid_out(fig) as r:
-        return _measures(fig, r, fig.get_tightbbox(r))
+    return _laid_out(fig)[0]
 
 
-@contextmanager
 def _laid_out(fig):
-    """``fig`` at the PNG's dpi, laid out as a draw lays it out (without painting the pixels);
-    yields the renderer. The dpi is restored after, and a figure's window is not resized meanwhile
-    (its manager set aside, as savefig does)."""
+    """``fig`` laid out once at the PNG's dpi, as a draw lays it out (without painting the pixels):
+    (:func:`readability`'s measures, the tight box [in]). The dpi is restored after, and a figure's
+    window is not resized meanwhile (its manager set aside, as savefig does)."""
     canvas = fig.canvas
     manager, dpi = canvas.manager, fig.dpi
     canvas.manager = None
     try:
         fig.dpi = DPI
         fig.draw_without_rendering()
-        yield canvas.get_renderer()
+        r = canvas.get_renderer()
+        tight = fig.get_tightbbox(r)
+        return _measures(fig, r, tight), tight
     finally:
         fig.dpi = dpi
         canvas.manager = manager
@@ -341,50 +340,47 @@ def save_figure(fig, stem: str, directory: Path | None = None) -> None:
     inline backend's own drawing replaced by the saved PNG, a figure is laid out or drawn four times
     instead of seven.
     """
+    import io
+
     from matplotlib.layout_engine import PlaceHolderLayoutEngine
 
     out = Path(directory) if directory is not None else results_dir() / "figures"
-    with _laid_out(fig) as r:
-        tight = fig.get_tightbbox(r)
-        m = _measures(fig, r, tight)
+    m, tight = _laid_out(fig)
     png_meta = {
         "Software": None,
         "bearingmodel width_in": f"{m['width_in']:.3f}",
         "bearingmodel min_font_pt": f"{m['min_font_pt']:.2f}",
         "bearingmodel legend_over_data": "; ".join(dict.fromkeys(m["legend_over_data"])) or "none",
     }
-    files = (
-        ("png", png_meta, tight.padded(mpl.rcParams["savefig.pad_inches"])),
-        ("pdf", {"Creator": None, "Producer": None, "CreationDate": None}, "tight"),
-    )
     engine = fig.get_layout_engine()
     # tight_layout() leaves a placeholder engine that lays nothing out, for which savefig would lay
-    # the figure out again: set aside while the PNG is written (unless the rc would put another in)
-    idle = isinstance(engine, PlaceHolderLayoutEngine) and not (
+    # the figure out again: set aside while the PNG is drawn (unless the rc would put another in)
+    if isinstance(engine, PlaceHolderLayoutEngine) and not (
         mpl.rcParams["figure.autolayout"] or mpl.rcParams["figure.constrained_layout.use"]
+    ):
+        fig.set_layout_engine(None)
+    png = io.BytesIO()
+    try:
+        fig.savefig(
+            png, format="png", dpi=DPI, metadata=png_meta, bbox_inches=tight.padded(mpl.rcParams["savefig.pad_inches"])
+        )
+    finally:
+        if fig.get_layout_engine() is not engine:
+            fig.set_layout_engine(engine)
+    png = png.getvalue()  # kept: it is also the figure the notebook shows
+    _write_atomically(out, f"{stem}.png", lambda tmp: Path(tmp).write_bytes(png))
+    pdf_meta = {"Creator": None, "Producer": None, "CreationDate": None}
+    _write_atomically(
+        out, f"{stem}.pdf", lambda tmp: fig.savefig(tmp, format="pdf", dpi=DPI, metadata=pdf_meta, bbox_inches="tight")
     )
-    for ext, meta, bbox in files:
-        if idle and ext == "png":
-            fig.set_layout_engine(None)
-        try:
-            _write_atomically(
-                out,
-                f"{stem}.{ext}",
-                lambda tmp, ext=ext, meta=meta, bbox=bbox: fig.savefig(
-                    tmp, format=ext, dpi=DPI, metadata=meta, bbox_inches=bbox
-                ),
-            )
-        finally:
-            if fig.get_layout_engine() is not engine:
-                fig.set_layout_engine(engine)
-    _show_saved(fig, out / f"{stem}.png")
+    _show_saved(fig, png)
 
 
-def _show_saved(fig, png: Path) -> None:
-    """Under IPython's inline backend: display the saved ``png`` as the figure (at the size the
-    backend would draw it, figure.dpi) and close ``fig``, so that neither plt.show() nor the end of
-    the cell draws it again; the closed figure gets a canvas of its own back, so that it can be
-    saved again. Anywhere else (a script, an interactive backend) nothing happens."""
+def _show_saved(fig, png: bytes) -> None:
+    """Under IPython's inline backend: display the saved PNG (its bytes ``png``) as the figure (at
+    the size the backend would draw it, figure.dpi) and close ``fig``, so that neither plt.show()
+    nor the end of the cell draws it again; the closed figure gets a canvas of its own back, so that
+    it can be saved again. Anywhere else (a script, an interactive backend) nothing happens."""
     if "inline" not in mpl.get_backend():
         return
     try:
@@ -396,9 +392,8 @@ def _show_saved(fig, png: Path) -> None:
         return
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
-    data = png.read_bytes()
-    width_px = int.from_bytes(data[16:20], "big")  # the PNG's IHDR chunk: width, then height
-    display(Image(data=data, width=round(width_px * fig.dpi / DPI)))
+    width_px = int.from_bytes(png[16:20], "big")  # the PNG's IHDR chunk: width, then height
+    display(Image(data=png, width=round(width_px * fig.dpi / DPI)))
     plt.close(fig)
     FigureCanvasAgg(fig)  # close() left a bare canvas, which cannot draw
 
