@@ -3,7 +3,8 @@
 Prints, for the model of shared/bench/limit.c (semi-implicit Euler at the paper's step, 9 balls,
 one 1 mm Hermite defect at 0 deg, Table 1, K = 49582 N/mm^1.5), medians of several runs, the
 solver on ONE thread against the compiled loops (which run on one core: the per-core ratio, the
-figure that counts) and, separately, its scaling to every core: (a) one case over 10 simulated
+figure that counts; the solver and the loops timed back to back in rounds, each ratio the median
+of the rounds' ratios) and, separately, its scaling to every core: (a) one case over 10 simulated
 seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops are plain.c's
 (-O2), tuned.c's (-O3 -march=native) and tuned.c's limit build (also -fno-math-errno, which lets
 gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
@@ -72,16 +73,6 @@ def compile_c(tmp):
     return exes
 
 
-def run_c(exe, n, t_end, repeats):
-    times, checksum = [], None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = subprocess.run([str(exe), str(n), str(t_end)], check=True, capture_output=True, text=True).stdout
-        times.append(time.perf_counter() - t0)
-        checksum = float(re.search(r"checksum ([-+0-9.eE]+)", out).group(1))
-    return statistics.median(times), checksum
-
-
 def check(result, checksum, what):
     mean = float(result.x[:, 1:].mean())
     rel = abs(mean / checksum - 1)
@@ -115,6 +106,34 @@ def peak_memory(n, t_end, outputs=("x",)):
     return peak, returned
 
 
+def run_c_once(exe, n, t_end):
+    t0 = time.perf_counter()
+    out = subprocess.run([str(exe), str(n), str(t_end)], check=True, capture_output=True, text=True).stdout
+    return time.perf_counter() - t0, float(re.search(r"checksum ([-+0-9.eE]+)", out).group(1))
+
+
+def interleaved(fn, exes, n, t_end, rep):
+    """``rep`` rounds, each timing the solver and every compiled loop once, back to back, in an order
+    that rotates from round to round. This machine's speed drifts by a third within minutes: a ratio
+    is taken within each round (the runs a second apart), and the median of those ratios is reported,
+    with the median time of each. Returns ({name: median s}, {name: median ratio}, checksums, result)."""
+    names = ["python", *exes]
+    times = {k: [] for k in names}
+    sums, res = {}, None
+    for r in range(rep):
+        for k in names[r % len(names) :] + names[: r % len(names)]:
+            if k == "python":
+                t0 = time.perf_counter()
+                res = fn()
+                times[k].append(time.perf_counter() - t0)
+            else:
+                t, sums[k] = run_c_once(exes[k], n, t_end)
+                times[k].append(t)
+    med = {k: statistics.median(v) for k, v in times.items()}
+    ratios = {k: statistics.median(p / c for p, c in zip(times["python"], times[k])) for k in exes}
+    return med, ratios, sums, res
+
+
 def per_core(rep, t_single):
     """The per-core part, run in a process of its own with NUMBA_NUM_THREADS=1 (an idle worker
     thread of a multi-threaded process can share the core and slow a one-thread run): prints the
@@ -122,29 +141,34 @@ def per_core(rep, t_single):
     solve(64, 0.2)  # warm: compiled code from the cache, caches, clocks
     with tempfile.TemporaryDirectory() as tmp:
         exes = compile_c(tmp)
-        ta, ra = timed(lambda: solve(1, t_single), rep)
-        tb, rb = timed(lambda: solve(64, 1.0), rep)
-        tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
-        rows = [("(a) 1 case", 1, t_single, ta, ra), ("(b) 64 cases", 64, 1.0, tb, rb)]
-        print(f"\nper core: the solver on 1 thread, the compiled loops on 1 core (medians of {rep} runs)")
+        print(
+            f"\nper core: the solver on 1 thread, the compiled loops on 1 core; {rep} rounds, each running all four "
+            "back to back: medians of the times, and ratios as the median of the rounds' ratios"
+        )
         print(
             f"{'workload':26s} {'python [s]':>11s} {'plain C':>9s} {'tuned C':>9s} {'limit C':>9s} "
             f"{'py/plain':>9s} {'py/tuned':>9s} {'py/limit':>9s}  check"
         )
-        for label, n, T, tp, res in rows:
-            line = f"{label + f', {T:g} s simulated':26s} {tp:11.3f}"
+        tb = None
+        for label, n, T in (("(a) 1 case", 1, t_single), ("(b) 64 cases", 64, 1.0)):
+            med, ratios, sums, res = interleaved(lambda n=n, T=T: solve(n, T), exes, n, T, rep)
+            tb = med["python"]
+            line = f"{label + f', {T:g} s simulated':26s} {med['python']:11.3f}"
             if exes:
-                tc = {k: run_c(exes[k], n, T, rep) for k in ("plain", "tuned", "limit")}
-                rel = max(check(res, c, label) for _, c in tc.values())
-                line += "".join(f" {tc[k][0]:9.3f}" for k in ("plain", "tuned", "limit"))
-                line += "".join(f" {tp / tc[k][0]:9.2f}" for k in ("plain", "tuned", "limit"))
+                rel = max(check(res, c, label) for c in sums.values())
+                line += "".join(f" {med[k]:9.3f}" for k in ("plain", "tuned", "limit"))
+                line += "".join(f" {ratios[k]:9.2f}" for k in ("plain", "tuned", "limit"))
                 line += f"  mean x agrees to {rel:.1e}"
             else:
                 line += "   (gcc or shared/bench missing: no compiled comparison)"
             print(line)
-        print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
+        tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
+    print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
 
-    print("\n(d) cost of each defect location and speed profile, 64 cases x 1 s on 1 thread, against the outer race")
+    print(
+        "\n(d) cost of each defect location and speed profile, 64 cases x 1 s on 1 thread, against the outer race "
+        f"({rep} rounds: median times, and the median of the rounds' ratios)"
+    )
     ramp = bm.LinearRamp(start=bm.rpm_to_rad_s(1200), end=bm.rpm_to_rad_s(2400), duration=1.0)
     loads = 212.0 + (848.0 - 212.0) * np.arange(64) / 63
     variants = {
@@ -156,9 +180,8 @@ def per_core(rep, t_single):
         # each seed its own ball angles: one kernel call per case (README, "The signal at the sensor")
         "outer race, 64 slip seeds": dict(loc="outer", speed=None, same=True, slip=0.01),
     }
-    base = None
-    for name, v in variants.items():
-        cs = [
+    batches = {
+        name: [
             bm.Case(
                 load=w,
                 defects=(bm.Defect.from_mm_deg(1.0, 0.0 if v["same"] else 5.0 * k, location=v["loc"]),),
@@ -168,9 +191,19 @@ def per_core(rep, t_single):
             )
             for k, w in enumerate(loads)
         ]
-        t, _ = timed(lambda cs=cs: bm.simulate(RIG, cs, t_end=1.0, outputs=("x",)), rep)
-        base = base or t
-        print(f"    {name:28s} {t:7.3f} s   x{t / base:5.2f}")
+        for name, v in variants.items()
+    }
+    # in rounds, as above: each round times every variant once, in a rotating order
+    names, times = list(batches), {name: [] for name in batches}
+    for r in range(rep):
+        for name in names[r % len(names) :] + names[: r % len(names)]:
+            t0 = time.perf_counter()
+            bm.simulate(RIG, batches[name], t_end=1.0, outputs=("x",))
+            times[name].append(time.perf_counter() - t0)
+    base = names[0]
+    for name in names:
+        ratio = statistics.median(t / b for t, b in zip(times[name], times[base]))
+        print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio:5.2f}")
     print(f"per-core (b) {tb!r}")
 
 
