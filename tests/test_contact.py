@@ -28,6 +28,7 @@ def hamrock_brewe_k(bearing, race):
 def test_curvature_values_of_model_notes(bearing):
     gi = contact_geometry(bearing.with_(conformity_inner=0.52), "inner")
     assert gi.curvature_sum == pytest.approx(325.9, abs=0.05)  # docs/model_notes.md: 325.9 1/m (4 figures)
+    # the notes' F(rho) = 0.9405 and delta* = 0.602: half a unit of their last printed digit
     assert gi.curvature_difference == pytest.approx(0.9405, abs=5e-5)
     assert dimensionless_deflection(gi.curvature_difference) == pytest.approx(0.602, abs=5e-4)
 
@@ -42,8 +43,11 @@ def test_race_stiffness_matches_hamrock_brewe(bearing, race):
 def test_combined_stiffness_matches_hamrock_brewe_and_model_notes(bearing):
     b = bearing.with_(conformity_inner=0.52, conformity_outer=0.52)
     k_hb = combine_stiffness(hamrock_brewe_k(b, "inner"), hamrock_brewe_k(b, "outer"))
+    # each race within the fits' 1.5 % (above), so their series combination too: 2 % allowed
     assert bearing_stiffness(b) == pytest.approx(k_hb, rel=0.02)
-    assert bearing_stiffness(b) == pytest.approx(9.30e9, rel=0.005)  # docs/model_notes.md, given to 3 figures
+    # docs/model_notes.md quotes 9.30e9 (3 figures) and says the model's 9.28e9 is inside its 0.5 %
+    # band: the notes' value comes from a chart reading, not from three exact figures
+    assert bearing_stiffness(b) == pytest.approx(9.30e9, rel=0.005)
 
 
 def test_harris_si_constant(bearing):
@@ -63,16 +67,19 @@ def test_stiffness_falls_as_conformity_rises(bearing):
 
 
 def test_ellipticity_limits():
-    assert ellipticity(1e-9) == pytest.approx(1.0, abs=1e-3)  # equal curvatures: a circle
+    # equal curvatures: a circle; kappa - 1 is of the order of F (1e-9), far below 1e-6
+    assert ellipticity(1e-9) == pytest.approx(1.0, abs=1e-6)
     # kappa grows without bound as F -> 1 (a line contact)
     assert ellipticity(0.999) > ellipticity(0.99) > ellipticity(0.9) > 1.0
 
 
 def test_series_combination_closed_form():
     # Eq. 7a for two equal contacts: deflections add, so K = K1 / 2^1.5
-    assert combine_stiffness(5e9, 5e9) == pytest.approx(5e9 / 2**1.5, rel=1e-14)
+    assert combine_stiffness(5e9, 5e9) == pytest.approx(5e9 / 2**1.5, rel=1e-14)  # exact but for rounding
+    # a contact 2e20 times stiffer shifts K by 1.5 (K1/K2)^(2/3) = 4.4e-14: below 1e-12
     assert combine_stiffness(5e9, 1e30) == pytest.approx(5e9, rel=1e-12)
 
 
 def test_paper_k_units():
-    assert PAPER_K == pytest.approx(1.568e9, rel=5e-4)  # 49582 N/mm^1.5 in N/m^1.5 (docs/model_notes.md)
+    # 49582 N/mm^1.5 in N/m^1.5 is 1.5679e9; the notes print 1.568e9, 4 figures (half a unit: 3.2e-4)
+    assert PAPER_K == pytest.approx(1.568e9, rel=5e-4)

@@ -35,7 +35,7 @@ def test_every_registry_checksum_matches_the_mirror(mirror):
 def test_cwru_record_length_rate_and_speed(mirror):
     r = bmdata.load_record("cwru_130")
     assert r.signal.size == 121991 and r.fs == 12000.0  # data README: 121991 samples at 12 kHz
-    assert r.shaft_hz == pytest.approx(1796 / 60)  # X130RPM = 1796
+    assert r.shaft_hz == pytest.approx(1796 / 60, rel=1e-12)  # X130RPM = 1796, divided by 60: rounding only
     assert bmdata.load_record("cwru_97").fs == 48000.0  # the 48 kHz quirk of 97.mat
 
 
@@ -169,7 +169,9 @@ def test_a_corrupt_download_is_refused_and_not_kept(local_source, tmp_path, monk
 def test_records_without_an_rpm_variable_take_the_nominal_speed_and_their_own_channel_name(mirror):
     """3001-3008 (0.028 in, NTN) store only X048..X059_DE_time and no RPM (data README, section 1b)."""
     r = bmdata.load_record("cwru_3001")
-    assert r.meta["channel"] == "X056_DE_time" and r.shaft_hz == pytest.approx(1797 / 60)
+    assert r.meta["channel"] == "X056_DE_time" and r.shaft_hz == pytest.approx(
+        1797 / 60, rel=1e-12
+    )  # the rpm / 60: rounding only
     assert r.signal.size == 120801
 
 
@@ -196,7 +198,7 @@ def test_the_shaft_speed_of_158_is_that_of_its_harmonics_not_its_label(mirror):
     from bearingmodel.diagnosis import estimate_shaft_speed
 
     r = bmdata.load_record("cwru_158")
-    assert r.shaft_hz == pytest.approx(1773 / 60)
+    assert r.shaft_hz == pytest.approx(1773 / 60, rel=1e-12)  # the rpm / 60: rounding only
     est = estimate_shaft_speed(r.signal, r.fs, 0.95 * r.shaft_hz, 1.05 * r.shaft_hz)
     assert est == pytest.approx(29.96, abs=0.05)  # 0.1 Hz bins; the README's reading, to half a bin
 

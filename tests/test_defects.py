@@ -27,12 +27,14 @@ def test_hermite_basis_end_values_and_slopes():
     assert list(d0) == [0, 0] and list(d1) == [0, 0] and list(d2) == [1, 0] and list(d3) == [0, 1]
     t = np.linspace(0, 1, 11)
     h0, h1, _, _ = hermite_basis(t)
-    assert h0 + h1 == pytest.approx(np.ones_like(t), abs=1e-15)  # partition of unity
+    assert h0 + h1 == pytest.approx(np.ones_like(t), abs=1e-15)  # partition of unity, exact but for rounding
 
 
 def test_basis_derivatives_match_finite_differences():
     t = np.linspace(0.05, 0.95, 19)
     plus, minus = hermite_basis(t + EPS), hermite_basis(t - EPS)
+    # the difference's error: truncation ~1e-12 (EPS), and rounding of p - m (values <= 1) divided by
+    # 2 EPS: ~2e-16 / 1e-6 = 2e-10; 1e-8 is 50 times that
     for p, m, d in zip(plus, minus, hermite_basis_derivative(t)):
         assert (p - m) / (2 * EPS) == pytest.approx(d, abs=1e-8)
 
@@ -40,19 +42,20 @@ def test_basis_derivatives_match_finite_differences():
 def test_pulse_is_the_hermite_curve_from_minus_one_to_one():
     t = np.linspace(0, 1, 24)
     assert hermite_pulse(0.0) == -1.0 and hermite_pulse(1.0) == 1.0
-    assert hermite_pulse(t) == pytest.approx(hermite_curve(t, -1.0, 1.0), abs=1e-15)  # Eq. 9c from 9a
-    assert hermite_pulse(0.5) == pytest.approx(0.0, abs=1e-15)  # odd about the midpoint
+    assert hermite_pulse(t) == pytest.approx(hermite_curve(t, -1.0, 1.0), abs=1e-15)  # Eq. 9c from 9a: rounding only
+    assert hermite_pulse(0.5) == pytest.approx(0.0, abs=1e-15)  # odd about the midpoint: zero but for rounding
     slope = (hermite_pulse(np.array([EPS, 1.0])) - hermite_pulse(np.array([0.0, 1.0 - EPS]))) / EPS
     assert np.all(np.abs(slope) < 1e-5)  # flat ends (zero tangents): O(EPS) one-sided difference
 
 
 def test_other_shapes():
     u = np.array([0.0, 0.25, 0.5, 0.75])
-    assert pulse_shape("rectangular", u) == pytest.approx([1, 1, 1, 1])
-    assert pulse_shape("triangular", u) == pytest.approx([0, 0.5, 1, 0.5])
-    assert pulse_shape("half_sine", u) == pytest.approx([0, math.sqrt(0.5), 1, math.sqrt(0.5)])
-    assert pulse_shape("hermite_flipped", u) == pytest.approx(-hermite_pulse(u))
-    assert pulse_shape("hermite", np.array([-0.1, 1.0, 1.5])) == pytest.approx([0, 0, 0])  # outside
+    tol = 1e-15  # closed forms of values <= 1: rounding only (sin(pi/4) against sqrt(0.5) differ by 1e-16)
+    assert pulse_shape("rectangular", u) == pytest.approx([1, 1, 1, 1], abs=tol)
+    assert pulse_shape("triangular", u) == pytest.approx([0, 0.5, 1, 0.5], abs=tol)
+    assert pulse_shape("half_sine", u) == pytest.approx([0, math.sqrt(0.5), 1, math.sqrt(0.5)], abs=tol)
+    assert pulse_shape("hermite_flipped", u) == pytest.approx(-hermite_pulse(u), abs=tol)
+    assert pulse_shape("hermite", np.array([-0.1, 1.0, 1.5])) == pytest.approx([0, 0, 0], abs=tol)  # outside
 
 
 @pytest.mark.parametrize("width_mm,drop_um", [(0.5, 7.9), (1.0, 31.6), (1.5, 71.5)])
@@ -65,10 +68,10 @@ def test_stay_instants_are_derived(bearing, rig):
     wc = cage_speed(bearing, rig.shaft_speed)
     n1 = Defect.from_mm_deg(1.0).stay_instants(bearing, wc, PAPER_DT)
     # 1 mm on the outer raceway (R_o = 23.49 mm) spans 2.439 deg; at 0.1 deg per step: 24.4 steps.
-    # The paper's Eq. 9d uses 23; this is the derived value.
+    # The paper's Eq. 9d uses 23; this is the derived value, to half a unit of its last digit.
     assert n1 == pytest.approx(24.4, abs=0.05)
     n05 = Defect.from_mm_deg(0.5).stay_instants(bearing, wc, PAPER_DT)
-    assert n05 == pytest.approx(n1 / 2, rel=1e-12)  # linear in size, as Section 2.3 says
+    assert n05 == pytest.approx(n1 / 2, rel=1e-12)  # linear in size, as Section 2.3 says: rounding only
 
 
 def test_additional_deflection_follows_the_ball(bearing):
@@ -77,7 +80,9 @@ def test_additional_deflection_follows_the_ball(bearing):
     angles = d.position + np.array([-1e-3, 0.0, 0.5 * phi, phi * (1 - 1e-9), phi + 1e-3]) + 2 * math.pi
     delta = d.additional_deflection(bearing, angles)
     h = d.amplitude(bearing)
-    assert delta == pytest.approx([0.0, -h, 0.0, h, 0.0], abs=1e-12 + 1e-6 * h)
+    # the angles' 2 pi wrap moves u by ~1e-14 (1e-15 rad over a 0.04 rad width), the pulse by as much
+    # of h (its slope is at most 1.5); at phi (1 - 1e-9) it is 1 - O(1e-18): 1e-9 h is a wide margin
+    assert delta == pytest.approx([0.0, -h, 0.0, h, 0.0], abs=1e-9 * h)
 
 
 @pytest.mark.parametrize("shape", sorted(SHAPES))

@@ -75,6 +75,7 @@ def test_the_kurtogram_finds_the_band_of_a_resonance_rung_by_impulses_in_noise()
 def test_the_kurtogram_does_not_change_when_the_signal_is_scaled_or_offset():
     x = ringing_impulses(90.0) + np.random.default_rng(1).standard_normal(N)
     a, b = fast_kurtogram(x, FS), fast_kurtogram(-3.7 * x + 12.0, FS)
+    # SK has no scale and its bands no mean: only rounding differs (7.5e-13 relative seen)
     assert all(np.allclose(p, q, rtol=1e-9, atol=1e-12) for p, q in zip(a.sk, b.sk))
 
 
@@ -83,14 +84,19 @@ def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_remo
     t = np.arange(N) / FS
     x = 5.0 * np.sin(2 * math.pi * 50.0 * t) + rng.standard_normal(N)
     X, W = np.fft.rfft(x), np.fft.rfft(dg.cepstral_prewhitening(x))
-    assert np.allclose(np.abs(W[1:]), 1.0)
-    assert np.allclose(np.angle(W[1:-1]), np.angle(X[1:-1]))  # the phase, which holds the impulses, is kept
+    # W = X / |X| but for the rounding of the irfft / rfft round trip (2e-15 and 9e-14 rad seen)
+    assert np.allclose(np.abs(W[1:]), 1.0, rtol=0, atol=1e-12)
+    assert np.allclose(
+        np.angle(W[1:-1]), np.angle(X[1:-1]), rtol=0, atol=1e-12
+    )  # the phase, which holds the impulses, is kept
     e = dg.linear_prediction_residual(x)
     spec = bm.amplitude_spectrum(x, FS)
     res = bm.amplitude_spectrum(e, FS)
-    # the 50 Hz line is predictable from the past: it loses more than 20 dB, the noise stays
-    assert res.amplitude_at(50.0)[0] < 0.1 * spec.amplitude_at(50.0)[0]
-    assert np.std(e) == pytest.approx(1.0, rel=0.1)
+    # the 50 Hz line is predictable from the past: it falls to the noise floor (the residual's median
+    # bin is 1.2e-3 of the line; 1.8e-3 seen at 50 Hz), so more than 40 dB, and the noise stays: the
+    # residual's std is the unit innovation's plus the predictor's error on noise (1.011 seen)
+    assert res.amplitude_at(50.0)[0] < 0.01 * spec.amplitude_at(50.0)[0]
+    assert np.std(e) == pytest.approx(1.0, rel=0.03)
 
 
 def test_the_kurtogram_computes_each_band_as_its_own_envelope_does_to_the_bit():

@@ -68,7 +68,9 @@ def test_static_equilibrium_is_the_mean_of_a_settled_healthy_run(rig):
     xs = [static_equilibrium(rig.bearing, rig.load, PAPER_K, cage_angle=a).x for a in angles]
     # damping 200 N s/m leaves the rotor nearly at equilibrium: 0.5 % allows the small dynamic part
     assert r.x.mean() == pytest.approx(np.mean(xs), rel=5e-3)
-    assert abs(r.y.mean()) < 0.02 * r.x.mean()
+    # y is 0 by the symmetry of the load zone about the load line; the ball pattern, averaged over a
+    # window that is not a whole number of ball passes, leaves 3.2e-5 of x (seen)
+    assert abs(r.y.mean()) < 1e-3 * r.x.mean()
 
 
 def _errors(rig, case, integrator, dts, t_end, ref):
@@ -96,6 +98,7 @@ def test_semi_implicit_euler_converges_at_first_order(rig, reference):
     orders = np.log2(errs[:-1] / errs[1:])
     # symplectic Euler is first order: measured 1.00-1.01; 0.9..1.1 allows the pre-asymptotic part
     assert np.all((orders > 0.9) & (orders < 1.1)), (errs, orders)
+    # and accurate: 2.5e-4 of x at 0.5 us (seen, 2.0e-3 at 4 us); 1e-3 bounds it at four times that
     assert errs[-1] < 1e-3 * abs(reference["healthy"][-1])
 
 
@@ -103,6 +106,8 @@ def test_with_a_defect_every_fixed_step_method_is_first_order_at_best(rig, refer
     # The Hermite pulse jumps by the depth at the defect's edges; a fixed step meets an edge at a
     # phase that changes with dt, so the error falls like dt only on average, not monotonically.
     errs = _errors(rig, Case(defects=(ONE_MM,)), "semi-implicit", DTS, 0.02, reference["defect"])
+    # seen: the error falls 2.1x over the 8x in dt (not the 8x of first order: the edges' phase), and
+    # stays below 3.3e-4 of x; so: it falls by more than 1.5x, and stays below 1e-3 of x
     assert errs[-1] < errs[0] / 1.5 and errs.max() < 1e-3 * abs(reference["defect"][-1]), errs
 
 
@@ -128,8 +133,11 @@ def test_forward_euler_at_the_paper_step_stops_with_the_instability(rig):
 
 def test_forward_euler_below_its_bound_converges(rig, reference):
     errs = _errors(rig, Case(), "forward", DTS, 0.02, reference["healthy"])
-    # stable below C/k_lin ~ 8e-6 s and convergent: the error falls at least like dt
+    # stable below C/k_lin ~ 8e-6 s and convergent: the error falls at least like dt (1.8x per
+    # halving; 3.5-4.4x seen, as the step moves away from the stability bound) ...
     assert np.all(errs[1:] < errs[:-1] / 1.8), errs
+    # ... and is below 1 % of x at 0.5 us (0.62 % seen: forward Euler is far less accurate than the
+    # semi-implicit method's 0.025 % at the same step)
     assert errs[-1] < 0.01 * abs(reference["healthy"][-1])
 
 
@@ -145,8 +153,12 @@ def test_healthy_bearing_shows_bpfo_and_a_defect_raises_it(rig):
     healthy, defect = spec.amplitude_at(bpfo, tolerance=2.0)[0]
     band = (spec.freq > 20) & (spec.freq < 1000)
     floor = np.median(spec.amplitude[0, band])
-    assert healthy > 100 * floor  # varying compliance: a clear line at BPFO (Sunnersjo 1978)
-    assert defect > 2 * healthy  # the defect at 0 deg raises it well beyond the baseline
+    # varying compliance: a clear line at BPFO (Sunnersjo 1978), 40 dB or more over the median bin
+    # (6e5 times seen: the run has no noise, the floor is the flat-top window's leakage)
+    assert healthy > 100 * floor
+    # the defect at 0 deg adds its pulse train at BPFO: 2.15x the baseline seen, so a change that
+    # weakened the defect's effect by a tenth fails
+    assert defect > 2 * healthy
 
 
 def test_cage_angle_shift_by_one_ball_spacing_changes_nothing(rig):
@@ -169,7 +181,8 @@ def test_outputs_and_decimation(rig):
 
 def test_acceleration_is_consistent_with_velocity(rig):
     r = simulate(rig, Case(defects=(ONE_MM,)), t_end=0.05)
-    # semi-implicit Euler: v_{k+1} = v_k + dt a_k exactly
+    # semi-implicit Euler: v_{k+1} = v_k + dt a_k exactly, but for the rounding of v_{k+1} (eps |v|),
+    # which differencing exposes against dt a: ~1e-12 of it at most; abs for steps where a ~ 0
     assert np.diff(r.vx[0]) == pytest.approx(PAPER_DT * r.ax[0, :-1], rel=1e-9, abs=1e-15)
 
 

@@ -51,7 +51,9 @@ def test_a_ball_defect_drops_by_each_race_s_geometry_at_its_two_contacts(bearing
     assert (off_o, off_i) == (0.0, math.pi)
     assert h_o == Defect.from_mm_deg(1.0).amplitude(bearing)
     assert h_i == Defect.from_mm_deg(1.0, location="inner").amplitude(bearing)
-    assert h_i * 1e6 == pytest.approx(39.65, abs=0.005)  # 31.61 (ball) + 8.04 (inner raceway) um, 6205
+    assert h_i * 1e6 == pytest.approx(
+        39.65, abs=0.005
+    )  # 31.61 (ball) + 8.04 (inner raceway) um, 6205: to half their last digit
     given = Defect.from_mm_deg(1.0, depth_um=5.0, location="ball").contacts(bearing)
     assert [h for _, h in given] == [5.0 * 1e-6] * 2  # the given depth at both contacts (um -> m)
 

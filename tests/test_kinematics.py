@@ -14,7 +14,7 @@ def sig4(v):
 
 def test_paper_speeds(bearing):
     ws = rpm_to_rad_s(2400)
-    assert ws == pytest.approx(251.327, abs=5e-4)  # 2400 rpm = 80 pi rad/s
+    assert ws == pytest.approx(251.327, abs=5e-4)  # 2400 rpm = 80 pi rad/s, to half a unit of its third decimal
     assert sig4(cage_speed(bearing, ws)) == 100.1  # docs/model_notes.md 100.106; paper rounds to 100
     f = defect_frequencies(bearing, ws)
     assert f.shaft == pytest.approx(40.0, rel=1e-12)

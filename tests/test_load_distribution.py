@@ -26,7 +26,7 @@ def test_zero_clearance_matches_stribeck(bearing):
     # loaded half, independent of K
     psi = 2 * math.pi * np.arange(Z) / Z
     exact = W / np.sum(np.clip(np.cos(psi), 0, None) ** 2.5)
-    assert eq.q_max_eq4 == pytest.approx(exact, rel=1e-9)
+    assert eq.q_max_eq4 == pytest.approx(exact, rel=1e-9)  # solved to 1e-15 (as above); room for the nesting
     assert eq.q_max_eq4 == pytest.approx(4.37 * W / Z, rel=0.10)  # Stribeck's rule of thumb, within 10 %
     assert eq.epsilon == pytest.approx(0.5, abs=1e-12)  # Eq. 4: half the bearing loaded
 
@@ -52,7 +52,8 @@ def test_deflection_scales_as_load_to_two_thirds_without_clearance(bearing):
     b0 = bearing.with_(clearance=0.0)
     x1 = static_equilibrium(b0, 100.0, PAPER_K).x
     x8 = static_equilibrium(b0, 800.0, PAPER_K).x
-    assert x8 / x1 == pytest.approx(8 ** (2 / 3), rel=1e-9)  # Hertz: delta ~ Q^(2/3), exact at gamma=0
+    # Hertz: delta ~ Q^(2/3), exact at gamma=0; each x solved to 1e-15 (as above), 1e-9 leaves room for the nesting
+    assert x8 / x1 == pytest.approx(8 ** (2 / 3), rel=1e-9)
     assert static_equilibrium(b0, 100.0, bearing_stiffness(b0)).x < x1  # stiffer K, smaller deflection
 
 
@@ -64,7 +65,7 @@ def test_q_max_of_eq4_is_not_the_largest_ball_load(bearing):
     assert eq.largest_ball_load == pytest.approx(216.7, abs=0.05)
     assert eq.largest_ball_load == pytest.approx(float(np.max(eq.ball_loads)), rel=0)
     on_line = static_equilibrium(bearing, 424.0, PAPER_K)  # ball 1 on the load line: the two agree
-    assert on_line.largest_ball_load == pytest.approx(on_line.q_max_eq4, rel=1e-9)
+    assert on_line.largest_ball_load == pytest.approx(on_line.q_max_eq4, rel=1e-9)  # the solve's 1e-15, nested
 
 
 @pytest.mark.parametrize("gap", [0.0, 10e-6, 20e-6, 40e-6])
@@ -77,6 +78,7 @@ def test_the_load_zone_half_angle_bounds_the_loaded_balls(bearing, gap):
         psi_l = eq.zone_half_angle
         assert math.cos(psi_l) == pytest.approx(gap / eq.delta_r, abs=1e-12)
         wrapped = np.abs(np.angle(np.exp(1j * (eq.ball_angles - math.atan2(eq.y, eq.x)))))
+        # 1e-9 rad either side: a ball on the zone's edge (to rounding) is counted in neither set
         inside = wrapped < psi_l - 1e-9
         outside = wrapped > psi_l + 1e-9
         assert np.all(eq.ball_loads[inside] > 0) and np.all(eq.ball_loads[outside] == 0)

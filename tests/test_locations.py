@@ -74,7 +74,8 @@ def test_the_kernel_moves_an_inner_defect_with_the_shaft(rig):
     cage = cage_speed(rig.bearing, rig.shaft_speed) * t
     h = d.amplitude(rig.bearing)
     g, th, _ = kernel_gaps(rig, d, t, cage_angle=theta_s - 1e-6 - cage)  # ball 0 at the edge - 1e-6 rad
-    assert g[0] == pytest.approx(-h, rel=1e-3)  # Hermite pulse at entry: -depth
+    # Hermite pulse at entry: -depth; 1e-6 rad in, u = 1.6e-5 of the pulse and -h (1 - 6 u^2) is -h to 1.5e-9
+    assert g[0] == pytest.approx(-h, rel=1e-8)
     assert np.count_nonzero(g) == 1
     g, _, _ = kernel_gaps(rig, d, t, cage_angle=theta_s + 1e-6 - cage)
     assert g[0] == 0.0
@@ -114,6 +115,7 @@ def test_the_kernel_applies_a_ball_defect_at_both_races(rig):
         g, _, _ = kernel_gaps(rig, d, spin / wr)
         assert np.all(np.delete(g, 3) == 0.0)  # on its own ball only
         if inside:  # a quarter into the pulse: S(1/4) = -4/64 + 6/16 - 1 = -0.6875 (Eq. 9c)
+            # S(1/4) and the depths are exact; the angle's round trip t = spin / wr costs ~1e-16 rad
             assert g[3] == pytest.approx(-0.6875 * inside, rel=1e-9)
         else:
             assert g[3] == 0.0
@@ -183,6 +185,7 @@ def test_hertz_stiffness_of_a_bearing_that_states_none(rig):
     default = simulate(fan, case, t_end=0.05, outputs="x")
     assert default.info["stiffness"] == K
     assert np.array_equal(default.x, simulate(fan, case, t_end=0.05, outputs="x", stiffness=K).x)
+    # the Hertz K is several times the paper's: any clear difference shows the default is not PAPER_K
     assert not np.allclose(default.x, simulate(fan, case, t_end=0.05, outputs="x", stiffness=PAPER_K).x)
     # and the paper's bearing keeps the paper's stated value
     assert rig.bearing.load_deflection_constant == PAPER_K

@@ -46,6 +46,7 @@ def test_the_png_is_matplotlibs_tight_png_and_the_pdf_its_tight_pdf(tmp_path):
         assert _same_pixels(tmp_path / "tight.png", tmp_path / "once.png")
         assert (tmp_path / "tight.pdf").read_bytes() == (tmp_path / "once.pdf").read_bytes()
         with Image.open(tmp_path / "once.png") as png:  # the width recorded is the saved image's
+            # the PNG is cut to whole pixels (under 1 px) and width_in kept to 0.001 in (0.15 px): 2 px
             assert abs(float(png.info["bearingmodel width_in"]) - png.size[0] / DPI) < 2.0 / DPI
             assert float(png.info["bearingmodel width_in"]) == round(readability(fig)["width_in"], 3)
         # outside IPython's inline backend the figure stays open, as it was

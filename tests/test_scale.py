@@ -215,12 +215,16 @@ def test_features_of_known_signals_match_their_closed_forms(cwru):
     f = features.case_features(ds, cwru)
     sine, noise = f.iloc[0], f.iloc[1]
     assert sine["line_bpfo_1_m_s2"] == pytest.approx(0.5, rel=2e-3)
+    # over a fractional number of periods the RMS departs by at most 1 / (8 pi f T) = 3.7e-4 and the
+    # kurtosis by at most (5/12) / (2 pi f T) = 6.2e-4 (f = BPFO, T = 1 s): 1e-3 covers both
     assert sine["rms_m_s2"] == pytest.approx(0.5 / np.sqrt(2), rel=1e-3)
     assert sine["kurtosis"] == pytest.approx(1.5, rel=1e-3)
     # a sine over a fractional number of periods has a mean of at most A / (pi f T): removing it moves
     # the peak by as much
     assert sine["crest_factor"] == pytest.approx(np.sqrt(2), rel=1.0 / (np.pi * bpfo * n / fs))
     assert noise["kurtosis"] == pytest.approx(3.0, abs=4 * np.sqrt(24 / n))
+    # noise has no line: an envelope bin's amplitude is Rayleigh, and exceeds 5 times the median with
+    # probability 2^-25 per bin
     assert noise["env_ratio_bpfo"] < 5.0
 
 

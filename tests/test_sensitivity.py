@@ -25,7 +25,9 @@ def test_benettin_gives_the_decay_rate_of_a_damped_linear_oscillator():
         return r.y[:, -1]
 
     out = sv.benettin(advance, [1.0, 0.0], [1e-6, 0.0], T, 20, [1.0, w])
-    assert out["rate"] == pytest.approx(-zeta * w, rel=1e-4)
+    # exact for a linear system renormalised over whole damped periods, but for solve_ivp's rtol of
+    # 1e-11 (3e-11 seen)
+    assert out["rate"] == pytest.approx(-zeta * w, rel=1e-8)
     t = np.linspace(0, 5, 500)  # twins of a linear system: their distance decays, it never grows
     d = 1e-9 * np.exp(-zeta * w * t) * np.abs(np.cos(wd * t)) + 1e-12
     assert sv.classify(d, 1e-9) == "regular"
@@ -81,6 +83,8 @@ def test_the_healthy_rig_is_regular_and_decays_at_the_rotors_own_rate(rig):
     # a periodic response whose linearisation is oscillatory: its neighbours approach it at the
     # damping's rate C / (2 M), 25 1/s here (the bound all regular orbits' exponents lie above)
     assert r["verdict"] == "regular"
+    # the rate's standard error over its 30 segments is 2.7 % of it (0.69 1/s; 0.08 % off seen):
+    # 5 % is about two standard errors
     assert r["rate"] == pytest.approx(-rig.damping / (2 * rig.mass), rel=0.05)
     twins = sv.twin_runs(rig, bm.Case(), t_end=1.0, t_settle=0.5)
     assert twins["state"]["verdict"] == twins["cage"]["verdict"] == "regular"
@@ -108,16 +112,16 @@ def test_cases_lyapunov_cannot_restart_are_refused_by_name(rig):
 def test_an_ensemble_runs_in_one_batch_its_members_as_they_would_alone(rig):
     c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
     members = sv.ensemble(c, 4, eps=1e-9)
-    assert members[0].x0 == pytest.approx(1e-6) and len({m.x0 for m in members}) == 4
+    assert members[0].x0 == pytest.approx(1e-6, rel=1e-12) and len({m.x0 for m in members}) == 4  # rounding
     batch = bm.simulate(rig, members, t_end=0.3, outputs=("x",))
     alone = bm.simulate(rig, members[2], t_end=0.3, outputs=("x",))
     assert np.array_equal(batch.x[2], alone.x[0])  # a member's start is its own, to the bit
     assert np.array_equal(batch.x[0], bm.simulate(rig, c, t_end=0.3, outputs=("x",)).x[0])
     ds = batch.to_xarray()
-    assert np.allclose(ds["x0"].values, [m.x0 for m in members])
+    assert np.array_equal(ds["x0"].values, [m.x0 for m in members])  # stored as given (they differ by 1e-9)
     assert [m.x0 for m in bm.cases_from_dataset(ds)] == pytest.approx([m.x0 for m in members], rel=1e-15)
     st = sv.ensemble_stats([1.0, 2.0, 3.0, 4.0])
-    assert st["mean"] == 2.5 and st["stderr"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1) / 2)
+    assert st["mean"] == 2.5 and st["stderr"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1) / 2, rel=1e-12)
 
 
 def test_a_cases_own_start_is_not_imposed_on_the_restarts_or_the_twins(rig):
@@ -139,6 +143,7 @@ def test_the_velocity_scale_follows_the_stiffness_the_run_uses(rig):
     k_h = bm.bearing_stiffness(rig.bearing)
     s = sv.lyapunov(rig, bm.Case(), t_settle=0.2, segment=0.02, n_segments=6, stiffness=k_h)["scales"]
     assert s[2] / s[0] == pytest.approx(bm.linearised_rotor(rig, rig.load, k_h).omega_n, rel=1e-12)
+    # omega_n goes as K^(1/3) and the Hertz K is 5.9 times the paper's: the two differ by 80 %
     assert s[2] / s[0] != pytest.approx(bm.linearised_rotor(rig, rig.load).omega_n, rel=1e-3)
 
 
@@ -204,6 +209,8 @@ def test_checked_measures_keep_a_regular_run_and_average_a_sensitive_cases_membe
     assert m.x_rms_m[0] == pytest.approx(ds["x"].values[0].std(), rel=1e-13) and m.x_rms_m_sd[0] == 0.0
     c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
     runs = bm.simulate(rig, sv.ensemble(c, 8), t_end=1.5, outputs=("x",)).after(0.5).x.std(axis=1)
+    # the same members, run to the bit alike: the mean to rounding, the SD to rounding amplified by
+    # mean / SD (below 100: the last line), hence 1e-9
     assert m.x_rms_m[1] == pytest.approx(runs.mean(), rel=1e-12)
     assert m.x_rms_m_sd[1] == pytest.approx(runs.std(ddof=1), rel=1e-9)
     assert m.x_rms_m_sd[1] > 0.01 * m.x_rms_m[1]  # the members do scatter: the case is chaotic
@@ -229,6 +236,7 @@ def test_checked_measures_reads_the_runs_settings_and_orders_its_ensembles(rig):
     for i in (1, 3):
         alone = bm.simulate(rig, sv.ensemble(cases[i], 4, x0=settings["x0"]), t_end=1.5, outputs=("x",), **settings)
         v = alone.after(0.5).x.std(axis=1)
+        # as in the test above: the same runs, so rounding (amplified by mean / SD in the SD and SE)
         assert m.x_rms_m[i] == pytest.approx(v.mean(), rel=1e-12)
         assert m.x_rms_m_sd[i] == pytest.approx(v.std(ddof=1), rel=1e-9)
         assert m.x_rms_m_se[i] == pytest.approx(v.std(ddof=1) / 2.0, rel=1e-9)  # SD / sqrt(4)

@@ -39,13 +39,17 @@ def test_slip_deviation_has_the_stated_spread_zero_mean_and_no_drift(bearing):
     dev = slip_deviations(bearing, 0.015, 11, theta)
     assert dev.shape == (bearing.n_balls, theta.size)
     # independent coefficients per spacing: about 20000 / 4 independent values per ball, so the
-    # standard error of the mean is about sigma / sqrt(5000) = 1.4 % of sigma; 6 % is four of them
+    # standard error of the mean is about sigma / sqrt(5000) = 1.4 % of sigma; 6 % is four of them.
+    # That of the RMS is sigma / sqrt(2 x 5000) = 1 % a ball: 4 % is four of them
     sigma = 0.015 * s
     assert np.sqrt(np.mean(dev**2)) == pytest.approx(sigma, rel=0.04)
     assert np.all(np.abs(dev.mean(axis=1)) < 0.06 * sigma)
+    # no drift: the second half sits where the first did (the difference of two means of 2500 values:
+    # standard error sqrt(2) sigma / sqrt(2500) = 2.8 %; 10 % is 3.5 of them)
     halves = np.abs(dev[:, : theta.size // 2].mean(axis=1) - dev[:, theta.size // 2 :].mean(axis=1))
-    assert np.all(halves < 0.1 * sigma)  # no drift: the second half sits where the first did
-    gaps = np.diff(dev, axis=0).mean(axis=1)  # the mean spacing of neighbouring balls is unchanged
+    assert np.all(halves < 0.1 * sigma)
+    # the mean spacing of neighbouring balls is unchanged (two means of 5000: standard error 2 %, 10 % is 5)
+    gaps = np.diff(dev, axis=0).mean(axis=1)
     assert np.all(np.abs(gaps) < 0.1 * sigma)
     # a longer run repeats a shorter one's deviations (the stream is drawn knot after knot)
     short = slip_deviations(bearing, 0.015, 11, theta[:1000])
@@ -61,7 +65,9 @@ def test_slip_smears_the_high_harmonics_and_keeps_the_envelope_line(rig):
     env = [bm.envelope_spectrum(a, res.sample_rate, band=(2000.0, 5500.0)) for a in res.ax]
     lines = [e.amplitude_at(bp, tolerance=2.0) for e in env]
     assert abs(lines[1][1] - lines[0][1]) <= env[0].freq[1]  # the line stays within one bin
-    assert lines[1][0] == pytest.approx(lines[0][0], rel=0.1)  # and keeps its height
+    # and keeps its height: a jitter of 2 % of a spacing costs the first harmonic exp(-(2 pi 0.02)^2 / 2),
+    # 0.8 % (1.1 % seen); 10 % would still catch a line that slip had spread over its neighbours
+    assert lines[1][0] == pytest.approx(lines[0][0], rel=0.1)
     orders = range(11, 21)
     ratio = [
         spec[1].amplitude_at(k * bp, tolerance=2.0)[0] / spec[0].amplitude_at(k * bp, tolerance=2.0)[0] for k in orders
@@ -88,7 +94,9 @@ def test_a_force_impulse_rings_at_the_stated_frequency_and_damping():
     assert p[1] == pytest.approx(3000.0, rel=0.01)  # the tolerances
     assert p[2] == pytest.approx(0.05, rel=0.05)
     # the closed form: gain s^2 / (s^2 + 2 zeta w s + w^2) is g / (2 i zeta) at resonance
-    assert abs(path.frequency_response(3000.0)) == pytest.approx(2.0 / (2 * 0.05), rel=1e-12)
+    assert abs(path.frequency_response(3000.0)) == pytest.approx(
+        2.0 / (2 * 0.05), rel=1e-12
+    )  # the same expression: rounding
 
 
 @pytest.mark.parametrize("kind", ["driven", "sprung"])
@@ -106,17 +114,20 @@ def test_a_steady_sinusoid_comes_out_at_the_frequency_responses_gain(kind):
         # output samples are exact for that input, so the sum says what they must be
         k = np.arange(-2000, 2001)
         expected = abs(np.sum(path.frequency_response(f + k * fs) * np.sinc(f / fs + k) ** 2))
-        assert amp == pytest.approx(expected, rel=1e-4)  # the projection over whole periods
+        # the projection over whole periods; the sum cut at |k| <= 2000 errs by at most 7e-6
+        assert amp == pytest.approx(expected, rel=1e-4)
 
 
 def test_the_two_forms_have_their_closed_form_limits_and_the_mode_its_static_deflection():
     driven, sprung = TransferPath(3000.0, 0.05, 2.0), TransferPath(3000.0, 0.05, 2.0, kind="sprung")
-    # driven: accelerance g f^4/f_r^4 far below, g far above; sprung: g far below, g 2 zeta f_r/f far above
+    # driven: accelerance g f^2/f_r^2 far below, g far above; sprung: g far below, g 2 zeta f_r/f far
+    # above. The asymptotes leave out terms of at most 1e-4 (30 Hz: (f/f_r)^2; 3 MHz: f_r/f): 1e-3
     assert abs(driven.frequency_response(30.0)) == pytest.approx(2.0 * (30.0 / 3000.0) ** 2, rel=1e-3)
     assert abs(driven.frequency_response(3e6)) == pytest.approx(2.0, rel=1e-3)
     assert abs(sprung.frequency_response(30.0)) == pytest.approx(2.0, rel=1e-3)
     assert abs(sprung.frequency_response(3e6)) == pytest.approx(2.0 * 2 * 0.05 * 3000.0 / 3e6, rel=1e-3)
-    # a constant force: the mode settles at F / k_r = F g / w_r^2 (decay time 1 ms, run 0.1 s)
+    # a constant force: the mode settles at F / k_r = F g / w_r^2 (decay time 1 ms, run 0.1 s: what is
+    # left of the transient is e^-100, so rounding only)
     z = driven.displacement(np.full(6000, 5.0), 60000.0)
     assert z[-1] == pytest.approx(5.0 * 2.0 / (2 * math.pi * 3000.0) ** 2, rel=1e-9)
     with pytest.raises(ValueError, match="driven"):
@@ -136,7 +147,7 @@ def test_the_sensor_signal_carries_the_stated_noise_reproducibly(rig):
     quiet = sensor_signal(res, path, 12000.0, snr_db=20.0)
     n = (quiet.acceleration - quiet.noiseless).values[0]
     assert quiet.noiseless.values[0].std() / n.std() == pytest.approx(10.0, rel=0.03)
-    assert np.allclose(ds.acceleration_g.values, ds.acceleration.values / 9.80665)
+    assert np.allclose(ds.acceleration_g.values, ds.acceleration.values / 9.80665, rtol=1e-12, atol=0)  # rounding
 
 
 def test_the_housing_force_is_the_rotor_inertia(rig):
