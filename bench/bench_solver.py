@@ -247,12 +247,12 @@ def main(argv=None):
     )
     base = None
     for n in (1, 4, 16, 64, 256):
-        t, _ = timed(lambda n=n: solve(n, 1.0), max(2, rep // 2) if n < 256 else 2)
+        t, _ = timed(lambda n=n: solve(n, 1.0), rep)  # milliseconds each: all the repeats
         base = base or t
         print(f"    {n:4d} cases: {t:7.3f} s   {t / n * 1e3:7.2f} ms per case   x{t / base:6.1f} of one case")
     base = None
     for T in (0.5, 1.0, 2.0, 4.0, 8.0):
-        t, _ = timed(lambda T=T: solve(1, T), max(2, rep // 2))
+        t, _ = timed(lambda T=T: solve(1, T), rep)
         base = base or t / T
         print(
             f"    {T:4.1f} s simulated: {t:7.3f} s   {t / T * 1e3:7.2f} ms per simulated second (x{t / T / base:.2f})"
