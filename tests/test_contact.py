@@ -45,9 +45,10 @@ def test_combined_stiffness_matches_hamrock_brewe_and_model_notes(bearing):
     k_hb = combine_stiffness(hamrock_brewe_k(b, "inner"), hamrock_brewe_k(b, "outer"))
     # each race within the fits' 1.5 % (above), so their series combination too: 2 % allowed
     assert bearing_stiffness(b) == pytest.approx(k_hb, rel=0.02)
-    # docs/model_notes.md quotes 9.30e9 (3 figures) and says the model's 9.28e9 is inside its 0.5 %
-    # band: the notes' value comes from a chart reading, not from three exact figures
-    assert bearing_stiffness(b) == pytest.approx(9.30e9, rel=0.005)
+    # and the value docs/model_notes.md's table quotes, 9.28e9, to half a unit of its third figure: a
+    # guard on the notes (it is this computation's own number; the independent checks are the
+    # Hamrock-Brewe fits above and Harris's constant below)
+    assert bearing_stiffness(b) == pytest.approx(9.28e9, rel=0, abs=0.005e9)
 
 
 def test_harris_si_constant(bearing):
@@ -81,5 +82,5 @@ def test_series_combination_closed_form():
 
 
 def test_paper_k_units():
-    # 49582 N/mm^1.5 in N/m^1.5 is 1.5679e9; the notes print 1.568e9, 4 figures (half a unit: 3.2e-4)
-    assert PAPER_K == pytest.approx(1.568e9, rel=5e-4)
+    # 49582 N/mm^1.5 in N/m^1.5 is 1.5679e9; the notes print 1.568e9, to half a unit of its 4th figure
+    assert PAPER_K == pytest.approx(1.568e9, rel=0, abs=0.0005e9)

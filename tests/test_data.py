@@ -169,9 +169,8 @@ def test_a_corrupt_download_is_refused_and_not_kept(local_source, tmp_path, monk
 def test_records_without_an_rpm_variable_take_the_nominal_speed_and_their_own_channel_name(mirror):
     """3001-3008 (0.028 in, NTN) store only X048..X059_DE_time and no RPM (data README, section 1b)."""
     r = bmdata.load_record("cwru_3001")
-    assert r.meta["channel"] == "X056_DE_time" and r.shaft_hz == pytest.approx(
-        1797 / 60, rel=1e-12
-    )  # the rpm / 60: rounding only
+    # the rpm / 60: rounding only
+    assert r.meta["channel"] == "X056_DE_time" and r.shaft_hz == pytest.approx(1797 / 60, rel=1e-12)
     assert r.signal.size == 120801
 
 

@@ -80,8 +80,9 @@ def test_additional_deflection_follows_the_ball(bearing):
     angles = d.position + np.array([-1e-3, 0.0, 0.5 * phi, phi * (1 - 1e-9), phi + 1e-3]) + 2 * math.pi
     delta = d.additional_deflection(bearing, angles)
     h = d.amplitude(bearing)
-    # the angles' 2 pi wrap moves u by ~1e-14 (1e-15 rad over a 0.04 rad width), the pulse by as much
-    # of h (its slope is at most 1.5); at phi (1 - 1e-9) it is 1 - O(1e-18): 1e-9 h is a wide margin
+    # the angles' 2 pi wrap moves u by ~1e-14 (4e-16 rad over a 0.04 rad width), the pulse by at most
+    # three times that of h (S = -1 + 6u^2 - 4u^3 has slopes up to 3); at phi (1 - 1e-9) it is
+    # 1 - O(1e-18): 1e-9 h is a wide margin
     assert delta == pytest.approx([0.0, -h, 0.0, h, 0.0], abs=1e-9 * h)
 
 

@@ -84,11 +84,11 @@ def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_remo
     t = np.arange(N) / FS
     x = 5.0 * np.sin(2 * math.pi * 50.0 * t) + rng.standard_normal(N)
     X, W = np.fft.rfft(x), np.fft.rfft(dg.cepstral_prewhitening(x))
-    # W = X / |X| but for the rounding of the irfft / rfft round trip (2e-15 and 9e-14 rad seen)
+    # W = X / |X| but for the rounding of the irfft / rfft round trip (2e-15 seen), so the phase, which
+    # holds the impulses, is kept: W |X| = X to rounding relative to the largest bin (an angle test
+    # would be ill-conditioned at the smallest bins, whose phase rounding moves by eps / |X_k|)
     assert np.allclose(np.abs(W[1:]), 1.0, rtol=0, atol=1e-12)
-    assert np.allclose(
-        np.angle(W[1:-1]), np.angle(X[1:-1]), rtol=0, atol=1e-12
-    )  # the phase, which holds the impulses, is kept
+    assert np.allclose(W[1:-1] * np.abs(X[1:-1]), X[1:-1], rtol=0, atol=1e-12 * np.abs(X).max())
     e = dg.linear_prediction_residual(x)
     spec = bm.amplitude_spectrum(x, FS)
     res = bm.amplitude_spectrum(e, FS)
@@ -188,7 +188,8 @@ def test_the_shaft_speed_is_estimated_from_its_harmonics():
     x = sum(np.sin(2 * math.pi * k * f_s * t + k) / k for k in range(1, 9)) + np.random.default_rng(0).standard_normal(
         N
     )
-    # 0.1 Hz bins; the comb of 10 harmonics pins the rate to a small fraction of a bin
+    # 0.1 Hz bins; the comb of 10 harmonics pins the rate to a small fraction of a bin (as does
+    # diagnose, below, which calls the same estimate)
     assert dg.estimate_shaft_speed(x, FS, 25.0, 35.0) == pytest.approx(f_s, abs=0.005)
     bearing = bm.load_bearing("SKF6205")
     r = dg.diagnose(x, FS, bearing, speed_range=(2 * math.pi * 25.0, 2 * math.pi * 35.0))

@@ -58,7 +58,7 @@ def test_batched_equals_single_runs(rig):
         one = simulate(rig, c, t_end=0.05)
         for k in ("x", "y", "vx", "vy", "ax", "ay"):
             a, b = getattr(batch, k)[i], getattr(one, k)[0]
-            assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))
+            assert np.max(np.abs(a - b)) <= 1e-12 * np.max(np.abs(b))  # the same arithmetic: rounding at most
 
 
 def test_static_equilibrium_is_the_mean_of_a_settled_healthy_run(rig):
@@ -157,7 +157,7 @@ def test_healthy_bearing_shows_bpfo_and_a_defect_raises_it(rig):
     # (6e5 times seen: the run has no noise, the floor is the flat-top window's leakage)
     assert healthy > 100 * floor
     # the defect at 0 deg adds its pulse train at BPFO: 2.15x the baseline seen, so a change that
-    # weakened the defect's effect by a tenth fails
+    # cut the defective bearing's line by a tenth fails
     assert defect > 2 * healthy
 
 
@@ -174,16 +174,17 @@ def test_outputs_and_decimation(rig):
     assert thin.vx is None and thin.y is None
     assert thin.x[0] == pytest.approx(full.x[0, ::5], rel=0, abs=0)
     assert thin.ay[0] == pytest.approx(full.ay[0, ::5], rel=0, abs=0)
-    assert thin.t == pytest.approx(full.t[::5], rel=1e-12)
+    assert thin.t == pytest.approx(full.t[::5], rel=1e-12)  # k dt either way: rounding only
     df = full.to_dataframe()
     assert len(df) == full.x.size and set(df.columns) >= {"case", "t", "x", "y", "vx", "vy", "ax", "ay"}
 
 
 def test_acceleration_is_consistent_with_velocity(rig):
     r = simulate(rig, Case(defects=(ONE_MM,)), t_end=0.05)
-    # semi-implicit Euler: v_{k+1} = v_k + dt a_k exactly, but for the rounding of v_{k+1} (eps |v|),
-    # which differencing exposes against dt a: ~1e-12 of it at most; abs for steps where a ~ 0
-    assert np.diff(r.vx[0]) == pytest.approx(PAPER_DT * r.ax[0, :-1], rel=1e-9, abs=1e-15)
+    # semi-implicit Euler: v_{k+1} = v_k + dt a_k exactly, but for the rounding of v_{k+1}: eps |v|,
+    # at most 7e-18 m/s here (|v| < 0.03 m/s), so 1e-16 absolute (relative to dt a it has no bound
+    # where a crosses zero)
+    assert np.diff(r.vx[0]) == pytest.approx(PAPER_DT * r.ax[0, :-1], rel=0, abs=1e-16)
 
 
 def test_results_do_not_depend_on_the_number_of_threads(rig):

@@ -42,7 +42,8 @@ def test_drop_into_a_gap_on_a_curved_race_matches_the_geometry_solved_numericall
     # each location's default: the inner race with its curvature, the outer taken as flat (notebook 03)
     inner = Defect(0.0, L, location="inner").amplitude(bearing)
     assert inner == pytest.approx(ball_centre_drop(r, R_i, L, convex=True), abs=1e-11)
-    assert Defect(0.0, L).amplitude(bearing) == pytest.approx(r - math.sqrt(r * r - L * L / 4), rel=1e-14)
+    # the same formula: rounding only
+    assert Defect(0.0, L).amplitude(bearing) == pytest.approx(r - math.sqrt(r * r - L * L / 4), rel=1e-14, abs=0)
 
 
 def test_a_ball_defect_drops_by_each_race_s_geometry_at_its_two_contacts(bearing):
@@ -51,9 +52,8 @@ def test_a_ball_defect_drops_by_each_race_s_geometry_at_its_two_contacts(bearing
     assert (off_o, off_i) == (0.0, math.pi)
     assert h_o == Defect.from_mm_deg(1.0).amplitude(bearing)
     assert h_i == Defect.from_mm_deg(1.0, location="inner").amplitude(bearing)
-    assert h_i * 1e6 == pytest.approx(
-        39.65, abs=0.005
-    )  # 31.61 (ball) + 8.04 (inner raceway) um, 6205: to half their last digit
+    # 31.61 (ball) + 8.04 (inner raceway) um, 6205: the total (39.6527) to 0.01 um
+    assert h_i * 1e6 == pytest.approx(39.65, abs=0.005)
     given = Defect.from_mm_deg(1.0, depth_um=5.0, location="ball").contacts(bearing)
     assert [h for _, h in given] == [5.0 * 1e-6] * 2  # the given depth at both contacts (um -> m)
 

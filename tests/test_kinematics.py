@@ -17,7 +17,7 @@ def test_paper_speeds(bearing):
     assert ws == pytest.approx(251.327, abs=5e-4)  # 2400 rpm = 80 pi rad/s, to half a unit of its third decimal
     assert sig4(cage_speed(bearing, ws)) == 100.1  # docs/model_notes.md 100.106; paper rounds to 100
     f = defect_frequencies(bearing, ws)
-    assert f.shaft == pytest.approx(40.0, rel=1e-12)
+    assert f.shaft == pytest.approx(40.0, rel=1e-12)  # 80 pi / 2 pi: rounding only
     assert round(f.bpfo, 2) == 143.39  # docs/model_notes.md; the paper says 144
     assert round(f.ftf, 3) == 15.932
     assert round(f.bpfi, 3) == 216.609

@@ -15,7 +15,7 @@ def test_ball_loads_balance_the_radial_load(bearing, load, cage_angle):
     fx = np.sum(eq.ball_loads * np.cos(eq.ball_angles))
     fy = np.sum(eq.ball_loads * np.sin(eq.ball_angles))
     assert fx == pytest.approx(load, rel=1e-9)  # solved to 1e-15; 1e-9 leaves room for the nesting
-    assert abs(fy) < 1e-9 * load
+    assert abs(fy) < 1e-9 * load  # the same solve's tolerance, for the other component
 
 
 def test_zero_clearance_matches_stribeck(bearing):
@@ -76,11 +76,11 @@ def test_the_load_zone_half_angle_bounds_the_loaded_balls(bearing, gap):
     for cage in np.linspace(0.0, 2 * math.pi / bearing.n_balls, 7):
         eq = static_equilibrium(bearing, 424.0, PAPER_K, cage_angle=cage, clearance=gap)
         psi_l = eq.zone_half_angle
-        assert math.cos(psi_l) == pytest.approx(gap / eq.delta_r, abs=1e-12)
+        assert math.cos(psi_l) == pytest.approx(gap / eq.delta_r, abs=1e-12)  # arccos and back: rounding
         wrapped = np.abs(np.angle(np.exp(1j * (eq.ball_angles - math.atan2(eq.y, eq.x)))))
         # 1e-9 rad either side: a ball on the zone's edge (to rounding) is counted in neither set
         inside = wrapped < psi_l - 1e-9
         outside = wrapped > psi_l + 1e-9
         assert np.all(eq.ball_loads[inside] > 0) and np.all(eq.ball_loads[outside] == 0)
     if gap == 0.0:
-        assert psi_l == pytest.approx(math.pi / 2, abs=1e-12)
+        assert psi_l == pytest.approx(math.pi / 2, abs=1e-12)  # arccos(0): rounding

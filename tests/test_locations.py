@@ -40,9 +40,12 @@ def test_each_location_measures_its_width_on_its_own_surface(bearing):
     d = dict(position=0.0, width=1e-3)
     R_o = 0.5 * (bearing.pitch_diameter + bearing.ball_diameter)
     R_i = 0.5 * (bearing.pitch_diameter - bearing.ball_diameter)
-    assert Defect(**d).angular_width(bearing) == pytest.approx(1e-3 / R_o, rel=1e-15)
-    assert Defect(**d, location="inner").angular_width(bearing) == pytest.approx(1e-3 / R_i, rel=1e-15)
-    assert Defect(**d, location="ball").angular_width(bearing) == pytest.approx(2e-3 / bearing.ball_diameter, rel=1e-15)
+    # each is one division: rounding only (abs=0: pytest's default of 1e-12 would be 1e-9 of these)
+    assert Defect(**d).angular_width(bearing) == pytest.approx(1e-3 / R_o, rel=1e-15, abs=0)
+    assert Defect(**d, location="inner").angular_width(bearing) == pytest.approx(1e-3 / R_i, rel=1e-15, abs=0)
+    assert Defect(**d, location="ball").angular_width(bearing) == pytest.approx(
+        2e-3 / bearing.ball_diameter, rel=1e-15, abs=0
+    )
     assert [LOCATIONS[n].frame for n in ("outer", "inner", "ball")] == ["fixed", "shaft", "spin"]
     f = defect_frequencies(bearing, 2 * math.pi * 40)
     assert [LOCATIONS[n].characteristic_frequency(f) for n in ("outer", "inner", "ball")] == [f.bpfo, f.bpfi, 2 * f.bsf]
@@ -75,7 +78,7 @@ def test_the_kernel_moves_an_inner_defect_with_the_shaft(rig):
     h = d.amplitude(rig.bearing)
     g, th, _ = kernel_gaps(rig, d, t, cage_angle=theta_s - 1e-6 - cage)  # ball 0 at the edge - 1e-6 rad
     # Hermite pulse at entry: -depth; 1e-6 rad in, u = 1.6e-5 of the pulse and -h (1 - 6 u^2) is -h to 1.5e-9
-    assert g[0] == pytest.approx(-h, rel=1e-8)
+    assert g[0] == pytest.approx(-h, rel=1e-8, abs=0)
     assert np.count_nonzero(g) == 1
     g, _, _ = kernel_gaps(rig, d, t, cage_angle=theta_s + 1e-6 - cage)
     assert g[0] == 0.0
@@ -116,7 +119,7 @@ def test_the_kernel_applies_a_ball_defect_at_both_races(rig):
         assert np.all(np.delete(g, 3) == 0.0)  # on its own ball only
         if inside:  # a quarter into the pulse: S(1/4) = -4/64 + 6/16 - 1 = -0.6875 (Eq. 9c)
             # S(1/4) and the depths are exact; the angle's round trip t = spin / wr costs ~1e-16 rad
-            assert g[3] == pytest.approx(-0.6875 * inside, rel=1e-9)
+            assert g[3] == pytest.approx(-0.6875 * inside, rel=1e-9, abs=0)
         else:
             assert g[3] == 0.0
 

@@ -65,7 +65,7 @@ def test_the_text_measure_is_the_font_size_scaled_to_the_width_shown(tmp_path):
     (tmp_path / "README.md").write_text('<td width="50%"><img src="results/figures/probe.png" width="100%"></td>')
     ((stem, frac, px, over),) = shown_text(tmp_path, tmp_path / "README.md")
     assert (stem, frac, over) == ("probe", 0.5, "none")
-    # the PNG's width is kept to 0.001 in (1e-4 of a figure ~6 in wide) and cut to whole pixels
+    # the PNG's width is kept to 0.001 in: 1e-4 of a figure ~6 in wide
     assert px == pytest.approx(6.0 / 72 * 0.5 * README_COLUMN_PX / m["width_in"], rel=1e-3)
     assert readme_widths(tmp_path / "README.md") == {"probe": 0.5}
     plt.close(fig)

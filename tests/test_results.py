@@ -52,12 +52,14 @@ def test_to_xarray_round_trips_the_case_parameters(rig):
     assert ds["load"].attrs["units"] == "N" and ds["defect_width"].attrs["units"] == "m"
     assert ds["stiffness"].attrs["units"] == "N/m^1.5" and ds["time"].attrs["units"] == "s"
     # the amplitude used is recorded beside the depth as given (None: the geometric drop)
+    # um -> m: rounding
     assert math.isnan(ds["defect_depth"].values[0, 0]) and ds["defect_depth"].values[0, 1] == pytest.approx(
-        12e-6, rel=1e-12
-    )  # um -> m: rounding
+        12e-6, rel=1e-12, abs=0
+    )
+    # same value, stored
     assert ds["defect_amplitude"].values[0, 0] == pytest.approx(
-        cases[0].defects[0].amplitude(rig.bearing), rel=1e-12
-    )  # same value, stored
+        cases[0].defects[0].amplitude(rig.bearing), rel=1e-12, abs=0
+    )
     assert list(ds["defect_location"].values[1]) == ["inner", "ball"]
 
 
@@ -129,9 +131,8 @@ def test_measures_carry_si_names_units_and_the_case_coordinates(rig):
     assert {"x_rms_m", "x_bpfo_line_m", "x_2bpfo_line_m", "x_3bpfo_line_m", "ax_rms_m_s2"} <= set(m.data_vars)
     assert m["x_rms_m"].attrs["units"] == "m" and m["ax_rms_m_s2"].attrs["units"] == "m/s^2"
     x = ds.sel(defective=True)["x"].values[0]
-    assert float(m.sel(defective=True)["x_rms_m"].item()) == pytest.approx(
-        np.std(x), rel=1e-12
-    )  # the same std: rounding only
+    # the same std: rounding only
+    assert float(m.sel(defective=True)["x_rms_m"].item()) == pytest.approx(np.std(x), rel=1e-12, abs=0)
     table = measures_table(m)
     assert {"load", "defective", "x_rms_m"} <= set(table.columns) and len(table) == 2
 
@@ -146,9 +147,10 @@ def test_a_minimal_bearing_row_works_with_the_defaults(tmp_path):
     f = tmp_path / "my_bearings.csv"
     f.write_text(MINIMAL)
     b = load_bearing("MY6206", f)
+    # mm -> m: rounding
     assert (b.ball_diameter, b.pitch_diameter, b.n_balls, b.clearance) == pytest.approx(
-        (9.525e-3, 46e-3, 9, 15e-6), rel=1e-12
-    )  # mm -> m: rounding
+        (9.525e-3, 46e-3, 9, 15e-6), rel=1e-12, abs=0
+    )
     assert b.conformity_inner == 0.52 and b.youngs_modulus == 207.5e9 and b.stiffness is None
     assert b.load_deflection_constant == bearing_stiffness(b)  # no K stated: the Hertz value
     rigs = tmp_path / "my_rigs.csv"
@@ -156,9 +158,8 @@ def test_a_minimal_bearing_row_works_with_the_defaults(tmp_path):
         "name,bearing,rotor_mass_kg,damping_ns_per_m,radial_load_n,shaft_speed_rpm\nmine,MY6206,6,300,800,1800\n"
     )
     rig = load_rig("mine", rigs, bearing_path=f)
-    assert (
-        rig.bearing == b and rig.mass == 6.0 and rig.shaft_speed == pytest.approx(1800 * 2 * math.pi / 60, rel=1e-12)
-    )  # rpm -> rad/s: rounding
+    # rpm -> rad/s: rounding
+    assert rig.bearing == b and rig.mass == 6.0 and rig.shaft_speed == pytest.approx(1800 * 2 * math.pi / 60, rel=1e-12)
     r = simulate(rig, Case(defects=(Defect.from_mm_deg(1.0, 0.0),)), t_end=0.05, outputs="x")
     assert np.all(np.isfinite(r.x))
 

@@ -268,6 +268,7 @@ def test_sweep_axes_for_data_sets(cwru):
     ds = bm.sweep(cwru, t_end=0.2, speed=[ramp, 160.0], simulate_kwargs=dict(outputs=("x",), every=10))
     assert ds["speed"].values.tolist() == [repr(ramp), "160.0"]
     t_last = float(ds["time"].values[-1])  # the mean over the samples kept
+    # the same closed form of the ramp's mean: rounding only
     np.testing.assert_allclose(ds["speed_value"].values, [ramp.mean_speed(t_last), 160.0], rtol=1e-12)
 
 

@@ -112,14 +112,14 @@ def test_cases_lyapunov_cannot_restart_are_refused_by_name(rig):
 def test_an_ensemble_runs_in_one_batch_its_members_as_they_would_alone(rig):
     c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
     members = sv.ensemble(c, 4, eps=1e-9)
-    assert members[0].x0 == pytest.approx(1e-6, rel=1e-12) and len({m.x0 for m in members}) == 4  # rounding
+    assert members[0].x0 == 1e-6 and len({m.x0 for m in members}) == 4  # the first member is the case itself
     batch = bm.simulate(rig, members, t_end=0.3, outputs=("x",))
     alone = bm.simulate(rig, members[2], t_end=0.3, outputs=("x",))
     assert np.array_equal(batch.x[2], alone.x[0])  # a member's start is its own, to the bit
     assert np.array_equal(batch.x[0], bm.simulate(rig, c, t_end=0.3, outputs=("x",)).x[0])
     ds = batch.to_xarray()
     assert np.array_equal(ds["x0"].values, [m.x0 for m in members])  # stored as given (they differ by 1e-9)
-    assert [m.x0 for m in bm.cases_from_dataset(ds)] == pytest.approx([m.x0 for m in members], rel=1e-15)
+    assert [m.x0 for m in bm.cases_from_dataset(ds)] == pytest.approx([m.x0 for m in members], rel=1e-15, abs=0)
     st = sv.ensemble_stats([1.0, 2.0, 3.0, 4.0])
     assert st["mean"] == 2.5 and st["stderr"] == pytest.approx(np.std([1, 2, 3, 4], ddof=1) / 2, rel=1e-12)
 
@@ -142,8 +142,9 @@ def test_the_velocity_scale_follows_the_stiffness_the_run_uses(rig):
     velocity scale must be that K's, not the bearing's."""
     k_h = bm.bearing_stiffness(rig.bearing)
     s = sv.lyapunov(rig, bm.Case(), t_settle=0.2, segment=0.02, n_segments=6, stiffness=k_h)["scales"]
+    # the same formula: rounding only
     assert s[2] / s[0] == pytest.approx(bm.linearised_rotor(rig, rig.load, k_h).omega_n, rel=1e-12)
-    # omega_n goes as K^(1/3) and the Hertz K is 5.9 times the paper's: the two differ by 80 %
+    # omega_n grows with K and the Hertz K is 5.9 times the paper's: the two differ by 78 %
     assert s[2] / s[0] != pytest.approx(bm.linearised_rotor(rig, rig.load).omega_n, rel=1e-3)
 
 
@@ -206,13 +207,14 @@ def test_checked_measures_keep_a_regular_run_and_average_a_sensitive_cases_membe
 
     m = sv.checked_measures(rig, ds, rms, t_end=1.5, t_discard=0.5, members=8, simulate_kwargs=dict(outputs=("x",)))
     assert list(m.sensitivity) == ["regular", "sensitive"] and list(m.members) == [1, 8]
-    assert m.x_rms_m[0] == pytest.approx(ds["x"].values[0].std(), rel=1e-13) and m.x_rms_m_sd[0] == 0.0
+    # a regular case keeps its run's measure: the same std, to rounding
+    assert m.x_rms_m[0] == pytest.approx(ds["x"].values[0].std(), rel=1e-13, abs=0) and m.x_rms_m_sd[0] == 0.0
     c = bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),))
     runs = bm.simulate(rig, sv.ensemble(c, 8), t_end=1.5, outputs=("x",)).after(0.5).x.std(axis=1)
     # the same members, run to the bit alike: the mean to rounding, the SD to rounding amplified by
     # mean / SD (below 100: the last line), hence 1e-9
-    assert m.x_rms_m[1] == pytest.approx(runs.mean(), rel=1e-12)
-    assert m.x_rms_m_sd[1] == pytest.approx(runs.std(ddof=1), rel=1e-9)
+    assert m.x_rms_m[1] == pytest.approx(runs.mean(), rel=1e-12, abs=0)
+    assert m.x_rms_m_sd[1] == pytest.approx(runs.std(ddof=1), rel=1e-9, abs=0)
     assert m.x_rms_m_sd[1] > 0.01 * m.x_rms_m[1]  # the members do scatter: the case is chaotic
 
 
@@ -232,14 +234,14 @@ def test_checked_measures_reads_the_runs_settings_and_orders_its_ensembles(rig):
     m = sv.checked_measures(rig, run, rms, members=4)
     assert list(m.sensitivity) == ["regular", "sensitive", "regular", "sensitive"]
     for i in (0, 2):
-        assert m.x_rms_m[i] == pytest.approx(run.x[i].std(), rel=1e-12) and m.members[i] == 1
+        assert m.x_rms_m[i] == pytest.approx(run.x[i].std(), rel=1e-12, abs=0) and m.members[i] == 1  # as above
     for i in (1, 3):
         alone = bm.simulate(rig, sv.ensemble(cases[i], 4, x0=settings["x0"]), t_end=1.5, outputs=("x",), **settings)
         v = alone.after(0.5).x.std(axis=1)
         # as in the test above: the same runs, so rounding (amplified by mean / SD in the SD and SE)
-        assert m.x_rms_m[i] == pytest.approx(v.mean(), rel=1e-12)
-        assert m.x_rms_m_sd[i] == pytest.approx(v.std(ddof=1), rel=1e-9)
-        assert m.x_rms_m_se[i] == pytest.approx(v.std(ddof=1) / 2.0, rel=1e-9)  # SD / sqrt(4)
+        assert m.x_rms_m[i] == pytest.approx(v.mean(), rel=1e-12, abs=0)
+        assert m.x_rms_m_sd[i] == pytest.approx(v.std(ddof=1), rel=1e-9, abs=0)
+        assert m.x_rms_m_se[i] == pytest.approx(v.std(ddof=1) / 2.0, rel=1e-9, abs=0)  # SD / sqrt(4)
         assert m.members[i] == 4
 
 

@@ -38,17 +38,17 @@ def test_slip_deviation_has_the_stated_spread_zero_mean_and_no_drift(bearing):
     theta = np.linspace(0.0, 20000 * s, 400001)  # 20000 ball spacings of cage rotation
     dev = slip_deviations(bearing, 0.015, 11, theta)
     assert dev.shape == (bearing.n_balls, theta.size)
-    # independent coefficients per spacing: about 20000 / 4 independent values per ball, so the
-    # standard error of the mean is about sigma / sqrt(5000) = 1.4 % of sigma; 6 % is four of them.
-    # That of the RMS is sigma / sqrt(2 x 5000) = 1 % a ball: 4 % is four of them
+    # one independent coefficient per knot (20000 a ball), joined by a spline: over 30 seeds the
+    # standard errors were 1.0 % of sigma for a ball's mean, 2.2 % for the difference of its two
+    # halves' means, 1.4 % for the mean gap between neighbours and 0.19 % for the RMS of all nine
+    # balls. Each bound is 4.5 to 7 of them.
     sigma = 0.015 * s
-    assert np.sqrt(np.mean(dev**2)) == pytest.approx(sigma, rel=0.04)
+    assert np.sqrt(np.mean(dev**2)) == pytest.approx(sigma, rel=0.01)
     assert np.all(np.abs(dev.mean(axis=1)) < 0.06 * sigma)
-    # no drift: the second half sits where the first did (the difference of two means of 2500 values:
-    # standard error sqrt(2) sigma / sqrt(2500) = 2.8 %; 10 % is 3.5 of them)
+    # no drift: the second half sits where the first did
     halves = np.abs(dev[:, : theta.size // 2].mean(axis=1) - dev[:, theta.size // 2 :].mean(axis=1))
     assert np.all(halves < 0.1 * sigma)
-    # the mean spacing of neighbouring balls is unchanged (two means of 5000: standard error 2 %, 10 % is 5)
+    # the mean spacing of neighbouring balls is unchanged
     gaps = np.diff(dev, axis=0).mean(axis=1)
     assert np.all(np.abs(gaps) < 0.1 * sigma)
     # a longer run repeats a shorter one's deviations (the stream is drawn knot after knot)
@@ -94,9 +94,8 @@ def test_a_force_impulse_rings_at_the_stated_frequency_and_damping():
     assert p[1] == pytest.approx(3000.0, rel=0.01)  # the issue's tolerances
     assert p[2] == pytest.approx(0.05, rel=0.05)
     # the closed form: gain s^2 / (s^2 + 2 zeta w s + w^2) is g / (2 i zeta) at resonance
-    assert abs(path.frequency_response(3000.0)) == pytest.approx(
-        2.0 / (2 * 0.05), rel=1e-12
-    )  # the same expression: rounding
+    # the same expression: rounding
+    assert abs(path.frequency_response(3000.0)) == pytest.approx(2.0 / (2 * 0.05), rel=1e-12)
 
 
 @pytest.mark.parametrize("kind", ["driven", "sprung"])
@@ -112,24 +111,27 @@ def test_a_steady_sinusoid_comes_out_at_the_frequency_responses_gain(kind):
         # the first-order hold joins the samples by straight lines: a line spectrum at f + k fs of
         # weights sinc^2(f / fs + k), each through H, all folding back onto f when sampled. The
         # output samples are exact for that input, so the sum says what they must be
-        k = np.arange(-2000, 2001)
+        k = np.arange(-200000, 200001)
         expected = abs(np.sum(path.frequency_response(f + k * fs) * np.sinc(f / fs + k) ** 2))
-        # the projection over whole periods; the sum cut at |k| <= 2000 errs by at most 7e-6
-        assert amp == pytest.approx(expected, rel=1e-4)
+        # the sum cut at |k| <= 2e5 leaves at most 7.3e-8 of it (its tail falls as 1 / k; the sprung
+        # path's at once): 2e-7
+        assert amp == pytest.approx(expected, rel=2e-7, abs=0)
 
 
 def test_the_two_forms_have_their_closed_form_limits_and_the_mode_its_static_deflection():
     driven, sprung = TransferPath(3000.0, 0.05, 2.0), TransferPath(3000.0, 0.05, 2.0, kind="sprung")
     # driven: accelerance g f^2/f_r^2 far below, g far above; sprung: g far below, g 2 zeta f_r/f far
-    # above. The asymptotes leave out terms of at most 1e-4 (30 Hz: (f/f_r)^2; 3 MHz: f_r/f): 1e-3
+    # above. The asymptotes leave out terms of at most 1e-4: (f/f_r)^2 at 30 Hz, and at 3 MHz
+    # (f_r/f)^2 = 1e-6 (driven) and (f_r/f)^2 / (8 zeta^2) = 5e-5 (sprung): 1e-3
     assert abs(driven.frequency_response(30.0)) == pytest.approx(2.0 * (30.0 / 3000.0) ** 2, rel=1e-3)
     assert abs(driven.frequency_response(3e6)) == pytest.approx(2.0, rel=1e-3)
     assert abs(sprung.frequency_response(30.0)) == pytest.approx(2.0, rel=1e-3)
     assert abs(sprung.frequency_response(3e6)) == pytest.approx(2.0 * 2 * 0.05 * 3000.0 / 3e6, rel=1e-3)
-    # a constant force: the mode settles at F / k_r = F g / w_r^2 (decay time 1 ms, run 0.1 s: what is
-    # left of the transient is e^-100, so rounding only)
+    # a constant force: the mode settles at F / k_r = F g / w_r^2 (decay time 1 ms, run 0.1 s: e^-94
+    # of the transient is left); the filter's transfer-function form loses 2.4e-8 to cancellation
+    # (its numerator's coefficients are ~1e-10), so 1e-7
     z = driven.displacement(np.full(6000, 5.0), 60000.0)
-    assert z[-1] == pytest.approx(5.0 * 2.0 / (2 * math.pi * 3000.0) ** 2, rel=1e-9)
+    assert z[-1] == pytest.approx(5.0 * 2.0 / (2 * math.pi * 3000.0) ** 2, rel=1e-7, abs=0)
     with pytest.raises(ValueError, match="driven"):
         sprung.displacement(np.zeros(10), 60000.0)
 

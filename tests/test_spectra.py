@@ -60,10 +60,10 @@ def test_amplitude_measures_of_a_known_signal(rig):
     m = amplitude_measures(res, bpfo).isel(case=0)
     # 286 and 858 whole periods in 2 s, on bins: the RMS and the lines are exact but for rounding,
     # and Hann leaks a line into its two neighbouring bins only, so 2 BPFO reads nothing
-    assert float(m.x_rms_m) == pytest.approx(np.sqrt((4e-12 + 1e-12) / 2), rel=1e-12)
-    assert float(m.x_bpfo_line_m) == pytest.approx(2e-6, rel=1e-12)
-    assert float(m.x_3bpfo_line_m) == pytest.approx(1e-6, rel=1e-12)
-    assert float(m.x_2bpfo_line_m) < 1e-12
+    assert float(m.x_rms_m) == pytest.approx(np.sqrt((4e-12 + 1e-12) / 2), rel=1e-12, abs=0)
+    assert float(m.x_bpfo_line_m) == pytest.approx(2e-6, rel=1e-12, abs=0)
+    assert float(m.x_3bpfo_line_m) == pytest.approx(1e-6, rel=1e-12, abs=0)
+    assert float(m.x_2bpfo_line_m) < 1e-12 * 1e-6  # 1e-12 of the smaller line (9e-22 m seen)
 
 
 def test_find_line_and_sidebands_of_an_amplitude_modulated_pulse_train():

@@ -50,6 +50,7 @@ def test_cage_and_spin_turn_in_the_ratios_of_eqs_2_and_3(bearing, profile):
     t = np.linspace(0.0, 1.1, 7)
     a = profile.angles(bearing, t)
     rc, rr = speed_ratios(bearing)
+    # the ratios and the angles they scale are the same products: rounding only
     assert rc == pytest.approx(cage_speed(bearing, 1.0), rel=1e-15)
     assert rr == pytest.approx(ball_spin_speed(bearing, 1.0), rel=1e-15)
     assert np.array_equal(a[0], np.zeros_like(t))
