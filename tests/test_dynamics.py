@@ -43,7 +43,7 @@ def test_matches_the_compiled_reference_loop(rig, tmp_path):
     ref = float(out.split("checksum")[1])
     r = simulate(rig, bench_cases(4), t_end=0.2, outputs="x")
     # same arithmetic in another compiler: rounding differences only (printed to 10 digits)
-    assert r.x[:, 1:].mean() == pytest.approx(ref, rel=1e-8)
+    assert r.x[:, 1:].mean() == pytest.approx(ref, rel=1e-8, abs=0)
 
 
 def test_batched_equals_single_runs(rig):
@@ -174,7 +174,7 @@ def test_outputs_and_decimation(rig):
     assert thin.vx is None and thin.y is None
     assert thin.x[0] == pytest.approx(full.x[0, ::5], rel=0, abs=0)
     assert thin.ay[0] == pytest.approx(full.ay[0, ::5], rel=0, abs=0)
-    assert thin.t == pytest.approx(full.t[::5], rel=1e-12)  # k dt either way: rounding only
+    assert thin.t == pytest.approx(full.t[::5], rel=1e-12, abs=0)  # k dt either way: rounding only
     df = full.to_dataframe()
     assert len(df) == full.x.size and set(df.columns) >= {"case", "t", "x", "y", "vx", "vy", "ax", "ay"}
 
