@@ -170,9 +170,10 @@ $(NBVAL_RUNS): nbval-%: $(STAMP)
 unit: $(STAMP) ## Unit tests only
 	$(PY) -m pytest -q tests
 
-bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, and of sweeps at scale
+bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, of sweeps at scale, and one FFT length of the diagnosis
 	$(PY) bench/bench_solver.py
 	$(PY) bench/bench_sweep.py
+	$(PY) bench/bench_diagnosis.py
 
 # The labelled synthetic fault data set (bearingmodel.dataset, notebook 16): signals as Zarr, features
 # and labels as Parquet, a data card with the command and the checksum. Resumes an unfinished store;

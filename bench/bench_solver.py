@@ -106,32 +106,30 @@ def peak_memory(n, t_end, outputs=("x",)):
     return peak, returned
 
 
-def run_c_once(exe, n, t_end):
-    t0 = time.perf_counter()
+def run_c(exe, n, t_end):
+    """One run of a compiled loop: its checksum (the mean displacement)."""
     out = subprocess.run([str(exe), str(n), str(t_end)], check=True, capture_output=True, text=True).stdout
-    return time.perf_counter() - t0, float(re.search(r"checksum ([-+0-9.eE]+)", out).group(1))
+    return float(re.search(r"checksum ([-+0-9.eE]+)", out).group(1))
 
 
-def interleaved(fn, exes, n, t_end, rep):
-    """``rep`` rounds, each timing the solver and every compiled loop once, back to back, in an order
-    that rotates from round to round. This machine's speed drifts by a third within minutes: a ratio
-    is taken within each round (the runs a second apart), and the median of those ratios is reported,
-    with the median time of each. Returns ({name: median s}, {name: median ratio}, checksums, result)."""
-    names = ["python", *exes]
-    times = {k: [] for k in names}
-    sums, res = {}, None
+def rounds(fns, rep):
+    """``rep`` rounds, each calling every one of ``fns`` ({name: callable}) once, back to back, in an
+    order that rotates from round to round. This machine's speed drifts by a third within minutes,
+    so a ratio is taken within each round (the calls seconds apart): see :func:`ratio`. Returns
+    ({name: [seconds]}, {name: the last call's value})."""
+    names = list(fns)
+    times, last = {k: [] for k in names}, {}
     for r in range(rep):
         for k in names[r % len(names) :] + names[: r % len(names)]:
-            if k == "python":
-                t0 = time.perf_counter()
-                res = fn()
-                times[k].append(time.perf_counter() - t0)
-            else:
-                t, sums[k] = run_c_once(exes[k], n, t_end)
-                times[k].append(t)
-    med = {k: statistics.median(v) for k, v in times.items()}
-    ratios = {k: statistics.median(p / c for p, c in zip(times["python"], times[k])) for k in exes}
-    return med, ratios, sums, res
+            t0 = time.perf_counter()
+            last[k] = fns[k]()
+            times[k].append(time.perf_counter() - t0)
+    return times, last
+
+
+def ratio(times, a, b):
+    """The median over the rounds of a's time over b's."""
+    return statistics.median(x / y for x, y in zip(times[a], times[b]))
 
 
 def per_core(rep, t_single):
@@ -151,13 +149,14 @@ def per_core(rep, t_single):
         )
         tb = None
         for label, n, T in (("(a) 1 case", 1, t_single), ("(b) 64 cases", 64, 1.0)):
-            med, ratios, sums, res = interleaved(lambda n=n, T=T: solve(n, T), exes, n, T, rep)
-            tb = med["python"]
-            line = f"{label + f', {T:g} s simulated':26s} {med['python']:11.3f}"
+            loops = {k: (lambda e=e, n=n, T=T: run_c(e, n, T)) for k, e in exes.items()}
+            times, last = rounds({"python": lambda n=n, T=T: solve(n, T), **loops}, rep)
+            tb = statistics.median(times["python"])
+            line = f"{label + f', {T:g} s simulated':26s} {tb:11.3f}"
             if exes:
-                rel = max(check(res, c, label) for c in sums.values())
-                line += "".join(f" {med[k]:9.3f}" for k in ("plain", "tuned", "limit"))
-                line += "".join(f" {ratios[k]:9.2f}" for k in ("plain", "tuned", "limit"))
+                rel = max(check(last["python"], last[k], label) for k in exes)
+                line += "".join(f" {statistics.median(times[k]):9.3f}" for k in ("plain", "tuned", "limit"))
+                line += "".join(f" {ratio(times, 'python', k):9.2f}" for k in ("plain", "tuned", "limit"))
                 line += f"  mean x agrees to {rel:.1e}"
             else:
                 line += "   (gcc or shared/bench missing: no compiled comparison)"
@@ -193,17 +192,12 @@ def per_core(rep, t_single):
         ]
         for name, v in variants.items()
     }
-    # in rounds, as above: each round times every variant once, in a rotating order
-    names, times = list(batches), {name: [] for name in batches}
-    for r in range(rep):
-        for name in names[r % len(names) :] + names[: r % len(names)]:
-            t0 = time.perf_counter()
-            bm.simulate(RIG, batches[name], t_end=1.0, outputs=("x",))
-            times[name].append(time.perf_counter() - t0)
-    base = names[0]
-    for name in names:
-        ratio = statistics.median(t / b for t, b in zip(times[name], times[base]))
-        print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio:5.2f}")
+    times, _ = rounds(
+        {k: (lambda cs=cs: bm.simulate(RIG, cs, t_end=1.0, outputs=("x",))) for k, cs in batches.items()}, rep
+    )
+    base = next(iter(batches))
+    for name in batches:
+        print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio(times, name, base):5.2f}")
     print(f"per-core (b) {tb!r}")
 
 

@@ -24,3 +24,12 @@ def test_sweep_benchmark_quick_run(capsys):
     mod.main(["--quick"])
     out = capsys.readouterr().out
     assert "(f1)" in out and "overhead" in out and "(f2)" in out and "driver memory" in out
+
+
+def test_diagnosis_benchmark_quick_run(capsys):
+    """`make bench`'s part (g) runs end to end; it exits if the two autocorrelations disagree."""
+    spec = importlib.util.spec_from_file_location("bench_diagnosis", ROOT / "bench" / "bench_diagnosis.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.main(["--quick"])
+    assert "(g)" in capsys.readouterr().out

@@ -99,20 +99,6 @@ def test_cepstral_prewhitening_leaves_a_flat_spectrum_and_linear_prediction_remo
     assert np.std(e) == pytest.approx(1.0, rel=0.03)
 
 
-def test_the_kurtogram_computes_each_band_as_its_own_envelope_does_to_the_bit():
-    # the bands of one length are transformed in one call: each must be what band_envelope gives alone
-    from bearingmodel.kurtogram import _levels, band_envelope, spectral_kurtosis
-
-    x = ringing_impulses(90.0, n=121991) + np.random.default_rng(4).standard_normal(121991)  # CWRU 130's length
-    kg = fast_kurtogram(x, FS, nlevel=6)
-    X = np.fft.rfft(x - x.mean())
-    assert len(kg.sk) == len(_levels(6)) == 12
-    for (label, nb), sk in zip(_levels(6), kg.sk):
-        w = 0.5 * FS / nb
-        alone = [spectral_kurtosis(band_envelope(X, x.size, FS, j * w, (j + 1) * w)) for j in range(nb)]
-        assert np.array_equal(sk, alone), label
-
-
 def test_the_linear_predictor_is_the_one_of_the_autocorrelation_summed_directly():
     # the autocorrelation comes from an FFT of a padded length; the predictor of the plain sums
     # r_k = sum x_i x_(i+k) / n must give the same residual (to rounding: 1e-9 of its RMS)

@@ -84,6 +84,14 @@ def cepstral_prewhitening(x) -> np.ndarray:
     return np.fft.irfft(np.divide(X, mag, out=np.zeros_like(X), where=mag > 0), x.size)
 
 
+def _autocorrelation(x: np.ndarray, p: int, m: int) -> np.ndarray:
+    """The biased autocorrelation r_0..r_p of the zero-mean ``x``: |FFT|^2 of ``x`` zero-padded to
+    ``m`` >= n + p samples, so that no lag up to p wraps a sample round. The residual takes the next
+    length >= n + p that FFTs fast: 2n, of a record's length, can hold a large prime (make bench,
+    part g, times the two)."""
+    return np.fft.irfft(np.abs(np.fft.rfft(x, m)) ** 2, m)[: p + 1] / x.size
+
+
 def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     """The residual of an order-``order`` linear predictor fitted to ``x`` (Yule-Walker).
 
@@ -96,12 +104,7 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     x = np.asarray(x, float)
     x = x - x.mean()
     p = check_int("order", order, lo=1, hi=x.size // 10)
-    n = x.size
-    # the biased autocorrelation to lag p: |FFT|^2 of x zero-padded to a length m >= n + p (lags up to
-    # p then wrap no sample round), the next one that FFTs fast (2n of a record's length, used before,
-    # can hold a large prime: 0.13 s against 4 ms)
-    m = fft.next_fast_len(n + p, real=True)
-    r = np.fft.irfft(np.abs(np.fft.rfft(x, m)) ** 2, m)[: p + 1] / n
+    r = _autocorrelation(x, p, fft.next_fast_len(x.size + p, real=True))
     a = linalg.solve_toeplitz(r[:p], r[1 : p + 1])
     return signal.lfilter(np.concatenate(([1.0], -a)), [1.0], x)[p:]
 

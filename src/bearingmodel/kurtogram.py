@@ -89,11 +89,6 @@ def _levels(nlevel: int):
 def band_envelope(X: np.ndarray, n: int, fs: float, lo: float, hi: float) -> np.ndarray:
     """The complex envelope of the band [lo, hi] [Hz] of a real signal of ``n`` samples whose
     one-sided FFT is ``X`` (numpy.fft.rfft), sampled at about twice the band's width."""
-    return np.fft.ifft(_band_spectrum(X, n, fs, lo, hi))
-
-
-def _band_spectrum(X: np.ndarray, n: int, fs: float, lo: float, hi: float) -> np.ndarray:
-    """The spectrum :func:`band_envelope` transforms back: the band's bins, tapered, centred on zero."""
     df = fs / n
     i0, i1 = int(math.ceil(lo / df)), int(math.floor(hi / df))
     i1 = min(i1, X.size - 1)
@@ -109,7 +104,7 @@ def _band_spectrum(X: np.ndarray, n: int, fs: float, lo: float, hi: float) -> np
     band = X[i0 : i1 + 1] * taper
     spec[: m - half] = band[half:]  # the band's centre at zero frequency: its upper part first,
     spec[2 * m - half :] = band[:half]  # its lower part at the negative frequencies
-    return spec
+    return np.fft.ifft(spec)
 
 
 def spectral_kurtosis(c: np.ndarray) -> float:
@@ -134,15 +129,7 @@ def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
     levels, bands, sks = [], [], []
     for label, nb in _levels(nlevel):
         w = 0.5 * fs / nb
-        specs = [_band_spectrum(X, n, fs, j * w, (j + 1) * w) for j in range(nb)]
-        sk = np.empty(nb)
-        same_length = {}
-        for j, spec in enumerate(specs):
-            same_length.setdefault(spec.size, []).append(j)
-        for js in same_length.values():  # the bands of one length in one call: the same bits as one
-            envelopes = np.fft.ifft(np.stack([specs[j] for j in js]), axis=-1)  # by one, 1.2-4x faster
-            for j, c in zip(js, envelopes):
-                sk[j] = spectral_kurtosis(c)
+        sk = np.array([spectral_kurtosis(band_envelope(X, n, fs, j * w, (j + 1) * w)) for j in range(nb)])
         levels.append(label)
         bands.append(nb)
         sks.append(sk)
