@@ -27,6 +27,8 @@ export MKL_NUM_THREADS := 1
 export NUMEXPR_NUM_THREADS := 1
 export MPLCONFIGDIR := $(CURDIR)/build/mpl
 export NUMBA_CACHE_DIR := $(CURDIR)/build/numba
+# Downloaded records (when no mirror is set) go to the clone's ignored data/cache/
+export BEARINGMODEL_DATA_CACHE ?= $(CURDIR)/data/cache
 export SOURCE_DATE_EPOCH := 0
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
@@ -47,10 +49,11 @@ export BEARINGMODEL_RESULTS := $(abspath $(RESULTS))
 WORK := build/work/$(subst /,_,$(abspath $(RESULTS)))
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
 EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
-SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py) $(wildcard data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
+SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel/*/*/*.py src/bearingmodel/tables/*.csv) \
+  $(wildcard notebooks/studies/*.py data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick book book-check dataset
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick docs docs-check dataset install-check
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -120,17 +123,24 @@ results/tables/x13_summary.md: results/notebooks/13_sensor_signal.ipynb
 results/tables/x14_agreement.md: results/notebooks/14_diagnosis_benchmark.ipynb
 results/tables/paper_claims.md: results/notebooks/10_paper_claims.ipynb
 
-# The book: the executed notebooks as they are (nothing is re-run here; like readme, it waits for
-# notebooks older than their sources), rendered by tools/build_book.py and checked before it is moved
-# into place. book-check loads pages in headless Chromium (not in make test: CI has no browser).
-BOOK := build/book
-BOOK_PAGES ?= index.html 04_time_response.html
-book: $(BOOK)/index.html ## The executed notebooks as a static HTML site, claims table first: open build/book/index.html
-$(BOOK)/index.html: $(EXECUTED) $(RESULTS)/tables/paper_claims.md tools/build_book.py tools/book_check.py $(STAMP)
-	$(PY) tools/build_book.py $(RESULTS) $(BOOK)
+# The documentation site: Sphinx with the PyData theme; the pages of docs/, the executed notebooks of
+# $(RESULTS)/notebooks as they are (myst-nb, nothing is re-run, their figures are their PNG outputs) and
+# an API reference made from the modules (autosummary, numpydoc). docs/conf.py stages the sources into
+# $(DOCS)/src. -E: every page is read afresh, so no warning hides in a cached page; -W: warnings are
+# errors. Offline: no intersphinx, math as MathML. tools/docs_check.py then checks every page (each
+# image shown, each local link resolves); docs-check loads pages in headless Chromium (not in make test:
+# CI has no browser; tests/test_docs.py builds the site and runs the static check).
+DOCS := build/docs
+DOCS_PAGES ?= index.html notebooks/04_time_response.html
+docs: $(STAMP) ## The documentation site (Sphinx): docs/, the executed notebooks, the API reference; open build/docs/html/index.html
+	@mkdir -p $(DOCS)/src && rm -rf $(DOCS)/html
+	@start=$${EPOCHREALTIME}; \
+	$(BIN)/sphinx-build -b html -E -W --keep-going -q -c docs -d $(DOCS)/doctrees $(DOCS)/src $(DOCS)/html; \
+	$(PY) tools/docs_check.py $(DOCS)/html --forbid $(CURDIR); \
+	printf "docs: open %s (built and checked in %.0f s)\n" "$(DOCS)/html/index.html" "$(ELAPSED)"
 
-book-check: book ## Load the book's index and one notebook (BOOK_PAGES=) in headless Chromium: fails on an image not shown or a broken link
-	$(PY) tools/book_check.py --browser $(BOOK) $(BOOK_PAGES) --screenshots build/book-check
+docs-check: docs ## Load the site's index and a notebook page (DOCS_PAGES=) in headless Chromium: fails on an image not shown or a broken link
+	$(PY) tools/docs_check.py --browser $(DOCS)/html $(DOCS_PAGES) --screenshots $(DOCS)/check
 
 quick: $(STAMP) ## One notebook with papermill parameters into build/quick (never committed): make quick NB=05_defect_position P="-p step_deg 30"
 	@test -n "$(NB)" || { echo "usage: make quick NB=<notebook stem> [P=\"-p name value ...\"]"; exit 2; }
@@ -147,7 +157,8 @@ reproducible: $(STAMP) ## Rebuild results/ twice from clean into build/repro and
 	diff -r build/repro/a build/repro/b && echo "reproducible: two clean rebuilds are identical ($$(find build/repro/a -type f | wc -l) files)"
 	diff -r build/repro/a results && echo "reproducible: and identical to the committed results/"
 
-test: $(STAMP) lint ## Lint, unit tests, notebook/source sync, nbval over the executed notebooks
+test: $(STAMP) lint ## Lint, doctests of the docstrings' Examples, unit tests (the site's build among them), notebook/source sync, nbval over the executed notebooks
+	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules src/bearingmodel
 	$(PY) -m pytest -q tests
 	@if ls results/notebooks/*.ipynb >/dev/null 2>&1; then \
 	  $(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) nbval; \
@@ -167,15 +178,25 @@ $(NBVAL_RUNS): nbval-%: $(STAMP)
 	printf "nbval ok %-28s %6.1f s  %s\n" "$*" "$(ELAPSED)" \
 	  "$$(tail -n 1 build/nbval/$*.log | tr -d '=')"
 
+# The package outside the clone: a new venv from the lock, `pip install .` (not editable), then the
+# README's checked example run from a folder outside the clone (tools/readme_example.py).
+install-check: ## pip install . (not editable) into a new venv from the lock and run the README's example outside the clone
+	@test -f "$(LOCK)" || { echo "make: no lock for $(PYTAG)"; exit 2; }
+	@dir=$$(mktemp -d); trap 'rm -rf $$dir' EXIT; \
+	$(PYTHON) -m venv $$dir/venv && \
+	$$dir/venv/bin/pip install --quiet --require-hashes --no-deps -r $(LOCK) && \
+	$$dir/venv/bin/pip install --quiet --no-deps --no-build-isolation . && \
+	cd $$dir && NUMBA_CACHE_DIR=$$dir/numba $$dir/venv/bin/python $(CURDIR)/tools/readme_example.py $(CURDIR)/README.md
+
 unit: $(STAMP) ## Unit tests only
 	$(PY) -m pytest -q tests
 
-bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, of sweeps at scale, and one FFT length of the diagnosis
-	$(PY) bench/bench_solver.py
-	$(PY) bench/bench_sweep.py
-	$(PY) bench/bench_diagnosis.py
+bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, of sweeps at scale, and one FFT length of the diagnosis; writes docs/performance.md's table
+	@mkdir -p build
+	{ $(PY) bench/bench_solver.py && $(PY) bench/bench_sweep.py && $(PY) bench/bench_diagnosis.py; } | tee build/bench.txt
+	$(PY) tools/write_bench.py build/bench.txt
 
-# The labelled synthetic fault data set (bearingmodel.dataset, notebook 16): signals as Zarr, features
+# The labelled synthetic fault data set (notebooks/studies/dataset.py, notebook 16): signals as Zarr, features
 # and labels as Parquet, a data card with the command and the checksum. Resumes an unfinished store;
 # refuses a folder holding another data set. WORKERS=0 runs in this process.
 DATASET ?= build/dataset/synthetic
@@ -183,7 +204,7 @@ CASES ?= 4096
 SEED ?= 0
 WORKERS ?= $(JOBS)
 dataset: $(STAMP) ## The labelled synthetic fault data set in $(DATASET) (CASES=4096 SEED=0 WORKERS=<cores>; DATACARD.md inside)
-	$(PY) -m bearingmodel.dataset --out $(DATASET) --cases $(CASES) --seed $(SEED) --workers $(WORKERS)
+	PYTHONPATH=notebooks $(PY) -m studies.dataset --out $(DATASET) --cases $(CASES) --seed $(SEED) --workers $(WORKERS)
 
 # make lock: every lock from requirements.in with uv, which resolves for another Python and platform
 # than the one it runs on. One line per target: <lock file> <python version> <uv platform>. uv starts
@@ -203,19 +224,20 @@ lock: ## Recompile every lock (3.11-3.13, Linux x86_64 and macOS arm64) from req
 	  f=$${t%%:*}; rest=$${t#*:}; v=$${rest%%:*}; plat=$${rest#*:}; \
 	  if [ -f $$f ]; then cp $$f build/lock.new; else rm -f build/lock.new; fi; \
 	  build/locktools/bin/uv pip compile --quiet --generate-hashes --no-header --python-version $$v \
-	    --python-platform $$plat -o build/lock.new requirements.in || exit 1; \
+	    --python-platform $$plat --override requirements-overrides.txt -o build/lock.new requirements.in || exit 1; \
 	  { printf '%s\n' \
 	    "# $$f: every package of the repository pinned and hash-checked." \
 	    "# Target: CPython $$v on $$plat. Generated by make lock (uv $(UV_VERSION) pip compile --generate-hashes)" \
-	    "# from requirements.in. Install: pip install --require-hashes --no-deps -r $$f" '#'; \
+	    "# from requirements.in (overrides: requirements-overrides.txt). Install: pip install --require-hashes --no-deps -r $$f" '#'; \
 	    cat build/lock.new; } > $$f; \
 	  echo "wrote $$f (CPython $$v, $$plat)"; \
 	done
 	@echo "locks rewritten: review the diff, then run make test"
 
-lint: $(STAMP) ## ruff check and ruff format --check over src, tests, bench, tools and the notebook sources
+lint: $(STAMP) ## ruff check and format over src, tests, bench, tools and the notebooks; lint-imports: the package's layers (pyproject.toml)
 	$(BIN)/ruff check src tests bench tools notebooks
 	$(BIN)/ruff format --check src tests bench tools notebooks
+	$(BIN)/lint-imports --no-cache
 
 clean: ## Remove build outputs and the venv (committed results/ stay)
 	rm -rf build $(VENV) .pytest_cache src/*.egg-info

@@ -33,7 +33,8 @@ import numba
 import numpy as np
 
 import bearingmodel as bm
-from bearingmodel.paths import ROOT
+
+ROOT = Path(__file__).resolve().parents[1]
 
 BENCH_SRC = Path(os.environ.get("BEARINGMODEL_BENCH", ROOT.parent / "shared" / "bench"))
 RIG = bm.load_rig("kulkarni2014")
@@ -161,7 +162,7 @@ def per_core(rep, t_single):
             else:
                 line += "   (gcc or shared/bench missing: no compiled comparison)"
             print(line)
-        tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.dynamics.OUTPUTS), max(2, rep // 2))
+        tb_all, _ = timed(lambda: solve(64, 1.0, outputs=bm.model.dynamics.OUTPUTS), max(2, rep // 2))
     print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
 
     print(
@@ -176,7 +177,7 @@ def per_core(rep, t_single):
         "ball, constant speed": dict(loc="ball", speed=None, same=True),
         "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
         "outer race, 64 positions": dict(loc="outer", speed=None, same=False),
-        # each seed its own ball angles: one kernel call per case (README, "The signal at the sensor")
+        # each seed its own ball angles: one kernel call per case (docs/usage.md, "The signal at the sensor")
         "outer race, 64 slip seeds": dict(loc="outer", speed=None, same=True, slip=0.01),
     }
     batches = {
@@ -254,7 +255,7 @@ def main(argv=None):
 
     # (e) memory
     print("\n(e) peak memory (tracemalloc) against the arrays returned")
-    for n, outs in ((64, ("x",)), (64, bm.dynamics.OUTPUTS), (256, ("x",))):
+    for n, outs in ((64, ("x",)), (64, bm.model.dynamics.OUTPUTS), (256, ("x",))):
         peak, returned = peak_memory(n, 1.0, outs)
         limit = 2 * returned + 150e6
         print(

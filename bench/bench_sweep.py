@@ -1,4 +1,4 @@
-"""`make bench`, part (f): sweeps at scale (bearingmodel.scale), in process and on a Dask LocalCluster.
+"""`make bench`, part (f): sweeps at scale (bearingmodel.analysis.sweeps), in process and on a Dask LocalCluster.
 
 The workload: cases through the CWRU sensor chain at 12 kHz (rig cwru_de), the four locations in
 turn (outer, inner, ball 1 mm, none), loads 200-800 N, 0.5 s simulated with the first 0.1 s dropped,

@@ -65,7 +65,7 @@ def test_the_size_claims_largest_defect_is_the_sensitive_case_the_check_finds(ri
     checked again here, independently of the notebooks (twins a hair apart grow apart a
     thousandfold and more within 2 s), beside the regular 1 mm case."""
     import bearingmodel as bm
-    from bearingmodel import sensitivity as sv
+    from bearingmodel.analysis import chaos as sv
 
     cases = [bm.Case(defects=(bm.Defect.from_mm_deg(w, 0.0),)) for w in (1.0, 1.5)]
     verdicts = list(sv.check(rig, cases, t_end=2.0, t_settle=1.0).verdict)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bearingmodel import PAPER_K, bearing_stiffness, combine_stiffness, contact_geometry, race_stiffness
-from bearingmodel.contact import dimensionless_deflection, ellipticity
+from bearingmodel.model.contact import dimensionless_deflection, ellipticity
 
 
 def hamrock_brewe_k(bearing, race):

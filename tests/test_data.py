@@ -7,9 +7,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bearingmodel import data as bmdata
 from bearingmodel import defect_frequencies, envelope_spectrum, load_bearing
-from bearingmodel.paths import ROOT
+from bearingmodel.io import records as bmdata
+
+ROOT = Path(__file__).resolve().parents[1]
 
 MIRROR = Path(os.environ.get(bmdata.MIRROR_ENV) or ROOT.parent / "shared" / "data")
 needs_mirror = pytest.mark.skipif(
@@ -179,7 +180,7 @@ def test_the_model_s_bpfi_lies_within_one_percent_of_every_skf_inner_race_record
     """Issue 11's measurement check: the line the envelope reading finds in each SKF inner-race record
     (105-108, 169-172, 209-212) is within 1 % of the kinematic BPFI at the record's speed (seen: 0.04
     to 0.30 %), and its first sidebands are f_s apart within one 0.1 Hz bin of the 10 s record."""
-    from bearingmodel.comparison import compare_with_records
+    from studies.comparison import compare_with_records
 
     names = [f"cwru_{n}" for n in (105, 106, 107, 108, 169, 170, 171, 172, 209, 210, 211, 212)]
     table, _, _ = compare_with_records(rig, names, "inner", (2000.0, 5500.0), t_end=0.5, t_discard=0.1)
@@ -208,8 +209,8 @@ def test_diagnose_finds_the_outer_race_in_every_record_smith_and_randall_grade_y
     Randall (2015, as transcribed) grade the drive end Y with their method 1."""
     import math
 
-    from bearingmodel.comparison import smith_randall_grades
     from bearingmodel.diagnosis import diagnose
+    from studies.comparison import smith_randall_grades
 
     grades = smith_randall_grades()
     reg = bmdata.registry()

@@ -15,7 +15,7 @@ from bearingmodel import (
     hermite_pulse,
     pulse_shape,
 )
-from bearingmodel.defects import hermite_basis_derivative, hermite_curve
+from bearingmodel.model.defects import hermite_basis_derivative, hermite_curve
 
 EPS = 1e-6  # central-difference step; the error of the difference is O(EPS^2) ~ 1e-12
 
@@ -89,7 +89,7 @@ def test_additional_deflection_follows_the_ball(bearing):
 @pytest.mark.parametrize("shape", sorted(SHAPES))
 def test_the_numpy_pulse_is_the_kernels_function(shape):
     """pulse_shape (numpy) is the kernel's compiled shape_value, vectorised: the same numbers to the bit."""
-    from bearingmodel.defects import shape_value
+    from bearingmodel.model.defects import shape_value
 
     u = np.linspace(0.0, 0.999, 37)
     assert np.array_equal(pulse_shape(shape, u), np.array([shape_value(SHAPES[shape], v) for v in u]))

@@ -12,7 +12,7 @@ import pytest
 
 import bearingmodel as bm
 from bearingmodel import diagnosis as dg
-from bearingmodel.kurtogram import fast_kurtogram
+from bearingmodel.signal.kurtogram import fast_kurtogram
 
 FS = 12000.0
 N = 120000  # 10 s, as CWRU's records
@@ -46,7 +46,7 @@ def test_the_kurtogram_of_gaussian_noise_is_zero_in_every_band_to_its_standard_e
 
 
 def test_the_tree_has_antonis_levels_and_band_counts():
-    from bearingmodel.kurtogram import _levels
+    from bearingmodel.signal.kurtogram import _levels
 
     # Antoni 2007, Fig. 3: levels 0, 1, 1.6, 2, 2.6, ... with 1, 2, 3, 4, 6, 8, ... bands
     assert _levels(4) == [(0.0, 1), (1.0, 2), (1.6, 3), (2.0, 4), (2.6, 6), (3.0, 8), (3.6, 12), (4.0, 16)]

@@ -20,7 +20,8 @@ from bearingmodel import (
     stable_step,
     static_equilibrium,
 )
-from bearingmodel.paths import ROOT
+
+ROOT = Path(__file__).resolve().parents[1]
 
 BENCH = Path(os.environ.get("BEARINGMODEL_BENCH", ROOT.parent / "shared" / "bench"))
 ONE_MM = Defect.from_mm_deg(1.0, 0.0)

@@ -6,7 +6,7 @@ import pytest
 
 
 def test_a_failed_save_leaves_the_old_file_and_no_temporary(tmp_path):
-    from bearingmodel.figures import TMP_PREFIX, _write_atomically
+    from bearingmodel.plotting import TMP_PREFIX, _write_atomically
 
     (tmp_path / "t.csv").write_text("old")
 

@@ -163,7 +163,7 @@ def test_a_gap_only_defect_acts_inside_the_load_zone_the_hermite_pulse_beyond_it
     adds: 68 deg seen for the inner race, 81 deg for the ball, whose ball rides the whole swing);
     with the Hermite pulse, which presses by the depth, out to its static reach
     arccos((gamma - depth)/delta_r) = 113.6 deg, plus the same few degrees (117 deg seen)."""
-    from bearingmodel.impacts import defect_impacts
+    from bearingmodel.model.impacts import defect_impacts
 
     b = rig.bearing
     f = bm.defect_frequencies(b, rig.shaft_speed)

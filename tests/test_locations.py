@@ -16,8 +16,8 @@ from bearingmodel import (
     defect_frequencies,
     simulate,
 )
-from bearingmodel import dynamics as dyn
-from bearingmodel.kinematics import FRAMES
+from bearingmodel.model import dynamics as dyn
+from bearingmodel.model.kinematics import FRAMES
 
 
 def kernel_gaps(rig, defect, t, cage_angle=0.0):

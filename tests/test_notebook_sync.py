@@ -49,28 +49,94 @@ def test_executed_copy_holds_no_machine_specific_paths(source):
     assert not hits, f"{executed.name} shows absolute paths: {hits[:3]}"
 
 
-def test_readme_claims_table_matches_the_csv():
-    """The README's copy of results/tables/paper_claims.csv says the same verdicts."""
+def _splice():
+    """tools/splice_readme.py, the script of make readme, as a module."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("splice_readme", ROOT / "tools" / "splice_readme.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _blocks(name):
+    """{file: the text between its markers of ``name``} over README.md and docs/*.md."""
+    a, b = f"<!-- {name}-start -->\n", f"<!-- {name}-end -->"
+    out = {}
+    for path in _splice().targets(ROOT):
+        text = path.read_text(encoding="utf-8")
+        if a in text:
+            out[path.relative_to(ROOT).as_posix()] = text.split(a)[1].split(b)[0]
+    return out
+
+
+def test_the_claims_table_matches_the_csv():
+    """The copy of results/tables/paper_claims.csv in the docs says the same verdicts, row by row."""
     import csv
 
     claims = ROOT / "results" / "tables" / "paper_claims.csv"
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    block = readme.split("<!-- paper_claims-start -->")[1].split("<!-- paper_claims-end -->")[0]
-    rows = [r for r in block.strip().splitlines()[2:]]
     with open(claims, newline="", encoding="utf-8") as fh:
         table = list(csv.DictReader(fh))
-    assert len(rows) == len(table), "README claims table and paper_claims.csv differ in length"
-    for row, ref in zip(rows, table):
-        assert ref["paper_says"] in row and f"**{ref['verdict']}**" in row and ref["this_model"] in row, ref[
-            "paper_says"
-        ]
+    copies = _blocks("paper_claims")
+    assert copies, "no file of README.md, docs/*.md carries the claims table"
+    for where, block in copies.items():
+        rows = block.strip().splitlines()[2:]
+        assert len(rows) == len(table), f"{where}'s claims table and paper_claims.csv differ in length"
+        for row, ref in zip(rows, table):
+            assert ref["paper_says"] in row and f"**{ref['verdict']}**" in row and ref["this_model"] in row, (
+                where,
+                ref["paper_says"],
+            )
 
 
-@pytest.mark.parametrize("name", ["paper_claims", "x13_summary", "x14_agreement"])
-def test_readme_tables_are_the_notebooks_tables(name):
-    """Every table the README quotes is the notebook's own, spliced in by make readme."""
-    readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    block = readme.split(f"<!-- {name}-start -->\n")[1].split(f"<!-- {name}-end -->")[0]
-    assert block == (ROOT / "results" / "tables" / f"{name}.md").read_text(encoding="utf-8"), (
-        f"README.md's {name} table is stale: run make readme"
-    )
+def test_the_readme_tally_is_the_count_of_the_csvs_verdicts():
+    """The README's headline tally counts the verdict column of paper_claims.csv (spliced by make readme)."""
+    import csv
+    from collections import Counter
+
+    with open(ROOT / "results" / "tables" / "paper_claims.csv", newline="", encoding="utf-8") as fh:
+        n = Counter(row["verdict"] for row in csv.DictReader(fh))
+    blocks = _blocks("claims_tally")
+    assert "README.md" in blocks, "README.md has no claims_tally markers"
+    for where, block in blocks.items():
+        head, _, counts = block.strip().splitlines()
+        cells = dict(
+            zip([c.strip() for c in head.strip("|").split("|")], [c.strip() for c in counts.strip("|").split("|")])
+        )
+        said = {v: int(cells[label]) for v, label in _splice().VERDICTS.items()}
+        assert said == {v: n[v] for v in said}, (where, said, dict(n))
+        assert int(cells["claims checked"]) == sum(n.values()) == sum(said.values()), where
+
+
+def test_the_tally_refuses_a_verdict_it_does_not_know(tmp_path):
+    (tmp_path / "paper_claims.csv").write_text("section,verdict\n3.1,reproduced\n3.2,maybe\n", encoding="utf-8")
+    with pytest.raises(SystemExit, match="maybe"):
+        _splice().claims_tally(tmp_path / "paper_claims.csv")
+
+
+def test_splicing_fills_every_file_with_the_markers_and_refuses_a_name_without_them(tmp_path):
+    splice = _splice()
+    (tmp_path / "docs").mkdir()
+    (tmp_path / "results" / "tables").mkdir(parents=True)
+    (tmp_path / "results" / "tables" / "t.md").write_text("| a |\n|---|\n| 1 |\n", encoding="utf-8")
+    (tmp_path / "README.md").write_text("x\n<!-- t-start -->\nold\n<!-- t-end -->\ny\n", encoding="utf-8")
+    (tmp_path / "docs" / "page.md").write_text("# P\n<!-- t-start -->\n<!-- t-end -->\n", encoding="utf-8")
+    assert splice.main(["t"], root=tmp_path) == 0
+    assert (tmp_path / "README.md").read_text() == "x\n<!-- t-start -->\n| a |\n|---|\n| 1 |\n<!-- t-end -->\ny\n"
+    assert (tmp_path / "docs" / "page.md").read_text() == "# P\n<!-- t-start -->\n| a |\n|---|\n| 1 |\n<!-- t-end -->\n"
+    (tmp_path / "results" / "tables" / "u.md").write_text("| b |\n", encoding="utf-8")
+    with pytest.raises(SystemExit, match="u-start"):
+        splice.main(["u"], root=tmp_path)
+
+
+SPLICED = ["claims_tally", "paper_claims", "x13_summary", "x14_agreement"]
+
+
+@pytest.mark.parametrize("name", SPLICED)
+def test_the_quoted_tables_are_the_notebooks_tables(name):
+    """Every generated block README.md and docs/*.md quote is the current one, spliced in by make readme."""
+    blocks = _blocks(name)
+    assert blocks, f"no file of README.md, docs/*.md has <!-- {name}-start --> markers"
+    want = _splice().block(name)
+    for where, block in blocks.items():
+        assert block == want, f"{where}'s {name} block is stale: run make readme"

@@ -1,6 +1,6 @@
 """No hand-typed results in a notebook's prose (issue 17): every number that its markdown states
 with a unit (µm, Hz, %, N, rpm, ...) or with a decimal point must be one the notebook's code or
-outputs contain (a parameter, a constant it uses, a printed result), an input of data/*.csv (the
+outputs contain (a parameter, a constant it uses, a printed result), an input of data/*.csv or of the packaged tables (the
 rigs, bearings, records), or one of the paper's own numbers quoted in the claims table. References
 (Eq., Fig., Section, Table, notebook, page and volume numbers), equations ($...$) and the
 References section are not results. A number typed into prose that the code does not print can drift from the code's."""
@@ -26,8 +26,9 @@ REFERENCE = re.compile(
 
 
 def inputs() -> str:
-    """The text in which an input number may appear: data/*.csv and the paper's quoted words."""
-    text = "\n".join(p.read_text() for p in sorted((ROOT / "data").glob("*.csv")))
+    """The text in which an input number may appear: the CSV inputs and the paper's quoted words."""
+    tables = sorted((ROOT / "data").glob("*.csv")) + sorted((ROOT / "src" / "bearingmodel" / "tables").glob("*.csv"))
+    text = "\n".join(p.read_text() for p in tables)
     claims = ROOT / "results" / "tables" / "paper_claims.csv"
     if claims.exists():
         text += "\n" + "\n".join(pd.read_csv(claims).paper_says)

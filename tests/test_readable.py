@@ -1,9 +1,10 @@
-"""The reader's rules for figures (issue 17), stated in bearingmodel.figures: at the width the
-README shows a figure (the whole column for one it does not show), its smallest text is at least
+"""The reader's rules for figures, stated in bearingmodel.plotting: at the width the README shows a
+figure (the whole column for one it does not show: most figures, which the notebooks and the
+documentation site show at full width), its smallest text is at least
 MIN_TEXT_PX pixels high, and no legend lies over plotted data (lines, markers, scatter points,
 error bars, reference lines; shaded areas are background). save_figure measures both before
 saving and writes the measures into the PNG; this test opens every PNG and holds them to the rules.
-Also: no absolute path of any machine in the README or a notebook."""
+Also: no absolute path of any machine in the README, the docs pages or a notebook."""
 
 import re
 from pathlib import Path
@@ -14,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pytest  # noqa: E402
 
-from bearingmodel.figures import MIN_TEXT_PX, README_COLUMN_PX, readability, readme_widths, shown_text  # noqa: E402
+from bearingmodel.plotting import MIN_TEXT_PX, README_COLUMN_PX, readability, readme_widths, shown_text  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "results" / "figures"
@@ -53,7 +54,7 @@ def test_the_legend_check_finds_a_legend_on_a_line_and_passes_one_beside_it():
 
 def test_the_text_measure_is_the_font_size_scaled_to_the_width_shown(tmp_path):
     """A figure of w inches shown at W pixels draws a font of p points p / 72 * W / w pixels high."""
-    import bearingmodel.figures as bf
+    import bearingmodel.plotting as bf
 
     fig, ax = plt.subplots(figsize=(6, 3))
     ax.set_title("six points", fontsize=6)
@@ -71,9 +72,9 @@ def test_the_text_measure_is_the_font_size_scaled_to_the_width_shown(tmp_path):
     plt.close(fig)
 
 
-def test_no_absolute_path_of_a_machine_in_the_readme_or_a_notebook():
+def test_no_absolute_path_of_a_machine_in_the_readme_the_docs_or_a_notebook():
     pattern = re.compile(r"(?<![\w.])(/work/|/tmp/|/root/|/home/|/Users/|[A-Z]:\\\\)")
-    files = [ROOT / "README.md", *sorted((ROOT / "notebooks").glob("*.py"))]
+    files = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")), *sorted((ROOT / "notebooks").glob("*.py"))]
     files += sorted((ROOT / "results" / "notebooks").glob("*.ipynb"))
     hits = [f"{f.relative_to(ROOT)}: {m.group(0)}" for f in files for m in pattern.finditer(f.read_text())]
     assert not hits, hits

@@ -19,7 +19,7 @@ from bearingmodel import (
     simulate,
     sweep,
 )
-from bearingmodel.measures import amplitude_measures, line_name, measures_table
+from bearingmodel.analysis.measures import amplitude_measures, line_name, measures_table
 
 
 def test_to_xarray_round_trips_the_case_parameters(rig):
@@ -189,17 +189,19 @@ def test_a_table_without_a_required_column_is_refused(tmp_path):
         load_bearing("X", f)
 
 
-def test_messages_name_repository_files_relative_to_the_root():
+def test_messages_name_the_packaged_table_without_a_machine_path():
     with pytest.raises(ValueError) as err:
         load_bearing("SKF9999")
-    assert "data/bearings.csv" in str(err.value) and str(Path.cwd().anchor + "work") not in str(err.value)
+    assert "bearingmodel/tables/bearings.csv" in str(err.value) and str(Path.cwd().anchor + "work") not in str(
+        err.value
+    )
     assert not any(part.startswith("/") for part in str(err.value).split())
 
 
 # ---------------------------------------------------------------------------------------------
-# The README's snippets print what the README says they print
+# The usage page's snippets (docs/usage.md) print what the page says they print
 # ---------------------------------------------------------------------------------------------
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+README = (Path(__file__).resolve().parents[1] / "docs" / "usage.md").read_text()
 
 
 def readme_section(title):

@@ -5,7 +5,7 @@ import re
 import pytest
 import yaml
 
-from bearingmodel.paths import ROOT
+from studies.paths import ROOT
 
 LOCKS = [ROOT / "environment.lock"] + sorted((ROOT / "locks").glob("*.lock"))
 PIN = re.compile(r"^([A-Za-z0-9_.\-]+)==(\S+?)\s*\\?$", re.M)

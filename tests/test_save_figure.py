@@ -10,7 +10,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from PIL import Image, ImageChops  # noqa: E402
 
-from bearingmodel.figures import DPI, readability, save_figure, use_style  # noqa: E402
+from bearingmodel.plotting import DPI, readability, save_figure, use_style  # noqa: E402
 
 PDF_META = {"Creator": None, "Producer": None, "CreationDate": None}
 

@@ -1,4 +1,4 @@
-"""Sweeps at scale (bearingmodel.scale): the same values in process, on a thread pool and on a Dask
+"""Sweeps at scale (bearingmodel.analysis.sweeps): the same values in process, on a thread pool and on a Dask
 LocalCluster; a store that survives a killed worker or a killed run; a store of another grid refused;
 Parquet features equal to those of the in-memory Dataset; the features against closed forms."""
 
@@ -19,8 +19,8 @@ import pytest
 import xarray as xr
 
 import bearingmodel as bm
-from bearingmodel import features, scale
-from bearingmodel.dynamics import describe
+from bearingmodel.analysis import features, sweeps
+from bearingmodel.model.dynamics import describe
 
 # A small labelled grid through the CWRU sensor chain: four locations, two loads, slip seeds, two
 # noise levels, 16 cases of 0.25 s (the first 0.1 s dropped); chunks of 3 leave a short last chunk.
@@ -93,7 +93,7 @@ def test_describe_gives_the_coordinates_simulate_gives(cwru):
 def test_in_process_store_thread_pool_and_local_clusters_give_identical_values(cwru, reference, stored):
     from distributed import Client, LocalCluster
 
-    same_values(reference, scale.open_store(stored).load())
+    same_values(reference, sweeps.open_store(stored).load())
     with ThreadPoolExecutor(2) as pool:
         same_values(reference, bm.sweep(cwru, executor=pool, chunk=CHUNK, progress=False, **GRID))
     for processes in (True, False):
@@ -119,18 +119,18 @@ def test_a_killed_worker_is_replaced_and_the_store_equals_the_uninterrupted_one(
             )
             run.start()
             deadline = time.monotonic() + 120
-            while len(scale.done_chunks(path) if (path / scale.DONE).is_dir() else ()) < 1:
+            while len(sweeps.done_chunks(path) if (path / sweeps.DONE).is_dir() else ()) < 1:
                 assert time.monotonic() < deadline, "no chunk finished within 120 s"
                 time.sleep(0.02)
             victim = next(iter(client.run(os.getpid).values()))
             os.kill(victim, signal.SIGKILL)
-            at_kill = len(scale.done_chunks(path))
+            at_kill = len(sweeps.done_chunks(path))
             assert at_kill < 16, "every chunk was done before the kill: nothing was left to recover"
             run.join(timeout=300)
             assert not run.is_alive()
     assert "ds" in out, "the sweep did not finish after a worker was killed"
-    assert scale.checksum(path) == scale.checksum(stored)
-    pd.testing.assert_frame_equal(scale.read_features(path), scale.read_features(stored))
+    assert sweeps.checksum(path) == sweeps.checksum(stored)
+    pd.testing.assert_frame_equal(sweeps.read_features(path), sweeps.read_features(stored))
 
 
 def test_a_killed_run_resumes_with_only_the_missing_chunks(stored, tmp_path):
@@ -145,39 +145,39 @@ def test_a_killed_run_resumes_with_only_the_missing_chunks(stored, tmp_path):
     proc = subprocess.Popen([sys.executable, "-c", script], env=env)
     try:
         deadline = time.monotonic() + 120
-        while not ((path / scale.DONE).is_dir() and scale.done_chunks(path)):
+        while not ((path / sweeps.DONE).is_dir() and sweeps.done_chunks(path)):
             assert proc.poll() is None, "the sweep ended before it could be killed"
             assert time.monotonic() < deadline, "no chunk finished within 120 s"
             time.sleep(0.005)
     finally:
         proc.kill()
         proc.wait()
-    n_chunks = json.loads((path / scale.SPEC).read_text())["chunks"]
-    first = scale.done_chunks(path)
+    n_chunks = json.loads((path / sweeps.SPEC).read_text())["chunks"]
+    first = sweeps.done_chunks(path)
     assert 0 < len(first) < n_chunks, f"the kill came too late to test a resume: {len(first)} of {n_chunks} done"
     with pytest.raises(ValueError, match="chunks are not done"):
-        scale.open_store(path)
+        sweeps.open_store(path)
     with pytest.raises(ValueError, match="chunks are not done"):
-        scale.read_features(path)
-    assert len(scale.read_features(path, partial=True)) == len(first)
-    before = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
+        sweeps.read_features(path)
+    assert len(sweeps.read_features(path, partial=True)) == len(first)
+    before = {k: (path / sweeps.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
     bm.sweep(bm.load_rig("cwru_de"), store=path, chunk=1, progress=False, **GRID)
-    after = {k: (path / scale.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
+    after = {k: (path / sweeps.DONE / f"chunk-{k:06d}.json").stat().st_mtime_ns for k in first}
     assert before == after, "a chunk already done was run again"
-    assert scale.done_chunks(path) == set(range(n_chunks))
-    assert scale.checksum(path) == scale.checksum(stored)
+    assert sweeps.done_chunks(path) == set(range(n_chunks))
+    assert sweeps.checksum(path) == sweeps.checksum(stored)
 
 
 def test_a_store_of_another_grid_is_refused_and_left_as_it_was(cwru, stored, tmp_path):
     files = {p: p.stat().st_mtime_ns for p in stored.rglob("*")}
-    total = scale.checksum(stored)
+    total = sweeps.checksum(stored)
     for change in (dict(load=[250.0, 400.0] * 8), dict(t_end=0.3)):
         with pytest.raises(ValueError, match="holds another sweep"):
             bm.sweep(cwru, store=stored, chunk=CHUNK, progress=False, **(GRID | change))
     with pytest.raises(ValueError, match="holds another sweep"):  # the chunking makes the store too
         bm.sweep(cwru, store=stored, chunk=CHUNK + 1, progress=False, **GRID)
     assert {p: p.stat().st_mtime_ns for p in stored.rglob("*")} == files
-    assert scale.checksum(stored) == total
+    assert sweeps.checksum(stored) == total
     other = tmp_path / "not-a-store"
     other.mkdir()
     (other / "notes.txt").write_text("mine")
@@ -250,7 +250,7 @@ def test_sweep_axes_for_data_sets(cwru):
     """A fault-free case is made once whatever the defect axes; 'none' beside healthy=True, an unknown
     location, a negative noise density and outputs other than ax with a sensor are refused by name;
     a speed axis with a profile indexes its repr and keeps the mean speeds in speed_value."""
-    from bearingmodel.results import sweep_cases
+    from bearingmodel.model.results import sweep_cases
 
     d = bm.Defect.from_mm_deg(0.3, 0.0)
     cases, index, _ = sweep_cases(dict(location=["none", "outer"], width=[0.3e-3, 0.5e-3]), d)
@@ -273,7 +273,7 @@ def test_sweep_axes_for_data_sets(cwru):
 
 
 def test_data_set_designs_of_other_seeds_share_no_random_stream():
-    from bearingmodel import dataset
+    from studies import dataset
 
     a, b = dataset.design(64, 0), dataset.design(64, 1)
     assert not set(a["seed"]) & set(b["seed"])

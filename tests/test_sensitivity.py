@@ -11,8 +11,8 @@ import pytest
 from scipy.integrate import solve_ivp
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.dynamics import PAPER_DT
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.model.dynamics import PAPER_DT
 
 
 def test_benettin_gives_the_decay_rate_of_a_damped_linear_oscillator():
@@ -166,24 +166,22 @@ def test_a_check_on_the_run_at_hand_runs_only_the_twins_and_gives_the_same_verdi
     case: counted), and every growth equals, to the bit, the one of the check that runs its own
     base (the kernel does each case's arithmetic independently of the batch). A base of another
     step or another case set is refused, naming what differs."""
-    from bearingmodel import dynamics
-
     cases = [bm.Case(label="healthy"), bm.Case(defects=(bm.Defect.from_mm_deg(1.5, 0.0),), label="outer")]
     run = bm.simulate(rig, cases, t_end=1.0)
     alone = sv.check(rig, cases, t_end=1.0, t_settle=0.5)
     counted = []
-    real = dynamics.simulate
+    real = sv.simulate  # the simulate the chaos checks call
 
     @functools.wraps(real)  # describe() binds simulate's signature
     def counting(rig_, cases_, **kw):
         counted.append(len(cases_))
         return real(rig_, cases_, **kw)
 
-    monkeypatch.setattr(dynamics, "simulate", counting)
+    monkeypatch.setattr(sv, "simulate", counting)
     reused = sv.check(rig, cases, t_end=1.0, t_settle=0.5, base=run)
     assert sum(counted) == 2 * len(cases)  # the state twins and the cage twins, not the base again
     pd.testing.assert_frame_equal(reused, alone, check_exact=True)
-    monkeypatch.setattr(dynamics, "simulate", real)
+    monkeypatch.setattr(sv, "simulate", real)
     with pytest.raises(ValueError, match="dt"):
         sv.check(rig, cases, t_end=1.0, base=bm.simulate(rig, cases, t_end=1.0, dt=0.5 * PAPER_DT))
     with pytest.raises(ValueError, match="cases"):

@@ -13,8 +13,8 @@ from scipy.optimize import curve_fit
 
 import bearingmodel as bm
 from bearingmodel import Case, Defect, simulate
-from bearingmodel.kinematics import slip_deviations
-from bearingmodel.sensor import TransferPath, housing_force, sensor_dt, sensor_signal
+from bearingmodel.measurement import TransferPath, housing_force, sensor_dt, sensor_signal
+from bearingmodel.model.kinematics import slip_deviations
 
 
 def test_zero_slip_is_the_model_without_slip_to_the_bit(rig):
@@ -185,7 +185,7 @@ def test_bad_sensor_calls_are_refused_by_name(rig):
 
 
 def test_a_rig_row_fills_its_sensor_columns_all_or_none(tmp_path):
-    from bearingmodel.bearing import load_rig
+    from bearingmodel.model.bearing import load_rig
 
     text = (
         "name,bearing,rotor_mass_kg,damping_ns_per_m,radial_load_n,shaft_speed_rpm,sensor_resonance_hz,"

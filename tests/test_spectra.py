@@ -51,7 +51,7 @@ def test_batched_spectra_and_harmonics():
 def test_amplitude_measures_of_a_known_signal(rig):
     """x = mean + A1 sin(2 pi BPFO t) + A3 sin(2 pi 3 BPFO t): RMS sqrt((A1^2 + A3^2)/2), lines A1, 0, A3."""
     from bearingmodel import Case, Result
-    from bearingmodel.measures import amplitude_measures
+    from bearingmodel.analysis.measures import amplitude_measures
 
     fs, bpfo = 10000.0, 143.0
     t = np.arange(20000) / fs

@@ -18,7 +18,7 @@ from bearingmodel import (
     cage_speed,
     simulate,
 )
-from bearingmodel.kinematics import CAGE, speed_ratios
+from bearingmodel.model.kinematics import CAGE, speed_ratios
 
 PROFILES = [
     LinearRamp(start=100.0, end=300.0, duration=0.8),

@@ -24,7 +24,7 @@ import os
 import matplotlib.pyplot as plt
 import numpy as np
 import bearingmodel as bm
-from bearingmodel.figures import use_style
+from bearingmodel.plotting import use_style
 
 use_style()
 print(bm.defect_frequencies(bm.load_bearing("SKF6205"), 2 * np.pi * 30.0))

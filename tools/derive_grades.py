@@ -1,6 +1,6 @@
 """Write data/smith_randall_2015_de_grades.csv from the data mirror's transcription of Smith & Randall (2015).
 
-One row per record of data/records.csv that the transcription grades: its drive-end (DE) grades per
+One row per record of the packaged records table (src/bearingmodel/tables/records.csv) that the transcription grades: its drive-end (DE) grades per
 benchmark method and overall (best over methods, or Table 6's "not diagnosable by any method"), as
 the public sources transcribe them. Where sources disagree, every grade found is kept, joined by "/"
 ("N" next to "N1" counts as "N1", Table 6 not saying which N). Run: python tools/derive_grades.py
@@ -32,7 +32,7 @@ def main(mirror):
     src = Path(mirror) / "smith_randall_2015_grades.csv"
     with open(src, encoding="utf-8") as fh:
         rows = list(csv.DictReader(line for line in fh if not line.startswith("#")))
-    with open(ROOT / "data" / "records.csv", encoding="utf-8") as fh:
+    with open(ROOT / "src" / "bearingmodel" / "tables" / "records.csv", encoding="utf-8") as fh:
         ours = {r["file"].split("/")[-1].split(".")[0]: r["name"] for r in csv.DictReader(fh)}
     found = defaultdict(lambda: defaultdict(list))
     for r in rows:

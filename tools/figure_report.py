@@ -6,7 +6,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
-from bearingmodel.figures import MIN_TEXT_PX, shown_text  # noqa: E402
+from bearingmodel.plotting import MIN_TEXT_PX, shown_text  # noqa: E402
 
 if __name__ == "__main__":
     folder = Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "results" / "figures"

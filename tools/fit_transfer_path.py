@@ -1,24 +1,27 @@
-"""Fit each rig's transfer path to its sensor and write it into data/rigs.csv (notebook 13 shows it).
+"""Fit each rig's transfer path to its sensor and write it into the packaged rigs table (src/bearingmodel/tables/rigs.csv) (notebook 13 shows it).
 
     python tools/fit_transfer_path.py        (needs the measured records: BEARINGMODEL_DATA_MIRROR)
 
-For every rig of bearingmodel.comparison.SENSOR_FITS: the model runs the fit record's case, the
+For every rig of studies.comparison.SENSOR_FITS: the model runs the fit record's case, the
 housing mode is fitted to the measured over the modelled spectrum, the noise density is read from
-the rig's fault-free record (bearingmodel.comparison.fit_rig_sensor). The four numbers go into the
+the rig's fault-free record (studies.comparison.fit_rig_sensor). The four numbers go into the
 rig's sensor_* columns, six significant digits, with a note of where they came from.
 """
 
 import csv
 import sys
+from pathlib import Path
 
-from bearingmodel import load_rig
-from bearingmodel.bearing import SENSOR_COLUMNS
-from bearingmodel.comparison import SENSOR_FITS, fit_rig_sensor
-from bearingmodel.paths import DATA
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "notebooks"))  # the studies package
+
+from bearingmodel import load_rig  # noqa: E402
+from bearingmodel.model.bearing import SENSOR_COLUMNS  # noqa: E402
+from studies.comparison import SENSOR_FITS, fit_rig_sensor  # noqa: E402
+from studies.paths import TABLES  # noqa: E402
 
 
 def main() -> int:
-    path = DATA / "rigs.csv"
+    path = TABLES / "rigs.csv"
     with open(path, newline="", encoding="utf-8") as fh:
         rows = list(csv.DictReader(fh))
     columns = list(rows[0]) + [c for c in SENSOR_COLUMNS + ("sensor_kind", "sensor_fit") if c not in rows[0]]

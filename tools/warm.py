@@ -64,16 +64,15 @@ PRELOAD = (
     "pandas",
     "bearingmodel",
     "bearingmodel.diagnosis",
-    "bearingmodel.sensitivity",
-    "bearingmodel.sensor",
-    "bearingmodel.comparison",
+    "bearingmodel.analysis.chaos",
+    "bearingmodel.measurement",
     "ipykernel.kernelapp",
     "papermill",
     "jupytext",
     "nbformat",
     "nbstripout",
     "matplotlib.pyplot",
-    "bearingmodel.figures",
+    "bearingmodel.plotting",
 )
 ENV = "BEARINGMODEL_WARM"
 _MAX = 1 << 20

@@ -1,18 +1,30 @@
 """[Re] Kulkarni & Sahasrabudhe (2014): a 2-DOF ball-bearing model with localized defects.
 
-The model, one concern per module (SI units inside, the paper's equation numbers in docstrings):
-:mod:`.bearing` (geometry, stiffness, Table 1), :mod:`.kinematics` (Eqs. 1-3, speed profiles),
-:mod:`.contact` (Eqs. 6a, 7a-7c, the ball-force law), :mod:`.load_distribution` (Eq. 4, statics,
-the linearised rotor), :mod:`.defects` (Eqs. 8-9; outer, inner, ball locations), :mod:`.dynamics`
-(Eqs. 5b, 6b, 10-11), :mod:`.results` (labelled results, sweeps), :mod:`.spectra`,
-:mod:`.measures`; :mod:`.figures` and :mod:`.paths` serve the notebooks.
+The package in layers, each importing only from those below it (``make lint`` checks it):
+
+* :mod:`bearingmodel.plotting`: figure style, spectra plots, ``save_figure``;
+* :mod:`bearingmodel.analysis`: sweeps at scale, per-case features, amplitudes, chaos checks;
+* :mod:`bearingmodel.diagnosis`: Smith & Randall's benchmark methods, the grading rule, ``diagnose``;
+* :mod:`bearingmodel.model`: the paper's model (geometry, kinematics, contact, statics, defects,
+  dynamics, results);
+* :mod:`bearingmodel.measurement` (the transfer path to the accelerometer, resampling, noise),
+  :mod:`bearingmodel.signal` (spectra, envelope, kurtogram: arrays and a rate in) and
+  :mod:`bearingmodel.io` (the packaged tables, the measured records);
+* :mod:`bearingmodel.constants` and the input checks.
+
+The names most work needs are here at the top: a rig
+(:func:`~bearingmodel.model.bearing.load_rig`), cases (:class:`~bearingmodel.model.case.Case`,
+:class:`~bearingmodel.model.defects.Defect`), :func:`~bearingmodel.model.dynamics.simulate`,
+:func:`~bearingmodel.analysis.sweeps.sweep`, spectra. SI units inside; the paper's equation
+numbers in docstrings.
 """
 
-from .bearing import Bearing, Rig, bearing_names, load_bearing, load_rig, rpm_to_rad_s
-from .contact import PAPER_K, ball_forces, bearing_stiffness, combine_stiffness, contact_geometry, race_stiffness
-from .defects import LOCATIONS, SHAPES, Defect, geometric_depth, hermite_basis, hermite_pulse, pulse_shape
-from .dynamics import INTEGRATORS, PAPER_DT, Case, IntegrationDiverged, simulate, stable_step
-from .kinematics import (
+from .analysis.sweeps import sweep
+from .model.bearing import Bearing, Rig, bearing_names, load_bearing, load_rig, rpm_to_rad_s
+from .model.contact import PAPER_K, ball_forces, bearing_stiffness, combine_stiffness, contact_geometry, race_stiffness
+from .model.defects import LOCATIONS, SHAPES, Defect, geometric_depth, hermite_basis, hermite_pulse, pulse_shape
+from .model.dynamics import INTEGRATORS, PAPER_DT, Case, IntegrationDiverged, simulate, stable_step
+from .model.kinematics import (
     ConstantSpeed,
     DefectFrequencies,
     LinearRamp,
@@ -23,9 +35,15 @@ from .kinematics import (
     cage_speed,
     defect_frequencies,
 )
-from .load_distribution import LinearisedRotor, LoadDistribution, linear_stiffness, linearised_rotor, static_equilibrium
-from .results import Result, cases_from_dataset, grid, sweep
-from .spectra import (
+from .model.load_distribution import (
+    LinearisedRotor,
+    LoadDistribution,
+    linear_stiffness,
+    linearised_rotor,
+    static_equilibrium,
+)
+from .model.results import Result, cases_from_dataset, grid
+from .signal.spectra import (
     Line,
     Spectrum,
     amplitude_spectrum,

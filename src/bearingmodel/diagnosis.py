@@ -2,43 +2,46 @@
 
 Smith & Randall (2015, MSSP 64-65, 100-131) ran three methods on every CWRU record and graded each
 record Y (diagnosable), P (partly) or N (not) by eye. Here, each method returns an envelope
-spectrum, and :func:`grade` reads it by a rule written down, so the benchmark can be rerun:
+spectrum, and :func:`~bearingmodel.diagnosis.grade` reads it by a rule written down, so the benchmark can be rerun:
 
-1. **Envelope of the raw signal** in a fixed band (:func:`~bearingmodel.spectra.envelope_spectrum`).
+1. **Envelope of the raw signal** in a fixed band (:func:`~bearingmodel.signal.spectra.envelope_spectrum`).
 2. **Cepstral prewhitening** (Sawalhi & Randall; Borghesani et al. 2013, MSSP 36, 370-384): the
-   signal's spectrum divided by its own magnitude, x_cpw = IFFT(X / |X|), which flattens every
+   signal's spectrum divided by its own magnitude, ``x_cpw = IFFT(X / |X|)``, which flattens every
    line and resonance to the same level, then the envelope of the whole band.
 3. **Discrete/random separation, kurtogram band, envelope**: the deterministic part (shaft and
    gear lines, everything predictable from the recent past) removed by linear prediction (an
    autoregressive model fitted by the Yule-Walker equations, scipy.linalg.solve_toeplitz; its
    residual keeps the impulsive, unpredictable part; Randall & Antoni 2011, MSSP 25, 485-520,
-   Section 3), then the band of largest spectral kurtosis (:mod:`.kurtogram`), then its envelope.
+   Section 3), then the band of largest spectral kurtosis (:mod:`bearingmodel.signal.kurtogram`),
+   then its envelope.
 
-**The grading rule** (:func:`grade`), for each location (outer race: BPFO; inner race: BPFI, with
-sidebands at the shaft rate f_s; ball: 2 x BSF, with sidebands at the cage rate FTF):
+**The grading rule** (:func:`~bearingmodel.diagnosis.grade`), for each location (outer race: BPFO;
+inner race: BPFI, with sidebands at the shaft rate f_s; ball: 2 x BSF, with sidebands at the cage
+rate FTF):
 
 * the fundamental is the largest line of the envelope spectrum within ``slip`` (2 %) of its
-  kinematic frequency; its harmonics and sidebands are looked for where that line puts them (at
-  2 and 3 times its frequency, at it +- f_s or FTF), within :data:`LOCK_BINS` bins: slip moves the
-  fundamental, and the lines locked to it move with it. (A 2 % window about 3 x BPFI itself would
-  hold CWRU's 16th shaft harmonic, and one about 2 x BPFI the 11th);
-  Without a fundamental line the location has no feature: a line near 2 or 3 times where it should
-  be has too many other sources in a machine's envelope spectrum (in CWRU's records, lines of the
-  other locations and of the machine, which a window h times as wide takes in). The shaft's
-  harmonics (the machine's own lines) are left out of the fundamental's window;
+  kinematic frequency; its harmonics and sidebands are looked for where that line puts them (at 2
+  and 3 times its frequency, at it +- f_s or FTF), within :data:`~bearingmodel.diagnosis.LOCK_BINS`
+  bins: slip moves the fundamental, and the lines locked to it move with it. (A 2 % window about 3 x
+  BPFI itself would hold CWRU's 16th shaft harmonic, and one about 2 x BPFI the 11th.) Without a
+  fundamental line the location has no feature: a line near 2 or 3 times where it should be has too
+  many other sources in a machine's envelope spectrum (in CWRU's records, lines of the other
+  locations and of the machine, which a window h times as wide takes in). The shaft's harmonics (the
+  machine's own lines) are left out of the fundamental's window;
 * a *feature* is one of those lines standing at least ``threshold`` times above the local floor
   (the median over +- a quarter of the fundamental about it, the line's window left out): the
   fundamental, its 2nd and 3rd harmonics, and (inner race, ball) the sideband pair about the
   fundamental, both of whose lines must stand out;
 * a line is explained once: the best-graded location is taken first and its family of lines
-  (harmonics and their f_s and FTF sidebands) is left out of the others' (:func:`grade`);
+  (harmonics and their f_s and FTF sidebands) is left out of the others' (:func:`~bearingmodel.diagnosis.grade`);
 * **Y**: the fundamental and at least one more feature; **P**: the fundamental alone; **N**: no
   feature.
 
 The threshold is set on noise, not on the benchmark: the envelope spectrum of Gaussian noise has
-Rayleigh-distributed bins, P(A > t median) = 2^(-t^2). One diagnosis of a 10 s record searches about
-800 bins (three locations, up to three harmonics in 2 % windows, 0.1 Hz bins), so t = 4 (2^-16 per
-bin) gives a false feature in about 1 % of diagnoses of pure noise (notebook 14 measures it).
+Rayleigh-distributed bins, ``P(A > t median) = 2^(-t^2)``. One diagnosis of a 10 s record searches
+about 800 bins (three locations, up to three harmonics in 2 % windows, 0.1 Hz bins), so t = 4
+(2^-16 per bin) gives a false feature in about 1 % of diagnoses of pure noise (notebook 14
+measures it).
 """
 
 from __future__ import annotations
@@ -49,11 +52,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._checks import check_choice, check_int, check_positive, check_real, check_signal
-from .bearing import Bearing
-from .defects import LOCATIONS
-from .kinematics import defect_frequencies
-from .kurtogram import fast_kurtogram
-from .spectra import Spectrum, amplitude_spectrum, envelope_spectrum
+from .model.bearing import Bearing
+from .model.defects import LOCATIONS
+from .model.kinematics import defect_frequencies
+from .signal.kurtogram import fast_kurtogram
+from .signal.spectra import Spectrum, amplitude_spectrum, envelope_spectrum
 
 #: Grade a feature needs: its line/median ratio (see the module docstring for why 4).
 THRESHOLD = 4.0
@@ -61,6 +64,7 @@ THRESHOLD = 4.0
 SLIP = 0.02
 #: Half-width [bins] of the windows of the lines locked to the fundamental (harmonics, sidebands).
 LOCK_BINS = 3
+#: The benchmark methods, by number (module docstring).
 METHODS = {
     1: "envelope of the raw signal in a fixed band",
     2: "cepstral prewhitening, envelope of the whole band",
@@ -77,7 +81,45 @@ MIN_BAND_ORDERS = 3.5
 
 
 def cepstral_prewhitening(x) -> np.ndarray:
-    """x_cpw = IFFT(X / |X|) (the mean removed first; bins of zero magnitude stay zero)."""
+    """Cepstral prewhitening: the signal's spectrum divided by its own magnitude.
+
+    ``x_cpw = IFFT(X / |X|)``, ``X`` the FFT of ``x`` with its mean removed first. Every line and
+    resonance comes out at the same level, so that what is left to the envelope is the timing of the
+    impacts (Sawalhi & Randall; Borghesani et al. 2013 [1]_): benchmark method 2. Bins of zero
+    magnitude stay zero.
+
+    Parameters
+    ----------
+    x : array_like
+        The signal, 1-D (units of the signal).
+
+    Returns
+    -------
+    numpy.ndarray
+        The prewhitened signal, of the length of ``x`` (dimensionless: unit magnitude per bin).
+
+    See Also
+    --------
+    bearingmodel.diagnosis.envelope_method : Method 2 is this, then the envelope of the whole band.
+
+    References
+    ----------
+    .. [1] P. Borghesani, P. Pennacchi, R. B. Randall, N. Sawalhi, R. Ricci, "Application of
+       cepstrum pre-whitening for the diagnosis of bearing faults under variable speed conditions",
+       Mechanical Systems and Signal Processing 36 (2013) 370-384.
+
+    Examples
+    --------
+    A sine and a much weaker one come out at the same level:
+
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import cepstral_prewhitening
+    >>> t = np.arange(1000) / 1000.0
+    >>> x = np.sin(2 * np.pi * 50 * t) + 0.01 * np.sin(2 * np.pi * 120 * t)
+    >>> mag = np.abs(np.fft.rfft(cepstral_prewhitening(x)))
+    >>> print(f"{mag[50]:.3f} {mag[120]:.3f}")
+    1.000 1.000
+    """
     x = np.asarray(x, float)
     X = np.fft.rfft(x - x.mean())
     mag = np.abs(X)
@@ -95,9 +137,52 @@ def _autocorrelation(x: np.ndarray, p: int, m: int) -> np.ndarray:
 def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     """The residual of an order-``order`` linear predictor fitted to ``x`` (Yule-Walker).
 
-    x_k is predicted as sum_j a_j x_{k-j} with a from the autocorrelation's Toeplitz system
-    (scipy.linalg.solve_toeplitz); the residual e_k = x_k - prediction keeps what the past does not
-    predict. The first ``order`` samples, without a full past, are dropped.
+    ``x_k`` is predicted as ``sum_j a_j x_{k-j}``, with the coefficients ``a`` from the Toeplitz
+    system of the autocorrelation (scipy.linalg.solve_toeplitz); the residual ``e_k = x_k -
+    prediction`` keeps what the past does not predict: the impulsive part of a bearing signal, with
+    the shaft and gear lines removed (Randall & Antoni 2011 [1]_, Section 3). The mean is removed
+    first. The biased autocorrelation is computed as ``|FFT|^2`` of ``x`` zero-padded to a fast FFT
+    length of at least ``n + order`` samples, so that no lag up to ``order`` wraps round.
+
+    Parameters
+    ----------
+    x : array_like
+        The signal, 1-D (units of the signal).
+    order : int, optional
+        The number of predictor coefficients, 1 to ``len(x) // 10`` (default :data:`~bearingmodel.diagnosis.LP_ORDER`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The residual ``e``, ``len(x) - order`` samples (units of the signal): the first ``order``
+        samples, without a full past, are dropped.
+
+    Raises
+    ------
+    ValueError
+        If ``order`` is out of range.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.envelope_method : Method 3 demodulates this residual.
+
+    References
+    ----------
+    .. [1] R. B. Randall, J. Antoni, "Rolling element bearing diagnostics: a tutorial", Mechanical
+       Systems and Signal Processing 25 (2011) 485-520.
+
+    Examples
+    --------
+    A sine is predictable from its past, noise is not: the residual keeps the noise.
+
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import linear_prediction_residual
+    >>> rng = np.random.default_rng(0)
+    >>> t = np.arange(4000) / 4000.0
+    >>> noise = 0.1 * rng.standard_normal(t.size)
+    >>> e = linear_prediction_residual(np.sin(2 * np.pi * 50 * t) + noise, order=20)
+    >>> print(e.size, f"{e.std():.3f}")
+    3980 0.108
     """
     from scipy import fft, linalg, signal
 
@@ -110,11 +195,63 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
 
 
 def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float = 0.0):
-    """The envelope spectrum of ``x`` by benchmark method 1, 2 or 3 (module docstring), and the band
-    [Hz] demodulated, and for method 3 the kurtogram's best band (:meth:`~bearingmodel.kurtogram.Kurtogram.best`)
-    with the whole kurtogram (``map``) and the ``min_bandwidth_hz`` it was chosen under. ``band`` is
-    method 1's fixed band; method 3's band is the kurtogram's best among those at least
-    ``min_bandwidth`` [Hz] wide."""
+    """The envelope spectrum of ``x`` by benchmark method 1, 2 or 3, and the band demodulated.
+
+    The methods are those of the module docstring: 1, the envelope of ``x`` in the fixed ``band``;
+    2, :func:`~bearingmodel.diagnosis.cepstral_prewhitening`, then the envelope of the whole band (1 % to 99 % of the
+    Nyquist frequency); 3, :func:`~bearingmodel.diagnosis.linear_prediction_residual`, then the kurtogram
+    (:func:`~bearingmodel.signal.kurtogram.fast_kurtogram`, 6 levels) of the residual, then the
+    envelope of its best band (:meth:`~bearingmodel.signal.kurtogram.Kurtogram.best`) among those at
+    least ``min_bandwidth`` wide, clipped to the whole band.
+
+    Parameters
+    ----------
+    x : array_like
+        The signal, 1-D (units of the signal, e.g. [m/s^2]).
+    fs : float
+        The sample rate [Hz].
+    method : int
+        The benchmark method: 1, 2 or 3.
+    band : tuple of float, optional
+        Method 1's fixed band ``(f_lo, f_hi)`` [Hz]; required for method 1, ignored by the others.
+    min_bandwidth : float, optional
+        The narrowest kurtogram band method 3 may choose [Hz] (default 0).
+
+    Returns
+    -------
+    envelope : bearingmodel.signal.spectra.Spectrum
+        The envelope spectrum.
+    band : tuple of float
+        The band demodulated ``(f_lo, f_hi)`` [Hz].
+    kurtogram : dict or None
+        Method 3: the kurtogram's best band (the dict of
+        :meth:`~bearingmodel.signal.kurtogram.Kurtogram.best`), with the whole kurtogram under
+        ``"map"`` and the ``"min_bandwidth_hz"`` it was chosen under; None for methods 1 and 2.
+
+    Raises
+    ------
+    ValueError
+        If ``method`` is not 1, 2 or 3, or method 1 is given no ``band``.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.diagnose : Runs one method and grades its envelope spectrum.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import envelope_method
+    >>> fs = 12000.0
+    >>> rng = np.random.default_rng(0)
+    >>> x = rng.standard_normal(12000)
+    >>> x[::120] += 20.0  # an impulse every 10 ms: a 100 Hz line in the envelope
+    >>> env, band, kg = envelope_method(x, fs, 1, band=(2000.0, 5000.0))
+    >>> print(band, kg, f"{env.freq[np.argmax(env.amplitude)]:.1f}")
+    (2000.0, 5000.0) None 100.0
+    >>> env, band, kg = envelope_method(x, fs, 3)
+    >>> print(sorted(kg), f"{env.freq[np.argmax(env.amplitude)]:.1f}")
+    ['band_hz', 'bandwidth_hz', 'center_hz', 'kurtosis', 'level', 'map', 'min_bandwidth_hz'] 99.8
+    """
     method = check_int("method", method, lo=1, hi=3)
     nyq = 0.5 * fs
     whole = (0.01 * nyq, 0.99 * nyq)
@@ -134,8 +271,36 @@ def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float =
 
 @dataclass(frozen=True)
 class LocationGrade:
-    """The grade of one location: ``grade`` Y/P/N, the ``features`` found ({name: line/median}),
-    the fundamental's frequency and line/median ratio."""
+    """The grade of one location, by the rule of the module docstring.
+
+    Parameters
+    ----------
+    location : str
+        The location graded: a key of :data:`bearingmodel.model.defects.LOCATIONS` (``"outer"``,
+        ``"inner"``, ``"ball"``).
+    grade : str
+        ``"Y"`` (the fundamental and at least one more feature), ``"P"`` (the fundamental alone) or
+        ``"N"`` (no feature).
+    fundamental_hz : float
+        The frequency of the largest line in the fundamental's window [Hz] (the kinematic frequency
+        if the window holds too few bins).
+    fundamental_ratio : float
+        That line's ratio to the local floor (line/median) [-].
+    features : dict, optional
+        The features found, ``{name: line/median}``: names such as ``"BPFO"``, ``"2xBPFO"``,
+        ``"BPFI+-f_s"``, ``"2xBSF+-FTF"`` (default: none).
+
+    See Also
+    --------
+    bearingmodel.diagnosis.grade_location : Makes one.
+
+    Examples
+    --------
+    >>> from bearingmodel.diagnosis import LocationGrade
+    >>> g = LocationGrade("outer", "Y", 107.5, 64.1, {"BPFO": 64.1, "2xBPFO": 37.1})
+    >>> print(g.grade, sorted(g.features))
+    Y ['2xBPFO', 'BPFO']
+    """
 
     location: str
     grade: str
@@ -174,10 +339,63 @@ def _mask_near(freq, amp, centres, half):
 def grade_location(
     env: Spectrum, freqs, location: str, threshold: float = THRESHOLD, slip: float = SLIP, explained=None
 ) -> LocationGrade:
-    """Grade one location in the envelope spectrum ``env`` at the characteristic frequencies ``freqs``
-    (:class:`~bearingmodel.kinematics.DefectFrequencies`) by the rule of the module docstring.
+    """Grade one location in the envelope spectrum ``env``, by the rule of the module docstring.
 
-    ``explained``: bins already taken by a stronger location's lines (a boolean mask), left out.
+    The fundamental is the largest line within ``slip`` (at least 1.6 bins) of the location's
+    kinematic frequency, the shaft's harmonics left out of that window; its 2nd and 3rd harmonics
+    and (inner race, ball) its sideband pair are read within
+    :data:`~bearingmodel.diagnosis.LOCK_BINS` bins of where that line puts them, and only if the
+    fundamental stands out. Each line is compared with the local floor, the median over +- a quarter
+    of the fundamental about it outside the line's window (the envelope spectrum of a narrow band
+    slopes, and a global median would not be its level there); a line is clear if its largest bin
+    lies inside the window, not on its edge, and stands ``threshold`` times above that floor.
+
+    Parameters
+    ----------
+    env : bearingmodel.signal.spectra.Spectrum
+        A 1-D envelope spectrum.
+    freqs : bearingmodel.model.kinematics.DefectFrequencies
+        The characteristic frequencies [Hz] at the shaft speed.
+    location : str
+        ``"outer"``, ``"inner"`` or ``"ball"`` (:data:`bearingmodel.model.defects.LOCATIONS`).
+    threshold : float, optional
+        The line/median ratio a feature needs [-] (default :data:`~bearingmodel.diagnosis.THRESHOLD`).
+    slip : float, optional
+        The half-width of the fundamental's window, as a fraction of its kinematic frequency [-]
+        (default :data:`~bearingmodel.diagnosis.SLIP`).
+    explained : numpy.ndarray of bool, optional
+        The bins already taken by a stronger location's lines, left out (default: none).
+
+    Returns
+    -------
+    LocationGrade
+        The location's grade, features and fundamental.
+
+    Raises
+    ------
+    ValueError
+        If ``location`` is not one of the locations.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.grade : Grades every location, each line explained once.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel import defect_frequencies, load_bearing
+    >>> from bearingmodel.diagnosis import grade_location
+    >>> from bearingmodel.signal.spectra import envelope_spectrum
+    >>> freqs = defect_frequencies(load_bearing("SKF6205"), 2 * np.pi * 29.95)
+    >>> fs, rng = 12000.0, np.random.default_rng(0)
+    >>> x = rng.standard_normal(24000)
+    >>> x[(np.arange(0, 1.99, 1 / freqs.bpfo) * fs).astype(int)] += 30.0  # impulses at BPFO
+    >>> env = envelope_spectrum(x, fs, band=(2000.0, 5000.0))
+    >>> g = grade_location(env, freqs, "outer")
+    >>> print(g.grade, f"{g.fundamental_hz:.1f}", sorted(g.features))
+    Y 107.5 ['2xBPFO', '3xBPFO', 'BPFO']
+    >>> print(grade_location(env, freqs, "inner").grade)
+    N
     """
     check_choice("location", location, LOCATIONS)
     name, sb = LOCATIONS[location].line_name, LOCATIONS[location].modulation
@@ -215,13 +433,53 @@ FAMILY_ORDERS = 4
 
 
 def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP) -> dict:
-    """Every location's :class:`LocationGrade`, and the location found (None if all are N).
+    """Every location's :class:`~bearingmodel.diagnosis.LocationGrade`, and the location found.
 
     A line is explained once: the best-graded location (Y over P, then the larger line) is taken
     first, and its family of lines (its fundamental's 1st-3rd harmonics, each with sidebands at up
-    to :data:`FAMILY_ORDERS` times f_s and FTF, as load-zone and cage modulation make them) is taken
-    out of the spectrum before the next is graded. Without it an outer-race fault modulated at FTF
-    reads as a ball fault too (BPFO + 3 FTF lies within 2 % of 2 x BSF on the 6205).
+    to :data:`~bearingmodel.diagnosis.FAMILY_ORDERS` times f_s and FTF, as load-zone and cage
+    modulation make them) is taken out of the spectrum before the next is graded. Without it an
+    outer-race fault modulated at FTF reads as a ball fault too (BPFO + 3 FTF lies within 2 % of 2 x
+    BSF on the 6205). The spectrum is first cut at 4 times the highest fundamental: every window and
+    floor lies below it, so this changes nothing.
+
+    Parameters
+    ----------
+    env : bearingmodel.signal.spectra.Spectrum
+        A 1-D envelope spectrum.
+    freqs : bearingmodel.model.kinematics.DefectFrequencies
+        The characteristic frequencies [Hz] at the shaft speed.
+    threshold : float, optional
+        The line/median ratio a feature needs [-] (default :data:`~bearingmodel.diagnosis.THRESHOLD`).
+    slip : float, optional
+        The half-width of each fundamental's window, as a fraction of its kinematic frequency [-]
+        (default :data:`~bearingmodel.diagnosis.SLIP`).
+
+    Returns
+    -------
+    dict
+        ``"grades"``: ``{location: LocationGrade}`` for every location, in the order of
+        :data:`bearingmodel.model.defects.LOCATIONS`; ``"found"``: the best-graded location, or None
+        if every location is N.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.grade_location : Grades one location.
+    bearingmodel.diagnosis.diagnose : Computes the envelope spectrum and grades it.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel import defect_frequencies, load_bearing
+    >>> from bearingmodel.diagnosis import grade
+    >>> from bearingmodel.signal.spectra import envelope_spectrum
+    >>> freqs = defect_frequencies(load_bearing("SKF6205"), 2 * np.pi * 29.95)
+    >>> fs, rng = 12000.0, np.random.default_rng(0)
+    >>> x = rng.standard_normal(24000)
+    >>> x[(np.arange(0, 1.99, 1 / freqs.bpfo) * fs).astype(int)] += 30.0  # impulses at BPFO
+    >>> g = grade(envelope_spectrum(x, fs, band=(2000.0, 5000.0)), freqs)
+    >>> print(g["found"], {loc: lg.grade for loc, lg in g["grades"].items()})
+    outer {'outer': 'Y', 'inner': 'N', 'ball': 'N'}
     """
     rank = {"Y": 2, "P": 1, "N": 0}
     # every window and floor lies below 3 x the highest fundamental plus a floor's half-width:
@@ -250,19 +508,86 @@ def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP
 
 
 def speed_limits(bearing: Bearing, fs: float, duration: float) -> tuple[float, float]:
-    """The shaft speeds [Hz] a record of ``duration`` [s] at ``fs`` [Hz] can be diagnosed at: at least
-    :data:`MIN_TURNS` turns, and the inner race's 3rd harmonic with its sideband below half the
-    Nyquist frequency (the envelope of a band must hold it)."""
+    """The shaft speeds [Hz] a record of ``duration`` [s] at ``fs`` [Hz] can be diagnosed at.
+
+    The lowest is that of :data:`~bearingmodel.diagnosis.MIN_TURNS` shaft turns in the record (the
+    envelope spectrum must resolve f_s and its sidebands); the highest puts the inner race's 3rd
+    harmonic with its sideband, ``3 BPFI + f_s``, at a quarter of the sample rate, half the Nyquist
+    frequency (the envelope of a band must hold it).
+
+    Parameters
+    ----------
+    bearing : bearingmodel.model.bearing.Bearing
+        The bearing (its kinematic orders).
+    fs : float
+        The sample rate [Hz].
+    duration : float
+        The record's duration [s].
+
+    Returns
+    -------
+    tuple of float
+        ``(f_min, f_max)``, the lowest and highest shaft rate [Hz]; none is diagnosable if
+        ``f_min >= f_max``.
+
+    Examples
+    --------
+    >>> from bearingmodel import load_bearing
+    >>> from bearingmodel.diagnosis import speed_limits
+    >>> lo, hi = speed_limits(load_bearing("SKF6205"), 12000.0, 10.0)
+    >>> print(f"{lo:.1f} {hi:.1f}")
+    2.0 174.0
+    """
     orders = defect_frequencies(bearing, 2 * math.pi).orders()
     return MIN_TURNS / duration, 0.25 * fs / (3.0 * orders["BPFI"] + 1.0)
 
 
 def estimate_shaft_speed(x, fs: float, lo: float, hi: float, n_harmonics: int = 10) -> float:
-    """The shaft rate [Hz] in [``lo``, ``hi``] whose first ``n_harmonics`` harmonics stand highest in
-    the signal's spectrum: the mean over k of log(line/median) at k f, on a grid a tenth of a bin
-    fine, the best refined to a hundredth. A comb scores its harmonics on lines; half the rate scores
-    half of its on the floor, so the true rate wins over its subharmonics (a multiple of the rate
-    scores as high only where the odd harmonics are missing)."""
+    """The shaft rate [Hz] in [``lo``, ``hi``] whose first ``n_harmonics`` harmonics stand highest.
+
+    The score of a rate f is the mean over k of ``log(line/median)`` at ``k f`` in the signal's
+    amplitude spectrum (Hann window, read between bins by linear interpolation), on a grid a tenth
+    of a bin fine, the best refined to a hundredth. A comb scores its harmonics on lines; half the
+    rate scores half of its on the floor, so the true rate wins over its subharmonics (a multiple of
+    the rate scores as high only where the odd harmonics are missing).
+
+    Parameters
+    ----------
+    x : array_like
+        The signal, 1-D (units of the signal).
+    fs : float
+        The sample rate [Hz].
+    lo, hi : float
+        The range searched [Hz].
+    n_harmonics : int, optional
+        The number of harmonics scored (default 10).
+
+    Returns
+    -------
+    float
+        The estimated shaft rate [Hz].
+
+    Raises
+    ------
+    ValueError
+        If ``fs`` is not positive.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.diagnose : Estimates the speed this way when it is not given.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import estimate_shaft_speed
+    >>> fs = 12000.0
+    >>> t = np.arange(24000) / fs
+    >>> rng = np.random.default_rng(0)
+    >>> x = sum(0.1 * np.sin(2 * np.pi * k * 29.95 * t) for k in range(1, 11))
+    >>> x = x + 0.2 * rng.standard_normal(t.size)
+    >>> print(f"{estimate_shaft_speed(x, fs, 28.0, 32.0):.2f}")
+    29.94
+    """
     fs = check_positive("fs", fs, " Hz")
     x = np.asarray(x, float)
     spec = amplitude_spectrum(x, fs, window="hann")
@@ -285,10 +610,42 @@ def estimate_shaft_speed(x, fs: float, lo: float, hi: float, n_harmonics: int = 
 
 @dataclass(frozen=True)
 class Report:
-    """What :func:`diagnose` finds: the location (None: nothing), the grade of every location, the
-    shaft rate used [Hz] (and whether it was estimated), the band demodulated [Hz], the method, the
-    kurtogram's best band with the kurtogram itself (method 3, :func:`envelope_method`) and the
-    envelope spectrum read."""
+    """What :func:`~bearingmodel.diagnosis.diagnose` finds.
+
+    Parameters
+    ----------
+    found : str or None
+        The location found (``"outer"``, ``"inner"``, ``"ball"``), or None: nothing.
+    grades : dict
+        ``{location: LocationGrade}`` for every location (:func:`~bearingmodel.diagnosis.grade`).
+    shaft_hz : float
+        The shaft rate used [Hz].
+    speed_estimated : bool
+        Whether ``shaft_hz`` was estimated from the signal (:func:`~bearingmodel.diagnosis.estimate_shaft_speed`).
+    band_hz : tuple of float
+        The band demodulated ``(f_lo, f_hi)`` [Hz].
+    method : int
+        The benchmark method, 1, 2 or 3.
+    kurtogram : dict or None
+        Method 3: the kurtogram's best band with the kurtogram itself (:func:`~bearingmodel.diagnosis.envelope_method`);
+        None for methods 1 and 2.
+    envelope : bearingmodel.signal.spectra.Spectrum
+        The envelope spectrum read.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.diagnose : Makes one.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel import load_bearing
+    >>> from bearingmodel.diagnosis import diagnose
+    >>> fs, rng = 12000.0, np.random.default_rng(0)
+    >>> report = diagnose(rng.standard_normal(24000), fs, load_bearing("SKF6205"), 2 * np.pi * 29.95)
+    >>> print(report.found, report.grade_of("outer"), f"{report.shaft_hz:.2f}", report.speed_estimated)
+    None N 29.95 False
+    """
 
     found: str | None
     grades: dict
@@ -300,6 +657,18 @@ class Report:
     envelope: Spectrum
 
     def grade_of(self, location: str) -> str:
+        """The grade, ``"Y"``, ``"P"`` or ``"N"``, of ``location`` (``"outer"``, ``"inner"``, ``"ball"``).
+
+        Parameters
+        ----------
+        location : str
+            A key of :data:`bearingmodel.model.defects.LOCATIONS`.
+
+        Returns
+        -------
+        str
+            The location's grade.
+        """
         return self.grades[location].grade
 
 
@@ -316,14 +685,94 @@ def diagnose(
 ) -> Report:
     """Diagnose one acceleration ``signal`` sampled at ``fs`` [Hz] on ``bearing``.
 
-    ``shaft_speed`` [rad/s] if known; None estimates it from the signal's shaft harmonics
-    (:func:`estimate_shaft_speed`) within ``speed_range`` [rad/s], which must then be given: over a
-    wide range the comb of a fault's own lines (BPFO and its harmonics) or a multiple of the shaft
-    rate can score as high as the shaft's, so the estimate refines a nominal speed (a record's
-    label +- a few per cent), it does not find one from nothing. ``method`` 1-3 (module docstring); ``band`` [Hz]
-    method 1's fixed band (default: fs/6 to fs/2.2, CWRU's 2-5.5 kHz at 12 kHz). Refuses a signal
-    shorter than :data:`MIN_TURNS` shaft turns, NaN samples, a band above the Nyquist frequency and
-    a speed outside the diagnosable range, each by name.
+    The envelope spectrum of ``signal`` by benchmark ``method``
+    (:func:`~bearingmodel.diagnosis.envelope_method`) is graded by the written rule
+    (:func:`~bearingmodel.diagnosis.grade`, module docstring) at the characteristic frequencies of
+    the shaft speed. The speed is given, or estimated from the signal's shaft harmonics
+    (:func:`~bearingmodel.diagnosis.estimate_shaft_speed`) within ``speed_range``, which must then
+    be given: over a wide range the comb of a fault's own lines (BPFO and its harmonics) or a
+    multiple of the shaft rate can score as high as the shaft's, so the estimate refines a nominal
+    speed (a record's label +- a few per cent), it does not find one from nothing. Method 3's
+    kurtogram band must be at least :data:`~bearingmodel.diagnosis.MIN_BAND_ORDERS` times the
+    highest fault frequency wide.
+
+    Parameters
+    ----------
+    signal : array_like
+        The acceleration, 1-D (e.g. [m/s^2] or [g]: the grading reads ratios).
+    fs : float
+        The sample rate [Hz].
+    bearing : bearingmodel.model.bearing.Bearing
+        The bearing (``bearingmodel.load_bearing``).
+    shaft_speed : float, optional
+        The shaft speed [rad/s] if known; None estimates it within ``speed_range``.
+    method : int, optional
+        The benchmark method, 1, 2 or 3 (module docstring; default 1).
+    band : tuple of float, optional
+        Method 1's fixed band ``(f_lo, f_hi)`` [Hz] (default: fs/6 to fs/2.2, CWRU's 2-5.5 kHz at
+        12 kHz).
+    speed_range : tuple of float, optional
+        ``(lo, hi)`` [rad/s], the range the speed is estimated within when ``shaft_speed`` is None
+        (for example the nominal speed +- 5 %).
+    threshold : float, optional
+        The line/median ratio a feature needs [-] (default :data:`~bearingmodel.diagnosis.THRESHOLD`).
+
+    Returns
+    -------
+    Report
+        The location found, every location's grade, the speed, band and method used, and the
+        envelope spectrum read.
+
+    Raises
+    ------
+    ValueError
+        Each by name: a ``bearing`` that is not a :class:`~bearingmodel.model.bearing.Bearing`, a
+        signal that is not 1-D, has NaN or infinite samples or is shorter than
+        :data:`~bearingmodel.diagnosis.MIN_TURNS` shaft turns, a ``band`` above the Nyquist
+        frequency, a speed (or ``speed_range``) outside the diagnosable range
+        (:func:`~bearingmodel.diagnosis.speed_limits`), or neither ``shaft_speed`` nor
+        ``speed_range``.
+
+    See Also
+    --------
+    bearingmodel.diagnosis.envelope_method : The three methods.
+    bearingmodel.diagnosis.grade : The grading rule.
+
+    References
+    ----------
+    .. [1] W. A. Smith, R. B. Randall, "Rolling element bearing diagnostics using the Case Western
+       Reserve University data: a benchmark study", Mechanical Systems and Signal Processing 64-65
+       (2015) 100-131.
+
+    Examples
+    --------
+    Two seconds of a synthetic outer-race fault at 1797 rpm, CWRU's 0 hp speed: an impact at every
+    BPFO period rings a 3 kHz resonance, under noise and the shaft's harmonics.
+
+    >>> import numpy as np
+    >>> from bearingmodel import defect_frequencies, load_bearing
+    >>> from bearingmodel.diagnosis import diagnose
+    >>> bearing, fs, f_s = load_bearing("SKF6205"), 12000.0, 29.95
+    >>> bpfo = defect_frequencies(bearing, 2 * np.pi * f_s).bpfo
+    >>> t = np.arange(24000) / fs
+    >>> rng = np.random.default_rng(0)
+    >>> x = 0.2 * rng.standard_normal(t.size) + sum(0.1 * np.sin(2 * np.pi * k * f_s * t) for k in range(1, 11))
+    >>> n = np.arange(60)
+    >>> ring = np.exp(-0.05 * n) * np.sin(2 * np.pi * 3000 * n / fs)
+    >>> for k in (np.arange(0, 1.99, 1 / bpfo) * fs).astype(int):
+    ...     x[k : k + 60] += ring
+    >>> report = diagnose(x, fs, bearing, 2 * np.pi * f_s)
+    >>> print(report.found, {loc: g.grade for loc, g in report.grades.items()})
+    outer {'outer': 'Y', 'inner': 'N', 'ball': 'N'}
+    >>> print(sorted(report.grades["outer"].features))
+    ['2xBPFO', '3xBPFO', 'BPFO']
+
+    The speed estimated within +- 3 % of the nominal one:
+
+    >>> w = 2 * np.pi * f_s
+    >>> report = diagnose(x, fs, bearing, speed_range=(0.97 * w, 1.03 * w), method=3)
+    >>> print(report.found, f"{report.shaft_hz:.2f}", report.speed_estimated)
+    outer 29.95 True
     """
     if not isinstance(bearing, Bearing):
         raise ValueError(f"bearing must be a Bearing (bearingmodel.load_bearing); got {type(bearing).__name__}")

@@ -1,0 +1,297 @@
+"""The model beside measured fault records: the same envelope reading of both (notebooks 11, 12).
+
+For each record of ``bearingmodel/tables/records.csv``: the location's characteristic frequency at the record's
+shaft speed (Eqs. 1-3 with the record's bearing), the line that :func:`~.spectra.read_line_and_sidebands`
+finds in its envelope spectrum and its sidebands at the location's modulation frequency (the shaft
+rate f_s for an inner-race defect, the cage rate FTF for a ball defect), and the same reading of
+the model run at that speed with a defect of the record's fault diameter. The model's load and
+rotor are the rig's: CWRU does not publish the radial load on its bearings, so amplitudes are not
+compared, only frequencies and ratios.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from bearingmodel._checks import check_choice
+from bearingmodel.analysis.chaos import check
+from bearingmodel.constants import INCH, LBF
+from bearingmodel.io.records import _entry, load_record, registry
+from bearingmodel.measurement import fit_transfer_path, housing_force, noise_density_of, sensor_dt, sensor_signal
+from bearingmodel.model.bearing import load_bearing
+from bearingmodel.model.defects import LOCATIONS, Defect
+from bearingmodel.model.dynamics import Case, simulate
+from bearingmodel.model.kinematics import defect_frequencies
+from bearingmodel.signal.spectra import envelope_spectrum, fast_length, read_line_and_sidebands
+
+from .paths import DATA
+
+
+def smith_randall_grades():
+    """Smith & Randall's (2015) drive-end grades by record name, as transcribed (data/ file's header)."""
+    return pd.read_csv(DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
+
+
+def compare_with_records(rig, names, location, band, clear_ratio=20.0, t_end=3.0, t_discard=1.0):
+    """Read every record of ``names`` and the model beside it; returns (table, records, spectra),
+    spectra the envelope spectra by (record, "measured" or "model").
+
+    ``table`` has one row per record: record, fault_size_m, motor_load_hp, bearing (the geometry
+    used), geometry_published and note (the registry's, for records whose geometry is assumed),
+    shaft_hz, fault_line, model_hz, measured_hz, error_pct, line_to_median,
+    diagnosable (a clear line, ``clear_ratio`` times the median), smith_randall_2015, the model's
+    own line (model_line_hz, model_line_to_median) and the sidebands: their kinematic spacing
+    sideband_hz (f_s or FTF), measured (empty where the record shows no clear line) and modelled (sideband_lower_hz,
+    sideband_upper_hz, sideband_spacing_{measured,model}_hz, sideband_ratio_{measured,model}), and the
+    model run's verdict of :func:`~bearingmodel.analysis.chaos.check` (model_sensitivity; one run, model_members 1).
+    The model case of each record carries one defect of the record's fault diameter at position 0
+    (depth: the location's geometric drop) and runs at the record's speed for ``t_end`` [s], of
+    which ``t_discard`` is dropped (and the end cut to :func:`~bearingmodel.signal.spectra.fast_length`).
+    """
+    check_choice("location", location, LOCATIONS)
+    reg = registry()
+    grades = smith_randall_grades()
+    records = {n: load_record(n) for n in names}
+    line_name = LOCATIONS[location].line_name
+    # an outer-race line carries no modulation of its own; the shaft rate then sets the reading's windows
+    spacing_attr = LOCATIONS[location].modulation or "shaft"
+    cases = [
+        Case(
+            defects=(Defect(position=0.0, width=float(reg[n]["fault_diameter_in"]) * INCH, location=location),),
+            speed=2.0 * math.pi * records[n].shaft_hz,
+            label=n,
+        )
+        for n in names
+    ]
+
+    # one run each: is it one draw? (the run keeps what the twins are compared on, so it is their base)
+    run = simulate(rig, cases, t_end=t_end, outputs=("x", "y", "vx", "vy", "ax"))
+    verdicts = check(rig, cases, t_end=t_end, t_settle=t_discard, base=run)["verdict"]
+    model = run.after(t_discard)
+    n_fast = fast_length(model.t.size)  # the model's kept signal, cut to a length that FFTs fast
+    rows, spectra = [], {}
+    for k, n in enumerate(names):
+        rec, entry = records[n], reg[n]
+        fr = defect_frequencies(load_bearing(entry["bearing"]), 2.0 * math.pi * rec.shaft_hz)
+        expected = LOCATIONS[location].characteristic_frequency(fr)
+        spacing = getattr(fr, spacing_attr)
+        spectra[n, "measured"] = envelope_spectrum(rec.signal, rec.fs, band=band)
+        spectra[n, "model"] = envelope_spectrum(model.ax[k, :n_fast], model.sample_rate, band=band)
+        meas = read_line_and_sidebands(spectra[n, "measured"], expected, spacing, clear_ratio)
+        sim = read_line_and_sidebands(spectra[n, "model"], expected, spacing, clear_ratio)
+        if not meas["clear"]:  # no line, no sidebands to speak of: left empty
+            meas.update(lower_hz=math.nan, upper_hz=math.nan, spacing_hz=math.nan, sideband_ratio=math.nan)
+        rows.append(
+            {
+                "record": n,
+                "fault_size_m": float(entry["fault_diameter_in"]) * INCH,
+                "motor_load_hp": float(entry["load"]),
+                "bearing": entry["bearing"],
+                "geometry_published": not entry.get("note"),  # False: the registry's note says whose is assumed
+                "note": entry.get("note", ""),
+                "shaft_hz": rec.shaft_hz,
+                "fault_line": line_name,
+                "model_hz": expected,
+                "measured_hz": meas["line_hz"],
+                "error_pct": 100.0 * (meas["line_hz"] / expected - 1.0),
+                "line_to_median": meas["line_to_median"],
+                "diagnosable": meas["clear"],
+                "smith_randall_2015": grades.loc[n, "overall"] if n in grades.index else "",
+                "model_line_hz": sim["line_hz"],
+                "model_line_to_median": sim["line_to_median"],
+                "sideband_hz": spacing,
+                "sideband_lower_hz": meas["lower_hz"],
+                "sideband_upper_hz": meas["upper_hz"],
+                "sideband_spacing_measured_hz": meas["spacing_hz"],
+                "sideband_spacing_model_hz": sim["spacing_hz"],
+                "sideband_ratio_measured": meas["sideband_ratio"],
+                "sideband_ratio_model": sim["sideband_ratio"],
+                "model_sensitivity": verdicts[k],
+                "model_members": 1,
+            }
+        )
+    return pd.DataFrame(rows), records, spectra
+
+
+def envelope_rows(table, spectra, which, orders=(1, 2, 3)):
+    """The rows of :func:`~bearingmodel.plotting.envelope_pairs` for the records ``which`` of a
+    comparison: each record's two envelope spectra, the fundamental whose ``orders`` are marked
+    (the fault line is its ``orders[0]``-th multiple: BSF with (2, 4) for a ball defect's 2 x BSF)
+    and the sideband spacing."""
+    by_record = table.set_index("record")
+    return [
+        {
+            "record": n,
+            "measured": spectra[n, "measured"],
+            "model": spectra[n, "model"],
+            "line": float(by_record.loc[n, "model_hz"]) / orders[0],
+            "spacing": float(by_record.loc[n, "sideband_hz"]),
+            "label": f"{n.split('_')[1]}.mat\n{by_record.loc[n, 'fault_size_m'] * 1e3:.2f} mm",
+        }
+        for n in which
+    ]
+
+
+def marked_lines(rows, orders, line_label, spacing_label):
+    """The numbers behind :func:`~bearingmodel.plotting.envelope_pairs`: for every panel (``rows`` of
+    :func:`envelope_rows`), the amplitude read (largest bin within two bins) at each marked
+    frequency: the fault line's ``orders``, its first marked line +- 1, 2 spacings, and the spacing itself."""
+    out = []
+    for row in rows:
+        center = orders[0] * row["line"]
+        marks = [(f"{k}x{line_label}", k * row["line"]) for k in orders]
+        marks += [
+            (f"{orders[0]}x{line_label}{'+' if j > 0 else '-'}{abs(j)}x{spacing_label}", center + j * row["spacing"])
+            for j in (-2, -1, 1, 2)
+        ]
+        marks += [(f"1x{spacing_label}", row["spacing"])]
+        for who in ("measured", "model"):
+            spec = row[who]
+            for name, freq in marks:
+                amp, found = spec.amplitude_at(freq, tolerance=2.0 * spec.resolution)
+                out.append(
+                    {
+                        "record": row["record"],
+                        "source": who,
+                        "mark": name,
+                        "mark_hz": freq,
+                        "found_hz": float(found),
+                        "envelope_m_s2": float(amp),
+                    }
+                )
+    return pd.DataFrame(out)
+
+
+# ----------------------------------------------------------------------------------------------
+# The model's sensor signal beside the measured one, in m/s^2 (notebook 13)
+# ----------------------------------------------------------------------------------------------
+#: The model's defect location for a record's fault, and its angle from the load line for CWRU's
+#: clock positions (load zone centred at 6:00, data README): 6:00 is 0 deg, 3:00 90, 12:00 180.
+FAULT_LOCATION = {"outer race": "outer", "inner race": "inner", "ball": "ball"}
+CLOCK_DEG = {"6:00": 0.0, "3:00": 90.0, "12:00": 180.0}
+#: The rig (bearingmodel/tables/rigs.csv) whose rotor, bearing and transfer path model each data set's records.
+DATASET_RIG = {"CWRU": "cwru_de", "MFPT": "mfpt_nice"}
+
+
+def record_case(name: str, *, slip: float = 0.0, seed: int = 0, width: float | None = None) -> Case:
+    """The model case of record ``name``: its speed (the registry's rpm), its load if it states a
+    radial one (MFPT, lbf), one defect of its fault diameter at its position (CWRU's clock
+    position, else 0), or none for a healthy record. ``width`` [m] stands in where the size is not
+    published (MFPT); slip and seed as in :class:`~bearingmodel.model.case.Case`."""
+    entry = registry()[name]
+    fault = entry["fault"]
+    defects = ()
+    if fault in FAULT_LOCATION:
+        size = entry["fault_diameter_in"]
+        if width is None:
+            if not size:
+                raise ValueError(f"record {name!r} does not publish its fault size: give width= [m]")
+            width = float(size) * INCH
+        position = math.radians(CLOCK_DEG.get(entry["fault_position"], 0.0))
+        defects = (Defect(position=position, width=width, location=FAULT_LOCATION[fault]),)
+    load = float(entry["load"]) * LBF if entry["dataset"] == "MFPT" else None
+    speed = 2.0 * math.pi * float(entry["shaft_rpm"]) / 60.0
+    return Case(load=load, defects=defects, speed=speed, label=name, slip=slip, seed=seed)
+
+
+def record_seed(name: str) -> int:
+    """The seed of record ``name``'s model case (slip and noise): the CRC-32 of its name, so that
+    each record keeps its own draw whichever records run beside it and however the registry is
+    ordered."""
+    import zlib
+
+    _entry(name)  # an unknown name is refused, naming the allowed ones
+    return zlib.crc32(name.encode("utf-8"))
+
+
+def fault_line_hz(name: str) -> float:
+    """The record's characteristic fault frequency [Hz] (BPFO for healthy records, for reference)."""
+    entry = registry()[name]
+    fr = defect_frequencies(load_bearing(entry["bearing"]), 2.0 * math.pi * float(entry["shaft_rpm"]) / 60.0)
+    return LOCATIONS[FAULT_LOCATION.get(entry["fault"], "outer")].characteristic_frequency(fr)
+
+
+def signal_measures(x, fs: float, line_hz: float, band) -> dict:
+    """The quantities model and measurement are compared by, from one acceleration signal [m/s^2].
+
+    ``rms`` [m/s^2]; ``kurtosis`` (Pearson's, 3 for a Gaussian signal); the envelope spectrum's
+    (``band``, :func:`~bearingmodel.signal.spectra.envelope_spectrum`) largest line within 2 % (the slip)
+    of ``line_hz`` and of 2 ``line_hz``: ``env_line``, ``env_line_2`` [m/s^2]; ``resonance_hz``, the
+    centroid of the power spectral density (Welch, 25 Hz bins) over ``band``: where the signal's
+    high-frequency power sits.
+    """
+    import numpy as np
+    from scipy import signal, stats
+
+    x = np.asarray(x, float)
+    env = envelope_spectrum(x, fs, band=band)
+    f, p = signal.welch(x, fs, nperseg=int(round(fs / 25.0)))
+    sel = (f >= band[0]) & (f <= band[1])
+    return {
+        "rms": float(np.sqrt(np.mean((x - x.mean()) ** 2))),
+        "kurtosis": float(stats.kurtosis(x, fisher=False)),
+        "env_line": float(env.amplitude_at(line_hz, tolerance=0.02 * line_hz)[0]),
+        "env_line_2": float(env.amplitude_at(2.0 * line_hz, tolerance=0.04 * line_hz)[0]),
+        "resonance_hz": float(np.sum(f[sel] * p[sel]) / np.sum(p[sel])),
+    }
+
+
+#: Units of the quantities of :func:`signal_measures`.
+MEASURE_UNITS = {"rms": "m/s^2", "kurtosis": "", "env_line": "m/s^2", "env_line_2": "m/s^2", "resonance_hz": "Hz"}
+
+
+def simulate_records(rig, names, fs, *, slip=0.01, t_end=3.0, width=None):
+    """The model run of every record of ``names`` (cases of :func:`record_case`, slip ``slip``, seeds
+    from :func:`record_seed`) at a step whose rate is a multiple of ``fs`` [Hz], acceleration kept."""
+
+    cases = [record_case(n, slip=slip, seed=record_seed(n), width=width) for n in names]
+    return simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=("ax",))
+
+
+def model_sensor_signals(rig, names, fs, *, path=None, slip=0.01, t_end=3.0, t_discard=1.0, width=None, snr_db=None):
+    """The model's accelerometer signal for every record of ``names`` (:func:`simulate_records`)
+    through ``path`` (default the rig's sensor) at ``fs`` [Hz]: one Dataset
+    (:func:`~bearingmodel.measurement.sensor_signal`) with the first ``t_discard`` [s] dropped."""
+
+    path = rig.sensor if path is None else path
+    if path is None:
+        raise ValueError(
+            f"rig {rig.name!r} has no sensor transfer path (bearingmodel/tables/rigs.csv sensor_* columns)"
+        )
+    run = simulate_records(rig, names, fs, slip=slip, t_end=t_end, width=width)
+    return sensor_signal(run, path, fs, snr_db=snr_db, t_discard=t_discard)
+
+
+def fit_rig_sensor(
+    rig, record: str, noise_record: str, band, *, kind="driven", slip=0.01, t_end=3.0, t_discard=1.0, width=None
+):
+    """The transfer path of ``rig`` (form ``kind``) fitted on ``record``
+    (:func:`~bearingmodel.measurement.fit_transfer_path`, the model run as :func:`model_sensor_signals`
+    runs it) and the noise density of ``noise_record``, a record without the fault
+    (:func:`~bearingmodel.measurement.noise_density_of`). Returns (path, frequencies [Hz], the estimated |H|^2)."""
+
+    rec, quiet = load_record(record), load_record(noise_record)
+    res = simulate_records(rig, [record], rec.fs, slip=slip, t_end=t_end, width=width)
+    force = housing_force(res.after(t_discard))[0]
+    path, f, h2 = fit_transfer_path(force, res.sample_rate, rec.signal, rec.fs, band, kind=kind)
+    return path.with_(noise_density=noise_density_of(quiet.signal, quiet.fs)), f, h2
+
+
+#: MFPT does not publish its fault size: the model's defect there is 1 mm wide (notebook 09's assumption).
+MFPT_ASSUMED_WIDTH = 1e-3  # m
+#: How each rig's transfer path is fitted (tools/fit_transfer_path.py writes bearingmodel/tables/rigs.csv from it):
+#: the fit record, the fault-free record the noise density is read from, the band [Hz] (notebook
+#: 09's envelope bands), the defect width where the record does not publish one, the form of the
+#: resonance. The fit records are not used to judge the model.
+SENSOR_FITS = {
+    "cwru_de": {"record": "cwru_130", "noise_record": "cwru_97", "band": (2000.0, 5500.0), "kind": "driven"},
+    "mfpt_nice": {
+        "record": "mfpt_OuterRaceFault_1",
+        "noise_record": "mfpt_baseline_1",
+        "band": (2000.0, 10000.0),
+        "width": MFPT_ASSUMED_WIDTH,
+        "kind": "driven",
+    },
+}

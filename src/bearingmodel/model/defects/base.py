@@ -1,0 +1,242 @@
+"""What a defect location must say: where a defect is, how wide it looks, how deep a ball drops.
+
+A localized defect of width L (a spall, an EDM slot) lies on one of three surfaces. Each location is
+one small class (:mod:`~bearingmodel.model.defects.outer`, :mod:`~bearingmodel.model.defects.inner`,
+:mod:`~bearingmodel.model.defects.ball`) behind this interface, and the rest of the model asks
+it only these things:
+
+* ``frame``: the angle of the kinematics the defect turns with (``"fixed"`` in space, ``"shaft"``,
+  ``"spin"`` of its ball; :data:`bearingmodel.model.kinematics.FRAMES`). The kernel places the defect at
+  position + that angle at every step.
+* ``on_ball``: whether the defect rides on one ball (and meets both races) or lies on a race (and
+  meets every ball in turn).
+* ``direction``: +1 if a ball runs through the defect in the sense of the cage's rotation, as seen
+  in the defect's frame (outer race: the balls go round; ball: the contact runs over the ball as it
+  spins), -1 if against it (inner race: the ring overtakes the balls, so in its frame they run
+  backwards). The position is always the edge a ball enters by; the zone extends from it in the
+  sense of ``direction``.
+* :meth:`Location.radius`: the radius the width is measured on, so the defect spans L / radius [rad].
+* :meth:`Location.contacts`: where on its path the defect meets a race and how deep the ball drops there,
+  the default pulse amplitudes (one contact for a race defect, two for a ball's).
+* :meth:`Location.width_limit`: the widest defect the one-ball-in-a-defect model can take.
+* :meth:`Location.relative_speed` and :meth:`Location.characteristic_frequency`: how fast balls meet it and at which
+  frequency (Eqs. 1-3).
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+
+from ..._checks import check_positive, check_real
+from ..bearing import Bearing
+from ..kinematics import FRAMES, DefectFrequencies
+
+
+def chord_sag(radius: float, chord: float) -> float:
+    """Depth of a circular arc below one of its chords: R - sqrt(R^2 - c^2/4) [m].
+
+    Parameters
+    ----------
+    radius : float
+        Radius R of the arc [m].
+    chord : float
+        Length c of the chord [m], at most 2 R.
+
+    Returns
+    -------
+    float
+        The sag [m].
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects.base import chord_sag
+    >>> round(chord_sag(3.97e-3, 1e-3) * 1e6, 2)
+    31.61
+    """
+    return radius - math.sqrt(radius * radius - 0.25 * chord * chord)
+
+
+def geometric_depth(ball_diameter: float, width: float, race_radius: float = math.inf) -> float:
+    """Drop [m] of a ball of diameter D into a defect of width L on a race of radius R (chord L).
+
+    Flat race (``race_radius`` = inf, the default): r - sqrt(r^2 - L^2/4), r = D/2, the scale chosen
+    for the paper's outer race (notebook 03; the paper gives the pulse amplitude only as "+-1"):
+    7.9, 31.6 and 71.5 um for 0.5, 1.0 and 1.5 mm on a 7.94 mm ball.
+
+    Convex race (``race_radius`` = R > 0, the inner raceway): the ball rests on both edges of the
+    gap, at (+-L/2, sqrt(R^2 - L^2/4)) from the ring's centre, so its centre sits at
+    sqrt(R^2 - L^2/4) + sqrt(r^2 - L^2/4) instead of R + r: the drop is the sum of the two sags,
+    (r - sqrt(r^2 - L^2/4)) + (R - sqrt(R^2 - L^2/4)). A concave race (the outer raceway, R < 0
+    here) gives their difference. Geometry as in Sawalhi & Randall, MSSP 22 (2008) 1924 and Ahmadi
+    et al., MSSP 52-53 (2015) 309; the same holds for a gap on the ball meeting a race, with the
+    roles of the two surfaces exchanged.
+
+    Parameters
+    ----------
+    ball_diameter : float
+        Ball diameter D [m], > 0.
+    width : float
+        Width L of the defect [m], in (0, D).
+    race_radius : float, default math.inf
+        Radius R of the race across the defect [m]: inf for a flat race, > 0 for a convex one (the
+        inner raceway), < 0 for a concave one (the outer raceway); ``|R|`` > L/2.
+
+    Returns
+    -------
+    float
+        The drop [m], the default pulse amplitude.
+
+    Raises
+    ------
+    ValueError
+        If a value is out of range.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> [round(bm.geometric_depth(7.94e-3, w) * 1e6, 1) for w in (0.5e-3, 1.0e-3, 1.5e-3)]
+    [7.9, 31.6, 71.5]
+    >>> round(bm.geometric_depth(7.94e-3, 1e-3, race_radius=15.55e-3) * 1e6, 1)
+    39.7
+    """
+    D = check_positive("ball_diameter", ball_diameter, " m")
+    r = 0.5 * D
+    L = check_real("width", width, lo=0.0, hi=D, lo_open=True, hi_open=True, unit=" m")
+    drop = chord_sag(r, L)
+    if math.isinf(race_radius):
+        return drop
+    R = check_real("race_radius", race_radius, unit=" m")
+    if abs(R) <= 0.5 * L:
+        raise ValueError(f"race_radius = {R!r} m is out of range: allowed |race_radius| > width/2 = {0.5 * L:.6g} m")
+    return drop + math.copysign(chord_sag(abs(R), L), R)
+
+
+class Location(ABC):
+    """One defect location: the interface every location implements (module docstring).
+
+    An abstract base class without constructor parameters; subclasses set the attributes below and
+    implement the methods. The instances are in :data:`bearingmodel.model.defects.LOCATIONS`.
+
+    Attributes
+    ----------
+    name : str
+        The location's name, as ``Defect.location`` gives it (``"outer"``, ``"inner"``,
+        ``"ball"``).
+    label : str
+        The location in words, for messages: "outer race", "inner race", "rolling-element".
+    line_name : str
+        The name of its line: BPFO, BPFI, 2xBSF.
+    modulation : str or None
+        The attribute of :class:`~bearingmodel.model.kinematics.DefectFrequencies` its line's
+        sidebands are spaced by, as the defect or the loaded ball passes through the load zone:
+        ``"shaft"``, ``"ftf"``, or None for a defect fixed in the load zone.
+    frame : str
+        The key of :data:`~bearingmodel.model.kinematics.FRAMES` the defect turns with.
+    on_ball : bool
+        Whether the defect rides on one ball.
+    direction : float
+        +1 or -1: the sense in which balls run through the defect, in its frame.
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects import LOCATIONS
+    >>> [(loc.name, loc.line_name, loc.frame, loc.direction) for loc in LOCATIONS.values()]
+    [('outer', 'BPFO', 'fixed', 1.0), ('inner', 'BPFI', 'shaft', -1.0), ('ball', '2xBSF', 'spin', 1.0)]
+    """
+
+    name: str = ""
+    label: str = ""  # in words, for messages: "outer race", "inner race", "rolling-element"
+    line_name: str = ""
+    modulation: str | None = None
+    frame: str = "fixed"
+    on_ball: bool = False
+    direction: float = 1.0
+
+    @property
+    def frame_code(self) -> int:
+        """Row of the kernel's angle table the defect turns with (:data:`~bearingmodel.model.kinematics.FRAMES`)."""
+        return FRAMES[self.frame]
+
+    @abstractmethod
+    def radius(self, bearing: Bearing) -> float:
+        """The radius [m] the defect's width is measured on.
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing.
+
+        Returns
+        -------
+        float
+            The radius [m]; the defect spans L / radius [rad].
+        """
+
+    @abstractmethod
+    def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
+        """Offset and drop of each race contact the defect meets.
+
+        The defect meets a contact while position + frame angle - offset, in the sense of
+        ``direction``, lies in [0, L/radius), and the ball drops by ``drop`` there (the default
+        pulse amplitude, :func:`geometric_depth`).
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing.
+        width : float
+            Width L of the defect [m].
+
+        Returns
+        -------
+        tuple of tuple of float
+            One (offset [rad], drop [m]) per contact.
+        """
+
+    @abstractmethod
+    def width_limit(self, bearing: Bearing) -> tuple[float, str]:
+        """The widest defect the one-ball-in-a-defect model can take.
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing.
+
+        Returns
+        -------
+        tuple of (float, str)
+            The largest allowed width [m] and the reason in words.
+        """
+
+    @abstractmethod
+    def relative_speed(self, bearing: Bearing, shaft_speed: float) -> float:
+        """Angular speed [rad/s] of the balls relative to the defect's frame.
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing.
+        shaft_speed : float
+            Shaft speed omega_s [rad/s].
+
+        Returns
+        -------
+        float
+            The relative speed [rad/s] (Eqs. 2-3).
+        """
+
+    @abstractmethod
+    def characteristic_frequency(self, freqs: DefectFrequencies) -> float:
+        """The frequency [Hz] at which balls meet the defect (BPFO, BPFI or 2 x BSF).
+
+        Parameters
+        ----------
+        freqs : bearingmodel.model.kinematics.DefectFrequencies
+            The characteristic frequencies at the shaft speed.
+
+        Returns
+        -------
+        float
+            The frequency [Hz].
+        """

@@ -1,0 +1,198 @@
+"""The pulse shapes of a defect (paper Section 2.3, Eqs. 8a-9d): one table for numpy and the kernel.
+
+Each shape is a function S(u) on u in [0, 1), the position of the ball inside the defect (0 at
+entry, 1 at exit); the additional deflection of Eq. (5b) is Delta = depth * S(u). The shapes are
+written once, in :func:`shape_value` (compiled with numba); the time-stepping kernel calls it
+directly and :func:`pulse_shape` is the same function vectorised for numpy arrays.
+
+* ``hermite`` (the paper's): S(u) = -4u^3 + 6u^2 - 1 (Eq. 9c), the cubic Hermite blend of
+  P0 = -1 at entry and P1 = +1 at exit with zero end tangents (Eq. 9a).
+* ``rectangular``: 1; ``triangular``: ``1 - |2u - 1|``; ``half_sine``: sin(pi u), the shapes the paper
+  argues against (Section 2.3, after Patil et al. 2010 and Tandon & Choudhury 1997).
+* ``hermite_flipped``: -S(u), the same blend from +1 to -1: the ball is unloaded at entry ("loss of
+  contact", Section 2.3's narrative) and pressed at exit. The sign variant of notebook 04.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from ..._checks import check_choice
+
+#: Shape name -> the integer code :func:`~bearingmodel.model.defects.pulses.shape_value` and the kernel use. The order is fixed.
+SHAPES = {"hermite": 0, "rectangular": 1, "triangular": 2, "half_sine": 3, "hermite_flipped": 4}
+
+
+@numba.njit(cache=True, inline="always")
+def shape_value(code, u):
+    """S(u) of shape ``code`` at u in [0, 1): the one definition of every shape.
+
+    Compiled with numba (inlined into the kernel); the module docstring gives the shapes.
+
+    Parameters
+    ----------
+    code : int
+        The shape's code in :data:`SHAPES`.
+    u : float
+        Place of the ball in the defect [-], 0 at entry, 1 at exit.
+
+    Returns
+    -------
+    float
+        S(u) [-].
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects.pulses import SHAPES, shape_value
+    >>> shape_value(SHAPES["hermite"], 0.0), shape_value(SHAPES["triangular"], 0.25)
+    (-1.0, 0.5)
+    """
+    if code == 0:
+        return -4.0 * u * u * u + 6.0 * u * u - 1.0
+    if code == 1:
+        return 1.0
+    if code == 2:
+        return 1.0 - abs(2.0 * u - 1.0)
+    if code == 3:
+        return math.sin(math.pi * u)
+    return 4.0 * u * u * u - 6.0 * u * u + 1.0
+
+
+@numba.vectorize(["float64(int64, float64)"], cache=True)
+def _shape_ufunc(code, u):
+    return shape_value(code, u)
+
+
+def pulse_shape(shape: str, u):
+    """The dimensionless pulse ``shape`` at u (zero outside [0, 1)), the kernel's arithmetic.
+
+    :func:`shape_value` vectorised for numpy arrays.
+
+    Parameters
+    ----------
+    shape : str
+        One of :data:`SHAPES`.
+    u : array_like
+        Place of the ball in the defect [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        S(u) [-], the shape of ``u``; 0 outside [0, 1).
+
+    Raises
+    ------
+    ValueError
+        If ``shape`` is not one of :data:`SHAPES`.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> print(bm.pulse_shape("hermite", [-0.1, 0.0, 0.5, 0.999, 1.0]).round(3))
+    [ 0. -1.  0.  1.  0.]
+    """
+    check_choice("shape", shape, SHAPES)
+    u = np.asarray(u, float)
+    inside = (u >= 0.0) & (u < 1.0)
+    return np.where(inside, _shape_ufunc(SHAPES[shape], np.clip(u, 0.0, 1.0)), 0.0)
+
+
+def hermite_basis(t):
+    """The four cubic Hermite blending functions (Eqs. 8a-8d).
+
+    Parameters
+    ----------
+    t : array_like
+        Curve parameter [-], in [0, 1].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (H0, H1, H2, H3) at ``t``: 2t^3 - 3t^2 + 1, -2t^3 + 3t^2, t^3 - 2t^2 + t and t^3 - t^2.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> [float(h) for h in bm.hermite_basis(0.5)]
+    [0.5, 0.5, 0.125, -0.125]
+    """
+    t = np.asarray(t, float)
+    return (2 * t**3 - 3 * t**2 + 1, -2 * t**3 + 3 * t**2, t**3 - 2 * t**2 + t, t**3 - t**2)
+
+
+def hermite_basis_derivative(t):
+    """Slopes of the four Hermite blending functions (the coefficients of Eq. 9b).
+
+    Parameters
+    ----------
+    t : array_like
+        Curve parameter [-], in [0, 1].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        (H0', H1', H2', H3') at ``t``.
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects.pulses import hermite_basis_derivative
+    >>> [float(h) for h in hermite_basis_derivative(0.5)]
+    [-1.5, 1.5, -0.25, -0.25]
+    """
+    t = np.asarray(t, float)
+    return (6 * t**2 - 6 * t, -6 * t**2 + 6 * t, 3 * t**2 - 4 * t + 1, 3 * t**2 - 2 * t)
+
+
+def hermite_curve(t, p0, p1, m0=0.0, m1=0.0):
+    """Cubic Hermite curve, Eq. (9a): P(t) = H0 P0 + H1 P1 + H2 P0' + H3 P1'.
+
+    Parameters
+    ----------
+    t : array_like
+        Curve parameter [-], in [0, 1].
+    p0, p1 : float
+        Values at t = 0 and t = 1.
+    m0, m1 : float, default 0.0
+        Tangents P0' and P1' at t = 0 and t = 1.
+
+    Returns
+    -------
+    numpy.ndarray
+        P(t), the shape of ``t``.
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects.pulses import hermite_curve
+    >>> print(hermite_curve([0.0, 0.5, 1.0], -1.0, 1.0))
+    [-1.  0.  1.]
+    """
+    h0, h1, h2, h3 = hermite_basis(t)
+    return h0 * p0 + h1 * p1 + h2 * m0 + h3 * m1
+
+
+def hermite_pulse(t):
+    """The paper's pulse, Eq. (9c): S(t) = -4t^3 + 6t^2 - 1 on the closed interval [0, 1].
+
+    The ``hermite`` shape (:func:`hermite_curve` from P0 = -1 to P1 = +1 with zero end tangents),
+    not cut off at t = 1.
+
+    Parameters
+    ----------
+    t : array_like
+        Curve parameter [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        S(t) [-], the shape of ``t``.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> print(bm.hermite_pulse([0.0, 0.5, 1.0]))
+    [-1.  0.  1.]
+    """
+    return _shape_ufunc(SHAPES["hermite"], np.asarray(t, float))
