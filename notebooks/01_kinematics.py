@@ -17,7 +17,7 @@
 # with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
 # (nbval), so a change that moves one of them fails the tests.
 #
-# The bearing and rig are rows of `data/bearings.csv` and `data/rigs.csv`.
+# The bearing and rig are rows of `bearingmodel/tables/bearings.csv` and `bearingmodel/tables/rigs.csv`.
 
 # %% tags=["parameters"]
 rig_name = "kulkarni2014"  # paper Table 1: SKF 6205, 2400 rpm
@@ -29,8 +29,8 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.data import registry
-from bearingmodel.figures import COLORS, save_figure, save_table, use_style
+from bearingmodel.io.records import registry
+from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)

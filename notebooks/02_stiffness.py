@@ -29,8 +29,8 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.contact import contact_geometry, dimensionless_deflection, ellipticity
-from bearingmodel.figures import COLORS, save_figure, save_table, study_colors, use_style
+from bearingmodel.model.contact import contact_geometry, dimensionless_deflection, ellipticity
+from bearingmodel.plotting import COLORS, save_figure, save_table, study_colors, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)

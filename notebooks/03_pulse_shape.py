@@ -29,8 +29,8 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.defects import hermite_basis
-from bearingmodel.figures import COLORS, save_figure, save_table, use_style
+from bearingmodel.model.defects import hermite_basis
+from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)

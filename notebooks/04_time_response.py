@@ -32,9 +32,9 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
-from bearingmodel.measures import amplitude_measures, line_name, measures_table
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, line_name, measures_table
+from bearingmodel.plotting import COLORS, mark_harmonics, save_figure, save_table, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)

@@ -28,9 +28,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, save_figure, save_table, stacked_spectra, use_style
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, measures_table
+from bearingmodel.plotting import COLORS, save_figure, save_table, stacked_spectra, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -85,7 +85,7 @@ plt.show()
 # %% [markdown]
 # ## 3. Amplitude against position (Fig. 11)
 #
-# **What "amplitude" means is a choice** (`bearingmodel.measures`). The primary measure here is the RMS of the rotor
+# **What "amplitude" means is a choice** (`bearingmodel.analysis.measures`). The primary measure here is the RMS of the rotor
 # displacement $x$ about its mean, the overall vibration level, which does not depend on how the
 # spectrum is windowed. The variant (`fig11_amplitude_vs_position_v2`) plots the spectral lines at
 # BPFO, 2xBPFO and 3xBPFO. The two tell different stories: the RMS falls monotonically away from

@@ -30,9 +30,9 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, plot_checked, save_figure, save_table, stacked_spectra, use_style
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, measures_table
+from bearingmodel.plotting import COLORS, plot_checked, save_figure, save_table, stacked_spectra, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -103,9 +103,13 @@ plt.show()
 # Near the peak the defect detunes the resonance (it changes the contacts' mean stiffness, and so
 # moves the natural frequency off 3xBPFO), so its "share" swings negative. With the Hertz
 # K the rotor is stiffer and its two sharp peaks (right panel) are other harmonics meeting it.
+#
+# Filled markers are runs the twin check finds regular (one run each). Open markers are the cases
+# it finds sensitive (listed below the figure): each is the mean of its ensemble's members, with a
+# bar of ± their SD where that is larger than the marker.
 
 # %%
-fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.4))
+fig, axes = plt.subplots(1, 2, figsize=(10.0, 4.8))
 for ax, kname, title in (
     (axes[0], "paper", "paper K = 1.57e9 N/m$^{1.5}$"),
     (axes[1], "hertz", f"variant: Hertz K = {K_hertz / 1e9:.2f}e9 N/m$^{{1.5}}$"),
@@ -114,6 +118,19 @@ for ax, kname, title in (
     h = m.sel(stiffness=kname, defective=False).sortby("load")
     plot_checked(ax, d["load"], d, "x_rms_m", color=COLORS["defect"], label="defective bearing", scale=1e6)
     plot_checked(ax, h["load"], h, "x_rms_m", marker="s", color=COLORS["healthy"], label="healthy bearing", scale=1e6)
+    for t, mk, c, who in ((d, "o", COLORS["defect"], "defective"), (h, "s", COLORS["healthy"], "healthy")):
+        sens = t["sensitivity"].values == "sensitive"  # open markers: the ensemble means of sensitive cases
+        if sens.any():
+            ax.plot(
+                t["load"].values[sens],
+                t.x_rms_m.values[sens] * 1e6,
+                mk,
+                ls="none",
+                ms=5,
+                mfc="white",
+                color=c,
+                label=f"{who}, sensitive: mean of {int(t.members.values[sens].max())} members",
+            )
     ax.plot(
         d["load"],
         (d.x_rms_m.values - h.x_rms_m.values) * 1e6,
@@ -127,9 +144,11 @@ for ax, kname, title in (
     ax.set_ylabel("RMS of $x$ about its mean [µm]")
     ax.set_title(title, fontsize=9)
 handles = {lab: h for ax in axes for h, lab in zip(*ax.get_legend_handles_labels())}  # both panels' entries, once
-fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=3, fontsize=8, frameon=False)
+first = [lab for lab in handles if "sensitive" not in lab]  # first column: the lines; second: the open markers
+labels = first + [lab for lab in handles if lab not in first]
+fig.legend([handles[lab] for lab in labels], labels, loc="lower center", ncol=2, fontsize=8, frameon=False)
 fig.suptitle(f"Vibration level against radial load, {width_mm:g} mm defect at {position_deg:g}° (Fig. 13)", fontsize=10)
-fig.tight_layout(rect=(0, 0.1, 1, 1))
+fig.tight_layout(rect=(0, 0.14, 1, 1))
 save_figure(fig, "fig13_amplitude_vs_load")
 plt.show()
 

@@ -34,9 +34,9 @@ import matplotlib.ticker as mticker
 import numpy as np
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, SCATTER, plot_checked, save_figure, save_table, stacked_spectra, use_style
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, measures_table
+from bearingmodel.plotting import COLORS, SCATTER, plot_checked, save_figure, save_table, stacked_spectra, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -114,7 +114,7 @@ plt.show()
 # %% [markdown]
 # ## 3. Is each point one draw? Twin runs, ensembles, other starts
 #
-# Every case of the sweep was run beside two twins (`bearingmodel.sensitivity.check`, notebook 15):
+# Every case of the sweep was run beside two twins (`bearingmodel.analysis.chaos.check`, notebook 15):
 # one started from x0 (1 + 1e-9), one with the cage turned by 1e-9 rad. A case is *sensitive* when
 # their distance grows a thousandfold over the run. For a sensitive case every measure above is the
 # mean of an ensemble of members started parts in 10⁹ apart (one batched call), reported with the

@@ -30,9 +30,9 @@ import matplotlib.ticker as mticker
 import numpy as np
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, use_style
-from bearingmodel.measures import amplitude_measures, measures_table
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, measures_table
+from bearingmodel.plotting import COLORS, mark_harmonics, save_figure, save_table, use_style
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -133,7 +133,7 @@ plt.show()
 # ## 3. When do two defects double the vibration?
 
 # %%
-fig, ax = plt.subplots(figsize=(6.8, 3.8))
+fig, ax = plt.subplots(figsize=(7.5, 4.6))
 for config, color, name in (
     ("symmetric", "C0", "pair at ±s/2 about the load line"),
     ("from 0", "C2", "one at 0°, one at s"),
@@ -151,7 +151,7 @@ ax.plot(
     ms=9,
     mfc="none",
     color="C1",
-    label="a second response some starts reach (notebook 15)",
+    label="second response (notebook 15)",
 )
 ax.plot(
     [second_deg - first_deg],
@@ -160,7 +160,7 @@ ax.plot(
     color="k",
     ms=7,
     mfc="none",
-    label="the paper's pair (0°, 180°)",
+    label="paper's pair (0°, 180°)",
 )
 spacing = 360 / rig.bearing.n_balls
 for k in range(1, 5):
@@ -170,7 +170,8 @@ ax.set_ylabel("RMS of $x$, relative to one defect [–]")
 ax.set_xlim(0, 182)
 ax.set_ylim(0, None)
 ax.set_title(f"Two {width_mm:g} mm defects against their separation, {rig.load:g} N")
-ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=3, fontsize=8, frameon=False)
+fig.tight_layout()
 save_figure(fig, "x08_separation_sweep")
 plt.show()
 

@@ -19,7 +19,7 @@
 # line over the median of the envelope spectrum around it: the notebook calls a line clear above
 # 20, a rough rule (notebook 14 grades the records properly).
 #
-# The records are read through `bearingmodel.data` (checksums verified; `BEARINGMODEL_DATA_MIRROR`
+# The records are read through `bearingmodel.io.records` (checksums verified; `BEARINGMODEL_DATA_MIRROR`
 # names a local mirror, otherwise they are downloaded into `data/cache/`).
 
 # %% [markdown]
@@ -34,7 +34,7 @@ size_records = ["cwru_130", "cwru_197", "cwru_234"]  # 0.007, 0.014, 0.021 in at
 position_records = ["cwru_130", "cwru_144", "cwru_156", "cwru_234", "cwru_246", "cwru_258"]  # 6, 3, 12 o'clock
 load_records = [f"mfpt_OuterRaceFault_vload_{i}" for i in range(1, 8)]  # 25-300 lbf
 model_defect_mm_mfpt = 1.0  # MFPT's fault size is not published: assumed [mm]
-cwru_band_hz = (2000.0, 5500.0)  # envelope band, CWRU (as in the data README)
+cwru_band_hz = (2000.0, 5500.0)  # envelope band, CWRU (that of the records' label check, docs/data.md)
 mfpt_band_hz = (2000.0, 10000.0)  # envelope band, MFPT
 t_end = 2.0  # simulated time of the model runs [s]
 t_discard = 1.0  # start-up transient [s]
@@ -44,16 +44,18 @@ sensor_t_end = 3.0  # and its run length [s], as notebook 13's
 # %%
 import math
 
+import matplotlib.lines as mlines
+import matplotlib.patches as mpatches
 import matplotlib.pyplot as plt
 import matplotlib.ticker as mticker
 import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import data as bmdata
-from bearingmodel import sensitivity as sv
-from bearingmodel.comparison import model_sensor_signals
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.io import records as bmdata
+from bearingmodel.plotting import COLORS, mark_harmonics, save_figure, save_table, study_colors, use_style
+from studies.comparison import model_sensor_signals
 
 use_style()
 LBF = 4.4482216  # N per lbf
@@ -74,7 +76,7 @@ def bpfo_of(rec):
 # %% [markdown]
 # ## 1. The defect frequency: model against measurement
 #
-# The envelope spectrum (band-pass, Hilbert envelope; `bearingmodel.spectra`) of each record; the
+# The envelope spectrum (band-pass, Hilbert envelope; `bearingmodel.signal.spectra`) of each record; the
 # largest line within ±7 % of the model's BPFO is taken as the measured one.
 
 # %%
@@ -128,10 +130,11 @@ print(
 # %% [markdown]
 # Beside each record (right column), the model's accelerometer signal at the same operating point,
 # in the same units: the chain of notebook 13 (its slip and run length, the housing mode fitted on
-# record 130 and stored in `data/rigs.csv`, the normal record's noise). Each panel has its own
-# scale, and its RMS is written in it: the model's signals for the two larger faults are far
-# stronger than the measured ones (notebook 13 measures by how much for 0.53 mm; 0.36 mm is only
-# here).
+# record 130 and stored in `bearingmodel/tables/rigs.csv`, the normal record's noise). Each panel has its own
+# scale, and its RMS is written in it; the ratio of the two RMS, model over measured, is written
+# beside each row (and printed below the figure). The model's signals for the two larger faults are
+# far stronger than the measured ones, which the panels' own scales alone would hide (notebook 13
+# compares the 0.53 mm record's measures one by one; 0.36 mm is only here).
 
 # %%
 sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
@@ -139,6 +142,7 @@ sensor_model = model_sensor_signals(
     bm.load_rig("cwru_de"), size_records, 12000.0, slip=sensor_slip, t_end=sensor_t_end, t_discard=t_discard
 )
 model_acc = {n: sensor_model.acceleration.values[k] for k, n in enumerate(size_records)}
+rms_ratio = {n: model_acc[n].std() / records[n].signal.std() for n in size_records}  # model / measured
 fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
 for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
     rec = records[n]
@@ -149,11 +153,11 @@ for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
         ax.text(
             0.99, 0.95, f"{who}, RMS {sig.std():.3g} m/s²", transform=ax.transAxes, ha="right", va="top", fontsize=7
         )
-    fit = " (fit record:\nthe path is\nfitted on it)" if n == "cwru_130" else ""
+    fit = "\n(fit record: the\npath is fitted on it)" if n == "cwru_130" else ""
     row[1].text(
         1.02,
         0.5,
-        f"{sizes_mm[n]:.2f} mm\n({n.split('_')[1]}.mat){fit}",
+        f"{sizes_mm[n]:.2f} mm ({n.split('_')[1]}.mat)\nRMS model / measured:\n{rms_ratio[n]:.3g}×{fit}",
         transform=row[1].transAxes,
         va="center",
         fontsize=8,
@@ -164,12 +168,18 @@ axes[0, 0].set_title("measured drive-end acceleration", fontsize=9, loc="left")
 axes[0, 1].set_title("model at the sensor (notebook 13's chain)", fontsize=9, loc="left")
 fig.suptitle(
     f"CWRU 6205, outer-race EDM faults at 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm "
-    "(the paper's rig: 2400 rpm) (cf. Fig. 17)",
+    "(the paper's rig: 2400 rpm) (cf. Fig. 17)\neach panel on its own scale; on the right: the ratio of the RMS, "
+    "model / measured",
     fontsize=10,
 )
-fig.tight_layout(rect=(0, 0, 0.91, 1))
+fig.tight_layout(rect=(0, 0, 0.86, 1))
 save_figure(fig, "fig17_measured_waveforms")
 plt.show()
+for n in size_records:
+    print(
+        f"{n}: RMS model {model_acc[n].std():.3g} m/s^2, measured {records[n].signal.std():.3g} m/s^2, "
+        f"model / measured {rms_ratio[n]:.3g}"
+    )
 
 fig, axes = plt.subplots(len(size_records), 2, figsize=(11.0, 1.6 * len(size_records) + 0.9), sharex=True)
 for row, n, c in zip(axes, size_records, study_colors(len(size_records))):
@@ -210,9 +220,8 @@ plt.show()
 # 0°, 3:00 is 90°, 12:00 is 180°. **MFPT**: the NICE bearing (8 balls) at 25 Hz under each
 # record's load, a 1 mm defect at 0° (size and position are not published), rotor as the paper's
 # (not published either). Its ball stiffness is the NICE bearing's own Hertz K (Eqs. 7a-7c with the
-# assumed conformity 0.52), as for any bearing that states no K; before the restructuring the model
-# silently used the 6205 paper's value here. Both are run, and what the choice changes is printed
-# below.
+# assumed conformity 0.52), as for any bearing that states no K. The 6205 paper's K is run beside
+# it, and what the choice changes is printed below.
 #
 # The same measures for model and measurement, from the acceleration along the load: its RMS, and
 # the line at BPFO in its envelope spectrum (same band as the measurement's).
@@ -259,6 +268,16 @@ table = meas.merge(model, on="record", how="left")
 
 # %% [markdown]
 # ## 4. Trends: size, position, load
+#
+# The figure sets the measured trends beside the model's: compare the slopes, not the levels. The
+# model's acceleration is the rotor's, not the accelerometer's (notebook 13 carries it to the
+# sensor and compares levels there, as figs. 17-18 do). One encoding holds in all three panels:
+# the colour says who (measured or model), the marker and the line say the quantity (circles on
+# solid lines: the envelope line at BPFO; squares on dashed lines: the RMS). In the position panel,
+# filled circles on solid lines are the 0.18 mm faults, open circles on dotted lines the 0.53 mm
+# ones, each drawn a little to the side of its position so that neither hides the other: at 3:00
+# and 12:00 the model's two sizes give the same value, the healthy bearing's. Bars: ± SD of the
+# model's ensembles, where a case is sensitive.
 
 # %%
 TRENDS = {
@@ -271,9 +290,11 @@ trend = {key: table.set_index("record").loc[names] for key, names in TRENDS.item
 load_n = np.array([float(reg[n]["load"]) for n in load_records]) * LBF
 
 
-def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
-    """Measured and model envelope lines at BPFO (and RMS) of the acceleration, in m/s^2; the model's
-    bars: +- the SD of its ensemble where a case is sensitive (none where it is regular)."""
+def plot_trend(ax, x, t, with_rms=True, filled=True):
+    """Measured and model envelope lines at BPFO (circles, solid lines) and RMS (squares, dashed) of
+    the acceleration in m/s^2, coloured by who; ``filled=False`` draws open circles on dotted lines
+    (the position panel's second size). The model's bars: +- the SD of its ensemble where a case is
+    sensitive (none where it is regular)."""
     for who, color, env, rms in (
         ("measured", COLORS["measured"], "env_line_m_s2", "acc_rms_m_s2"),
         ("model", COLORS["model"], "model_env_line_m_s2", "model_acc_rms_m_s2"),
@@ -282,10 +303,10 @@ def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
             x,
             t[env],
             yerr=t[env + "_sd"] if who == "model" else None,
-            fmt=marker + "-",
+            fmt="o" + ("-" if filled else ":"),
+            mfc=color if filled else "white",
             capsize=2,
             color=color,
-            label=f"{who}, {name or 'envelope line at BPFO'}",
         )
         if with_rms:
             ax.errorbar(
@@ -295,7 +316,6 @@ def plot_trend(ax, x, t, with_rms=True, marker="o", name=""):
                 fmt="s--",
                 capsize=2,
                 color=color,
-                label=f"{who}, RMS",
             )
     ax.set_yscale("log")
 
@@ -305,9 +325,12 @@ plot_trend(axes[0], [sizes_mm[n] for n in size_records], trend["size"])
 axes[0].set_xlabel(f"fault diameter [mm]\n(CWRU, 6:00, 0 hp, {records[size_records[0]].shaft_hz * 60:.0f} rpm)")
 axes[0].set_ylabel("acceleration [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[0].set_title("defect size", fontsize=9)
-for key, marker in (("position 0.18 mm", "o"), ("position 0.53 mm", "^")):
-    plot_trend(axes[1], [0, 90, 180], trend[key], with_rms=False, marker=marker, name=key.split(" ", 1)[1])
+# the two sizes drawn to either side of each position: the model's equal values at 3:00 and 12:00 both show
+for key, filled, dx in (("position 0.18 mm", True, -6.0), ("position 0.53 mm", False, 6.0)):
+    plot_trend(axes[1], [0 + dx, 90 + dx, 180 + dx], trend[key], with_rms=False, filled=filled)
 axes[1].set_xticks([0, 90, 180], ["6:00\n(load zone)", "3:00", "12:00"])
+axes[1].set_xlim(-25, 205)
+axes[1].set_xlabel("fault position\n(clock, seen from the motor)")
 axes[1].set_ylabel("envelope line at BPFO [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[1].set_title("defect position (CWRU, 0 hp)", fontsize=9)
 plot_trend(axes[2], load_n, trend["load"])
@@ -315,17 +338,23 @@ axes[2].set_xlabel("radial load [N]\n(MFPT, shaft 25 Hz; 25-300 lbf)")
 axes[2].set_ylabel("acceleration [m/s²]\n(model: the rotor's, not at the sensor)")
 axes[2].set_title("radial load", fontsize=9)
 for ax in axes:
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.3), fontsize=7)
-    ax.yaxis.set_major_locator(mticker.LogLocator(subs=(1.0, 2.0, 5.0), numticks=30))
+    lo, hi = ax.get_ylim()
+    # labels at 1-2-5 where an axis spans up to three decades, at the decades only where it spans more
+    subs = (1.0, 2.0, 5.0) if math.log10(hi / lo) <= 3 else (1.0,)
+    ax.yaxis.set_major_locator(mticker.LogLocator(subs=subs, numticks=30))
     ax.yaxis.set_major_formatter(mticker.FuncFormatter(lambda v, _: f"{v:g}"))
     ax.yaxis.set_minor_formatter(mticker.NullFormatter())
-fig.suptitle(
-    "Trends measured beside the model's: compare the slopes, not the levels (the model's rotor acceleration is not the "
-    "accelerometer's;\nnotebook 13 carries it to the sensor and compares levels; bars: ± SD of the model's ensembles, "
-    "sensitive cases)",
-    fontsize=10,
-)
-fig.subplots_adjust(wspace=0.5, bottom=0.38, top=0.8)
+handles = [
+    mpatches.Patch(color=COLORS["measured"], label="measured (CWRU, MFPT)"),
+    mpatches.Patch(color=COLORS["model"], label="model"),
+    mlines.Line2D([], [], marker="o", ls="-", color="0.3", label="envelope line at BPFO"),
+    mlines.Line2D([], [], marker="s", ls="--", color="0.3", label="RMS"),
+    mlines.Line2D([], [], marker="o", ls="-", color="0.3", label="position panel: 0.18 mm"),
+    mlines.Line2D([], [], marker="o", ls=":", mfc="white", color="0.3", label="position panel: 0.53 mm"),
+]
+fig.legend(handles=handles, loc="lower center", ncol=3, fontsize=8, frameon=False)
+fig.suptitle("Trends with defect size, position and load, measured and model: compare slopes, not levels", fontsize=10)
+fig.subplots_adjust(wspace=0.5, bottom=0.3, top=0.88)
 save_figure(fig, "x09_trends")
 plt.show()
 
@@ -398,8 +427,8 @@ print(
 # * **Load (MFPT): partly.** The measured line grows with load overall (4.92x from the lightest to
 #   the heaviest load) with two reversals; the model's grows 2.14x with the NICE bearing's own
 #   Hertz K. These model cases are chaotic: each value is an ensemble mean, and the last step of
-#   the model's trend lies within its members' spread. With the 6205 paper's K, which the model
-#   used here before the stiffness became the bearing's, it grows steadily (2.71x): the choice of K
+#   the model's trend lies within its members' spread. With the 6205 paper's K in place of the NICE
+#   bearing's own, it grows steadily (2.71x): the choice of K
 #   changes the shape of the trend, not its size. MFPT's fault size, position, rotor mass and damping are not
 #   published, so the model's numbers rest on assumed values (1 mm at 0°, the paper's rotor).
 # * **Amplitudes in m/s².** The model is a rotor on Hertzian contacts; an accelerometer on a

@@ -33,8 +33,7 @@ from pathlib import Path
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel.figures import save_table, save_text
-from bearingmodel.paths import results_dir
+from bearingmodel.plotting import results_dir, save_table, save_text
 
 T = Path(tables_dir) if tables_dir else results_dir() / "tables"
 rig = bm.load_rig("kulkarni2014")

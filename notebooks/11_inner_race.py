@@ -24,12 +24,12 @@
 # (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
-rig_name = "kulkarni2014"  # data/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
+rig_name = "kulkarni2014"  # bearingmodel/tables/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
 width_mm = 1.0  # defect width along the inner raceway [mm]
 position_deg = 0.0  # entry edge on the inner ring at t = 0 [deg from +X]
 t_end = 3.0  # simulated time [s]
 t_discard = 1.0  # start-up transient dropped [s]
-band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebook 09)
+band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (as in notebook 09; docs/data.md)
 clearances_um = [0.0, 5.0, 10.0, 20.0, 40.0, 80.0]  # load-zone study [um]
 lz_t_kept = 4.0  # simulated time kept in the clearance study [s] (0.25 Hz bins)
 turns_impacts = 40  # shaft turns followed encounter by encounter
@@ -49,9 +49,10 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
-from bearingmodel.figures import (
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, cut_to_fast_length, measures_table
+from bearingmodel.model.impacts import defect_impacts
+from bearingmodel.plotting import (
     COLORS,
     envelope_pairs,
     label_line,
@@ -64,8 +65,7 @@ from bearingmodel.figures import (
     spectrum_and_envelope,
     use_style,
 )
-from bearingmodel.impacts import defect_impacts
-from bearingmodel.measures import amplitude_measures, cut_to_fast_length, measures_table
+from studies.comparison import compare_with_records, envelope_rows, marked_lines
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -241,7 +241,7 @@ save_table(
 # %% [markdown]
 # ## 4. The load zone makes the modulation
 #
-# **Where the defect acts.** `bm.impacts.defect_impacts` follows every encounter of a ball with the
+# **Where the defect acts.** `bearingmodel.model.impacts.defect_impacts` follows every encounter of a ball with the
 # defect and the change dQ it makes to that ball's load (Eq. 6a from the run's x, y, with and
 # without Delta). Over many shaft turns the defect meets balls at every angle; a ball outside the
 # load zone carries no load, so a defect that only opens a gap (Delta >= 0: `half_sine`,
@@ -586,8 +586,8 @@ plt.show()
 # * The modulation index rises with the clearance for both pulses, but very differently: strongly
 #   for the Hermite pulse, whose pressing half acts round most of the bearing at small clearance,
 #   and only slightly (and not at every step) for the gap-only pulse, which is near the on/off
-#   limit of m = 2 at every clearance (section 4). The issue's "modulation deepens as the zone
-#   narrows" holds, but its size here is mostly the pulse's doing.
+#   limit of m = 2 at every clearance (section 4). The expectation that the modulation deepens as
+#   the zone narrows holds, but its size here is mostly the pulse's doing.
 # * On CWRU's SKF inner-race records the measured line lies within the percentages printed in
 #   section 6 of the model's BPFI, and the sideband spacing equals the shaft speed within a bin. The
 #   ratio of the sidebands to the line differs between model and records: the model's load zone is
@@ -601,7 +601,9 @@ plt.show()
 #   (`tests/test_locations.py`; notebook 12 runs such a case).
 #
 # ## References
-# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).
+# * P. G. Kulkarni, A. D. Sahasrabudhe, "A dynamic model of ball bearing for simulating localized defects
+#   on outer race using cubic hermite spline", J. Mech. Sci. Technol. (2014), the paper
+#   reproduced here (Section 5: future work).
 # * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 (defect geometry).
 # * A. M. Ahmadi, D. Petersen, C. Howard, Mech. Syst. Signal Process. 52-53 (2015) 309-326.
 # * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (envelope analysis).

@@ -32,13 +32,13 @@
 # (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
-rig_name = "kulkarni2014"  # data/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
+rig_name = "kulkarni2014"  # bearingmodel/tables/rigs.csv: the paper's rotor and 6205 at 424 N, 2400 rpm
 width_mm = 1.0  # defect width along the ball's great circle [mm]
 position_deg = 0.0  # angle on the ball facing the outer race at t = 0 [deg]
 ball = 0  # the ball that carries the defect (0: the ball at the cage angle, on the load line at t = 0)
 t_end = 3.0  # simulated time [s]
 t_discard = 1.0  # start-up transient dropped [s]
-band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (data README, notebooks 09, 11)
+band_hz = (2000.0, 5500.0)  # envelope band, the same for model and CWRU (as in notebooks 09, 11; docs/data.md)
 positions_deg = list(range(0, 360, 30))  # position on the ball [deg]
 widths_mm = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0]  # size study [mm]
 record_t_kept = 10.0  # model time kept beside each record [s]: 0.1 Hz bins, as the 10 s records
@@ -54,9 +54,10 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.comparison import compare_with_records, envelope_rows, marked_lines
-from bearingmodel.figures import (
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.analysis.measures import amplitude_measures, cut_to_fast_length, measures_table
+from bearingmodel.model.impacts import defect_impacts
+from bearingmodel.plotting import (
     COLORS,
     envelope_pairs,
     label_line,
@@ -69,8 +70,7 @@ from bearingmodel.figures import (
     spectrum_and_envelope,
     use_style,
 )
-from bearingmodel.impacts import defect_impacts
-from bearingmodel.measures import amplitude_measures, cut_to_fast_length, measures_table
+from studies.comparison import compare_with_records, envelope_rows, marked_lines
 
 use_style()
 rig = bm.load_rig(rig_name)
@@ -476,7 +476,9 @@ plt.show()
 #   a hypothesis this model cannot test, since it has none of them.
 #
 # ## References
-# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Section 5: future work).
+# * P. G. Kulkarni, A. D. Sahasrabudhe, "A dynamic model of ball bearing for simulating localized defects
+#   on outer race using cubic hermite spline", J. Mech. Sci. Technol. (2014), the paper
+#   reproduced here (Section 5: future work).
 # * T. A. Harris, *Rolling Bearing Analysis*, 4th ed., ch. 8 (ball spin; defect frequencies).
 # * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (envelope analysis).
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).

@@ -7,11 +7,11 @@
 # a measured record in the same units, and the distance between the two is measured:
 #
 # 1. **slip**: each ball wanders about its kinematic place by a fraction of the ball spacing
-#    (`Case(slip=..., seed=...)`, `bearingmodel.kinematics.slip_deviations`);
+#    (`Case(slip=..., seed=...)`, `bearingmodel.model.kinematics.slip_deviations`);
 # 2. **the chain** force on the housing → one housing mode → the sensor's rate and noise
-#    (`bearingmodel.sensor`), step by step on CWRU record 130;
+#    (`bearingmodel.measurement`), step by step on CWRU record 130;
 # 3. **the fit** of each rig's transfer path on *one* record (`tools/fit_transfer_path.py` writes it
-#    into `data/rigs.csv`; this notebook reruns the fit and checks the stored numbers);
+#    into `bearingmodel/tables/rigs.csv`; this notebook reruns the fit and checks the stored numbers);
 # 4. **model against measurement** for the records it was *not* fitted on: CWRU outer race in and
 #    out of the load zone and larger, CWRU inner race, MFPT's load series;
 # 5. **the distance**: `results/tables/x13_model_vs_measured.csv`, one row per record and quantity.
@@ -62,12 +62,12 @@ import pandas as pd
 from scipy import signal as sps
 
 import bearingmodel as bm
-from bearingmodel import comparison as cmp
-from bearingmodel import data as bmdata
-from bearingmodel import sensitivity as sv
-from bearingmodel import sensor as bs
-from bearingmodel.figures import COLORS, label_line, mark_harmonics, save_figure, save_table, save_text, use_style
-from bearingmodel.kinematics import slip_deviations
+from bearingmodel import measurement as bs
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.io import records as bmdata
+from bearingmodel.model.kinematics import slip_deviations
+from bearingmodel.plotting import COLORS, label_line, mark_harmonics, save_figure, save_table, save_text, use_style
+from studies import comparison as cmp
 
 use_style()
 reg = bmdata.registry()
@@ -208,7 +208,7 @@ op130 = (
 p = cwru.sensor
 print(f"record 130: {op130}; the model's radial load {cwru.load:g} N (CWRU publishes none)")
 print(
-    f"CWRU path (data/rigs.csv): {p.kind} mode, resonance {p.frequency:.0f} Hz, damping ratio {p.damping:.3f}, "
+    f"CWRU path (bearingmodel/tables/rigs.csv): {p.kind} mode, resonance {p.frequency:.0f} Hz, damping ratio {p.damping:.3f}, "
     f"gain {p.gain:.3g} (m/s^2)/N (modal mass {1 / p.gain:.3g} kg), noise {p.noise_density:.3g} (m/s^2)/sqrt(Hz) = "
     f"{p.noise_density * math.sqrt(0.5 * r130.fs):.3g} m/s^2 RMS at {r130.fs:.0f} Hz"
 )
@@ -271,13 +271,13 @@ plt.show()
 # ## 3. The transfer path, fitted on one record per rig
 #
 # |H(f)|² is estimated as the measured acceleration's power spectral density over the model
-# force's, in the rig's analysis band (Welch's method; `bearingmodel.sensor.fit_transfer_path`
+# force's, in the rig's analysis band (Welch's method; `bearingmodel.measurement.fit_transfer_path`
 # has the bins and the smoothing). The resonance's f_r and ζ are the least-squares fit of its shape
 # to that estimate on a linear scale, so that the bins that carry the power decide them; its gain
 # makes the model's power in the band equal to the measured, since that power is what the RMS and
 # the envelope are made of. Each rig is fitted on one record (`comparison.SENSOR_FITS`, printed
 # below: CWRU's cleanest outer-race record and MFPT's first 270 lbf record); every other record is
-# then *predicted*. `tools/fit_transfer_path.py` wrote the driven-mode fit into `data/rigs.csv`;
+# then *predicted*. `tools/fit_transfer_path.py` wrote the driven-mode fit into `bearingmodel/tables/rigs.csv`;
 # it is rerun here and must give the stored numbers back. The sprung form is fitted the same way,
 # to show what the choice of form changes (section 5).
 
@@ -313,8 +313,8 @@ for (ds, kind), (spec, path, _, _) in fits.items():
                 (stored.frequency, stored.damping, stored.gain, stored.noise_density),
             )
         )
-        line += f"; data/rigs.csv {'agrees' if same else 'DIFFERS'}"
-        assert same, "data/rigs.csv is stale: run tools/fit_transfer_path.py"
+        line += f"; bearingmodel/tables/rigs.csv {'agrees' if same else 'DIFFERS'}"
+        assert same, "bearingmodel/tables/rigs.csv is stale: run tools/fit_transfer_path.py"
     print(line)
 
 # %%
@@ -652,9 +652,23 @@ print(
 pivot = forms.pivot_table(index=["dataset", "quantity"], columns="path", values="median_ratio", sort=False)
 print(pivot.to_string(float_format=lambda v: f"{v:.3g}"))
 
+
 # %%
+def record_label(n, ds):
+    """A record's tick label from the records table: number, fault, size, position, load."""
+    e = reg[n]
+    lines = [n.split("_", 1)[1].replace("OuterRaceFault_vload_", "vload ").replace("OuterRaceFault_", "OR ")]
+    if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"]:
+        lines[0] += " (fit)"
+    lines.append(e["fault"].replace(" race", ""))
+    lines += [f"{e['fault_diameter_in']} in"] if e["fault_diameter_in"] else []
+    lines += [e["fault_position"]] if e["fault_position"] else []
+    lines.append(f"{e['load']} {e['load_unit'].split()[0]}")
+    return "\n".join(lines)
+
+
 fig, axes = plt.subplots(
-    1, 2, figsize=(12.0, 4.2), gridspec_kw={"width_ratios": [len(cwru_records), len(mfpt_records)]}
+    1, 2, figsize=(12.0, 5.6), gridspec_kw={"width_ratios": [1.2 * len(cwru_records), len(mfpt_records)]}
 )
 markers = {"rms": "o", "kurtosis": "s", "env_line": "^", "env_line_2": "v", "resonance_hz": "D"}
 names_q = {
@@ -685,24 +699,20 @@ for ax, (ds, names) in zip(axes, (("CWRU", cwru_records), ("MFPT", mfpt_records)
         )
     ax.set_yscale("log")
     ax.yaxis.set_major_locator(mticker.LogLocator(numticks=30))
-    ax.set_xticks(
-        np.arange(len(names)),
-        [
-            n.split("_", 1)[1].replace("OuterRaceFault_", "OR ").replace("vload_", "vl ")
-            + ("\n(fit)" if n == cmp.SENSOR_FITS[cmp.DATASET_RIG[ds]]["record"] else "")
-            for n in names
-        ],
-        fontsize=7,
-        rotation=0,
-    )
+    ax.set_xticks(np.arange(len(names)), [record_label(n, ds) for n in names], fontsize=7, rotation=0)
     ax.set_ylabel("model / measured [-]")
     ax.set_title(
         f"{ds}: model over measurement, record by record"
-        + ("\n(every MFPT case is sensitive: open markers are means of 16 members)" if ds == "MFPT" else ""),
+        + (
+            "\n(every MFPT case is sensitive: open markers are means of 16 members;\n"
+            "outer-race faults, size and position not published)"
+            if ds == "MFPT"
+            else "\n(record, fault, size, clock position, motor load)"
+        ),
         fontsize=9,
     )
-axes[1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
-fig.tight_layout()
+fig.legend(*axes[1].get_legend_handles_labels(), loc="lower center", ncol=4, fontsize=7, frameon=False)
+fig.tight_layout(rect=(0, 0.12, 1, 1))
 save_figure(fig, "x13_ratios")
 plt.show()
 
@@ -739,9 +749,11 @@ plt.show()
 #   record's). Kurtosis goes both ways.
 #
 # ## References
-# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Eq. 10).
+# * P. G. Kulkarni, A. D. Sahasrabudhe, "A dynamic model of ball bearing for simulating localized defects
+#   on outer race using cubic hermite spline", J. Mech. Sci. Technol. (2014), the paper
+#   reproduced here (Eq. 10).
 # * N. Sawalhi, R. B. Randall, Mech. Syst. Signal Process. 22 (2008) 1924-1951 and 2003-2019
 #   (the housing's resonator; slip as a random jitter of the ball positions).
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (CWRU benchmark; 1-2 % slip).
 # * J. Antoni, R. B. Randall, J. Vib. Acoust. 125 (2003) 282-289 (jitter of bearing impacts, cyclostationarity).
-# * CWRU Bearing Data Center; MFPT Society fault data (see `data/records.csv` and the data README).
+# * CWRU Bearing Data Center; MFPT Society fault data (see `bearingmodel/tables/records.csv` and docs/data.md).

@@ -23,7 +23,7 @@
 # (nbval), so a change that moves one of them fails the tests.
 
 # %% tags=["parameters"]
-band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the data README's, notebooks 09-13)
+band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the records' label check's, docs/data.md; notebooks 09-13)
 speed_search = 0.05  # the shaft rate is estimated within +-5 % of the file's label
 kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location, each graded Y by some method
 noise_records = 20  # Gaussian-noise records through the rule (section 1)
@@ -47,15 +47,15 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from matplotlib.patches import Rectangle
+from matplotlib.patches import Patch, Rectangle
 from scipy.signal import resample_poly
 
 import bearingmodel as bm
-from bearingmodel import comparison as cmp
-from bearingmodel import data as bmdata
 from bearingmodel import diagnosis as dg
-from bearingmodel import sensor as bs
-from bearingmodel.figures import save_figure, save_table, save_text, use_style
+from bearingmodel import measurement as bs
+from bearingmodel.io import records as bmdata
+from bearingmodel.plotting import save_figure, save_table, save_text, use_style
+from studies import comparison as cmp
 
 use_style()
 reg = bmdata.registry()
@@ -65,7 +65,7 @@ records = [n for n, e in reg.items() if e["dataset"] == "CWRU"]
 
 
 def load_12k(name):
-    """The drive-end signal at 12 kHz (97.mat is sampled at 48 kHz: resampled, data README note 1)."""
+    """The drive-end signal at 12 kHz (97.mat is sampled at 48 kHz, not 12: resampled; docs/data.md, CWRU quirks)."""
     rec = bmdata.load_record(name)
     q = round(rec.fs / FS)
     return rec, (rec.signal if q == 1 else resample_poly(rec.signal, 1, q))
@@ -86,22 +86,18 @@ def load_12k(name):
 # distribution, P(A > t · median) = 2^(−t²). Below are the rate per bin this predicts and the one
 # measured, and how often the whole rule finds a fault in pure noise, per method.
 #
-# **How the rule came to be, honestly.** The threshold was set on noise before any record was
-# graded. The rest of the rule was changed twice after runs on these records, and each time the
-# benchmark's agreement was visible:
-# 1. At first every harmonic was looked for in its own slip window. On the normal record that took
-#    CWRU's 11th and 16th shaft harmonics for BPFI's 2nd and 3rd. Harmonics and sidebands are now
-#    locked to the fundamental.
-# 2. A reader's review then found three faults with the rule. An FTF-modulated outer race read as a
-#    ball fault, so a line is now explained once. A narrow method-3 band gave a sloping floor, so
-#    the floor is now local. And harmonics locked to a fundamental that was only noise made false
-#    features. At first the harmonics were looked for without a fundamental in windows h times as
-#    wide. On the records this picked up unrelated lines (3 × 2 × BSF in most ball records), so a
-#    location is now opened only by its fundamental.
+# **What the rule was tuned on.** The threshold is set on noise alone, with no record graded. The
+# rest of the rule was shaped on runs on these records, with the benchmark's agreement in view;
+# each of its parts answers a failure of a simpler rule, for a reason that does not depend on
+# Smith & Randall's grades:
+# * harmonics and sidebands are locked to the fundamental: looked for each in its own slip window,
+#   they take CWRU's 11th and 16th shaft harmonics for BPFI's 2nd and 3rd on the normal record;
+# * a line is explained once: otherwise an FTF-modulated outer race reads as a ball fault;
+# * the floor is local: a narrow method-3 band has a sloping floor;
+# * a location is opened only by its fundamental: harmonics looked for without one (in windows h
+#   times as wide) pick up unrelated lines on the records, 3 × 2 × BSF in most ball records.
 #
-# Each change has a reason that does not depend on Smith & Randall's grades. The agreement printed
-# below is still that of a rule its authors saw perform, so read it as such. The threshold was never
-# changed.
+# The agreement printed below is therefore that of a rule its authors saw perform; read it as such.
 
 # %%
 t = dg.THRESHOLD
@@ -188,7 +184,8 @@ plt.show()
 #
 # Each record is diagnosed at a shaft rate estimated from its own shaft harmonics, searched within
 # `speed_search` of the file's label (`diagnosis.estimate_shaft_speed`). Some labels are off, 158.mat
-# most of all (data README, CWRU caveat 6). The table `x14_benchmark.csv` has one row per record
+# most of all: its header says 1773 rpm, but its shaft harmonics fit 29.95 Hz, 1797 rpm, as
+# printed below (docs/data.md, CWRU quirks). The table `x14_benchmark.csv` has one row per record
 # and method: the grade of the record's own fault location, the location the rule finds, the grade
 # of every location, and Smith & Randall's grade for that method as transcribed.
 
@@ -260,8 +257,9 @@ print(
 # Agreement counts the records where Smith & Randall give a grade for that method. A grade agrees
 # when its letter is the same; their clarity digits 1/2 are not compared. Where two sources
 # transcribe different grades (for example 156: Y1/Y2), either letter counts. The figure shows
-# every record: our grade, with theirs after the slash, green where the two agree, red where
-# they do not, grey where they give no grade for that method.
+# every record: our grade, with theirs after the slash, on blue where the two agree, on hatched
+# orange where they do not, on grey where they give no grade for that method (colours that
+# colour-blind readers tell apart, and the hatching besides).
 
 # %%
 graded = bench[bench.agree.notna()].copy()
@@ -319,24 +317,30 @@ def size_label(inches):
     return f"{float(inches) * cmp.INCH * 1e3:.2f} mm ({inches} in)" if str(inches).strip() else ""
 
 
+# colour-blind-safe: blue agree, orange (hatched) disagree, grey no grade of theirs
+AGREE, DISAGREE, NO_GRADE = "#9ecae1", "#fdb863", "0.88"
 recs = sorted(records, key=lambda n: (order[reg[n]["fault"]], int(n.split("_")[1])))
 half = (len(recs) + 1) // 2
-fig, axes = plt.subplots(1, 2, figsize=(11.0, 0.22 * half + 1.4))
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 0.22 * half + 1.7))
 for ax, part in zip(axes, (recs[:half], recs[half:])):
     for i, n in enumerate(part):
         for m in dg.METHODS:
             r = bench[(bench.record == n) & (bench.method == m)].iloc[0]
             if r.fault == "none":  # the normal record: right if nothing is found
-                color = "#b8e0b8" if r.found_location == "none" else "#f2b8b8"
+                color = AGREE if r.found_location == "none" else DISAGREE
             else:
-                color = "0.88" if r.agree is None else ("#b8e0b8" if r.agree else "#f2b8b8")
-            ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, color=color, ec="w"))
+                color = NO_GRADE if r.agree is None else (AGREE if r.agree else DISAGREE)
+            ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, fc=color, ec="w"))
+            if color == DISAGREE:
+                ax.add_patch(Rectangle((m - 0.5, i - 0.5), 1, 1, fill=False, hatch="////", ec="#e08214", lw=0))
             text = (r.grade or r.found_location) + (f" / {r.smith_randall_grade}" if r.smith_randall_grade else "")
             if r.fault != "none" and r.found_location != cmp.FAULT_LOCATION[r.fault]:
                 text += f"  → {r.found_location}"  # the location the rule found is another
             if m == 3 and not r.smith_randall_grade and n in sr.index and not pd.isna(sr.loc[n, "overall"]):
                 text += f"  (all: {sr.loc[n, 'overall']})"
-            ax.text(m, i, text, ha="center", va="center", fontsize=6.5)
+            # the text on a box of the cell's colour, clear of the hatching
+            box = dict(boxstyle="square,pad=0.15", fc=color, lw=0) if color == DISAGREE else None
+            ax.text(m, i, text, ha="center", va="center", fontsize=6.5, bbox=box)
     ax.set_xlim(0.5, 3.5)
     ax.set_ylim(len(part) - 0.5, -0.5)
     ax.set_xticks([1, 2, 3], ["method 1\nenvelope", "method 2\nCPW", "method 3\nLP + SK"], fontsize=7)
@@ -353,11 +357,22 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
     for s in ax.spines.values():
         s.set_visible(False)
 fig.suptitle(
-    "Grade of the record's own fault: ours / Smith & Randall 2015 (as transcribed); green agree, red not, grey no grade;\n"
+    "Grade of the record's own fault: ours / Smith & Randall 2015 (as transcribed);\n"
     "→ the location the rule found where it is another; (all:) their grade over all methods; the normal record: the location found",
     fontsize=9,
 )
-fig.tight_layout()
+fig.legend(
+    handles=[
+        Patch(fc=AGREE, label="the two agree (normal record: nothing found)"),
+        Patch(fc=DISAGREE, hatch="////", ec="#e08214", lw=0, label="they disagree"),
+        Patch(fc=NO_GRADE, label="no grade of theirs for that method"),
+    ],
+    loc="lower center",
+    ncol=3,
+    fontsize=8,
+    frameon=False,
+)
+fig.tight_layout(rect=(0, 0.03, 1, 1))
 save_figure(fig, "x14_grades")
 plt.show()
 
@@ -380,7 +395,7 @@ for r in graded[~graded.agree].itertuples():
 #   fundamental passes the threshold and its harmonics stand well above their floors, so the rule
 #   grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
 #   clearly above everything else. These records are the benchmark's well-known hard group
-#   (data README, CWRU caveat 4).
+#   (Smith & Randall, Tables 5 and B2; docs/data.md, CWRU quirks).
 # * **171 by method 1**: every feature stands far above the threshold, yet the transcription says
 #   P1. This is the one disagreement the rule cannot account for. The transcribed grade should be
 #   checked against the paper's Table B2.
@@ -394,7 +409,7 @@ for r in graded[~graded.agree].itertuples():
 # The location table above is the sterner test. For inner- and outer-race records the location
 # found is nearly always the record's own. For ball records it mostly is not: 118-121 show
 # outer-race lines, 222-225 inner-race lines, and most 0.014 in records show nothing. This is the
-# known difficulty of ball faults (data README, section 1b), and the agreement on grades alone would
+# known difficulty of ball faults (Smith & Randall; docs/data.md), and the agreement on grades alone would
 # hide it. The NTN records 3001-3008 are read with the 6205's frequencies (their geometry is not
 # published) and have no per-method grade of Smith & Randall's; their overall grade is shown in the
 # figure.
@@ -520,9 +535,9 @@ plt.show()
 #   rates lie close to the labels, except 158.mat, whose harmonics say it ran at 1797 rpm, not the
 #   1773 rpm of its label (section 3). Over a wide range the estimator can take a fault's own comb or
 #   a multiple of the shaft rate for the shaft's, so `diagnose` asks for a range to refine in.
-# * **The methods** follow the issue's description, which is close to, but not the same as, Smith &
-#   Randall's. Method 1's fixed band is the data README's, chosen for a rough check of the records'
-#   labels before this benchmark. The envelope is its modulus, where they use the squared envelope.
+# * **The methods** are close to, but not the same as, Smith & Randall's. Method 1's fixed band is
+#   the one of a rough check of the records' labels (docs/data.md), not one tuned on this benchmark.
+#   The envelope is its modulus, where they use the squared envelope.
 #   Method 3's discrete/random separation is a linear predictor, and its kurtogram band has a lower
 #   bound on its width that is this repository's.
 # * **The fast kurtogram** finds the band of a resonance rung by impulses in noise, reads zero on
@@ -543,4 +558,4 @@ plt.show()
 # * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (tutorial; linear prediction).
 # * P. Borghesani, P. Pennacchi, R. B. Randall, N. Sawalhi, R. Ricci, Mech. Syst. Signal Process. 36 (2013)
 #   370-384 (cepstral prewhitening).
-# * CWRU Bearing Data Center (see `data/records.csv` and the data README).
+# * CWRU Bearing Data Center (see `bearingmodel/tables/records.csv` and docs/data.md).

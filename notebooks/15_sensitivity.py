@@ -7,7 +7,7 @@
 # ensembles: the separation sweep of two defects (notebook 08), whose peaks were single points on
 # a 5° grid.
 #
-# 1. the check, on systems whose answer is known (`bearingmodel.sensitivity`);
+# 1. the check, on systems whose answer is known (`bearingmodel.analysis.chaos`);
 # 2. the map: the largest Lyapunov exponent over defect size, position, load and clearance, for the
 #    paper's K and the Hertz K, with the paper's studies marked;
 # 3. the two-defect peaks, at 1° steps, each point the mean of an ensemble with its standard error.
@@ -48,8 +48,8 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import sensitivity as sv
-from bearingmodel.figures import COLORS, save_figure, save_table, use_style
+from bearingmodel.analysis import chaos as sv
+from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
 
 use_style()
 rig = bm.load_rig("kulkarni2014")
@@ -329,11 +329,9 @@ for s_deg, g in multi.groupby("separation_deg"):
     )
 
 # %%
-fig, ax = plt.subplots(figsize=(7.5, 3.8))
+fig, ax = plt.subplots(figsize=(7.5, 4.7))
 g = sweep[sweep.configuration == "symmetric"]
-ax.plot(
-    g.separation_deg, g.x_rms_m / one["mean"], ".", color="0.6", ms=3, label=f"{members} members each (on their mean)"
-)
+ax.plot(g.separation_deg, g.x_rms_m / one["mean"], ".", color="0.6", ms=3, label=f"members ({members} per step)")
 ax.errorbar(
     fine.separation_deg,
     fine.rms_ratio_mean,
@@ -350,16 +348,14 @@ spacing = 360 / rig.bearing.n_balls
 ax.axvline(spacing, color="0.8", lw=0.8, zorder=0)
 for i, p in enumerate(peaks):
     z = zoom[(zoom.separation_deg - p).abs() <= zoom_half_deg + 1e-9]
-    ax.plot(
-        z.separation_deg, z.rms_ratio, "^", color="C2", ms=3, label="0.1° steps about the peaks" if i == 0 else None
-    )
+    ax.plot(z.separation_deg, z.rms_ratio, "^", color="C2", ms=3, label="0.1° steps at the peaks" if i == 0 else None)
 ax.plot(
     multi.separation_deg,
     multi.rms_ratio,
     "x",
     color="C1",
     ms=5,
-    label=f"other starts: x0 {min(starts) * 1e6:g}-{max(starts) * 1e6:g} µm, cage turned 0 or 0.05°",
+    label=f"other starts (x0 {min(starts) * 1e6:g}-{max(starts) * 1e6:g} µm,\ncage turned 0 or 0.05°)",
 )
 ax.set_xlabel("separation s of two defects at ±s/2 about the load line [deg]   (grey: the ball spacing)")
 ax.set_ylabel("RMS of x relative to one defect [–]")
@@ -369,7 +365,7 @@ ax.set_title(
     fontsize=9,
 )
 ax.set_ylim(0, None)
-ax.legend(loc="upper left", bbox_to_anchor=(1.0, 1.0))
+ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=3, fontsize=8, frameon=False)
 fig.tight_layout()
 save_figure(fig, "x15_separation_fine")
 plt.show()
@@ -396,4 +392,6 @@ plt.show()
 # ## References
 # * G. Benettin, L. Galgani, A. Giorgilli, J.-M. Strelcyn, Meccanica 15 (1980) 9-20 (Lyapunov exponents).
 # * Y. Ueda, J. Stat. Phys. 20 (1979) 181-196; J. C. Sprott, *Chaos and Time-Series Analysis* (Oxford, 2001), p. 429.
-# * M. S. Kulkarni, A. Sahasrabudhe (2014), the paper reproduced here (Sections 3.4-3.5).
+# * P. G. Kulkarni, A. D. Sahasrabudhe, "A dynamic model of ball bearing for simulating localized defects
+#   on outer race using cubic hermite spline", J. Mech. Sci. Technol. (2014), the paper
+#   reproduced here (Sections 3.4-3.5).

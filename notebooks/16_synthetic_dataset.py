@@ -4,7 +4,7 @@
 # Diagnosis methods are trained and tested on labelled signals, and measured ones are scarce: the
 # CWRU benchmark has a few dozen records per fault location, each at one of four loads. The model
 # can make as many as are wanted, each with its label known exactly. `make dataset` runs the design of
-# `bearingmodel.dataset` (a few thousand cases by default; `CASES=` for more, `WORKERS=` for a Dask
+# `studies.dataset` (a few thousand cases by default; `CASES=` for more, `WORKERS=` for a Dask
 # cluster) into a store: the sensor's acceleration as Zarr, per-case features and every label as
 # Parquet, and a data card with the exact command, the package version and a checksum of the values.
 #
@@ -45,8 +45,10 @@ import numpy as np
 import pandas as pd
 
 import bearingmodel as bm
-from bearingmodel import dataset, diagnosis, features, scale
-from bearingmodel.figures import COLORS, mark_harmonics, save_figure, save_table, save_text, use_style
+from bearingmodel import diagnosis
+from bearingmodel.analysis import features, sweeps
+from bearingmodel.plotting import COLORS, mark_harmonics, save_figure, save_table, save_text, use_style
+from studies import dataset
 
 use_style()
 rig = bm.load_rig(dataset.RIG)
@@ -88,18 +90,18 @@ print(f"CWRU's noise density: {rig.sensor.noise_density:.4g} (m/s^2)/sqrt(Hz)")
 folder = Path(tempfile.mkdtemp(prefix="nb16-"))
 store = folder / "sample"
 ds = dataset.generate(store, n_cases, seed, chunk=chunk, progress=False)
-table = scale.read_features(store)
-command = f"python -m bearingmodel.dataset --out build/dataset/sample --cases {n_cases} --seed {seed} --chunk {chunk}"
+table = sweeps.read_features(store)
+command = f"python -m studies.dataset --out build/dataset/sample --cases {n_cases} --seed {seed} --chunk {chunk}"
 card = dataset.data_card(store, command)
 save_text(card, "x16_datacard.md")
 save_table(table, "x16_features")
 
 # %%
 # NBVAL_CHECK_OUTPUT
-print(f"{ds.sizes['case']} cases x {ds.sizes['time']} samples; chunks done: {len(scale.done_chunks(store))}")
+print(f"{ds.sizes['case']} cases x {ds.sizes['time']} samples; chunks done: {len(sweeps.done_chunks(store))}")
 print("cases per location:", table["location"].value_counts().reindex(list(dataset.LOCATIONS)).to_dict())
 print(command)
-print(f"checksum of the values (bearingmodel.scale.checksum): {scale.checksum(store)}")
+print(f"checksum of the values (bearingmodel.analysis.sweeps.checksum): {sweeps.checksum(store)}")
 
 # %% [markdown]
 # Read without this package: the store is plain Zarr and Parquet.
@@ -344,7 +346,7 @@ shutil.rmtree(folder)
 #   features with every label, and a data card with its command and the checksum of its values; this
 #   notebook's sample is the same design at a smaller size, and its card (`results/tables/x16_datacard.md`)
 #   reproduces with the command it prints.
-# * The store is resumable and refuses another grid (`bearingmodel.scale`, tested in
+# * The store is resumable and refuses another grid (`bearingmodel.analysis.sweeps`, tested in
 #   `tests/test_scale.py`); `make bench` prints its throughput and memory in process and on a cluster.
 # * The confusion table above is what a fixed envelope rule makes of the labels; the printed rates
 #   are the model's, not a measurement's.
@@ -356,4 +358,4 @@ shutil.rmtree(folder)
 # * Randall, R. B. & Antoni, J. (2011). Rolling element bearing diagnostics: a tutorial. *MSSP* 25, 485-520.
 # * Smith, W. A. & Randall, R. B. (2015). Rolling element bearing diagnostics using the Case Western
 #   Reserve University data: a benchmark study. *MSSP* 64-65, 100-131.
-# * CWRU Bearing Data Center, 12 kHz drive-end records (shared/data/README.md).
+# * CWRU Bearing Data Center, 12 kHz drive-end records (`bearingmodel/tables/records.csv`; docs/data.md).
