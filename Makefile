@@ -166,13 +166,14 @@ test: $(STAMP) lint ## Lint, doctests of the docstrings' Examples, unit tests (t
 
 # nbval re-executes each executed notebook in a pytest of its own, JOBS at a time, the slowest first
 # (one pytest over all of them ran them one by one); each prints one line, or its log if it fails.
+# Its kernels start in results/notebooks/: the notebooks' studies package is put on their path.
 NBVAL_RUNS := $(patsubst results/notebooks/%.ipynb,nbval-%,$(wildcard results/notebooks/*.ipynb))
 .PHONY: nbval $(NBVAL_RUNS)
 nbval: $(call slowest_first,nbval-@,$(NBVAL_RUNS))
 $(NBVAL_RUNS): nbval-%: $(STAMP)
 	@mkdir -p build/nbval
 	@start=$${EPOCHREALTIME}; \
-	$(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
+	PYTHONPATH=$(CURDIR)/notebooks$${PYTHONPATH:+:$$PYTHONPATH} $(PY) -m pytest -q -p no:cacheprovider --nbval-lax --nbval-current-env \
 	  --nbval-sanitize-with tests/nbval-sanitize.cfg results/notebooks/$*.ipynb > build/nbval/$*.log 2>&1 \
 	  || { echo "nbval FAILED  $* (log: build/nbval/$*.log)"; tail -n 40 build/nbval/$*.log; exit 1; }; \
 	printf "nbval ok %-28s %6.1f s  %s\n" "$*" "$(ELAPSED)" \
