@@ -48,6 +48,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.patches import Patch, Rectangle
+from openconmo.kurtogram import fast_kurtogram as openconmo_kurtogram
 from scipy.signal import resample_poly
 
 import bearingmodel as bm
@@ -55,6 +56,7 @@ from bearingmodel import diagnosis as dg
 from bearingmodel import measurement as bs
 from bearingmodel.io import records as bmdata
 from bearingmodel.plotting import save_figure, save_table, save_text, use_style
+from bearingmodel.signal import fast_kurtogram
 from studies import comparison as cmp
 
 use_style()
@@ -178,6 +180,65 @@ fig.suptitle(
 fig.tight_layout()
 save_figure(fig, "x14_kurtograms")
 plt.show()
+
+# %% [markdown]
+# **The kurtogram beside the field's own code.** The kurtogram here is Antoni's filter bank, written
+# from his paper (`bearingmodel.signal.kurtogram`); openConMo ports Antoni's own code (`openconmo`,
+# a test-only dependency). Below, both on the raw signal of every 12 kHz drive-end record (not the
+# residual): the best band of each, and whether it is the same, a neighbour in the tree
+# (overlapping, at most two levels apart) or neither. `tests/test_kurtogram_reference.py` checks
+# this table's verdicts and shows what the records marked "neither" differ by.
+
+# %%
+widths = [FS / 2 / nb for nb in fast_kurtogram(np.ones(8192), FS, nlevel=6).bands]  # one per level
+
+
+def level_of(width):
+    """The index of the tree's level whose bands are ``width`` [Hz] wide."""
+    return int(np.argmin([abs(w - width) for w in widths]))
+
+
+reference = []
+for n in [n for n in records if reg[n]["fs_hz"] == "12000"]:
+    rec, x = load_12k(n)
+    ours = fast_kurtogram(x, FS, nlevel=6).best()
+    sk_oc, _, _, fc, bw = openconmo_kurtogram(x.copy(), FS, nlevel=6)
+    (lo, hi), (lo_oc, hi_oc) = ours["band_hz"], (fc - bw / 2, fc + bw / 2)
+    if math.isclose(lo, lo_oc, abs_tol=1e-3) and math.isclose(hi, hi_oc, abs_tol=1e-3):
+        verdict = "same"
+    elif min(hi, hi_oc) > max(lo, lo_oc) and abs(level_of(hi - lo) - level_of(bw)) <= 2:
+        verdict = "neighbour"
+    else:
+        verdict = "neither"
+    reference.append(
+        {
+            "record": n.split("_")[1],
+            "fault": rec.meta["fault"],
+            "ours_lo_hz": lo,
+            "ours_hi_hz": hi,
+            "ours_sk": ours["kurtosis"],
+            "openconmo_lo_hz": lo_oc,
+            "openconmo_hi_hz": hi_oc,
+            "openconmo_sk": float(sk_oc.max()),
+            "verdict": verdict,
+        }
+    )
+reference = pd.DataFrame(reference)
+save_table(reference, "x14_kurtogram_reference")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+counts = reference["verdict"].value_counts()
+print(
+    f"best band beside openConMo's on {len(reference)} records: same {counts.get('same', 0)}, "
+    f"neighbour {counts.get('neighbour', 0)}, neither {counts.get('neither', 0)} "
+    f"({', '.join(reference.loc[reference['verdict'] == 'neither', 'record'])})"
+)
+near_nyquist = reference[reference["ours_lo_hz"] >= 0.95 * FS / 2]  # within 5 % of the Nyquist frequency
+print(
+    f"our best band within 5 % of fs/2 on {len(near_nyquist)} records ({', '.join(near_nyquist['record'])}); "
+    f"openConMo's on {int((reference['openconmo_lo_hz'] >= 0.95 * FS / 2).sum())}"
+)
 
 # %% [markdown]
 # ## 3. The benchmark: every 12 kHz drive-end record, three methods
@@ -540,10 +601,15 @@ plt.show()
 #   The envelope is its modulus, where they use the squared envelope.
 #   Method 3's discrete/random separation is a linear predictor, and its kurtogram band has a lower
 #   bound on its width that is this repository's.
-# * **The fast kurtogram** finds the band of a resonance rung by impulses in noise, reads zero on
-#   Gaussian noise, and does not change when a signal is scaled or offset (`tests/test_diagnosis.py`).
-#   It uses the paper's 1/3-binary tree of bands, each filtered in the frequency domain (the
-#   module's docstring says how that differs from Antoni's filters).
+# * **The fast kurtogram** is Antoni's filter bank on his 1/3-binary tree, written from his paper. It
+#   finds the band of a resonance rung by impulses in noise, reads zero on Gaussian noise but in the
+#   mirrored edge bands of the first splits (as Antoni's own code does), does not see the record's
+#   ends, and does not change when a signal is scaled or offset (`tests/test_diagnosis.py`). Beside
+#   openConMo's port of Antoni's code it gives the same best band on most records and a neighbour on
+#   most of the rest (section 2's table; the others are explained in `tests/test_kurtogram_reference.py`).
+#   Where its best band lies within 5 % of fs/2 (section 2), the band the anti-aliasing filter
+#   attenuates still holds the impacts (SK does not depend on a band's level), and openConMo's best
+#   band lies there too.
 # * **Closing the loop.** The detection limits of section 5 say how far below the noise each method
 #   still finds each of the model's faults. They are for 2 s signals (60 shaft turns), not the
 #   records' 10 s, so they are conservative against the benchmark's records. Read from the table:
@@ -555,6 +621,7 @@ plt.show()
 # ## References
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
 # * J. Antoni, Mech. Syst. Signal Process. 21 (2007) 108-124 (the fast kurtogram).
+# * openConMo (`openconmo` 0.0.6 on PyPI): a Python port of Antoni's fast kurtogram code, the reference of section 2.
 # * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (tutorial; linear prediction).
 # * P. Borghesani, P. Pennacchi, R. B. Randall, N. Sawalhi, R. Ricci, Mech. Syst. Signal Process. 36 (2013)
 #   370-384 (cepstral prewhitening).

@@ -1,4 +1,4 @@
-"""The fast kurtogram, the benchmark's three methods and the grading rule (issue 13).
+"""The fast kurtogram, the benchmark's three methods and the grading rule.
 
 Checked on signals whose answer is known by construction: Gaussian noise (spectral kurtosis 0),
 impulses ringing a resonance at a known frequency, fault impulse trains at a bearing's own
@@ -34,15 +34,59 @@ def ringing_impulses(rate_hz, f_r=3000.0, zeta=0.03, n=N, fs=FS, jitter=0.01, se
     return x / x.std()
 
 
-def test_the_kurtogram_of_gaussian_noise_is_zero_in_every_band_to_its_standard_error():
+def test_the_kurtogram_of_gaussian_noise_is_zero_in_every_band_but_the_mirrored_edges():
+    """White Gaussian noise: SK 0 in every band that the real signal's mirror frequencies do not
+    reach; in the bands at 0 Hz and at fs/2, whose quasi-analytic filter also passes a little of the
+    negative frequencies (the transition band of Antoni's prototype), the band's signal is complex
+    Gaussian but not circular, and its SK is |E c^2|^2 / (E |c|^2)^2 = |sum h^2|^2 / (sum |h|^2)^2
+    for the filter h (0.182 for the first split: openConMo's port of Antoni's code gives the same)."""
+    from bearingmodel.signal.kurtogram import _filters
+
     x = np.random.default_rng(3).standard_normal(N)
     kg = fast_kurtogram(x, FS, nlevel=6)
-    for n_bands, sk in zip(kg.bands, kg.sk):
-        # a band's complex envelope has about N / n_bands samples; SK's standard error for complex
-        # Gaussian samples is 2 / sqrt(n) (delta method: var(|c|^4) = 20, cov = 4), doubled for
-        # the envelope's oversampling and taper; 6 of those bound the largest of ~300 bands
+    (h, _), _ = _filters()
+    bias = abs(np.sum(h**2)) ** 2 / np.sum(np.abs(h) ** 2) ** 2
+    assert bias == pytest.approx(0.1823, abs=5e-5)  # the closed form of the order-16, 0.4 prototype
+    for level, n_bands, sk in zip(kg.levels, kg.bands, kg.sk):
+        # a band's signal has about N / n_bands samples; SK's standard error for complex Gaussian
+        # samples is 2 / sqrt(n) (delta method: var(|c|^4) = 20, cov = 4), doubled for the overlap
+        # of neighbouring filters (their samples are correlated); 6 of those bound the largest of ~300
         se = 2.0 * math.sqrt(2.0) / math.sqrt(N / n_bands)
-        assert np.all(np.abs(sk) < 6 * se), (n_bands, float(np.abs(sk).max()), se)
+        if n_bands == 1:
+            continue  # level 0, the real signal's own kurtosis: the test below
+        interior = sk[1:-1]
+        assert np.all(np.abs(interior) < 6 * se), (level, float(np.abs(interior).max()), se)
+        if level in (1.0, 1.6):  # the first splits of the real signal: the closed form above
+            assert np.all(np.abs(sk[[0, -1]] - bias) < 6 * se), (level, sk[[0, -1]], bias, se)
+        else:  # deeper edge bands: between circular (0) and the first split's non-circularity
+            assert np.all((sk[[0, -1]] > -6 * se) & (sk[[0, -1]] < bias + 6 * se)), (level, sk[[0, -1]])
+
+
+def test_level_zero_is_the_kurtosis_of_the_signal_itself():
+    """Level 0 is the real signal, as in Antoni's code: its excess kurtosis <x^4>/<x^2>^2 - 3,
+    against scipy.stats.kurtosis (Fisher's, biased: the same estimator) to rounding."""
+    from scipy.stats import kurtosis
+
+    x = ringing_impulses(107.0) + np.random.default_rng(4).standard_normal(N)
+    kg = fast_kurtogram(x, FS, nlevel=6)
+    assert kg.levels[0] == 0.0 and kg.bands[0] == 1
+    assert kg.sk[0][0] == pytest.approx(kurtosis(x, fisher=True, bias=True), rel=1e-12, abs=0)
+
+
+def test_a_record_whose_ends_do_not_meet_shows_no_band_at_the_nyquist_frequency():
+    """A measured-like record: noise the anti-aliasing filter leaves empty above 0.8 of the Nyquist
+    frequency, and a slow drift, so that it ends 4 standard deviations from where it starts. Cutting
+    bands out of one FFT of the record made that jump an impulse in every band, and in the empty
+    ones the only thing there: SK 4631 at 5250-6000 Hz. The filter bank keeps only the samples
+    whose window lies inside the record, so no band sees the ends: the best band is noise."""
+    from scipy.signal import butter, sosfiltfilt
+
+    x = sosfiltfilt(butter(8, 0.8 * FS / 2, fs=FS, output="sos"), np.random.default_rng(1).standard_normal(N))
+    x = x / x.std() + np.linspace(0.0, 4.0, N)
+    kg = fast_kurtogram(x, FS, nlevel=6)
+    assert kg.best()["kurtosis"] < 0.5  # the largest SK of noise over ~300 bands (0.12 seen)
+    top = [float(sk[-1]) for sk in kg.sk[1:]]  # the band at fs/2 of every level
+    assert max(top) < 0.5, top  # noise there too (at most the mirrored edge's 0.18 + its spread)
 
 
 def test_the_tree_has_antonis_levels_and_band_counts():

@@ -5,7 +5,7 @@
 tree of bands).
 """
 
-from .kurtogram import Kurtogram, band_envelope, fast_kurtogram, spectral_kurtosis
+from .kurtogram import Kurtogram, fast_kurtogram, spectral_kurtosis
 from .spectra import (
     Line,
     Spectrum,
@@ -23,7 +23,6 @@ __all__ = [
     "Line",
     "Spectrum",
     "amplitude_spectrum",
-    "band_envelope",
     "envelope",
     "envelope_spectrum",
     "fast_kurtogram",

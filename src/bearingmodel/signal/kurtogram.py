@@ -9,30 +9,38 @@ Spectral kurtosis of a band is the kurtosis of the band's complex envelope c(t),
 impacts ringing a resonance. The kurtogram maps SK over a **1/3-binary tree** of bands between 0
 and fs/2: level k (k = 0, 1, 2, ...) splits [0, fs/2] into 2^k equal bands, the levels between
 (k + log2(3) - 1 = 1.6, 2.6, ...) into 3 x 2^(k-1); the band of largest SK over the tree is the
-one to demodulate.
+one to demodulate. Level 0 is the signal itself, which is real: its kurtosis less 3, as in
+Antoni's own code.
 
-Antoni computes the tree with a recursive bank of quasi-analytic FIR filters, decimating by 2 (or
-3) at each split: a device that makes every level cost the same. Here each band of the same tree is
-cut out of one FFT of the whole record: its bins, tapered at both edges by a Tukey window (a brick
-wall would ring in time and add kurtosis of its own), moved to zero frequency and transformed back
-over twice the band's width (the complex envelope, sampled at twice its bandwidth as the
-decimated filter outputs are). The bands, their centres and widths are the paper's; the filters
-differ in shape, so its levels need not equal those of Antoni's code: they have not been compared
-with any implementation (one would have to stay out of the run-time dependencies). Written from the
-paper's description with numpy; tests/test_diagnosis.py checks it on signals of known answer.
+The tree is computed as Antoni computes it: a recursive bank of quasi-analytic FIR filters. At each
+node, a low-pass prototype of order 16 and cut-off 0.4 of the Nyquist frequency, shifted to the
+node's lower and upper halves, splits the node in two (each decimated by 2), and one of order 24
+and cut-off 2/3 of that, shifted to its thirds, splits it in three (each decimated by 3); an upper
+child is moved back to the positive frequencies (a factor (-1)^n), so that each child can be split
+in turn. Each filter output keeps only the samples whose filter window lies inside its input: a
+filter started on the first sample or run past the last would see the record's ends as steps, and
+in a band the anti-aliasing filter leaves nearly empty such a step is all there is (the artefact of
+cutting bands out of one FFT of the record, which treats its last and first samples as neighbours).
+Written from the paper's description with numpy and scipy.signal; tests/test_diagnosis.py checks it
+on signals of known answer, on a record whose ends do not meet, and against openConMo's port of
+Antoni's code on every CWRU 12 kHz drive-end record.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.signal import firwin, upfirdn
 
 from .._checks import check_int, check_positive, check_signal
 
-#: The fraction of each band's width tapered at its edges (Tukey window).
-TAPER = 0.25
+#: The order of the binary split's low-pass prototype (Antoni 2007, Section 3.2: 16).
+ORDER = 16
+#: Its cut-off, as a fraction of the Nyquist frequency of the node (Antoni's 0.4).
+CUTOFF = 0.4
 
 
 @dataclass(frozen=True)
@@ -112,7 +120,7 @@ class Kurtogram:
 
         Examples
         --------
-        Impulses every 10 ms ringing a 3 kHz resonance, under noise:
+        Impulses every 10 ms ringing a 3.3 kHz resonance, under noise:
 
         >>> import numpy as np
         >>> from bearingmodel.signal import fast_kurtogram
@@ -120,10 +128,10 @@ class Kurtogram:
         >>> x = 0.5 * rng.standard_normal(12000)
         >>> n = np.arange(60)
         >>> for k in range(0, 11900, 120):
-        ...     x[k : k + 60] += np.exp(-0.05 * n) * np.sin(2 * np.pi * 3000 * n / fs)
+        ...     x[k : k + 60] += np.exp(-0.05 * n) * np.sin(2 * np.pi * 3300 * n / fs)
         >>> best = fast_kurtogram(x, fs, nlevel=4).best()
         >>> print(best["level"], best["band_hz"], f"{best['kurtosis']:.2f}")
-        1.6 (2000.0, 4000.0) 0.46
+        3.0 (3000.0, 3750.0) 0.55
         """
         best = None
         for i, (n, sk) in enumerate(zip(self.bands, self.sk)):
@@ -150,7 +158,7 @@ class Kurtogram:
 
 
 def _levels(nlevel: int):
-    """Levels of the 1/3-binary tree up to ``nlevel``: (label, number of bands)."""
+    """Levels of the 1/3-binary tree up to ``nlevel``: (label, number of bands), by number of bands."""
     out = [(0.0, 1)]
     for k in range(1, nlevel + 1):
         out.append((float(k), 2**k))
@@ -159,70 +167,48 @@ def _levels(nlevel: int):
     return sorted(out, key=lambda t: t[1])
 
 
-def band_envelope(X: np.ndarray, n: int, fs: float, lo: float, hi: float) -> np.ndarray:
-    """The complex envelope of the band [lo, hi] [Hz] of a real signal of ``n`` samples.
+@functools.cache
+def _filters() -> tuple[tuple[np.ndarray, ...], tuple[np.ndarray, ...]]:
+    """The binary pair (lower, upper half) and the ternary triple (thirds) of quasi-analytic filters."""
+    n = np.arange(ORDER + 1)
+    lowpass = firwin(ORDER + 1, CUTOFF)
+    binary = tuple(lowpass * np.exp(2j * np.pi * c * n / 8) for c in (1, 3))  # centred on 1/8, 3/8
+    m = np.arange(3 * ORDER // 2 + 1)
+    lowpass3 = firwin(m.size, 2 * CUTOFF / 3)
+    ternary = tuple(lowpass3 * np.exp(2j * np.pi * c * m / 12) for c in (1, 3, 5))  # on 1/12, 3/12, 5/12
+    return binary, ternary
 
-    The band's bins of ``X``, tapered at both edges (a Hann ramp over
-    :data:`~bearingmodel.signal.kurtogram.TAPER` of the band's width, half at each edge), moved so
-    that the band's centre lies at zero frequency, and transformed back over twice the band's width:
-    the complex envelope, sampled at about twice the band's width.
 
-    Parameters
-    ----------
-    X : numpy.ndarray
-        The one-sided FFT of the signal (numpy.fft.rfft).
-    n : int
-        The number of samples of the signal.
-    fs : float
-        The sample rate [Hz].
-    lo, hi : float
-        The band's edges [Hz].
+def _split(s: np.ndarray, filters: tuple[np.ndarray, ...]) -> list[np.ndarray]:
+    """The children of node ``s``: each filter's output decimated by the number of filters, only the
+    samples whose window lies inside ``s``, odd children moved back to the positive frequencies."""
+    q = len(filters)
+    out = []
+    for k, h in enumerate(filters):
+        y = upfirdn(h, s, down=q)  # y[m] is the full convolution at q m
+        y = y[-(-(h.size - 1) // q) : (s.size - 1) // q + 1]  # q m from h.size - 1 to s.size - 1
+        if k % 2:
+            y = y * np.where(np.arange(y.size) % 2, -1.0, 1.0)
+        out.append(y)
+    return out
 
-    Returns
-    -------
-    numpy.ndarray
-        The complex envelope, twice as many samples as the band holds bins (units of the signal,
-        scaled by the FFT's length).
 
-    Raises
-    ------
-    ValueError
-        If the band holds fewer than 4 bins.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from bearingmodel.signal import band_envelope
-    >>> x = np.sin(2 * np.pi * 1000 * np.arange(8000) / 8000.0)
-    >>> c = band_envelope(np.fft.rfft(x), x.size, 8000.0, 500.0, 1500.0)
-    >>> print(c.size, f"{np.abs(c).std() / np.abs(c).mean():.3f}")
-    2002 0.000
-    """
-    df = fs / n
-    i0, i1 = int(math.ceil(lo / df)), int(math.floor(hi / df))
-    i1 = min(i1, X.size - 1)
-    m = i1 - i0 + 1
-    if m < 4:
-        raise ValueError(f"band [{lo:g}, {hi:g}] Hz holds {m} bins of {df:.3g} Hz: too narrow (allowed >= 4 bins)")
-    taper = np.ones(m)
-    e = max(1, int(TAPER * m / 2))
-    ramp = 0.5 * (1 - np.cos(np.pi * (np.arange(e) + 0.5) / e))
-    taper[:e], taper[-e:] = ramp, ramp[::-1]
-    spec = np.zeros(2 * m, complex)
-    half = m // 2
-    band = X[i0 : i1 + 1] * taper
-    spec[: m - half] = band[half:]  # the band's centre at zero frequency: its upper part first,
-    spec[2 * m - half :] = band[:half]  # its lower part at the negative frequencies
-    return np.fft.ifft(spec)
+def _real_kurtosis(x: np.ndarray) -> float:
+    """``<x^4> / <x^2>^2 - 3`` of a real signal of zero mean (0 for Gaussian noise)."""
+    p = x * x
+    m2 = float(np.mean(p))
+    return float(np.mean(p * p) / (m2 * m2) - 3.0) if m2 > 0 else 0.0
 
 
 def spectral_kurtosis(c: np.ndarray) -> float:
     """``SK = <|c|^4> / <|c|^2>^2 - 2`` of a complex envelope (0 for complex Gaussian noise).
 
+    The mean of ``c`` is removed first (as in Antoni's code).
+
     Parameters
     ----------
     c : numpy.ndarray
-        A complex envelope (:func:`~bearingmodel.signal.kurtogram.band_envelope`).
+        A complex envelope (one band of the kurtogram's filter bank).
 
     Returns
     -------
@@ -235,10 +221,13 @@ def spectral_kurtosis(c: np.ndarray) -> float:
     >>> from bearingmodel.signal import spectral_kurtosis
     >>> rng = np.random.default_rng(0)
     >>> c = rng.standard_normal(100000) + 1j * rng.standard_normal(100000)
-    >>> print(f"{spectral_kurtosis(c):.2f}", f"{spectral_kurtosis(np.ones(10, complex)):.2f}")
+    >>> tone = np.exp(2j * np.pi * 0.1 * np.arange(1000))  # a constant envelope: SK = -1
+    >>> print(f"{spectral_kurtosis(c):.2f}", f"{spectral_kurtosis(tone):.2f}")
     0.00 -1.00
     """
-    p = np.abs(c) ** 2
+    c = np.asarray(c)
+    c = c - c.mean()
+    p = c.real**2 + c.imag**2
     m2 = float(np.mean(p))
     return float(np.mean(p * p) / (m2 * m2) - 2.0) if m2 > 0 else 0.0
 
@@ -246,11 +235,10 @@ def spectral_kurtosis(c: np.ndarray) -> float:
 def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
     """The kurtogram of ``x`` (sampled at ``fs`` [Hz]) over the 1/3-binary tree to level ``nlevel``.
 
-    Each band of the tree is cut out of one FFT of the record
-    (:func:`~bearingmodel.signal.kurtogram.band_envelope`) and its SK computed
-    (:func:`~bearingmodel.signal.kurtogram.spectral_kurtosis`); see the module docstring for how
-    this differs from Antoni's filter bank [1]_. The mean is removed first, so a signal and the same
-    signal offset or scaled give the same kurtogram.
+    The bands are split by Antoni's filter bank [1]_ (see the module docstring), each band's SK
+    computed by :func:`~bearingmodel.signal.kurtogram.spectral_kurtosis`; level 0 is the kurtosis of
+    the signal itself, less 3. The mean is removed first, so a signal and the same signal offset or
+    scaled give the same kurtogram.
 
     Parameters
     ----------
@@ -259,7 +247,8 @@ def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
     fs : float
         The sample rate [Hz].
     nlevel : int, optional
-        The deepest level (default 6), limited so that the narrowest band keeps at least 64 bins.
+        The deepest level (default 6), at most log2(n) - 7 for n samples (as in Antoni's code: the
+        deepest band keeps at least 128 samples).
 
     Returns
     -------
@@ -287,20 +276,29 @@ def fast_kurtogram(x, fs: float, nlevel: int = 6) -> Kurtogram:
     >>> from bearingmodel.signal import fast_kurtogram
     >>> rng = np.random.default_rng(0)
     >>> kg = fast_kurtogram(rng.standard_normal(8192), 12000.0, nlevel=3)
-    >>> print(f"{max(float(s.max()) for s in kg.sk):.2f}")
-    0.09
+    >>> print(f"{max(float(s.max()) for s in kg.sk):.2f}")  # Gaussian noise: SK near 0 in every band
+    0.24
     """
     fs = check_positive("fs", fs, " Hz")
     x = check_signal("signal", x)
     n = x.size
-    top = int(math.floor(math.log2(max(n, 2) / 2 / 64)))
+    top = int(math.floor(math.log2(max(n, 2)) - 7))
     nlevel = check_int("nlevel", nlevel, lo=1, hi=max(top, 1))
-    X = np.fft.rfft(x - x.mean())
-    levels, bands, sks = [], [], []
-    for label, nb in _levels(nlevel):
-        w = 0.5 * fs / nb
-        sk = np.array([spectral_kurtosis(band_envelope(X, n, fs, j * w, (j + 1) * w)) for j in range(nb)])
-        levels.append(label)
-        bands.append(nb)
-        sks.append(sk)
-    return Kurtogram(fs=fs, levels=tuple(levels), bands=tuple(bands), sk=tuple(sks))
+    x = x - x.mean()
+    binary, ternary = _filters()
+    sk = {0.0: np.array([_real_kurtosis(x)])}
+    nodes = [x]  # the bands of binary level `depth`, in frequency order
+    for depth in range(nlevel):
+        if depth + 1 < nlevel:  # the thirds of this depth's bands: level depth + log2(3)
+            sk[round(depth + math.log2(3), 1)] = np.array(
+                [spectral_kurtosis(c) for s in nodes for c in _split(s, ternary)]
+            )
+        nodes = [c for s in nodes for c in _split(s, binary)]
+        sk[float(depth + 1)] = np.array([spectral_kurtosis(c) for c in nodes])
+    tree = _levels(nlevel)
+    return Kurtogram(
+        fs=fs,
+        levels=tuple(label for label, _ in tree),
+        bands=tuple(n for _, n in tree),
+        sk=tuple(sk[label] for label, _ in tree),
+    )
