@@ -116,7 +116,7 @@ $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 $(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))
 
 README_TABLES := paper_claims x13_summary x14_agreement
-readme: $(foreach t,$(README_TABLES),results/tables/$(t).md) ## Copy the claims table and the tables the README quotes into README.md (between their markers)
+readme: $(foreach t,$(README_TABLES),results/tables/$(t).md) ## Splice the claims table, its tally and the quoted tables into README.md and docs/*.md (between their markers)
 	$(PY) tools/splice_readme.py $(README_TABLES)
 
 results/tables/x13_summary.md: results/notebooks/13_sensor_signal.ipynb
