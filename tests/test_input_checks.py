@@ -125,6 +125,23 @@ def test_bad_signals():
         amplitude_spectrum([0.0, 1.0] * 10, -1.0)
 
 
+def test_an_empty_or_complex_signal_is_refused_by_name():
+    """diagnose and the kurtogram on an empty signal (once a ZeroDivisionError) and on a complex one
+    (once cast to its real part with a warning): each a ValueError naming the signal."""
+    import numpy as np
+
+    from bearingmodel import diagnosis as dg
+    from bearingmodel.signal import fast_kurtogram
+
+    bearing = load_bearing("SKF6205")
+    calls = (lambda x: dg.diagnose(x, 12000.0, bearing, 188.0), lambda x: fast_kurtogram(x, 12000.0))
+    for call in calls:
+        with pytest.raises(ValueError, match="signal is empty"):
+            call(np.array([]))
+        with pytest.raises(ValueError, match="signal must be real; got a complex array"):
+            call(np.ones(12000) + 1j)
+
+
 @pytest.mark.parametrize(
     "call,match",
     [

@@ -60,9 +60,14 @@ def check_int(name: str, value, *, lo: int | None = None, hi: int | None = None)
 
 def check_signal(name: str, x) -> np.ndarray:
     """``x`` as a 1-D float array of finite samples, or an error naming the bad samples."""
-    x = np.asarray(x, float)
+    raw = np.asarray(x)
+    if np.iscomplexobj(raw):
+        raise ValueError(f"{name} must be real; got a complex array of dtype {raw.dtype} (allowed: real samples)")
+    x = raw.astype(float, copy=False)
     if x.ndim != 1:
         raise ValueError(f"{name} must be one-dimensional; got shape {x.shape}")
+    if x.size == 0:
+        raise ValueError(f"{name} is empty (allowed: at least one sample)")
     bad = ~np.isfinite(x)
     if bad.any():
         raise ValueError(f"{name} has {int(bad.sum())} NaN or infinite samples (first at index {int(np.argmax(bad))})")
