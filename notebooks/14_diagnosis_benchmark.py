@@ -48,7 +48,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.patches import Patch, Rectangle
-from openconmo.kurtogram import fast_kurtogram as openconmo_kurtogram
 from scipy.signal import resample_poly
 
 import bearingmodel as bm
@@ -56,7 +55,6 @@ from bearingmodel import diagnosis as dg
 from bearingmodel import measurement as bs
 from bearingmodel.io import records as bmdata
 from bearingmodel.plotting import save_figure, save_table, save_text, use_style
-from bearingmodel.signal import fast_kurtogram
 from studies import comparison as cmp
 
 use_style()
@@ -190,40 +188,7 @@ plt.show()
 # this table's verdicts and shows what the records marked "neither" differ by.
 
 # %%
-widths = [FS / 2 / nb for nb in fast_kurtogram(np.ones(8192), FS, nlevel=6).bands]  # one per level
-
-
-def level_of(width):
-    """The index of the tree's level whose bands are ``width`` [Hz] wide."""
-    return int(np.argmin([abs(w - width) for w in widths]))
-
-
-reference = []
-for n in [n for n in records if reg[n]["fs_hz"] == "12000"]:
-    rec, x = load_12k(n)
-    ours = fast_kurtogram(x, FS, nlevel=6).best()
-    sk_oc, _, _, fc, bw = openconmo_kurtogram(x.copy(), FS, nlevel=6)
-    (lo, hi), (lo_oc, hi_oc) = ours["band_hz"], (fc - bw / 2, fc + bw / 2)
-    if math.isclose(lo, lo_oc, abs_tol=1e-3) and math.isclose(hi, hi_oc, abs_tol=1e-3):
-        verdict = "same"
-    elif min(hi, hi_oc) > max(lo, lo_oc) and abs(level_of(hi - lo) - level_of(bw)) <= 2:
-        verdict = "neighbour"
-    else:
-        verdict = "neither"
-    reference.append(
-        {
-            "record": n.split("_")[1],
-            "fault": rec.meta["fault"],
-            "ours_lo_hz": lo,
-            "ours_hi_hz": hi,
-            "ours_sk": ours["kurtosis"],
-            "openconmo_lo_hz": lo_oc,
-            "openconmo_hi_hz": hi_oc,
-            "openconmo_sk": float(sk_oc.max()),
-            "verdict": verdict,
-        }
-    )
-reference = pd.DataFrame(reference)
+reference = cmp.kurtogram_beside_openconmo([n for n in records if reg[n]["fs_hz"] == "12000"], FS)
 save_table(reference, "x14_kurtogram_reference")
 
 # %%

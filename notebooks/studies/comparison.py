@@ -295,3 +295,48 @@ SENSOR_FITS = {
         "kind": "driven",
     },
 }
+
+
+def kurtogram_beside_openconmo(names, fs: float = 12000.0, nlevel: int = 6) -> pd.DataFrame:
+    """The best band of our fast kurtogram and of openConMo's port of Antoni's code, record by record.
+
+    One row per record of ``names`` (sampled at ``fs``): each best band [Hz] and SK, and the verdict:
+    ``same`` band, ``neighbour`` (the bands overlap and their levels are at most two apart in the
+    tree's order of widths) or ``neither``. Notebook 14 writes it; tests/test_kurtogram_reference.py
+    checks it and explains the records that are ``neither``. openconmo is a test-only dependency.
+    """
+    import numpy as np
+    from openconmo.kurtogram import fast_kurtogram as openconmo_kurtogram
+
+    from bearingmodel.signal import fast_kurtogram
+
+    rows = []
+    for name in names:
+        rec = load_record(name)
+        kg = fast_kurtogram(rec.signal, fs, nlevel=nlevel)
+        ours = kg.best()
+        sk_oc, _, _, fc, bw = openconmo_kurtogram(rec.signal.copy(), fs, nlevel=nlevel)
+        (lo, hi), (lo_oc, hi_oc) = ours["band_hz"], (fc - bw / 2, fc + bw / 2)
+        widths = [fs / 2 / n for n in kg.bands]  # one per level, widest first
+        level_ours = int(np.argmin([abs(w - (hi - lo)) for w in widths]))
+        level_oc = int(np.argmin([abs(w - bw) for w in widths]))
+        if math.isclose(lo, lo_oc, abs_tol=1e-3) and math.isclose(hi, hi_oc, abs_tol=1e-3):
+            verdict = "same"
+        elif min(hi, hi_oc) > max(lo, lo_oc) and abs(level_ours - level_oc) <= 2:
+            verdict = "neighbour"
+        else:
+            verdict = "neither"
+        rows.append(
+            {
+                "record": name.split("_")[1],
+                "fault": rec.meta["fault"],
+                "ours_lo_hz": lo,
+                "ours_hi_hz": hi,
+                "ours_sk": ours["kurtosis"],
+                "openconmo_lo_hz": lo_oc,
+                "openconmo_hi_hz": hi_oc,
+                "openconmo_sk": float(sk_oc.max()),
+                "verdict": verdict,
+            }
+        )
+    return pd.DataFrame(rows)
