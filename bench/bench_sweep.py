@@ -8,7 +8,11 @@ LocalCluster (one kernel thread per worker), the cluster's overhead in percent (
 (f2) throughput against the number of cases (256 to 16,384), each count in a fresh driver process on
 a fresh cluster, with the driver's resident set before the sweep and its largest during it (psutil,
 sampled), and the busiest worker's peak (getrusage) (target: the driver's at 16,384 cases within
-1.5 x its at 1,024). Medians of ``--repeats``.
+1.5 x its at 1,024); (f3) what the store's checksums cost: the same cases in process into a store
+with them (the crc32c codec, the SHA-256 of every file in the done records) and into one without
+(as written before they existed), in alternating rounds, and the time of ``verify`` on the finished
+store (which every open and resume does), each against the sweep's time (target: at most 5 %).
+Medians of ``--repeats``.
 """
 
 from __future__ import annotations
@@ -123,6 +127,41 @@ def child(n: int, chunk: int) -> None:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
+def integrity(n: int, chunk: int, rep: int) -> None:
+    """(f3): the sweep into a store with and without checksums, in alternating rounds, and verify."""
+    from bearingmodel.analysis import sweeps
+
+    tmp = Path(tempfile.mkdtemp(prefix="bench-sweep-"))
+    times = {True: [], False: []}
+    ratios, verify = [], []
+    try:
+        warm(tmp, None, chunk)
+        for i in range(max(rep, 3)):
+            for on in (True, False) if i % 2 == 0 else (False, True):
+                sweeps._CHECKSUMS = on
+                try:
+                    times[on].append(run_sweep(n, tmp / f"integrity-{on}-{i}", None, chunk))
+                finally:
+                    sweeps._CHECKSUMS = True
+            ratios.append(times[True][-1] / times[False][-1])
+            t0 = time.perf_counter()
+            damage = sweeps.verify(tmp / f"integrity-True-{i}")
+            verify.append(time.perf_counter() - t0)
+            assert damage == [], damage
+        size = sum(p.stat().st_size for p in (tmp / "integrity-True-0").rglob("*") if p.is_file()) / 2**20
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    on, off, ver = (statistics.median(v) for v in (times[True], times[False], verify))
+    write = 100 * (statistics.median(ratios) - 1)
+    check = 100 * ver / on
+    print(
+        f"(f3) store checksums, {n} cases in process ({size:.0f} MB store), {len(ratios)} alternating rounds: with "
+        f"{on:.2f} s, without {off:.2f} s: writing costs {write:+.1f} % (median of the rounds' ratios); "
+        f"verify {ver * 1e3:.0f} ms = {check:.1f} % of the sweep (target <= 5 % each: "
+        f"{'ok' if max(write, check) <= 5 else 'OVER'})"
+    )
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3, help="runs per timing of (f1); the median is reported")
@@ -160,6 +199,7 @@ def main(argv=None) -> None:
         f"(f1) {n_over} cases: in process {local:.2f} s, on a 2-worker LocalCluster {on:.2f} s "
         f"(cluster start {start:.1f} s, not counted): overhead {100 * (on / local - 1):+.0f} % (target < 20 %)"
     )
+    integrity(n_over, chunk, rep)
     print("(f2) against the number of cases, 2-worker LocalCluster, a fresh driver each")
     rows = []
     for n in counts:

@@ -241,6 +241,9 @@ def data_card(store, command: str) -> str:
         "* the checksum holds in the reference environment (environment.lock: CPython 3.11, Linux "
         "x86_64); other platforms may round differently in the last digits",
         f"* checksum of the values (bearingmodel.analysis.sweeps.checksum): `{sweeps.checksum(store)}`",
+        f"* store layout version {spec['store_version']}: every file's SHA-256 recorded as written; "
+        "`bearingmodel.analysis.sweeps.verify(store)` lists any file changed or missing since (a copy "
+        "received from elsewhere is checked with it), and rerunning the command recomputes those chunks",
         "",
     ]
     return "\n".join(lines)

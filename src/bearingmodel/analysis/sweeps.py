@@ -22,12 +22,31 @@ A **store** is a folder:
   bounded by a chunk whatever the number of cases;
 * ``features/part-<chunk>.parquet``: the per-case features and labels
   (:mod:`bearingmodel.analysis.features`);
-* ``done/chunk-<chunk>.json``: written when a chunk's signals and features are both in place.
+* ``done/chunk-<chunk>.json``: written when a chunk's signals and features are both in place, with
+  the SHA-256 of every file the chunk wrote (its chunk file of each variable, its Parquet part).
 
 A rerun computes only the chunks without their ``done`` record. A chunk killed half-way is
 rewritten whole (its region and its part file are replaced, never appended), so an interrupted and
 resumed store holds the same values as an uninterrupted one. Readable without this package:
 ``xarray.open_zarr(store / "signals.zarr")`` and ``pandas.read_parquet(store / "features")``.
+
+**Integrity.** Damage after the fact (a flipped bit, a file cut short or deleted, a done record
+lost or edited) is found and named, never read as data:
+
+* every array of ``signals.zarr``, coordinates included, is written with zarr's ``crc32c`` codec
+  after zstd, so any reader of the store (plain xarray too) fails on a changed chunk instead of
+  decoding it;
+* ``sweep.json`` holds the SHA-256 of every file of the template (metadata and coordinates), and
+  each done record those of its chunk's files;
+* :func:`~bearingmodel.analysis.sweeps.verify` hashes the files against those records and lists
+  what differs or is missing by chunk, case range and file; :func:`~bearingmodel.analysis.sweeps.open_store`,
+  :func:`~bearingmodel.analysis.sweeps.read_features` and :func:`~bearingmodel.analysis.sweeps.checksum`
+  verify first and refuse a damaged store with that list (:class:`~bearingmodel.analysis.sweeps.StoreDamaged`);
+* a rerun of the same sweep verifies the store and recomputes exactly the chunks that fail (with
+  a warning naming them), so it ends with the values of an uninterrupted run. Damage to the
+  template cannot be recomputed chunk by chunk: the rerun refuses it, naming the file.
+
+Stores of an older layout (no hashes) are refused with a message saying so: they cannot be verified.
 """
 
 from __future__ import annotations
@@ -39,6 +58,7 @@ import shutil
 import sys
 import tempfile
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -51,10 +71,14 @@ from ..model.dynamics import describe, simulate
 from ..model.results import OUTPUT_ATTRS, OUTPUTS, label_axes_of, label_cases, sweep_cases
 from .features import case_features
 
-#: Version of the store's layout; a store of another version is refused.
-STORE_VERSION = 1
+#: Version of the store's layout; a store of another version is refused. Version 2 added the
+#: checksums (the crc32c codec and the SHA-256 of every file in sweep.json and the done records).
+STORE_VERSION = 2
 #: The names of a store's parts (module docstring).
 SIGNALS, FEATURES, DONE, SPEC = "signals.zarr", "features", "done", "sweep.json"
+#: Write the checksums (codec and hashes). Switched off only by ``make bench`` (f3), which measures
+#: what they cost against a store written the same way without them; such a store verifies nothing.
+_CHECKSUMS = True
 
 
 @dataclass(frozen=True)
@@ -423,6 +447,39 @@ def _atomic_write(path: Path, write) -> None:
         raise
 
 
+def _encoding(ds) -> dict:
+    """Every variable of the store through zstd (zarr's default) and then zarr's crc32c codec, which
+    checks each chunk when it is read: a changed chunk fails to decode in any reader."""
+    from zarr.codecs import Crc32cCodec, ZstdCodec
+
+    codecs = (ZstdCodec(level=0), Crc32cCodec()) if _CHECKSUMS else (ZstdCodec(level=0),)
+    return {name: {"compressors": codecs} for name in ds.variables}
+
+
+def _sha256(path: Path) -> str:
+    """The SHA-256 of a file's bytes (hexadecimal), read in blocks of 1 MiB."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _chunk_files(store: Path, k: int, variables) -> list[str]:
+    """The files of chunk ``k`` of every variable (paths relative to the store): the sweep's chunk
+    ``k`` is chunk ``k`` along ``case`` of each array (the template's chunking)."""
+    import itertools
+
+    import zarr
+
+    files = []
+    for v in variables:
+        arr = zarr.open_array(store / SIGNALS / v, mode="r")
+        for key in itertools.product((k,), *(range(n) for n in arr.cdata_shape[1:])):
+            files.append(f"{SIGNALS}/{v}/{arr.metadata.encode_chunk_key(key)}")
+    return files
+
+
 def _spec(job, cases, index, noise, chunk, fp) -> dict:
     from importlib.metadata import version
 
@@ -509,7 +566,7 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
             else:
                 raise ValueError(f"store = {store}: exists and is not a sweep store (no {SPEC}); give a new folder")
         else:
-            spec = json.loads(spec_path.read_text())
+            spec = _read_spec(store)  # a store of another layout version is refused as such
             if spec.get("fingerprint") != fp:
                 raise ValueError(
                     f"store = {store} holds another sweep ({spec.get('cases')} cases in chunks of "
@@ -523,10 +580,23 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
     store.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{store.name}.", dir=store.parent))
     try:
-        tmpl.to_zarr(tmp / SIGNALS, compute=False, mode="w-", consolidated=False)
+        tmpl.to_zarr(
+            tmp / SIGNALS,
+            compute=False,
+            mode="w-",
+            consolidated=False,
+            encoding=_encoding(tmpl),
+            write_empty_chunks=True,
+        )
         (tmp / FEATURES).mkdir()
         (tmp / DONE).mkdir()
-        (tmp / SPEC).write_text(json.dumps(_spec(job, cases, index, noise, chunk, fp), indent=1) + "\n")
+        spec = _spec(job, cases, index, noise, chunk, fp)
+        spec["template_sha256"] = {
+            f.relative_to(tmp).as_posix(): _sha256(f)
+            for f in sorted((tmp / SIGNALS).rglob("*"))
+            if f.is_file() and _CHECKSUMS
+        }
+        (tmp / SPEC).write_text(json.dumps(spec, indent=1) + "\n")
         os.rename(tmp, store)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -604,7 +674,8 @@ def run_chunk(job: Job, k: int, start: int, cases, index, noise, defect_slots: i
     -------
     xarray.Dataset or dict
         The chunk's Dataset (no store), or its ``done`` record (store): ``chunk``, ``cases``
-        ``[start, stop]`` and ``seconds``.
+        ``[start, stop]``, ``seconds`` and ``sha256``, the digest of each file it wrote (paths
+        relative to the store).
 
     Raises
     ------
@@ -642,10 +713,22 @@ def run_chunk(job: Job, k: int, start: int, cases, index, noise, defect_slots: i
     for v in part.data_vars:
         part[v].attrs = {}
         part[v].encoding = {}
-    part.to_zarr(store / SIGNALS, region={"case": slice(start, start + len(cases))}, consolidated=False)
-    _atomic_write(store / FEATURES / f"part-{k:06d}.parquet", lambda tmp: feats.to_parquet(tmp, index=False))
+    part.to_zarr(
+        store / SIGNALS,
+        region={"case": slice(start, start + len(cases))},
+        consolidated=False,
+        write_empty_chunks=True,  # a chunk of fill values is a file too: a missing file is damage
+    )
+    feature_file = f"{FEATURES}/part-{k:06d}.parquet"
+    _atomic_write(store / feature_file, lambda tmp: feats.to_parquet(tmp, index=False))
+    files = [*_chunk_files(store, k, job.variables), feature_file]
     seconds = time.perf_counter() - t0
-    record = {"chunk": k, "cases": [start, start + len(cases)], "seconds": round(seconds, 3)}
+    record = {
+        "chunk": k,
+        "cases": [start, start + len(cases)],
+        "seconds": round(seconds, 3),
+        "sha256": {f: _sha256(store / f) for f in files} if _CHECKSUMS else {},
+    }
     _atomic_write(store / DONE / f"chunk-{k:06d}.json", lambda tmp: Path(tmp).write_text(json.dumps(record)))
     return record
 
@@ -737,7 +820,7 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
     n_slots = max([len(c.defects) for c in cases] + [1])
     if store is not None:  # absolute: the workers of a cluster may run in other folders (a shared filesystem)
         store = create_or_check(Path(store).resolve(), job, cases, index, noise, chunk)
-        todo = [k for k in range(len(bounds)) if k not in done_chunks(store)]
+        todo = _to_run(store, len(bounds))
     else:
         todo = list(range(len(bounds)))
 
@@ -797,16 +880,173 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
     return open_store(store)
 
 
-def _complete_spec(store: Path, partial: bool = False) -> dict:
-    """The store's settings, after checking that every chunk is done (unless ``partial``)."""
+@dataclass(frozen=True)
+class Damage:
+    """One thing wrong with a store, as :func:`~bearingmodel.analysis.sweeps.verify` finds it.
+
+    Parameters
+    ----------
+    chunk : int or None
+        The chunk's number; None for the template (the arrays' metadata and coordinates).
+    cases : tuple of int or None
+        The chunk's cases ``(start, stop)``, stop excluded; None for the template.
+    file : str
+        The file, relative to the store.
+    kind : str
+        ``"not done"`` (no done record: the chunk has not finished), ``"missing"`` (a file its
+        record lists is gone), ``"changed"`` (its SHA-256 differs from the record's) or
+        ``"unreadable"`` (a done record that is no valid record of this chunk).
+    """
+
+    chunk: int | None
+    cases: tuple | None
+    file: str
+    kind: str
+
+    _WHAT = {
+        "not done": "no done record: the chunk is not done",
+        "missing": "missing",
+        "changed": "changed since it was written (its SHA-256 differs from the one recorded)",
+        "unreadable": "not a valid done record of this chunk",
+    }
+
+    def __str__(self) -> str:
+        if self.chunk is None:
+            where = "template"
+        else:
+            a, b = self.cases
+            where = f"chunk {self.chunk} (case {a})" if b - a == 1 else f"chunk {self.chunk} (cases {a}-{b - 1})"
+        return f"{where}: {self.file}: {self._WHAT[self.kind]}"
+
+
+class StoreDamaged(ValueError):
+    """A store whose files are not what was written (:func:`~bearingmodel.analysis.sweeps.verify`).
+
+    ``damage`` holds the :class:`~bearingmodel.analysis.sweeps.Damage` found; the message lists it.
+    """
+
+    def __init__(self, store, damage, advice: str):
+        self.store, self.damage = Path(store), list(damage)
+        lines = "\n".join(f"  {d}" for d in self.damage[:20])
+        more = f"\n  ... and {len(self.damage) - 20} more" if len(self.damage) > 20 else ""
+        super().__init__(f"store = {store}: {len(self.damage)} damaged file(s):\n{lines}{more}\n{advice}")
+
+
+def verify(store) -> list:
+    """Check every file of a store against the SHA-256 recorded when it was written.
+
+    The template's files against ``sweep.json``; chunk by chunk, its done record (present, valid and
+    of this chunk) and each file it lists (present, same digest). Every file is read once.
+
+    Parameters
+    ----------
+    store : str or pathlib.Path
+        The store's folder.
+
+    Returns
+    -------
+    list of Damage
+        What is wrong, template first and then by chunk; empty for a whole, complete store. A chunk
+        still to run (no done record) is listed as ``"not done"``.
+
+    Raises
+    ------
+    ValueError
+        If the folder is no store or has another layout version.
+
+    See Also
+    --------
+    bearingmodel.analysis.sweeps.sweep : Rerun with the same arguments, it recomputes the damaged chunks.
+
+    Examples
+    --------
+    >>> import shutil, tempfile
+    >>> from pathlib import Path
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.analysis.sweeps import verify, sweep
+    >>> tmp = Path(tempfile.mkdtemp())
+    >>> _ = sweep(bm.load_rig(), t_end=0.05, load=[424.0, 636.0], store=tmp / "s", chunk=1, progress=False)
+    >>> verify(tmp / "s")
+    []
+    >>> (tmp / "s" / "features" / "part-000001.parquet").unlink()
+    >>> for d in verify(tmp / "s"):
+    ...     print(d)
+    chunk 1 (case 1): features/part-000001.parquet: missing
+    >>> shutil.rmtree(tmp)
+    """
+    store = Path(store)
     spec = _read_spec(store)
-    missing = spec["chunks"] - len(done_chunks(store))
+    damage = []
+
+    def check(chunk, cases, recorded: dict):
+        for name, digest in recorded.items():
+            path = store / name
+            if not path.is_file():
+                damage.append(Damage(chunk, cases, name, "missing"))
+            elif _sha256(path) != digest:
+                damage.append(Damage(chunk, cases, name, "changed"))
+
+    check(None, None, spec["template_sha256"])
+    for k, (a, b) in enumerate(chunk_bounds(spec["cases"], spec["chunk"])):
+        name = f"{DONE}/chunk-{k:06d}.json"
+        if not (store / name).is_file():
+            damage.append(Damage(k, (a, b), name, "not done"))
+            continue
+        try:
+            record = json.loads((store / name).read_text())
+            valid = record["chunk"] == k and record["cases"] == [a, b] and isinstance(record["sha256"], dict)
+        except (ValueError, KeyError, TypeError):
+            valid = False
+        if not valid:
+            damage.append(Damage(k, (a, b), name, "unreadable"))
+            continue
+        check(k, (a, b), record["sha256"])
+    return damage
+
+
+_REPAIR = "Rerun the same sweep to recompute the damaged chunks (bearingmodel.analysis.sweeps.verify lists them)"
+
+
+def _complete_spec(store: Path, partial: bool = False) -> dict:
+    """The store's settings, after verifying it (:func:`verify`) and checking that every chunk is
+    done (unless ``partial``)."""
+    spec = _read_spec(store)
+    damage = verify(store)
+    bad = [d for d in damage if d.kind != "not done"]
+    if bad:
+        raise StoreDamaged(store, bad, _REPAIR if all(d.chunk is not None for d in bad) else _REBUILD)
+    missing = len(damage) - len(bad)
     if missing and not partial:
         raise ValueError(
             f"store = {store}: {missing} of {spec['chunks']} chunks are not done; rerun the same sweep to "
             "complete it (read_features(store, partial=True) reads the cases done so far)"
         )
     return spec
+
+
+_REBUILD = (
+    "The template (the arrays' metadata or coordinates) cannot be recomputed chunk by chunk: delete the "
+    "store and rerun the sweep"
+)
+
+
+def _to_run(store: Path, n_chunks: int) -> list:
+    """The chunks a (re)run computes: those not done and those that fail verification; the done
+    records of the damaged ones removed first, so that they read as not done until they are rewritten."""
+    damage = verify(store)
+    template = [d for d in damage if d.chunk is None]
+    if template:
+        raise StoreDamaged(store, template, _REBUILD + "; nothing was computed")
+    bad = [d for d in damage if d.kind != "not done"]
+    if bad:
+        warnings.warn(
+            f"store = {store}: recomputing {len({d.chunk for d in bad})} damaged chunk(s):\n"
+            + "\n".join(f"  {d}" for d in bad),
+            stacklevel=3,
+        )
+        for k in sorted({d.chunk for d in bad}):
+            (store / DONE / f"chunk-{k:06d}.json").unlink(missing_ok=True)
+    return sorted({d.chunk for d in damage})
 
 
 def open_store(store):
@@ -829,6 +1069,8 @@ def open_store(store):
     ValueError
         If the folder is no store, has another layout version, or has chunks not yet done (rerun
         the sweep to complete it).
+    StoreDamaged
+        If a file fails :func:`~bearingmodel.analysis.sweeps.verify` (a ValueError too).
 
     Examples
     --------
@@ -871,6 +1113,8 @@ def read_features(store, partial: bool = False):
     ------
     ValueError
         If the folder is no store, has chunks not yet done (unless ``partial``), or none done.
+    StoreDamaged
+        If a file of a chunk done fails :func:`~bearingmodel.analysis.sweeps.verify` (a ValueError too).
 
     Examples
     --------
@@ -885,10 +1129,15 @@ def read_features(store, partial: bool = False):
     [0, 1] [424.0, 636.0] True
     >>> shutil.rmtree(tmp)
     """
-    import pandas as pd
-
     store = Path(store)
     _complete_spec(store, partial)
+    return _features(store)
+
+
+def _features(store: Path):
+    """The features of the chunks done, ordered by case (the store verified by the caller)."""
+    import pandas as pd
+
     parts = [store / FEATURES / f"part-{k:06d}.parquet" for k in sorted(done_chunks(store))]
     if not parts:
         raise ValueError(f"store = {store}: no chunk is done yet")
@@ -900,10 +1149,23 @@ def _read_spec(store: Path) -> dict:
     path = store / SPEC
     if not path.is_file():
         raise ValueError(f"store = {store}: not a sweep store (no {SPEC})")
-    spec = json.loads(path.read_text())
-    if spec.get("store_version") != STORE_VERSION:
+    try:
+        spec = json.loads(path.read_text())
+    except ValueError as err:
         raise ValueError(
-            f"store = {store}: layout version {spec.get('store_version')}; this package reads version {STORE_VERSION}"
+            f"store = {store}: {SPEC} is not valid JSON ({err}); delete the store and rerun the sweep"
+        ) from None
+    version = spec.get("store_version") if isinstance(spec, dict) else None
+    if version != STORE_VERSION:
+        why = (
+            "written before stores carried checksums, so it cannot be verified and is not trusted"
+            if isinstance(version, int) and version < 2
+            else "not this package's layout"
+        )
+        raise ValueError(
+            f"store = {store}: layout version {version}, {why}; this package reads version {STORE_VERSION}. "
+            "Delete it and rerun the sweep to rebuild it (its files stay readable with xarray.open_zarr and "
+            "pandas.read_parquet, unchecked)"
         )
     return spec
 
@@ -929,6 +1191,8 @@ def checksum(store) -> str:
     ------
     ValueError
         If the folder is no store or has chunks not yet done.
+    StoreDamaged
+        If a file fails :func:`~bearingmodel.analysis.sweeps.verify` (a ValueError too).
 
     Examples
     --------
@@ -962,7 +1226,7 @@ def checksum(store) -> str:
                 h.update("\x00".join(str(e) for e in v.ravel()).encode() + b"\x00")
             else:
                 h.update(np.ascontiguousarray(v).tobytes())
-    h.update(read_features(store).to_csv(index=False).encode())
+    h.update(_features(store).to_csv(index=False).encode())
     return h.hexdigest()
 
 
