@@ -9,7 +9,10 @@ seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops ar
 (-O2), tuned.c's (-O3 -march=native) and tuned.c's limit build (also -fno-math-errno, which lets
 gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
 the number of cases and the simulated time; (d) the cost of each defect location and speed profile
-against the outer-race constant-speed case; (e) the peak memory against the arrays returned.
+against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
+each with its own slip seed, defect position, load and speed, or all of these as in the data set)
+against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
+also for a seeded and a mixed batch.
 Before any time is reported, each workload's mean displacement is checked against the compiled
 loop's checksum (1e-6 relative).
 """
@@ -98,9 +101,9 @@ def jit_compile_time():
     return float(out.strip().splitlines()[-1])
 
 
-def peak_memory(n, t_end, outputs=("x",)):
+def peak_memory(n, t_end, outputs=("x",), batch=None):
     tracemalloc.start()
-    res = solve(n, t_end, outputs)
+    res = solve(n, t_end, outputs) if batch is None else bm.simulate(RIG, batch, t_end=t_end, outputs=outputs)
     peak = tracemalloc.get_traced_memory()[1]
     tracemalloc.stop()
     returned = sum(getattr(res, o).nbytes for o in res.outputs()) + res.t.nbytes
@@ -176,9 +179,6 @@ def per_core(rep, t_single):
         "inner race, constant speed": dict(loc="inner", speed=None, same=True),
         "ball, constant speed": dict(loc="ball", speed=None, same=True),
         "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
-        "outer race, 64 positions": dict(loc="outer", speed=None, same=False),
-        # each seed its own ball angles: one kernel call per case (docs/usage.md, "The signal at the sensor")
-        "outer race, 64 slip seeds": dict(loc="outer", speed=None, same=True, slip=0.01),
     }
     batches = {
         name: [
@@ -199,7 +199,67 @@ def per_core(rep, t_single):
     base = next(iter(batches))
     for name in batches:
         print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio(times, name, base):5.2f}")
+    heterogeneous(rep, 0.2 if t_single < 10.0 else 1.0)
     print(f"per-core (b) {tb!r}")
+
+
+#: The heterogeneous batches of (d2), each against the uniform batch (its own load only), and the
+#: per-case cost that must hold (None: reported, no target).
+HETEROGENEOUS = {
+    "uniform (own load)": None,
+    "own slip seed": 1.5,
+    "own defect position": 1.5,
+    "own load and speed": None,
+    "the data set's mix": 2.0,
+}
+
+
+def heterogeneous_cases(kind, n):
+    """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own in every kind; the data
+    set's mix is notebooks/studies/dataset.py's draw in kind (location, width, position, load, speed,
+    a slip seed of its own), with ranges of its order."""
+    rng = np.random.default_rng(n)
+    loads = 212.0 + (848.0 - 212.0) * np.arange(n) / max(n - 1, 1)
+    out = []
+    for k in range(n):
+        kw = dict(load=float(loads[k]), defects=(DEFECT,))
+        if kind == "own slip seed":
+            kw.update(slip=0.01, seed=k)
+        elif kind == "own defect position":
+            kw["defects"] = (bm.Defect.from_mm_deg(1.0, 360.0 * k / n),)
+        elif kind == "own load and speed":
+            kw["speed"] = bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0)))
+        elif kind == "the data set's mix":
+            location = ("outer", "inner", "ball", "none")[k % 4]
+            width, position = float(rng.uniform(0.2, 1.5)), float(rng.uniform(0.0, 360.0))
+            kw.update(
+                defects=() if location == "none" else (bm.Defect.from_mm_deg(width, position, location=location),),
+                speed=bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0))),
+                slip=0.01,
+                seed=k,
+            )
+        out.append(bm.Case(**kw))
+    return out
+
+
+def heterogeneous(rep, t_end):
+    """(d2): batches whose cases each carry their own slip seed, defect, load and speed, against the
+    uniform batch in the same rounds, per case, on one thread."""
+    print(
+        f"\n(d2) heterogeneous batches, {t_end:g} s simulated per case on 1 thread, each against the uniform batch "
+        f"in the same rounds ({rep} rounds: median times, the median of the rounds' ratios)"
+    )
+    for n in (64, 256):
+        batches = {kind: heterogeneous_cases(kind, n) for kind in HETEROGENEOUS}
+        times, _ = rounds(
+            {k: (lambda cs=cs: bm.simulate(RIG, cs, t_end=t_end, outputs=("x",))) for k, cs in batches.items()}, rep
+        )
+        base = next(iter(batches))
+        for kind, target in HETEROGENEOUS.items():
+            r = ratio(times, kind, base)
+            verdict = "" if target is None else f"  (target <= {target:g}: {'ok' if r <= target else 'OVER'})"
+            t = statistics.median(times[kind])
+            print(f"    {n:3d} cases, {kind:22s} {t:7.3f} s  {t / n * 1e3:6.2f} ms per case  x{r:5.2f}{verdict}")
 
 
 def main(argv=None):
@@ -255,11 +315,14 @@ def main(argv=None):
 
     # (e) memory
     print("\n(e) peak memory (tracemalloc) against the arrays returned")
-    for n, outs in ((64, ("x",)), (64, bm.model.dynamics.OUTPUTS), (256, ("x",))):
-        peak, returned = peak_memory(n, 1.0, outs)
+    rows = [(64, ("x",), None), (64, bm.model.dynamics.OUTPUTS, None), (256, ("x",), None)]
+    rows += [(64, ("x",), "own slip seed"), (256, ("x",), "the data set's mix")]
+    for n, outs, kind in rows:
+        peak, returned = peak_memory(n, 1.0, outs, None if kind is None else heterogeneous_cases(kind, n))
         limit = 2 * returned + 150e6
+        what = f"{n:3d} cases, outputs {','.join(outs):16s}" + ("" if kind is None else f", {kind}")
         print(
-            f"    {n:3d} cases, outputs {','.join(outs):16s}: peak {peak / 1e6:7.1f} MB, returned {returned / 1e6:7.1f} MB, "
+            f"    {what:52s}: peak {peak / 1e6:7.1f} MB, returned {returned / 1e6:7.1f} MB, "
             f"target < 2 x returned + 150 MB = {limit / 1e6:.0f} MB: {'ok' if peak < limit else 'OVER'}"
         )
 

@@ -11,8 +11,8 @@ sampled), and the busiest worker's peak (getrusage) (target: the driver's at 16,
 1.5 x its at 1,024); (f3) what the store's checksums cost: the same cases in process into a store
 with them (the crc32c codec, the SHA-256 of every file in the done records) and into one without
 (as written before they existed), in alternating rounds, and the time of ``verify`` on the finished
-store (which every open and resume does), each against the sweep's time (target: at most 5 %).
-Medians of ``--repeats``.
+store (which every open and resume does), each against the sweep's time (target: at most 5 %);
+(f4) the time of ``make dataset`` for 4,096 cases on a 2-worker LocalCluster. Medians of ``--repeats``.
 """
 
 from __future__ import annotations
@@ -162,6 +162,25 @@ def integrity(n: int, chunk: int, rep: int) -> None:
     )
 
 
+def dataset_time(n: int) -> None:
+    """(f4): ``make dataset``'s command for ``n`` cases on a 2-worker LocalCluster, timed whole (the
+    cluster's start, the sweep, the data card) in a fresh process, into a temporary folder."""
+    root = Path(__file__).resolve().parents[1]
+    tmp = Path(tempfile.mkdtemp(prefix="bench-dataset-"))
+    try:
+        cmd = [sys.executable, "-m", "studies.dataset", "--out", str(tmp / "store"), "--cases", str(n), "--workers", "2"]
+        env = dict(os.environ, PYTHONPATH=str(root / "notebooks"))
+        t0 = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True, env=env, cwd=root)
+        seconds = time.perf_counter() - t0
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    print(
+        f"(f4) make dataset, {n} cases (the data set's mix: its own location, width, position, load, speed and "
+        f"slip seed each) on a 2-worker LocalCluster: {seconds:.1f} s"
+    )
+
+
 def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=3, help="runs per timing of (f1); the median is reported")
@@ -212,6 +231,7 @@ def main(argv=None) -> None:
             f"driver {row['driver_before_mb']:4.0f} MB before, {row['driver_mb']:4.0f} MB at most during it; "
             f"a worker's peak {row['worker_mb']:4.0f} MB"
         )
+    dataset_time(64 if args.quick else 4096)
     ref = rows[0] if args.quick else next(r for r in rows if r["n"] == 1024)
     big = rows[-1]
     ratio = big["driver_mb"] / ref["driver_mb"]

@@ -445,6 +445,56 @@ def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
 
 
 @numba.njit(cache=True)
+def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
+    """:func:`ball_forces_batch` for cases whose balls stand at their own angles (slip, speeds).
+
+    The same arithmetic, case by case, as :func:`ball_forces`, with ``c`` and ``s`` of every case:
+    shape (stages, Z, n). Compiled with numba; the forces are written into ``fx`` and ``fy``.
+
+    Parameters
+    ----------
+    x, y : numpy.ndarray
+        Displacement of every case [m], shape (n,).
+    c, s : numpy.ndarray
+        cos theta_i and sin theta_i of every case [-], shape (stages, Z, n).
+    K : numpy.ndarray
+        Load-deflection constant of every case [N/m^1.5], shape (n,).
+    gaps : numpy.ndarray
+        gamma + Delta_i [m], shape (stages, Z, n).
+    row : int
+        The stage to use.
+    fx, fy : numpy.ndarray
+        Output: the resultants [N], shape (n,), overwritten.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.model.contact import ball_forces_cases, ball_set
+    >>> b = bm.load_bearing()
+    >>> c, s, g = ball_set(2 * np.pi * np.arange(9) / 9, b.clearance)
+    >>> x, y, K = np.array([4.9113e-5, 3e-5]), np.zeros(2), np.full(2, b.load_deflection_constant)
+    >>> fx, fy = np.empty(2), np.empty(2)
+    >>> two = lambda a: np.repeat(a[:, :, None], 2, axis=2)
+    >>> ball_forces_cases(x, y, two(c), two(s), K, two(g), 0, fx, fy)
+    >>> print(fx.round(1))
+    [424.   61.9]
+    """
+    n = x.shape[0]
+    for b in range(n):
+        fx[b] = 0.0
+        fy[b] = 0.0
+    for i in range(c.shape[1]):
+        ci = c[row, i]
+        si = s[row, i]
+        g = gaps[row, i]
+        for b in range(n):
+            f = ball_load(K[b], x[b] * ci[b] + y[b] * si[b] - g[b])
+            fx[b] += f * ci[b]
+            fy[b] += f * si[b]
+
+
+@numba.njit(cache=True)
 def ball_loads(x, y, c, s, K, gaps, q):
     """Load Q_i [N] of every ball of row 0 (:func:`ball_load` of its deflection), written into ``q``.
 

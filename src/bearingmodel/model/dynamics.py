@@ -22,9 +22,11 @@ steps the rotor. Integrators (``integrator=``):
   grows without bound, and the run stops with :class:`IntegrationDiverged`.
 * ``"rk4"``: classical fourth-order Runge-Kutta, the accurate reference at small steps.
 
-One call integrates a batch of cases (loads, clearances, stiffnesses, speeds, defect sets) at once:
-cases with the same speed profile share the ball kinematics, the per-case arithmetic runs in a
-compiled loop (numba) split over the cores.
+One call integrates a batch of cases (loads, clearances, stiffnesses, speeds, slip, defect sets) at
+once, in a compiled loop (numba) split over the cores: cases with the same speed profile share its
+angles, cases without slip their ball angles' cosines and sines, cases with the same defects their
+Deltas; everything else is computed case by case inside the same vectorised loops. A case gives
+the same bits in any batch and on any number of threads.
 """
 
 from __future__ import annotations
@@ -39,9 +41,17 @@ from .._checks import check_choice, check_int, check_positive, check_real
 from ..constants import PAPER_DT, PAPER_X0
 from .bearing import Rig
 from .case import Case
-from .contact import ball_forces, ball_forces_batch
+from .contact import ball_forces, ball_forces_batch, ball_forces_cases
 from .defects import SHAPES, shape_value
-from .kinematics import CAGE, as_profile, cage_speed, defect_frequencies, slip_deviations
+from .kinematics import (
+    CAGE,
+    ConstantSpeed,
+    as_profile,
+    ball_spin_speed,
+    cage_speed,
+    defect_frequencies,
+    slip_coefficients,
+)
 from .load_distribution import linearised_rotor
 from .results import OUTPUTS, Result, case_parameters
 
@@ -75,8 +85,12 @@ class IntegrationDiverged(RuntimeError):
 
 # ----------------------------------------------------------------------------------------------
 # The compiled kernel. Its inputs, grouped:
-#   Angles   base (Z,) ball offsets; table (S, 4, steps): the angles of the speed profile (rows fixed,
-#            shaft, spin, cage) at t (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3)
+#   Angles   base (Z,) ball offsets, cbase, sbase (Z,) their cosines and sines; table (P, S, 4, steps):
+#            the angles (rows fixed, shaft, spin, cage) of each of the run's P speed profiles at t
+#            (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3); profile (B,): each case's row
+#   Slip     on (B,): 1 for a case with slip; coef (N, Z, B): the B-spline coefficients a = sigma_c c
+#            of its deviations (kinematics.slip_coefficients, zeros for a case without slip);
+#            spacing: the ball spacing s [rad]
 #   Rotor    mass M, damping C, limit of |x|, |y| beyond which the run has diverged
 #   Cases    load W, stiffness K, clearance gamma: (B,)
 #   Defects  one row per distinct defect set of the batch (cases with the same defects share a row):
@@ -86,14 +100,24 @@ class IntegrationDiverged(RuntimeError):
 #            through a race defect; group (B,): each case's row
 #   Record   every, slot (where each of x, y, vx, vy, ax, ay goes, -1: not kept), out (kept, B, n_out)
 #   Status   bad (B,) the step a case diverged at, stop (1,) set when any did
+#
+# The ball angles. A case without slip: theta_i = cage + base_i, its cosine and sine from libm (shared
+# by every case of the same profile). A case with slip: theta_i = (cage + base_i) + delta_i, delta_i
+# the B-spline of kinematics.slip_deviations, and its cosine and sine as the rotation of those of
+# cage + base_i (themselves the rotation of the cage's by base_i) by delta_i, whose cosine and sine
+# are their Taylor series to delta^8 and delta^9 (for |delta| <= SMALL_ANGLE; libm for a larger
+# delta). Every case's arithmetic depends on that case alone, so a case gives the same
+# bits in any batch, on any number of threads.
 # ----------------------------------------------------------------------------------------------
-Angles = namedtuple("Angles", "base table")
+Angles = namedtuple("Angles", "base cbase sbase table profile")
+Slip = namedtuple("Slip", "on coef spacing")
 Rotor = namedtuple("Rotor", "mass damping limit")
 Cases = namedtuple("Cases", "load stiffness clearance")
 Defects = namedtuple("Defects", "position width depth shape frame ball races direction group")
 Record = namedtuple("Record", "every slot out")
 Status = namedtuple("Status", "bad stop")
-Angles.__doc__ = "The kernel's angles: ``base`` (Z,) the balls' offsets [rad] and ``table`` (S, 4, steps) the speed profile's fixed, shaft, spin and cage angles [rad] at t (and, for RK4, at t + dt/2 and t + dt)."
+Angles.__doc__ = "The kernel's angles: ``base`` (Z,) the balls' offsets [rad], ``cbase``, ``sbase`` their cosines and sines, ``table`` (P, S, 4, steps) each speed profile's fixed, shaft, spin and cage angles [rad] at t (and, for RK4, at t + dt/2 and t + dt), ``profile`` (B,) each case's profile."
+Slip.__doc__ = "The kernel's slip: ``on`` (B,) 1 for a case with slip, ``coef`` (N, Z, B) its B-spline coefficients [rad], ``spacing`` the ball spacing [rad]."
 Rotor.__doc__ = "The kernel's rotor: ``mass`` M [kg], ``damping`` C [N s/m] and ``limit`` [m], the ``|x|``, ``|y|`` beyond which a run has diverged."
 Cases.__doc__ = (
     "The kernel's cases, each an array (B,): ``load`` W [N], ``stiffness`` K [N/m^1.5], ``clearance`` gamma [m]."
@@ -107,7 +131,50 @@ Status.__doc__ = (
 )
 
 _TWO_PI = 2.0 * math.pi
+_INV_TWO_PI = 1.0 / _TWO_PI
 
+
+#: Largest |delta| [rad] whose cosine and sine the kernel takes from their Taylor series (beyond it,
+#: libm's): 3.6 standard deviations of a ball's deviation at slip 0.02, 7 at slip 0.01.
+SMALL_ANGLE = 0.05
+# The Taylor coefficients (-1)^k / (2k + 1)! and (-1)^k / (2k)!: to delta^9 and delta^8 the next terms
+# are below 1e-19 for |delta| <= SMALL_ANGLE; to r^17 and r^18 (_sincos) below an ulp for |r| <= pi/4.
+_S1, _S2, _S3, _S4, _S5, _S6 = (
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5040.0,
+    1.0 / 362880.0,
+    -1.0 / 39916800.0,
+    1.0 / 6227020800.0,
+)
+_C1, _C2, _C3, _C4, _C5, _C6, _C7 = (
+    -1.0 / 2.0,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40320.0,
+    -1.0 / 3628800.0,
+    1.0 / 479001600.0,
+    -1.0 / 87178291200.0,
+)
+_S7, _S8 = -1.0 / 1307674368000.0, 1.0 / 355687428096000.0
+_C8, _C9 = 1.0 / 20922789888000.0, -1.0 / 6402373705728000.0
+
+
+def _pi_over_2_parts():
+    """pi/2 as three doubles (Cody & Waite 1980): 33 significant bits, the next 33, the rest, from
+    its decimal digits, so that k times either of the first two is exact for |k| < 2^20."""
+    from fractions import Fraction
+
+    half_pi = Fraction("1.57079632679489661923132169163975144209858469968755291048747229615390820314310449931401741267")
+    c1 = Fraction(round(half_pi * 2**32), 2**32)
+    c2 = Fraction(round((half_pi - c1) * 2**65), 2**65)
+    return float(c1), float(c2), float(half_pi - c1 - c2)
+
+
+_PIO2_1, _PIO2_2, _PIO2_3 = _pi_over_2_parts()
+_TWO_OVER_PI = 2.0 / math.pi
+#: Largest |x| [rad] whose sine and cosine :func:`_sincos` computes itself (k < 2^19 quarter turns).
+SINCOS_LIMIT = 2.0**19 * math.pi / 2.0
 
 #: Chunks of at least this many cases run case-innermost (vectorised over cases); smaller ones case
 #: by case, where the state stays in registers. Both do the same arithmetic (tested to the bit).
@@ -170,37 +237,119 @@ def _accel(x, y, vx, vy, c, s, gaps, st, W, C, invM, K):
 
 @numba.njit(cache=True)
 def _angles(table, base, r, th, c, s):
-    """The ball angles of every stage at step r, their cosines and sines (shared by all cases).
-
-    A table with more than 4 rows carries each ball's slip deviation in rows 4.. (added to its
-    kinematic angle); without slip the table has 4 rows and the angles are those of the paper.
-    """
-    slip = table.shape[1] > CAGE + 1
+    """The ball angles of every stage at step r, cage + base_i, their cosines and sines (libm), for
+    the profile of ``table`` (S, 4, steps): those of every case of that profile without slip."""
     for st in range(table.shape[0]):
         cage = table[st, CAGE, r]
         for i in range(base.shape[0]):
             th[st, i] = cage + base[i]
-            if slip:
-                th[st, i] += table[st, CAGE + 1 + i, r]
             c[st, i] = math.cos(th[st, i])
             s[st, i] = math.sin(th[st, i])
 
 
 @numba.njit(cache=True)
-def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+def _slip_frame(table, ang, spacing, r, pc, w):
+    """What every slipping case of the profile of ``table`` shares at step r, stage by stage:
+    pc[st, 0, i], pc[st, 1, i] the cosine and sine of cage + base_i as the rotation of the cage's
+    (:func:`_sincos`) by base_i; w[st, :] the span m (as a float) and the four B-spline weights at the cage angle."""
+    for st in range(table.shape[0]):
+        cage = table[st, CAGE, r]
+        sc, cc = _sincos(cage)
+        for i in range(ang.base.shape[0]):
+            pc[st, 0, i] = cc * ang.cbase[i] - sc * ang.sbase[i]
+            pc[st, 1, i] = sc * ang.cbase[i] + cc * ang.sbase[i]
+        u = cage / spacing
+        m = math.floor(u)
+        f = u - m
+        g = 1.0 - f
+        w[st, 0] = m
+        w[st, 1] = g * g * g / 6.0
+        w[st, 2] = (f * f * (3.0 * f - 6.0) + 4.0) / 6.0
+        w[st, 3] = (((3.0 - 3.0 * f) * f + 3.0) * f + 1.0) / 6.0
+        w[st, 4] = f * f * f / 6.0
+
+
+@numba.njit(cache=True, inline="always")
+def _sincos_poly(x):
+    """(sin x, cos x) without libm, so that it vectorises, for |x| <= SINCOS_LIMIT: x = k pi/2 + r by
+    Cody & Waite's three-part reduction (exact products for |k| < 2^20), the Taylor series of sin r
+    to r^17 and of cos r to r^18 on |r| <= pi/4 (within two ulps of libm's), the quadrant by selects."""
+    k = math.floor(x * _TWO_OVER_PI + 0.5)
+    r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
+    z = r * r
+    sp = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * (_S6 + z * (_S7 + z * _S8)))))))
+    cp = 1.0 + z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * (_C6 + z * (_C7 + z * (_C8 + z * _C9))))))))
+    q = k - 4.0 * math.floor(k * 0.25)
+    odd = (q == 1.0) | (q == 3.0)
+    s0 = cp if odd else sp
+    c0 = sp if odd else cp
+    return (-s0 if q >= 2.0 else s0), (-c0 if (q == 1.0) | (q == 2.0) else c0)
+
+
+@numba.njit(cache=True, inline="always")
+def _sincos(x):
+    """(sin x, cos x): :func:`_sincos_poly`, libm's beyond |x| = SINCOS_LIMIT."""
+    if abs(x) > SINCOS_LIMIT:
+        return math.sin(x), math.cos(x)
+    return _sincos_poly(x)
+
+
+@numba.njit(cache=True, inline="always")
+def _slip_delta(coef, m, i, b, w1, w2, w3, w4):
+    """delta_i of case b on span m (kinematics.slip_deviations' order of operations)."""
+    return coef[m, i, b] * w1 + coef[m + 1, i, b] * w2 + coef[m + 2, i, b] * w3 + coef[m + 3, i, b] * w4
+
+
+@numba.njit(cache=True, inline="always")
+def _rotate_small(c0, s0, d):
+    """cos and sin of (theta + d) from c0 = cos theta, s0 = sin theta and the Taylor series of d."""
+    z = d * d
+    sd = d * (1.0 + z * (_S1 + z * (_S2 + z * (_S3 + z * _S4))))
+    cd = 1.0 + z * (_C1 + z * (_C2 + z * (_C3 + z * _C4)))
+    return c0 * cd - s0 * sd, s0 * cd + c0 * sd
+
+
+@numba.njit(cache=True)
+def _case_angles(table, ang, slp, b, r, pc, w, th, c, s):
+    """The ball angles of case b (its own profile ``table``) at step r, every stage, into th, c, s
+    (S, Z): with slip the rotation of :func:`_slip_frame` by delta; without, :func:`_angles`."""
+    if slp.on[b] == 0:
+        _angles(table, ang.base, r, th, c, s)
+        return
+    _slip_frame(table, ang, slp.spacing, r, pc, w)
+    for st in range(table.shape[0]):
+        cage = table[st, CAGE, r]
+        m = int(w[st, 0])
+        for i in range(ang.base.shape[0]):
+            d = _slip_delta(slp.coef, m, i, b, w[st, 1], w[st, 2], w[st, 3], w[st, 4])
+            th[st, i] = (cage + ang.base[i]) + d
+            if abs(d) <= SMALL_ANGLE:
+                c[st, i], s[st, i] = _rotate_small(pc[st, 0, i], pc[st, 1, i], d)
+            else:
+                c[st, i] = math.cos(th[st, i])
+                s[st, i] = math.sin(th[st, i])
+
+
+@numba.njit(cache=True)
+def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over the steps k0..k1-1, case by case within each step (small chunks).
 
     Records sample k, then steps if k < n_steps. state: (B, 4) x, y, vx, vy, updated in place. A
     case that leaves the physical range gets its step in status.bad[b] and sets status.stop[0],
-    which ends every chunk at once.
+    which ends every chunk at once. The ball angles are computed once per step when every case
+    shares one profile and none slips, else case by case (:func:`_case_angles`).
     """
     base = ang.base
-    table = ang.table
     Z = base.shape[0]
-    S = table.shape[0]
+    S = ang.table.shape[1]
+    shared = ang.table.shape[0] == 1
+    for b in range(lo, hi):
+        shared = shared and slp.on[b] == 0
     th = np.empty((S, Z))
     c = np.empty((S, Z))
     s = np.empty((S, Z))
+    pc = np.empty((S, 2, Z))
+    w = np.empty((S, 5))
     gaps = np.empty((S, Z))
     bacc = np.empty(Z)
     J = df.position.shape[1]
@@ -217,10 +366,14 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, d
         if stop[0]:
             return
         r = k - k0
-        _angles(table, base, r, th, c, s)
+        if shared:
+            _angles(ang.table[0], base, r, th, c, s)
         record = k % every == 0
         j = k // every
         for b in range(lo, hi):
+            table = ang.table[ang.profile[b]]
+            if not shared:
+                _case_angles(table, ang, slp, b, r, pc, w, th, c, s)
             x = state[b, 0]
             y = state[b, 1]
             vx = state[b, 2]
@@ -297,37 +450,431 @@ def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
 
 
 @numba.njit(cache=True)
-def _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
-    """G[st, i, b] = (gamma_b + race Deltas) + ball Deltas for every case b of the chunk.
-
-    When every case of the chunk has the same defects (``one_set``), the Deltas are computed once
-    (:func:`_gaps` with gamma = 0, then :func:`_ball_defect_gaps` on zeros) and spread over the
-    cases; otherwise case by case, as :func:`_integrate_one_by_one` does.
-    """
+def _batch_gaps(df, g, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
+    """G[st, i, b] = (gamma_b + race Deltas) + ball Deltas for every case b of a chunk whose cases
+    all have defect set g and the shared ball angles th: the Deltas computed once (:func:`_gaps`
+    with gamma = 0, then :func:`_ball_defect_gaps` on zeros) and spread over the cases."""
     J = df.position.shape[1]
     Z = G.shape[1]
     n = G.shape[2]
-    if one_set:
-        g = grp[0]
-        _gaps(df, g, table, st, r, th, 0.0, phis, scratch)  # the race Deltas alone
-        for i in range(Z):
-            dr[i] = scratch[st, i]
-            bacc[i] = 0.0
-        if df.races[g] < J:  # leaves the ball Deltas in bacc
-            _ball_defect_gaps(df, g, st, df.races[g], phis, bacc, scratch)
-        for i in range(Z):
-            dr_i = dr[i]
-            db_i = bacc[i]
-            for b in range(n):
-                G[st, i, b] = (clearance[b] + dr_i) + db_i
-    else:
+    _gaps(df, g, table, st, r, th, 0.0, phis, scratch)  # the race Deltas alone
+    for i in range(Z):
+        dr[i] = scratch[st, i]
+        bacc[i] = 0.0
+    if df.races[g] < J:  # leaves the ball Deltas in bacc
+        _ball_defect_gaps(df, g, st, df.races[g], phis, bacc, scratch)
+    for i in range(Z):
+        dr_i = dr[i]
+        db_i = bacc[i]
         for b in range(n):
-            g = grp[b]
-            _gaps(df, g, table, st, r, th, clearance[b], phis, scratch)
-            if df.races[g] < J:
-                _ball_defect_gaps(df, g, st, df.races[g], phis, bacc, scratch)
+            G[st, i, b] = (clearance[b] + dr_i) + db_i
+
+
+@numba.njit(cache=True)
+def _case_slots(df, grp):
+    """The race slots of each case of a chunk, case innermost: (R, n) position, width, depth, shape,
+    frame, direction (R the most race slots of any case; a case's unused ones of zero width)."""
+    n = grp.shape[0]
+    R = 0
+    for b in range(n):
+        R = max(R, df.races[grp[b]])
+    pos, wid, dep, dirn = np.zeros((R, n)), np.zeros((R, n)), np.zeros((R, n)), np.ones((R, n))
+    code, frame = np.zeros((R, n), dtype=np.int64), np.zeros((R, n), dtype=np.int64)
+    for b in range(n):
+        g = grp[b]
+        for j in range(df.races[g]):
+            pos[j, b] = df.position[g, j]
+            wid[j, b] = df.width[g, j]
+            dep[j, b] = df.depth[g, j]
+            code[j, b] = df.shape[g, j]
+            frame[j, b] = df.frame[g, j]
+            dirn[j, b] = df.direction[g, j]
+    return pos, wid, dep, code, frame, dirn
+
+
+@numba.njit(cache=True)
+def _slot_windows(slots):
+    """The race slots of a chunk of one profile, sorted for :func:`_window_gaps`: slot by slot, the
+    cases grouped by (frame, direction) and ordered by their position modulo 2 pi. Returns the
+    cases and their keys (in that order) and per group: slot, frame, direction, start, stop, and the
+    widest width."""
+    pos, wid, dep, code, frame, dirn = slots
+    R, n = pos.shape
+    lanes = np.empty(R * n, dtype=np.int64)
+    keys = np.empty(R * n)
+    groups = np.empty((R * 8, 7))  # slot, frame, direction, start, stop, widest, the same slot for every case
+    count = 0
+    ng = 0
+    for j in range(R):
+        for f in range(4):
+            for dsign in (1.0, -1.0):
+                start = count
+                widest = 0.0
+                for b in range(n):
+                    if wid[j, b] > 0.0 and frame[j, b] == f and dirn[j, b] == dsign:
+                        lanes[count] = b
+                        keys[count] = pos[j, b] - _TWO_PI * math.floor(pos[j, b] / _TWO_PI)
+                        widest = max(widest, wid[j, b])
+                        count += 1
+                if count > start:
+                    order = np.argsort(keys[start:count])
+                    lanes[start:count] = lanes[start:count][order]
+                    keys[start:count] = keys[start:count][order]
+                    groups[ng, 0], groups[ng, 1], groups[ng, 2] = j, f, dsign
+                    groups[ng, 3], groups[ng, 4], groups[ng, 5] = start, count, widest
+                    same = count - start == n
+                    b0 = lanes[start]
+                    for c in range(start, count):
+                        b = lanes[c]
+                        same = same and pos[j, b] == pos[j, b0] and wid[j, b] == wid[j, b0]
+                        same = same and dep[j, b] == dep[j, b0] and code[j, b] == code[j, b0]
+                    groups[ng, 6] = 1.0 if same else 0.0
+                    ng += 1
+    return lanes[:count], keys[:count], groups[:ng]
+
+
+@numba.njit(cache=True)
+def _window_gaps(
+    df,
+    grp,
+    ball_lanes,
+    slots,
+    windows,
+    ang,
+    prof,
+    one,
+    p0,
+    st,
+    r,
+    live,
+    near,
+    shared,
+    th,
+    TH,
+    reach,
+    clearance,
+    accZ,
+    held,
+    phis,
+    bacc,
+    scratch,
+    G,
+):
+    """G[st, i, b] for cases with their own defect sets or ball angles, without testing every case
+    against every ball: the arithmetic of :func:`_gaps` and :func:`_ball_defect_gaps`.
+
+    The balls stand one spacing apart, so each case's race slot can hold only the one or two balls
+    whose window (nominal angle +- ``reach``, the widest width of its group and a margin of rounding)
+    contains the slot's position: found for each case from its position by one division, then
+    tested with the arithmetic of :func:`_gaps`, slot after slot. Every other ball of that case has
+    no Delta from the slot, which is what the full test would find. A slot every case shares (one
+    profile) is tested once per ball on its nominal angle (``near``, :func:`_near_slots`), then for
+    every case at once. A ball that no case can press against the race (``live[i]`` False,
+    :func:`_live_balls`) gets G = +inf: its load is then +0.0, as it would have been. Ball angles:
+    ``th`` shared, or each case's TH; each case's profile ``prof`` (``one``: all p0); groups of
+    cases by slot, frame and direction (:func:`_slot_windows`); accZ (Z, n) zeros, left zero."""
+    pos, wid, dep, code, frame, dirn = slots
+    lanes, keys, groups = windows
+    Z = G.shape[1]
+    n = G.shape[2]
+    J = df.position.shape[1]
+    spacing = _TWO_PI / Z
+    inv_spacing = Z / _TWO_PI
+    th0 = ang.table[p0, st, CAGE, r] + ang.base[0]
+    for q in range(groups.shape[0]):
+        j, f, dsign = int(groups[q, 0]), int(groups[q, 1]), groups[q, 2]
+        start, stop, widest = int(groups[q, 3]), int(groups[q, 4]), groups[q, 5]
+        offset = ang.table[p0, st, f, r]
+        eps = 1e-9 + 1e-13 * (abs(th0) + abs(offset))  # rad: far above the rounding of these angles
+        # ball 0 holds a slot of position p if (theta - phi) mod 2 pi < width (p in (centre - width,
+        # centre], centre = theta_0 - the frame's angle) or, for a reversed direction, (phi - theta)
+        # mod 2 pi < width (p in [centre, centre + width)): the window starts at a0 = centre - back
+        back = reach + widest + eps if dsign > 0.0 else reach + eps
+        a0 = th0 - offset - back
+        span = widest + 2.0 * (reach + eps)
+        if one and groups[q, 6] != 0.0 and not shared:  # one slot for every case: once per ball, then all cases
             for i in range(Z):
-                G[st, i, b] = scratch[st, i]
+                if not (live[i] and near[j, i]):
+                    continue
+                b0 = lanes[start]
+                phi = pos[j, b0] + ang.table[p0, st, frame[j, b0], r]
+                inside = 0
+                for b in range(n):
+                    v = dsign * (TH[st, i, b] - phi)
+                    v -= _TWO_PI * math.floor(v / _TWO_PI)
+                    held[b] = v
+                    inside += 1 if v < widest else 0
+                if inside:
+                    for b in range(n):
+                        if held[b] < widest:
+                            accZ[i, b] += dep[j, b0] * shape_value(code[j, b0], held[b] / widest)
+            continue
+        if span < spacing:  # at most one ball per case: u = (position - a0) mod 2 pi, ball floor(u / spacing)
+            ks = keys[start:stop]
+            hs = held[start:stop]
+            count = 0  # the candidates, counted without a branch (it vectorises; divisions by products)
+            for c in range(ks.shape[0]):
+                if one:
+                    u = ks[c] - a0
+                else:  # each case's own profile
+                    pb = prof[lanes[start + c]]
+                    tb = ang.table[pb, st, CAGE, r] + ang.base[0]
+                    ob = ang.table[pb, st, f, r]
+                    u = ks[c] - (tb - ob - (back + 1e-13 * (abs(tb) + abs(ob))))
+                u -= _TWO_PI * math.floor(u * _INV_TWO_PI)
+                w = u - spacing * math.floor(u * inv_spacing)
+                hs[c] = u if w <= span else -1.0
+                count += 1 if w <= span else 0
+            if count == 0:
+                continue
+        else:  # windows that overlap: every ball of every case of the group
+            for c in range(start, stop):
+                held[c] = -2.0
+        for c in range(start, stop):
+            if held[c] == -1.0:
+                continue
+            b = lanes[c]
+            first = 0 if held[c] == -2.0 else int(math.floor(held[c] * inv_spacing))
+            last = Z - 1 if held[c] == -2.0 else first
+            for ii in range(first, last + 1):
+                i = ii % Z
+                if not live[i]:
+                    continue
+                phi = pos[j, b] + ang.table[prof[b], st, frame[j, b], r]
+                t = th[st, i] if shared else TH[st, i, b]
+                v = dirn[j, b] * (t - phi)
+                v -= _TWO_PI * math.floor(v / _TWO_PI)
+                if v < wid[j, b]:
+                    accZ[i, b] += dep[j, b] * shape_value(code[j, b], v / wid[j, b])
+    for i in range(Z):  # (accZ is left at zero for the next call)
+        if live[i]:
+            for b in range(n):
+                G[st, i, b] = clearance[b] + accZ[i, b]
+                accZ[i, b] = 0.0
+        else:
+            for b in range(n):
+                G[st, i, b] = math.inf
+    for b in ball_lanes:  # the ball defects, case by case: _ball_defect_gaps' sums, added to their balls only
+        g = grp[b]
+        table = ang.table[prof[b]]
+        R = df.races[g]
+        for j in range(R, J):
+            bacc[df.ball[g, j]] = 0.0
+        for j in range(R, J):
+            phi = df.position[g, j] + table[st, df.frame[g, j], r]
+            w = df.width[g, j]
+            rel = phi - _TWO_PI * math.floor(phi / _TWO_PI)
+            if rel < w:
+                bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
+        for j in range(R, J):  # (a ball's sum added once: the first of its slots adds it, and clears it)
+            i = df.ball[g, j]
+            G[st, i, b] += bacc[i]
+            bacc[i] = 0.0
+
+
+@numba.njit(cache=True)
+def _near_slots(common, slots, th_nom, st, r, ang, prof0, reach, near):
+    """near[j, i] for stage st: False only where slot j is the same for every case (``common[j]``)
+    and ball i's nominal angle th_nom[i] is farther from it than every case's deviation ``reach``."""
+    pos, wid, dep, code, frame, dirn = slots
+    for j in range(pos.shape[0]):
+        if not common[j]:
+            for i in range(near.shape[1]):
+                near[j, i] = True
+            continue
+        phi = pos[j, 0] + ang.table[prof0, st, frame[j, 0], r]
+        for i in range(near.shape[1]):
+            v = dirn[j, 0] * (th_nom[i] - phi)
+            v -= _TWO_PI * math.floor(v / _TWO_PI)
+            near[j, i] = v < wid[j, 0] + reach or v > _TWO_PI - reach
+
+
+@numba.njit(cache=True)
+def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei, live):
+    """live[i]: whether any case of the chunk can press ball i against the race at this step.
+
+    Ball i of case b is pressed only if x cos theta + y sin theta > G. G >= gamma minus the depths
+    of the defects that can reach it (the race slots ``near`` it, every ball-defect slot), and the
+    ball lies within |delta| <= dmax of its nominal angle; so x c_nom + y s_nom + e_b + sum_near
+    |depth| <= 0, with e_b = r_b dmax_b - gamma_b + (ball-defect depths) + margin (``e``, made per
+    step by the caller; the margin covers every rounding by orders of magnitude), rules it out for
+    that case. Nominal angles: of the one profile (``one``: c_nom, s_nom), else each case's cage (LF)
+    turned by base_i.
+    """
+    n = x.shape[0]
+    for i in range(live.shape[0]):
+        for b in range(n):
+            ei[b] = e[b]
+        for j in range(dep.shape[0]):
+            if near[j, i]:
+                for b in range(n):
+                    ei[b] += abs(dep[j, b])
+        count = 0
+        if one:
+            c0 = c_nom[i]
+            s0 = s_nom[i]
+            for b in range(n):
+                count += 1 if x[b] * c0 + y[b] * s0 + ei[b] > 0.0 else 0
+        else:
+            cb = cbase[i]
+            sb = sbase[i]
+            for b in range(n):
+                c0 = LF[st, 2, b] * cb - LF[st, 1, b] * sb
+                s0 = LF[st, 1, b] * cb + LF[st, 2, b] * sb
+                count += 1 if x[b] * c0 + y[b] * s0 + ei[b] > 0.0 else 0
+        live[i] = count > 0
+
+
+@numba.njit(cache=True)
+def _lane_frames(ang, spacing, prof, st, r, LF):
+    """Each case's cage angle at stage st and step r, its sine and cosine (:func:`_sincos`) and its
+    B-spline span and weights (:func:`_slip_frame`'s arithmetic), case innermost: LF (S, 8, n)."""
+    n = prof.shape[0]
+    big = 0
+    for b in range(n):
+        cage = ang.table[prof[b], st, CAGE, r]
+        sc, cc = _sincos_poly(cage)
+        u = cage / spacing
+        m = math.floor(u)
+        f = u - m
+        g = 1.0 - f
+        LF[st, 0, b] = cage
+        LF[st, 1, b] = sc
+        LF[st, 2, b] = cc
+        LF[st, 3, b] = m
+        LF[st, 4, b] = g * g * g / 6.0
+        LF[st, 5, b] = (f * f * (3.0 * f - 6.0) + 4.0) / 6.0
+        LF[st, 6, b] = (((3.0 - 3.0 * f) * f + 3.0) * f + 1.0) / 6.0
+        LF[st, 7, b] = f * f * f / 6.0
+        big += 1 if abs(cage) > SINCOS_LIMIT else 0
+    if big:
+        for b in range(n):
+            if abs(LF[st, 0, b]) > SINCOS_LIMIT:
+                LF[st, 1, b] = math.sin(LF[st, 0, b])
+                LF[st, 2, b] = math.cos(LF[st, 0, b])
+
+
+@numba.njit(cache=True)
+def _span_coefficients(coef, on, lo, st, LF, m_span, span):
+    """span[st, q, i, b] = coef[m_b + q, i, lo + b], each case's four B-spline coefficients on its
+    current span m_b (LF), copied case innermost when the span changes (every few hundred steps),
+    so that the loops over cases read them in order; zeros for a case without slip."""
+    n = m_span.shape[1]
+    for b in range(n):
+        m = int(LF[st, 3, b]) if on[lo + b] != 0 else 0
+        if m != m_span[st, b]:
+            m_span[st, b] = m
+            for q in range(4):
+                for i in range(coef.shape[1]):
+                    span[st, q, i, b] = coef[m + q, i, lo + b]
+
+
+@numba.njit(cache=True)
+def _angles_live(table, base, r, st, live, th, c, s):
+    """:func:`_angles` at one stage for the live balls only."""
+    cage = table[st, CAGE, r]
+    for i in range(base.shape[0]):
+        if live[i]:
+            th[st, i] = cage + base[i]
+            c[st, i] = math.cos(th[st, i])
+            s[st, i] = math.sin(th[st, i])
+
+
+@numba.njit(cache=True)
+def _large_slip(D, st, i, TH, CC, SS):
+    """The cosine and sine from libm for the cases whose |delta| exceeds SMALL_ANGLE (counted first,
+    without a branch, so that the loop vectorises)."""
+    n = D.shape[0]
+    big = 0
+    for b in range(n):
+        big += 1 if abs(D[b]) > SMALL_ANGLE else 0
+    if big:
+        for b in range(n):
+            if abs(D[b]) > SMALL_ANGLE:
+                CC[st, i, b] = math.cos(TH[st, i, b])
+                SS[st, i, b] = math.sin(TH[st, i, b])
+
+
+@numba.njit(cache=True)
+def _batch_angles(
+    ang, slp, lo, st, r, live, one, hasA, uq, loc, thA, cA, sA, pcB, wB, LF, span, all_slip, D, TH, CC, SS
+):
+    """Every case's ball angles at stage st and step r for the live balls, case innermost: TH, CC,
+    SS (S, Z, n); the arithmetic of :func:`_case_angles`.
+
+    Without slip a case takes its profile's :func:`_angles` (thA, cA, sA, made per profile); with
+    slip the Taylor rotation by delta of its cage turned by base_i: with one profile (``one``) from
+    :func:`_slip_frame` (pcB, wB), else from each case's :func:`_lane_frames` (LF) and the
+    coefficients of its span (``span``, :func:`_span_coefficients`). Then libm for the few cases
+    whose |delta| exceeds SMALL_ANGLE.
+    """
+    Z = ang.base.shape[0]
+    n = D.shape[0]
+    on = slp.on
+    coef = slp.coef
+    for q in range(uq.shape[0]):
+        if hasA[q]:
+            _angles_live(ang.table[uq[q]], ang.base, r, st, live, thA[q], cA[q], sA[q])
+    for i in range(Z):
+        if not live[i]:
+            continue
+        if one:  # one profile: its values are scalars of the loop over cases
+            cage = ang.table[uq[0], st, CAGE, r]
+            m = int(wB[0, st, 0])
+            w1, w2, w3, w4 = wB[0, st, 1], wB[0, st, 2], wB[0, st, 3], wB[0, st, 4]
+            th0 = cage + ang.base[i]
+            c0, s0 = pcB[0, st, 0, i], pcB[0, st, 1, i]
+            ta, ca, sa = thA[0, st, i], cA[0, st, i], sA[0, st, i]
+            if all_slip:
+                a0, a1, a2, a3 = coef[m, i, lo:], coef[m + 1, i, lo:], coef[m + 2, i, lo:], coef[m + 3, i, lo:]
+                big = 0
+                for b in range(n):
+                    d = a0[b] * w1 + a1[b] * w2 + a2[b] * w3 + a3[b] * w4
+                    cb, sb = _rotate_small(c0, s0, d)
+                    D[b] = d
+                    TH[st, i, b] = th0 + d
+                    CC[st, i, b] = cb
+                    SS[st, i, b] = sb
+                    big += 1 if abs(d) > SMALL_ANGLE else 0
+                if big:
+                    _large_slip(D, st, i, TH, CC, SS)
+                continue
+            for b in range(n):
+                d = _slip_delta(coef, m, i, lo + b, w1, w2, w3, w4)
+                cb, sb = _rotate_small(c0, s0, d)
+                slipping = on[lo + b] != 0
+                D[b] = d if slipping else 0.0
+                TH[st, i, b] = th0 + d if slipping else ta
+                CC[st, i, b] = cb if slipping else ca
+                SS[st, i, b] = sb if slipping else sa
+        else:  # several profiles: each case's own cage (LF) and span's coefficients (span), no branch
+            cbi = ang.cbase[i]
+            sbi = ang.sbase[i]
+            bi = ang.base[i]
+            k0, k1, k2, k3 = span[st, 0, i], span[st, 1, i], span[st, 2, i], span[st, 3, i]
+            if all_slip:
+                for b in range(n):
+                    c0 = LF[st, 2, b] * cbi - LF[st, 1, b] * sbi
+                    s0 = LF[st, 1, b] * cbi + LF[st, 2, b] * sbi
+                    d = k0[b] * LF[st, 4, b] + k1[b] * LF[st, 5, b] + k2[b] * LF[st, 6, b] + k3[b] * LF[st, 7, b]
+                    cb, sb = _rotate_small(c0, s0, d)
+                    D[b] = d
+                    TH[st, i, b] = (LF[st, 0, b] + bi) + d
+                    CC[st, i, b] = cb
+                    SS[st, i, b] = sb
+            else:
+                for b in range(n):
+                    q = loc[b]
+                    slipping = on[lo + b] != 0
+                    c0 = LF[st, 2, b] * cbi - LF[st, 1, b] * sbi
+                    s0 = LF[st, 1, b] * cbi + LF[st, 2, b] * sbi
+                    d = k0[b] * LF[st, 4, b] + k1[b] * LF[st, 5, b] + k2[b] * LF[st, 6, b] + k3[b] * LF[st, 7, b]
+                    cb, sb = _rotate_small(c0, s0, d)
+                    D[b] = d if slipping else 0.0
+                    TH[st, i, b] = (LF[st, 0, b] + bi) + d if slipping else thA[q, st, i]
+                    CC[st, i, b] = cb if slipping else cA[q, st, i]
+                    SS[st, i, b] = sb if slipping else sA[q, st, i]
+        _large_slip(D, st, i, TH, CC, SS)
 
 
 @numba.njit(cache=True)
@@ -357,20 +904,116 @@ def _flush(out, slot, lo, j0, count, tile):
                     out[row, lo + b, j0 + t] = tile[q, b, t]
 
 
+@numba.njit(cache=True, inline="always")
+def _gaps_of(
+    df,
+    grp,
+    ball_lanes,
+    slots,
+    windows,
+    ang,
+    prof,
+    one,
+    shared,
+    p0,
+    st,
+    r,
+    live,
+    near,
+    th,
+    TH,
+    reach,
+    gap,
+    accZ,
+    held,
+    phis,
+    bacc,
+    scratch,
+    G,
+):
+    """The per-case Deltas at stage st (:func:`_window_gaps`)."""
+    _window_gaps(
+        df,
+        grp,
+        ball_lanes,
+        slots,
+        windows,
+        ang,
+        prof,
+        one,
+        p0,
+        st,
+        r,
+        live[st],
+        near[st],
+        shared,
+        th,
+        TH,
+        reach,
+        gap,
+        accZ,
+        held,
+        phis,
+        bacc,
+        scratch,
+        G,
+    )
+
+
+@numba.njit(cache=True, inline="always")
+def _forces(shared_angles, x, y, c, s, CC, SS, K, G, st, fx, fy):
+    if shared_angles:
+        ball_forces_batch(x, y, c, s, K, G, st, fx, fy)
+    else:
+        ball_forces_cases(x, y, CC, SS, K, G, st, fx, fy)
+
+
 @numba.njit(cache=True)
-def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+def _chunk_profiles(prof, P):
+    """The distinct profiles of a chunk in order of first use (uq) and each case's place in it (loc)."""
+    n = prof.shape[0]
+    where = np.full(P, -1, dtype=np.int64)
+    loc = np.empty(n, dtype=np.int64)
+    count = 0
+    for b in range(n):
+        if where[prof[b]] < 0:
+            where[prof[b]] = count
+            count += 1
+        loc[b] = where[prof[b]]
+    uq = np.empty(count, dtype=np.int64)
+    for p in range(P):
+        if where[p] >= 0:
+            uq[where[p]] = p
+    return uq, loc
+
+
+@numba.njit(cache=True)
+def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over the steps k0..k1-1, case innermost (:func:`_integrate_one_by_one`'s work).
 
-    Each step runs in passes over the chunk: the Delta of each distinct defect set (they depend on
-    time, not on the state: cases with the same defects share them), the contact forces of every
-    case (:func:`~bearingmodel.model.contact.ball_forces_batch`, vectorised over cases), the accelerations,
-    the update. Every case's arithmetic is that of :func:`_integrate_one_by_one`.
+    Each step runs in passes over the chunk: the ball angles (once for the chunk when its cases
+    share one profile and none slips, else case by case, :func:`_batch_angles`), the Delta of each
+    ball (once when the cases also share their defects, else case by case, :func:`_window_gaps`), the
+    contact forces of every case (:func:`~bearingmodel.model.contact.ball_forces_batch` or
+    :func:`~bearingmodel.model.contact.ball_forces_cases`, vectorised over cases), the
+    accelerations, the update. Every case's arithmetic is that of :func:`_integrate_one_by_one`.
     """
     base = ang.base
-    table = ang.table
     Z = base.shape[0]
-    S = table.shape[0]
+    S = ang.table.shape[1]
     n = hi - lo
+    prof = ang.profile[lo:hi].copy()
+    uq, loc = _chunk_profiles(prof, ang.table.shape[0])
+    nq = uq.shape[0]
+    hasA = np.zeros(nq, dtype=np.bool_)
+    hasB = np.zeros(nq, dtype=np.bool_)
+    for b in range(n):
+        if slp.on[lo + b] != 0:
+            hasB[loc[b]] = True
+        else:
+            hasA[loc[b]] = True
+    shared_angles = nq == 1 and not hasB[0]
+    table0 = ang.table[uq[0]]
     th = np.empty((S, Z))
     c = np.empty((S, Z))
     s = np.empty((S, Z))
@@ -382,7 +1025,70 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
     one_set = True  # every case of the chunk has the same defects
     for b in range(n):
         one_set = one_set and grp[b] == grp[0]
+    shared_gaps = one_set and shared_angles
     phis = np.empty(df.position.shape[1])
+    # the per-case passes' arrays (empty when the chunk shares its angles and gaps)
+    na = 0 if shared_angles else n
+    ng = 0 if shared_gaps else n
+    TH = np.empty((S, Z, ng))
+    CC, SS = np.empty((S, Z, na)), np.empty((S, Z, na))
+    thA, cA, sA = np.empty((nq, S, Z)), np.empty((nq, S, Z)), np.empty((nq, S, Z))
+    pcB, wB = np.zeros((nq, S, 2, Z)), np.zeros((nq, S, 5))
+    D = np.empty(na)
+    one = nq == 1
+    LF = np.zeros((S, 8, 0 if one else n))
+    span = np.zeros((S, 4, Z, 0 if one else n))
+    m_span = np.full((S, 0 if one else n), -1, dtype=np.int64)
+    all_slip = not hasA.any()
+    CC[:] = 0.0  # a ball no case can press keeps finite values here (its load is +0.0 whatever they are)
+    SS[:] = 0.0
+    slots = _case_slots(df, grp if not shared_gaps else grp[:0])
+    R = slots[0].shape[0]
+    rel = np.empty(max(ng, R * ng))  # (the window pass keeps one value per race slot of each case here)
+    accZ = np.zeros((Z, ng))
+    n_ball = 0  # the cases with a ball defect
+    for b in range(n):
+        n_ball += 1 if df.races[grp[b]] < df.position.shape[1] else 0
+    ball_lanes = np.empty(n_ball, dtype=np.int64)
+    n_ball = 0
+    for b in range(n):
+        if df.races[grp[b]] < df.position.shape[1]:
+            ball_lanes[n_ball] = b
+            n_ball += 1
+    # What rules a ball out (:func:`_live_balls`, semi-implicit and forward Euler only: their one
+    # stage sees the state of the step): each case's largest slip deviation and its lowest gap.
+    # (with shared angles, or a profile per case, the test costs more than it saves)
+    skip = method != 2 and one and not shared_angles
+    live = np.ones((S, Z), dtype=np.bool_)
+    near = np.ones((S, R, Z), dtype=np.bool_)
+    dmax, balldep, e, ei = np.zeros(n), np.zeros(n), np.empty(n), np.empty(n)
+    reach = 0.0
+    for b in range(n):
+        if slp.on[lo + b] != 0:
+            for q in range(slp.coef.shape[0]):
+                for i in range(Z):
+                    dmax[b] = max(dmax[b], abs(slp.coef[q, i, lo + b]))
+        for j in range(df.races[grp[b]], df.position.shape[1]):
+            balldep[b] += abs(df.depth[grp[b], j])
+        reach = max(reach, dmax[b])
+    slack = balldep.copy()  # every depth of a case: the scale of its margin
+    for b in range(n):
+        for j in range(R):
+            slack[b] += abs(slots[2][j, b])
+    reach += 1e-9  # rad: far above the rounding of an angle of a few thousand radians
+    common = np.zeros(R, dtype=np.bool_)  # race slot j the same for every case (and one profile)
+    if one and ng > 0:
+        pos_, wid_, dep_, code_, frame_, dirn_ = slots
+        for j in range(R):
+            same = True
+            for b in range(n):
+                same = same and pos_[j, b] == pos_[j, 0] and wid_[j, b] == wid_[j, 0] and dep_[j, b] == dep_[j, 0]
+                same = (
+                    same and code_[j, b] == code_[j, 0] and frame_[j, b] == frame_[j, 0] and dirn_[j, b] == dirn_[j, 0]
+                )
+            common[j] = same
+    th_nom = np.empty(Z)
+    windows = _slot_windows(slots)
     invM = 1.0 / rotor.mass
     C = rotor.damping
     limit = rotor.limit
@@ -410,9 +1116,104 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
         if stop[0]:
             return
         r = k - k0
-        _angles(table, base, r, th, c, s)
-        _batch_gaps(df, one_set, grp, table, 0, r, th, phis, dr, bacc, scratch, gap, G)
-        ball_forces_batch(x, y, c, s, K, G, 0, fx, fy)
+        if shared_angles:
+            _angles(table0, base, r, th, c, s)
+        elif one:
+            _slip_frame(table0, ang, slp.spacing, r, pcB[0], wB[0])
+        else:
+            for st in range(S):
+                _lane_frames(ang, slp.spacing, prof, st, r, LF)
+        if not shared_gaps:
+            for st in range(S):
+                if one:  # which shared race slots each ball can reach (else: every slot)
+                    cage = ang.table[uq[0], st, CAGE, r]
+                    for i in range(Z):
+                        th_nom[i] = cage + base[i]
+                    _near_slots(common, slots, th_nom, st, r, ang, uq[0], reach, near[st])
+                if skip:
+                    for b in range(n):
+                        rb = math.sqrt(x[b] * x[b] + y[b] * y[b])
+                        e[b] = rb * dmax[b] - gap[b] + balldep[b] + 1e-9 * (rb + abs(gap[b]) + slack[b])
+                    if shared_angles:
+                        c_nom, s_nom = c[st], s[st]
+                    else:
+                        c_nom, s_nom = pcB[0, st, 0], pcB[0, st, 1]
+                    _live_balls(
+                        x,
+                        y,
+                        e,
+                        slots[2],
+                        near[st],
+                        shared_angles or one,
+                        c_nom,
+                        s_nom,
+                        LF,
+                        ang.cbase,
+                        ang.sbase,
+                        st,
+                        ei,
+                        live[st],
+                    )
+                if not shared_angles:
+                    if not one:
+                        _span_coefficients(slp.coef, slp.on, lo, st, LF, m_span, span)
+                    _batch_angles(
+                        ang,
+                        slp,
+                        lo,
+                        st,
+                        r,
+                        live[st],
+                        one,
+                        hasA,
+                        uq,
+                        loc,
+                        thA,
+                        cA,
+                        sA,
+                        pcB,
+                        wB,
+                        LF,
+                        span,
+                        all_slip,
+                        D,
+                        TH,
+                        CC,
+                        SS,
+                    )
+        if shared_gaps:
+            _batch_gaps(df, grp[0], table0, 0, r, th, phis, dr, bacc, scratch, gap, G)
+        else:
+            _gaps_of(
+                df,
+                grp,
+                ball_lanes,
+                slots,
+                windows,
+                ang,
+                prof,
+                one,
+                shared_angles,
+                uq[0],
+                0,
+                r,
+                live,
+                near,
+                th,
+                TH,
+                reach,
+                gap,
+                accZ,
+                rel,
+                phis,
+                bacc,
+                scratch,
+                G,
+            )
+        if shared_angles:
+            ball_forces_batch(x, y, c, s, K, G, 0, fx, fy)
+        else:
+            ball_forces_cases(x, y, CC, SS, K, G, 0, fx, fy)
         _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay)
         if k % every == 0:
             if n_tile == 0:
@@ -443,16 +1244,44 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
                 vy[b] += dt * ay[b]
         else:
             for st in (1, 2):
-                _batch_gaps(df, one_set, grp, table, st, r, th, phis, dr, bacc, scratch, gap, G)
+                if shared_gaps:
+                    _batch_gaps(df, grp[0], table0, st, r, th, phis, dr, bacc, scratch, gap, G)
+                else:
+                    _gaps_of(
+                        df,
+                        grp,
+                        ball_lanes,
+                        slots,
+                        windows,
+                        ang,
+                        prof,
+                        one,
+                        shared_angles,
+                        uq[0],
+                        st,
+                        r,
+                        live,
+                        near,
+                        th,
+                        TH,
+                        reach,
+                        gap,
+                        accZ,
+                        rel,
+                        phis,
+                        bacc,
+                        scratch,
+                        G,
+                    )
             h2 = 0.5 * dt
             _rk_stage(h2, x, y, vx, vy, vx, vy, ax, ay, xs, ys, vx2, vy2)
-            ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy)
             _accelerations(W, C, invM, vx2, vy2, fx, fy, ax2, ay2)
             _rk_stage(h2, x, y, vx, vy, vx2, vy2, ax2, ay2, xs, ys, vx3, vy3)
-            ball_forces_batch(xs, ys, c, s, K, G, 1, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy)
             _accelerations(W, C, invM, vx3, vy3, fx, fy, ax3, ay3)
             _rk_stage(dt, x, y, vx, vy, vx3, vy3, ax3, ay3, xs, ys, vx4, vy4)
-            ball_forces_batch(xs, ys, c, s, K, G, 2, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 2, fx, fy)
             _accelerations(W, C, invM, vx4, vy4, fx, fy, ax4, ay4)
             for b in range(n):
                 x[b] += dt / 6.0 * (vx[b] + 2.0 * vx2[b] + 2.0 * vx3[b] + vx4[b])
@@ -477,16 +1306,16 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, re
 
 
 @numba.njit(cache=True, nogil=True)
-def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over steps k0..k1-1: case innermost for chunks of BATCH_MIN cases or more."""
     if hi - lo >= BATCH_MIN:
-        _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+        _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
     else:
-        _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+        _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
 
 
 @numba.njit(cache=True, parallel=True)
-def _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status):
+def _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """The cases split into ``n_chunks`` contiguous chunks, one per thread (numba prange).
 
     Every case's arithmetic is the same whatever the chunking, so the results do not depend on the
@@ -503,6 +1332,7 @@ def _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, s
             n_steps,
             dt,
             ang,
+            slp,
             rotor,
             cs,
             df,
@@ -623,18 +1453,35 @@ def _check_cases(cases):
     return cases
 
 
-def _angle_table(bearing, profile, slip, seed, t):
-    """The kernel's angle table at the times ``t``: (4, T) without slip, (4 + Z, T) with it."""
-    table = profile.angles(bearing, t)
-    if slip == 0.0:
-        return table
-    return np.concatenate([table, slip_deviations(bearing, slip, seed, table[CAGE])])
+#: Bytes the speed profiles' angle table may take per block: with many profiles the block is shorter
+#: (the table is refilled in place block after block, so that its memory stays in the caches' reach).
+TABLE_BYTES = 4 * 2**20
 
 
-def _run_group(
-    rig, cases, profile, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, n_kept, n_out, limit
-):
-    """Integrate the ``cases`` that share one speed profile and one slip; returns (out, bad steps, case arrays)."""
+def _slip_inputs(bearing, cases, profiles, t_last):
+    """The kernel's Slip: each slipping case's B-spline coefficients covering its cage angles up to
+    ``t_last`` (kinematics.slip_coefficients), case innermost; zeros for the others."""
+    Z = bearing.n_balls
+    on = np.array([1 if c.slip else 0 for c in cases], dtype=np.int64)
+    rows = {}
+    for b, (c, p) in enumerate(zip(cases, profiles)):
+        if c.slip:
+            cage_max = float(p.angles(bearing, np.array([t_last]))[CAGE, 0])
+            rows[b] = slip_coefficients(bearing, c.slip, c.seed, cage_max)
+    N = max([a.shape[0] for a in rows.values()] + [4])
+    coef = np.zeros((N, Z, len(cases)))
+    for b, a in rows.items():
+        coef[: a.shape[0], :, b] = a
+    cover = {b: (a.shape[0] - 3) * bearing.ball_spacing for b, a in rows.items()}  # the cage angles covered
+    return Slip(on, coef, float(bearing.ball_spacing)), cover
+
+
+def _run(rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, n_kept, n_out, limit):
+    """Integrate every case in one batch; returns (out, bad steps, case arrays).
+
+    The distinct speed profiles' angles are tabulated block by block (each profile once, whatever
+    the number of its cases; memory O(TABLE_BYTES)); slip enters as each case's coefficients.
+    """
     bearing = rig.bearing
     B = len(cases)
     p = case_parameters(rig, cases, K0)
@@ -646,21 +1493,41 @@ def _run_group(
     state[:, 1] = [y0 if c.y0 is None else c.y0 for c in cases]
     state[:, 2], state[:, 3] = v0
     base = theta0 + 2.0 * math.pi * np.arange(bearing.n_balls) / bearing.n_balls
+    cbase, sbase = np.cos(base), np.sin(base)
+    index = {}
+    profile = np.array([index.setdefault(pr, len(index)) for pr in profiles], dtype=np.int64)
+    unique = list(index)
+    S = 3 if method == INTEGRATORS["rk4"] else 1
+    slp, cover = _slip_inputs(bearing, cases, profiles, (n_steps + 1) * dt)
     status = Status(np.full(B, -1, dtype=np.int64), np.zeros(1, dtype=np.int64))
     rotor = Rotor(float(rig.mass), float(rig.damping), limit)
     n_chunks = min(B, numba.get_num_threads())
-    for k0 in range(0, n_steps + 1, BLOCK):
-        k1 = min(k0 + BLOCK, n_steps + 1)
+    block = int(min(BLOCK, max(1024, TABLE_BYTES // (len(unique) * S * 4 * 8))))
+    table = None
+    rates = None  # with several profiles, all constant: the speeds of each angle (fixed, shaft, spin, cage)
+    if len(unique) > 1 and all(type(pr) is ConstantSpeed for pr in unique):
+        w = [pr.speed_value for pr in unique]
+        rates = np.array([[0.0, v, ball_spin_speed(bearing, v), cage_speed(bearing, v)] for v in w])
+    for k0 in range(0, n_steps + 1, block):
+        k1 = min(k0 + block, n_steps + 1)
         t = np.arange(k0, k1) * dt
-        if method == INTEGRATORS["rk4"]:
-            table = np.stack([_angle_table(bearing, profile, slip, seed, tt) for tt in (t, t + 0.5 * dt, t + dt)])
+        times = (t, t + 0.5 * dt, t + dt) if S == 3 else (t,)
+        if table is None or table.shape[3] != k1 - k0:
+            table = np.empty((len(unique), S, 4, k1 - k0))
+        if rates is not None:  # constant speeds, all at once: each angle its speed times t, as ConstantSpeed.angles
+            np.multiply(rates[:, None, :, None], np.stack(times)[None, :, None, :], out=table)
         else:
-            table = _angle_table(bearing, profile, slip, seed, t)[None]
-        ang = Angles(base, table)
+            for q, pr in enumerate(unique):
+                for st, tt in enumerate(times):
+                    table[q, st] = pr.angles(bearing, tt)
+        for b, covered in cover.items():
+            if table[profile[b], :, CAGE].max() >= covered:  # a profile whose cage ran back or beyond
+                raise RuntimeError(f"case {b}: its cage angle leaves the span its slip deviations cover")
+        ang = Angles(base, cbase, sbase, table, profile)
         if n_chunks == 1:  # the same arithmetic without the threading layer (safe from several Python threads)
-            _integrate_cases(0, B, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+            _integrate_cases(0, B, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
         else:
-            _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, rotor, cs, df, rec, state, status)
+            _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
         if status.stop[0]:
             break
     return rec.out, status.bad, cs
@@ -871,24 +1738,12 @@ def simulate(
     slot = np.array([kept.index(o) if o in kept else -1 for o in OUTPUTS], dtype=np.int64)
     limit = 0.1 * bearing.ball_diameter
     method = INTEGRATORS[integrator]
-    # Cases with the same speed profile share the ball angles; with slip each seed has its own.
-    groups = {}
-    for i, (p, c) in enumerate(zip(profiles, cases)):
-        groups.setdefault((p, c.slip, c.seed if c.slip else 0), []).append(i)
-    store = None
-    for (p, slip, seed), idx in groups.items():
-        sub = [cases[i] for i in idx]
-        out, bad, cs = _run_group(
-            rig, sub, p, slip, seed, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, len(kept), n_out, limit
-        )
-        if np.any(bad >= 0):
-            _diverged(rig, sub, idx, bad, cs, integrator, dt, limit, n_steps)
-        if len(groups) == 1:
-            store = out
-        else:
-            if store is None:
-                store = np.zeros((len(kept), len(cases), n_out))
-            store[:, idx] = out
+    # One batch: cases with the same speed profile share its angles, each case its own slip and defects.
+    store, bad, cs = _run(
+        rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, len(kept), n_out, limit
+    )
+    if np.any(bad >= 0):
+        _diverged(rig, cases, list(range(len(cases))), bad, cs, integrator, dt, limit, n_steps)
     arrays = {o: store[i] for i, o in enumerate(kept)}
     return Result(t=t, cases=cases, dt=dt, integrator=integrator, rig=rig, info=info, **arrays)
 

@@ -778,6 +778,15 @@ def slip_deviations(bearing: Bearing, slip: float, seed: int, cage_angle) -> np.
     between two visits of a fixed point are independent. The deviation is C2 (smooth angles for the
     integrator); slip = 0 gives zeros.
 
+    Evaluated on the span m = floor(theta_c / s), f = theta_c / s - m, as the four cubic pieces of
+    B3 (de Boor 1978, *A Practical Guide to Splines*, the uniform case):
+
+        delta_i = a_{m,i} (1 - f)^3 / 6 + a_{m+1,i} (f^2 (3 f - 6) + 4) / 6
+                  + a_{m+2,i} (((3 - 3 f) f + 3) f + 1) / 6 + a_{m+3,i} f^3 / 6,   a = sigma_c c,
+
+    in this order of operations, which the simulation kernel repeats: its deviations are these, to
+    the bit (:func:`slip_coefficients` gives a).
+
     Parameters
     ----------
     bearing : bearingmodel.model.bearing.Bearing
@@ -818,10 +827,74 @@ def slip_deviations(bearing: Bearing, slip: float, seed: int, cage_angle) -> np.
         raise ValueError(
             f"cage_angle must be >= 0 rad for slip (the deviation starts with the run); got {theta.min()!r}"
         )
-    from scipy.interpolate import BSpline
+    a = slip_coefficients(bearing, slip, seed, float(theta.max()))
+    u = theta / s
+    m = np.floor(u)
+    f = u - m
+    m = m.astype(np.int64)
+    w0, w1, w2, w3 = bspline_weights(f)
+    return (a[m] * w0[:, None] + a[m + 1] * w1[:, None] + a[m + 2] * w2[:, None] + a[m + 3] * w3[:, None]).T
 
-    n = int(math.floor(float(theta.max()) / s)) + 4  # B-spline coefficients covering [0, max]
+
+def bspline_weights(f):
+    """The four weights of the uniform cubic B-spline on a span at f in [0, 1) (:func:`slip_deviations`).
+
+    Parameters
+    ----------
+    f : float or numpy.ndarray
+        The place in the span [-].
+
+    Returns
+    -------
+    tuple
+        (w0, w1, w2, w3), summing to 1, each >= 0.
+
+    Examples
+    --------
+    >>> from bearingmodel.model.kinematics import bspline_weights
+    >>> [round(w, 6) for w in bspline_weights(0.5)]
+    [0.020833, 0.479167, 0.479167, 0.020833]
+    """
+    g = 1.0 - f
+    return (
+        g * g * g / 6.0,
+        (f * f * (3.0 * f - 6.0) + 4.0) / 6.0,
+        (((3.0 - 3.0 * f) * f + 3.0) * f + 1.0) / 6.0,
+        f * f * f / 6.0,
+    )
+
+
+def slip_coefficients(bearing: Bearing, slip: float, seed: int, cage_angle_max: float) -> np.ndarray:
+    """The B-spline coefficients a = sigma_c c of :func:`slip_deviations` [rad], shape (n, Z).
+
+    Enough spans to cover cage angles 0..``cage_angle_max``: n = floor(max / s) + 4 rows, each drawn
+    knot after knot from the PCG64 stream of ``seed`` (a longer run's first rows are a shorter one's).
+
+    Parameters
+    ----------
+    bearing : bearingmodel.model.bearing.Bearing
+        The bearing (Z, the ball spacing s).
+    slip : float
+        Standard deviation of each ball's position [fraction of the ball spacing].
+    seed : int
+        Seed of the PCG64 stream.
+    cage_angle_max : float
+        The largest cage angle to cover [rad], >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        a [rad], shape (n, Z).
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.model.kinematics import slip_coefficients
+    >>> b = bm.load_bearing()
+    >>> slip_coefficients(b, 0.01, 3, 10.0).shape, (slip_coefficients(b, 0.01, 3, 20.0)[:18] == slip_coefficients(b, 0.01, 3, 10.0)).all()
+    ((18, 9), np.True_)
+    """
+    s = bearing.ball_spacing
+    n = int(math.floor(cage_angle_max / s)) + 4  # the spans covering [0, max] and the three after
     coef = np.random.Generator(np.random.PCG64(seed)).standard_normal((n, bearing.n_balls))
-    knots = (np.arange(n + 4) - 3.0) * s
-    sigma_c = slip * s / math.sqrt(_B3_SQUARED_MEAN)
-    return (sigma_c * BSpline(knots, coef, 3, extrapolate=False)(theta)).T
+    return (slip * s / math.sqrt(_B3_SQUARED_MEAN)) * coef
