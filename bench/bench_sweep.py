@@ -168,7 +168,17 @@ def dataset_time(n: int) -> None:
     root = Path(__file__).resolve().parents[1]
     tmp = Path(tempfile.mkdtemp(prefix="bench-dataset-"))
     try:
-        cmd = [sys.executable, "-m", "studies.dataset", "--out", str(tmp / "store"), "--cases", str(n), "--workers", "2"]
+        cmd = [
+            sys.executable,
+            "-m",
+            "studies.dataset",
+            "--out",
+            str(tmp / "store"),
+            "--cases",
+            str(n),
+            "--workers",
+            "2",
+        ]
         env = dict(os.environ, PYTHONPATH=str(root / "notebooks"))
         t0 = time.perf_counter()
         subprocess.run(cmd, check=True, capture_output=True, env=env, cwd=root)
