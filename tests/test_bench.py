@@ -13,7 +13,10 @@ def test_benchmark_quick_run(capsys):
     mod.main(["--quick"])
     out = capsys.readouterr().out
     assert "(a) 1 case" in out and "(b) 64 cases" in out and "(e) peak memory" in out and "scaling:" in out
-    assert "OVER" not in out  # the memory target (2 x returned + 150 MB) holds
+    assert "(d2) heterogeneous batches" in out and "the data set's mix" in out
+    memory = out[out.index("(e) peak memory") :]
+    # the memory target (2 x returned + 150 MB) holds: a bound on what a run holds, not a timing
+    assert memory.count(": ok") == 5 and "OVER" not in memory
 
 
 def test_sweep_benchmark_quick_run(capsys):
@@ -24,6 +27,7 @@ def test_sweep_benchmark_quick_run(capsys):
     mod.main(["--quick"])
     out = capsys.readouterr().out
     assert "(f1)" in out and "overhead" in out and "(f2)" in out and "driver memory" in out
+    assert "(f3) store checksums" in out and "(f4) make dataset" in out
 
 
 def test_diagnosis_benchmark_quick_run(capsys):
