@@ -742,7 +742,7 @@ plt.show()
 #   noise's, while the records show clear BPFO lines (Smith & Randall's moving load zone and
 #   looseness); the 0.53 mm faults (234 outer, 209 inner race) come out one to two orders of
 #   magnitude too strong, the model's response growing with the defect's size far faster than
-#   CWRU's (notebook 09, 197 in `fig17`, shows the same at 0.36 mm); the 0.18 mm inner race (105)
+#   CWRU's (notebook 09, 197 in `fig17`, shows the same at 0.014 in); the 0.18 mm inner race (105)
 #   has the right level and line but a far too impulsive signal. On MFPT the RMS and the lines come
 #   within the goal's factor on most records with the energy-matched gain, though the defect size is
 #   assumed and the RMS is largely the baseline's noise level (its density is the fault-free

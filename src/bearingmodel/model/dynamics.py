@@ -134,8 +134,8 @@ _TWO_PI = 2.0 * math.pi
 _INV_TWO_PI = 1.0 / _TWO_PI
 
 
-#: Largest |delta| [rad] whose cosine and sine the kernel takes from their Taylor series (beyond it,
-#: libm's): 3.6 standard deviations of a ball's deviation at slip 0.02, 7 at slip 0.01.
+#: Largest deviation delta [rad], in absolute value, whose cosine and sine the kernel takes from
+#: their Taylor series (beyond it, libm's): 3.6 standard deviations of a ball's deviation at slip 0.02, 7 at slip 0.01.
 SMALL_ANGLE = 0.05
 # The Taylor coefficients (-1)^k / (2k + 1)! and (-1)^k / (2k)!: to delta^9 and delta^8 the next terms
 # are below 1e-19 for |delta| <= SMALL_ANGLE; to r^17 and r^18 (_sincos) below an ulp for |r| <= pi/4.
@@ -173,7 +173,8 @@ def _pi_over_2_parts():
 
 _PIO2_1, _PIO2_2, _PIO2_3 = _pi_over_2_parts()
 _TWO_OVER_PI = 2.0 / math.pi
-#: Largest |x| [rad] whose sine and cosine :func:`_sincos` computes itself (k < 2^19 quarter turns).
+#: Largest angle [rad], in absolute value, whose sine and cosine :func:`_sincos` computes itself
+#: (fewer than 2^19 quarter turns).
 SINCOS_LIMIT = 2.0**19 * math.pi / 2.0
 
 #: Chunks of at least this many cases run case-innermost (vectorised over cases); smaller ones case
