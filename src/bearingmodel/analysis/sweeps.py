@@ -65,6 +65,7 @@ from pathlib import Path
 import numpy as np
 
 from .._checks import check_int, check_positive
+from ..io.records import sha256
 from ..measurement import TransferPath, sensor_dt, sensor_signal
 from ..model.bearing import Rig
 from ..model.dynamics import describe, simulate
@@ -456,15 +457,6 @@ def _encoding(ds) -> dict:
     return {name: {"compressors": codecs} for name in ds.variables}
 
 
-def _sha256(path: Path) -> str:
-    """The SHA-256 of a file's bytes (hexadecimal), read in blocks of 1 MiB."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def _chunk_files(store: Path, k: int, variables) -> list[str]:
     """The files of chunk ``k`` of every variable (paths relative to the store): the sweep's chunk
     ``k`` is chunk ``k`` along ``case`` of each array (the template's chunking)."""
@@ -592,7 +584,7 @@ def create_or_check(store, job: Job, cases, index, noise, chunk: int) -> Path:
         (tmp / DONE).mkdir()
         spec = _spec(job, cases, index, noise, chunk, fp)
         spec["template_sha256"] = {
-            f.relative_to(tmp).as_posix(): _sha256(f)
+            f.relative_to(tmp).as_posix(): sha256(f)
             for f in sorted((tmp / SIGNALS).rglob("*"))
             if f.is_file() and _CHECKSUMS
         }
@@ -727,7 +719,7 @@ def run_chunk(job: Job, k: int, start: int, cases, index, noise, defect_slots: i
         "chunk": k,
         "cases": [start, start + len(cases)],
         "seconds": round(seconds, 3),
-        "sha256": {f: _sha256(store / f) for f in files} if _CHECKSUMS else {},
+        "sha256": {f: sha256(store / f) for f in files} if _CHECKSUMS else {},
     }
     _atomic_write(store / DONE / f"chunk-{k:06d}.json", lambda tmp: Path(tmp).write_text(json.dumps(record)))
     return record
@@ -820,7 +812,7 @@ def run(job: Job, cases, index, noise, *, executor=None, store=None, chunk: int 
     n_slots = max([len(c.defects) for c in cases] + [1])
     if store is not None:  # absolute: the workers of a cluster may run in other folders (a shared filesystem)
         store = create_or_check(Path(store).resolve(), job, cases, index, noise, chunk)
-        todo = _to_run(store, len(bounds))
+        todo = _to_run(store)
     else:
         todo = list(range(len(bounds)))
 
@@ -983,7 +975,7 @@ def verify(store) -> list:
             path = store / name
             if not path.is_file():
                 damage.append(Damage(chunk, cases, name, "missing"))
-            elif _sha256(path) != digest:
+            elif sha256(path) != digest:
                 damage.append(Damage(chunk, cases, name, "changed"))
 
     check(None, None, spec["template_sha256"])
@@ -1005,6 +997,10 @@ def verify(store) -> list:
 
 
 _REPAIR = "Rerun the same sweep to recompute the damaged chunks (bearingmodel.analysis.sweeps.verify lists them)"
+_REBUILD = (
+    "The template (the arrays' metadata or coordinates) cannot be recomputed chunk by chunk: delete the "
+    "store and rerun the sweep"
+)
 
 
 def _complete_spec(store: Path, partial: bool = False) -> dict:
@@ -1024,13 +1020,7 @@ def _complete_spec(store: Path, partial: bool = False) -> dict:
     return spec
 
 
-_REBUILD = (
-    "The template (the arrays' metadata or coordinates) cannot be recomputed chunk by chunk: delete the "
-    "store and rerun the sweep"
-)
-
-
-def _to_run(store: Path, n_chunks: int) -> list:
+def _to_run(store: Path) -> list:
     """The chunks a (re)run computes: those not done and those that fail verification; the done
     records of the damaged ones removed first, so that they read as not done until they are rewritten."""
     damage = verify(store)

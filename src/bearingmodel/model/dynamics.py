@@ -90,7 +90,7 @@ class IntegrationDiverged(RuntimeError):
 #            (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3); profile (B,): each case's row
 #   Slip     on (B,): 1 for a case with slip; coef (N, Z, B): the B-spline coefficients a = sigma_c c
 #            of its deviations (kinematics.slip_coefficients, zeros for a case without slip);
-#            spacing: the ball spacing s [rad]
+#            spacing: the ball spacing s [rad]; reach (B,): each case's largest |a|, a bound of |delta|
 #   Rotor    mass M, damping C, limit of |x|, |y| beyond which the run has diverged
 #   Cases    load W, stiffness K, clearance gamma: (B,)
 #   Defects  one row per distinct defect set of the batch (cases with the same defects share a row):
@@ -110,14 +110,14 @@ class IntegrationDiverged(RuntimeError):
 # bits in any batch, on any number of threads.
 # ----------------------------------------------------------------------------------------------
 Angles = namedtuple("Angles", "base cbase sbase table profile")
-Slip = namedtuple("Slip", "on coef spacing")
+Slip = namedtuple("Slip", "on coef spacing reach")
 Rotor = namedtuple("Rotor", "mass damping limit")
 Cases = namedtuple("Cases", "load stiffness clearance")
 Defects = namedtuple("Defects", "position width depth shape frame ball races direction group")
 Record = namedtuple("Record", "every slot out")
 Status = namedtuple("Status", "bad stop")
 Angles.__doc__ = "The kernel's angles: ``base`` (Z,) the balls' offsets [rad], ``cbase``, ``sbase`` their cosines and sines, ``table`` (P, S, 4, steps) each speed profile's fixed, shaft, spin and cage angles [rad] at t (and, for RK4, at t + dt/2 and t + dt), ``profile`` (B,) each case's profile."
-Slip.__doc__ = "The kernel's slip: ``on`` (B,) 1 for a case with slip, ``coef`` (N, Z, B) its B-spline coefficients [rad], ``spacing`` the ball spacing [rad]."
+Slip.__doc__ = "The kernel's slip: ``on`` (B,) 1 for a case with slip, ``coef`` (N, Z, B) its B-spline coefficients [rad], ``spacing`` the ball spacing [rad], ``reach`` (B,) each case's largest |coefficient|, which bounds its deviation [rad]."
 Rotor.__doc__ = "The kernel's rotor: ``mass`` M [kg], ``damping`` C [N s/m] and ``limit`` [m], the ``|x|``, ``|y|`` beyond which a run has diverged."
 Cases.__doc__ = (
     "The kernel's cases, each an array (B,): ``load`` W [N], ``stiffness`` K [N/m^1.5], ``clearance`` gamma [m]."
@@ -906,33 +906,12 @@ def _flush(out, slot, lo, j0, count, tile):
 
 
 @numba.njit(cache=True, inline="always")
-def _gaps_of(
-    df,
-    grp,
-    ball_lanes,
-    slots,
-    windows,
-    ang,
-    prof,
-    one,
-    shared,
-    p0,
-    st,
-    r,
-    live,
-    near,
-    th,
-    TH,
-    reach,
-    gap,
-    accZ,
-    held,
-    phis,
-    bacc,
-    scratch,
-    G,
+def _case_deltas(
+    shared, one, p0, st, r, df, grp, ang, prof, th, TH, live, near, reach, gap, window, phis, bacc, scratch, G
 ):
-    """The per-case Deltas at stage st (:func:`_window_gaps`)."""
+    """G at stage st case by case: :func:`_window_gaps`, whose fixed inputs ``window`` holds
+    (ball_lanes, slots, windows, accZ, held)."""
+    ball_lanes, slots, windows, accZ, held = window
     _window_gaps(
         df,
         grp,
@@ -1062,13 +1041,10 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     skip = method != 2 and one and not shared_angles
     live = np.ones((S, Z), dtype=np.bool_)
     near = np.ones((S, R, Z), dtype=np.bool_)
-    dmax, balldep, e, ei = np.zeros(n), np.zeros(n), np.empty(n), np.empty(n)
+    dmax = slp.reach[lo:hi].copy()
+    balldep, e, ei = np.zeros(n), np.empty(n), np.empty(n)
     reach = 0.0
     for b in range(n):
-        if slp.on[lo + b] != 0:
-            for q in range(slp.coef.shape[0]):
-                for i in range(Z):
-                    dmax[b] = max(dmax[b], abs(slp.coef[q, i, lo + b]))
         for j in range(df.races[grp[b]], df.position.shape[1]):
             balldep[b] += abs(df.depth[grp[b], j])
         reach = max(reach, dmax[b])
@@ -1090,6 +1066,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
             common[j] = same
     th_nom = np.empty(Z)
     windows = _slot_windows(slots)
+    window = (ball_lanes, slots, windows, accZ, rel)
     invM = 1.0 / rotor.mass
     C = rotor.damping
     limit = rotor.limit
@@ -1185,27 +1162,23 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         if shared_gaps:
             _batch_gaps(df, grp[0], table0, 0, r, th, phis, dr, bacc, scratch, gap, G)
         else:
-            _gaps_of(
-                df,
-                grp,
-                ball_lanes,
-                slots,
-                windows,
-                ang,
-                prof,
-                one,
+            _case_deltas(
                 shared_angles,
+                one,
                 uq[0],
                 0,
                 r,
-                live,
-                near,
+                df,
+                grp,
+                ang,
+                prof,
                 th,
                 TH,
+                live,
+                near,
                 reach,
                 gap,
-                accZ,
-                rel,
+                window,
                 phis,
                 bacc,
                 scratch,
@@ -1248,27 +1221,23 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
                 if shared_gaps:
                     _batch_gaps(df, grp[0], table0, st, r, th, phis, dr, bacc, scratch, gap, G)
                 else:
-                    _gaps_of(
-                        df,
-                        grp,
-                        ball_lanes,
-                        slots,
-                        windows,
-                        ang,
-                        prof,
-                        one,
+                    _case_deltas(
                         shared_angles,
+                        one,
                         uq[0],
                         st,
                         r,
-                        live,
-                        near,
+                        df,
+                        grp,
+                        ang,
+                        prof,
                         th,
                         TH,
+                        live,
+                        near,
                         reach,
                         gap,
-                        accZ,
-                        rel,
+                        window,
                         phis,
                         bacc,
                         scratch,
@@ -1473,8 +1442,11 @@ def _slip_inputs(bearing, cases, profiles, t_last):
     coef = np.zeros((N, Z, len(cases)))
     for b, a in rows.items():
         coef[: a.shape[0], :, b] = a
-    cover = {b: (a.shape[0] - 3) * bearing.ball_spacing for b, a in rows.items()}  # the cage angles covered
-    return Slip(on, coef, float(bearing.ball_spacing)), cover
+    # the cage angles each slipping case's coefficients cover (inf: no slip, nothing to cover)
+    cover = np.full(len(cases), np.inf)
+    for b, a in rows.items():
+        cover[b] = (a.shape[0] - 3) * bearing.ball_spacing
+    return Slip(on, coef, float(bearing.ball_spacing), np.abs(coef).max(axis=(0, 1))), cover
 
 
 def _run(rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, every, slot, n_kept, n_out, limit):
@@ -1521,9 +1493,9 @@ def _run(rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, ever
             for q, pr in enumerate(unique):
                 for st, tt in enumerate(times):
                     table[q, st] = pr.angles(bearing, tt)
-        for b, covered in cover.items():
-            if table[profile[b], :, CAGE].max() >= covered:  # a profile whose cage ran back or beyond
-                raise RuntimeError(f"case {b}: its cage angle leaves the span its slip deviations cover")
+        beyond = np.flatnonzero(table[:, :, CAGE].max(axis=(1, 2))[profile] >= cover)
+        if beyond.size:  # a profile whose cage ran beyond the spans drawn for it
+            raise RuntimeError(f"case {beyond[0]}: its cage angle leaves the span its slip deviations cover")
         ang = Angles(base, cbase, sbase, table, profile)
         if n_chunks == 1:  # the same arithmetic without the threading layer (safe from several Python threads)
             _integrate_cases(0, B, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
