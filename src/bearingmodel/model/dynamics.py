@@ -117,7 +117,7 @@ Defects = namedtuple("Defects", "position width depth shape frame ball races dir
 Record = namedtuple("Record", "every slot out")
 Status = namedtuple("Status", "bad stop")
 Angles.__doc__ = "The kernel's angles: ``base`` (Z,) the balls' offsets [rad], ``cbase``, ``sbase`` their cosines and sines, ``table`` (P, S, 4, steps) each speed profile's fixed, shaft, spin and cage angles [rad] at t (and, for RK4, at t + dt/2 and t + dt), ``profile`` (B,) each case's profile."
-Slip.__doc__ = "The kernel's slip: ``on`` (B,) 1 for a case with slip, ``coef`` (N, Z, B) its B-spline coefficients [rad], ``spacing`` the ball spacing [rad], ``reach`` (B,) each case's largest |coefficient|, which bounds its deviation [rad]."
+Slip.__doc__ = "The kernel's slip: ``on`` (B,) 1 for a case with slip, ``coef`` (N, Z, B) its B-spline coefficients [rad], ``spacing`` the ball spacing [rad], ``reach`` (B,) each case's largest absolute coefficient, which bounds its deviation [rad]."
 Rotor.__doc__ = "The kernel's rotor: ``mass`` M [kg], ``damping`` C [N s/m] and ``limit`` [m], the ``|x|``, ``|y|`` beyond which a run has diverged."
 Cases.__doc__ = (
     "The kernel's cases, each an array (B,): ``load`` W [N], ``stiffness`` K [N/m^1.5], ``clearance`` gamma [m]."
