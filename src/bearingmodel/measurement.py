@@ -308,15 +308,21 @@ def sensor_dt(fs: float, max_dt: float | None = None) -> float:
     return 1.0 / (fs * math.ceil(1.0 / (fs * max_dt) - 1e-9))
 
 
-def housing_force(result) -> np.ndarray:
-    """The dynamic force on the housing along the load line, ``-M x''`` [N], shape (cases, samples).
+def housing_force(result, axis=0.0) -> np.ndarray:
+    """The dynamic force on the housing along the sensor's axis, ``-M a . n`` [N], shape (cases, samples).
 
-    Eq. (10): the balls' forces plus the damper's are ``W - M x''``; the constant W is left out.
+    Eq. (10): the balls' forces plus the damper's are ``W - M x''`` along the load line (and ``-M y''``
+    across it); the constant W is left out. A sensor whose axis makes the angle ``axis`` with the
+    load line reads the projection ``-M (x'' cos(axis) + y'' sin(axis))``; on the load line
+    (``axis = 0``, the default) that is ``-M x''`` and only ``ax`` is needed.
 
     Parameters
     ----------
     result : bearingmodel.model.results.Result
-        A simulated result that kept the acceleration ``ax``.
+        A simulated result that kept the acceleration ``ax`` (and ``ay`` for an axis off the load line).
+    axis : float or array_like, default 0.0
+        The sensor axis's angle from the load line [rad], in the defects' angular sense, one value or
+        one per case, in [-2 pi, 2 pi].
 
     Returns
     -------
@@ -326,19 +332,34 @@ def housing_force(result) -> np.ndarray:
     Raises
     ------
     ValueError
-        If ``result`` did not keep ``ax``.
+        If ``result`` did not keep ``ax`` (or ``ay`` where an axis is off the load line), or ``axis``
+        has the wrong shape or is out of range.
 
     Examples
     --------
     >>> import bearingmodel as bm
     >>> from bearingmodel.measurement import housing_force, sensor_dt
-    >>> result = bm.simulate(bm.load_rig(), t_end=0.05, dt=sensor_dt(12000.0))
+    >>> result = bm.simulate(bm.load_rig(), t_end=0.05, dt=sensor_dt(12000.0), outputs=("ax", "ay"))
     >>> print(housing_force(result).shape)
     (1, 3001)
+    >>> import math, numpy as np
+    >>> bool(np.allclose(housing_force(result, math.pi / 2), -result.rig.mass * result.ay))
+    True
     """
     if result.ax is None:
         raise ValueError("result must keep the acceleration 'ax' (simulate with outputs including 'ax')")
-    return -result.rig.mass * result.ax
+    B = result.ax.shape[0]
+    if np.ndim(axis) > 1 or np.size(axis) not in (1, B):
+        raise ValueError(f"axis must be one value or one per case ({B}); got shape {np.shape(axis)}")
+    angles = [check_real("axis", a, lo=-2.0 * math.pi, hi=2.0 * math.pi, unit=" rad") for a in np.ravel(axis)]
+    if all(a == 0.0 for a in angles):
+        return -result.rig.mass * result.ax
+    if result.ay is None:
+        raise ValueError(
+            "a sensor axis off the load line needs the acceleration 'ay' (simulate with outputs ('ax', 'ay'))"
+        )
+    a = np.asarray(angles, float)[:, None] if len(angles) == B else np.asarray(angles[0])
+    return -result.rig.mass * (result.ax * np.cos(a) + result.ay * np.sin(a))
 
 
 def _factor(model_fs: float, fs: float) -> int:
@@ -463,13 +484,14 @@ def noise(seed: int, n: int, rms: float) -> np.ndarray:
 
 def sensor_signal(
     result,
-    path: TransferPath,
+    path,
     fs: float,
     *,
     snr_db: float | None = None,
     noise_density=None,
     t_discard: float = 0.0,
     defect_slots: int | None = None,
+    axis=0.0,
 ):
     """The accelerometer's signal of every case of ``result`` at the rate ``fs`` [Hz], as a Dataset.
 
@@ -487,8 +509,8 @@ def sensor_signal(
     result : bearingmodel.model.results.Result
         From :func:`~bearingmodel.model.dynamics.simulate` with ``ax`` kept and ``dt =
         sensor_dt(fs)`` (:func:`~bearingmodel.measurement.sensor_dt`).
-    path : TransferPath
-        The transfer path.
+    path : TransferPath or sequence of TransferPath
+        The transfer path, or one per case (an ensemble whose members carry their own fitted path).
     fs : float
         The sensor's sample rate [Hz].
     snr_db : float, optional
@@ -500,14 +522,18 @@ def sensor_signal(
     defect_slots : int, optional
         The number of defect slots of the cases' coordinates, as in
         :meth:`~bearingmodel.model.results.Result.to_xarray`.
+    axis : float or array_like, optional
+        The sensor axis's angle from the load line [rad], one value or one per case
+        (:func:`~bearingmodel.measurement.housing_force`; default 0, the load line).
 
     Returns
     -------
     xarray.Dataset
         ``acceleration`` [m/s^2] and ``acceleration_g`` [g] on (case, time), ``noiseless`` [m/s^2]
         and ``noise_rms`` [m/s^2] per case, with the cases' coordinates of
-        :meth:`~bearingmodel.model.results.Result.to_xarray` and the path's parameters in the
-        attributes.
+        :meth:`~bearingmodel.model.results.Result.to_xarray`; the path's parameters in the
+        attributes, or, for one path per case, as the variables ``resonance``, ``damping_ratio``
+        and ``gain`` on case.
 
     Raises
     ------
@@ -532,20 +558,35 @@ def sensor_signal(
     """
     import xarray as xr
 
-    path.check_rate(fs, "fs")
+    B = len(result.cases)
+    paths = None
+    if not isinstance(path, TransferPath):
+        paths = list(path)
+        if len(paths) != B or not all(isinstance(p, TransferPath) for p in paths):
+            raise ValueError(f"path must be a TransferPath or one per case ({B}); got {len(paths)} items")
+        for p in paths:
+            p.check_rate(fs, "fs")
+    else:
+        path.check_rate(fs, "fs")
     if snr_db is not None and noise_density is not None:
         raise ValueError("give snr_db or noise_density, not both")
     if snr_db is not None:
         snr_db = check_real("snr_db", snr_db, lo=-60.0, hi=200.0, unit=" dB")
-    B = len(result.cases)
     if noise_density is not None and (np.ndim(noise_density) > 1 or np.size(noise_density) not in (1, B)):
         raise ValueError(f"noise_density must be one value or one per case ({B}); got shape {np.shape(noise_density)}")
-    density = np.broadcast_to(path.noise_density if noise_density is None else noise_density, (B,))
+    if noise_density is None:
+        density = [p.noise_density for p in paths] if paths is not None else np.broadcast_to(path.noise_density, (B,))
+    else:
+        density = np.broadcast_to(noise_density, (B,))
     if noise_density is not None:
         density = [check_real("noise_density", v, lo=0.0, unit=" (m/s^2)/sqrt(Hz)") for v in density]
     model_fs = result.sample_rate
     q = _factor(model_fs, fs)
-    clean = resample_to(path.apply(housing_force(result), model_fs), model_fs, fs)
+    force = housing_force(result, axis)
+    if paths is None:
+        clean = resample_to(path.apply(force, model_fs), model_fs, fs)
+    else:
+        clean = resample_to(np.stack([p.apply(f, model_fs) for p, f in zip(paths, force)]), model_fs, fs)
     n = clean.shape[-1]
     out = np.empty_like(clean)
     level = np.empty(clean.shape[0])
@@ -563,24 +604,43 @@ def sensor_signal(
     assert len(t) == n  # resample_poly(x, 1, q) keeps ceil(N / q) samples: those at t[::q]
     coords = {k: v for k, v in cases.coords.items()}
     coords["time"] = ("time", t, {"units": "s", "long_name": "time"})
+    if paths is None:
+        path_attrs, path_vars = (
+            {"resonance_Hz": path.frequency, "damping_ratio": path.damping, "gain_per_kg": path.gain},
+            {},
+        )
+    else:
+        path_attrs = {}
+        path_vars = {
+            "resonance": ("case", [p.frequency for p in paths], {"units": "Hz", "long_name": "the path's resonance"}),
+            "damping_ratio": (
+                "case",
+                [p.damping for p in paths],
+                {"units": "1", "long_name": "the path's damping ratio"},
+            ),
+            "gain": ("case", [p.gain for p in paths], {"units": "1/kg", "long_name": "the path's gain"}),
+        }
     ds = xr.Dataset(
         {
             "acceleration": (
                 ("case", "time"),
                 out,
-                {"units": "m/s^2", "long_name": "sensor acceleration along the load line"},
+                {
+                    "units": "m/s^2",
+                    "long_name": "sensor acceleration along the "
+                    + ("load line" if np.all(np.asarray(axis) == 0.0) else "sensor's axis"),
+                },
             ),
             "acceleration_g": (("case", "time"), out / G, {"units": "g", "long_name": "the same in g (9.80665 m/s^2)"}),
             "noiseless": (("case", "time"), clean, {"units": "m/s^2", "long_name": "before the noise"}),
             "noise_rms": ("case", level, {"units": "m/s^2", "long_name": "RMS of the added noise"}),
-        },
+        }
+        | path_vars,
         coords=coords,
         attrs=cases.attrs
         | {
             "sample_rate_Hz": float(fs),
-            "resonance_Hz": path.frequency,
-            "damping_ratio": path.damping,
-            "gain_per_kg": path.gain,
+            **path_attrs,
             "chain": "force -M x'' -> one housing mode (bearingmodel.measurement) -> resample_poly -> white noise",
         },
     )

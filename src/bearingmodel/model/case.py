@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from .._checks import check_int, check_positive, check_real
 from .defects import Defect
 from .kinematics import MAX_SLIP, SpeedProfile
+from .load_distribution import MIN_CLEARANCE
 
 
 @dataclass(frozen=True)
@@ -28,7 +29,11 @@ class Case:
         The case's defects (:class:`~bearingmodel.model.defects.Defect`); a single defect is taken
         as a tuple of one. Empty: a healthy bearing.
     clearance : float or None, default None
-        Radial clearance gamma [m], >= 0; None: the bearing's.
+        Radial clearance gamma [m], >= -50e-6; None: the bearing's. A negative value is a preload
+        (a mounted interference): at the centred ring every ball is pressed by -gamma (Eq. 5a
+        with gamma < 0), so the load zone spans the whole race (Harris & Kotzalas 2007, the
+        load distribution of a bearing with negative clearance). The bound lies beyond what the fit
+        of a small bearing takes from its clearance.
     stiffness : float or None, default None
         Load-deflection constant K [N/m^1.5], > 0; None: the call's (by default the bearing's).
     speed : float or SpeedProfile or None, default None
@@ -81,7 +86,7 @@ class Case:
         if self.load is not None:
             check_real("load", self.load, lo=0.0, unit=" N")
         if self.clearance is not None:
-            check_real("clearance", self.clearance, lo=0.0, unit=" m")
+            check_real("clearance", self.clearance, lo=MIN_CLEARANCE, unit=" m")
         if self.stiffness is not None:
             check_positive("stiffness", self.stiffness, " N/m^1.5")
         if self.speed is not None and not isinstance(self.speed, SpeedProfile):

@@ -110,6 +110,11 @@ class LoadDistribution:
         return self.q_max_eq4 * np.clip(base, 0.0, None) ** 1.5
 
 
+#: The most negative clearance (the largest preload) a case may carry [m]: an interference fit
+#: takes at most some 10-20 um from a small bearing's clearance; the bound lies well beyond it.
+MIN_CLEARANCE = -50e-6
+
+
 def static_equilibrium(
     bearing: Bearing,
     load: float,
@@ -137,7 +142,8 @@ def static_equilibrium(
         Angle theta_0 [rad] of ball 1 (theta_i = theta_0 + 2 pi (i-1)/Z); 0 puts it on the load
         line.
     clearance : float or None, default None
-        Radial clearance gamma [m], >= 0; None: the bearing's.
+        Radial clearance gamma [m], >= -50e-6 (negative: a preload,
+        :class:`~bearingmodel.model.case.Case`); None: the bearing's.
 
     Returns
     -------
@@ -147,7 +153,7 @@ def static_equilibrium(
     Raises
     ------
     ValueError
-        If ``load`` or ``stiffness`` is not positive, or ``clearance`` is negative.
+        If ``load`` or ``stiffness`` is not positive, or ``clearance`` is below -50e-6 m.
 
     Examples
     --------
@@ -162,12 +168,13 @@ def static_equilibrium(
     """
     W = check_positive("load", load, " N")
     K = bearing.load_deflection_constant if stiffness is None else check_positive("stiffness", stiffness, " N/m^1.5")
-    gap = bearing.clearance if clearance is None else check_real("clearance", clearance, lo=0.0, unit=" m")
+    gap = bearing.clearance if clearance is None else check_real("clearance", clearance, lo=MIN_CLEARANCE, unit=" m")
     theta0 = check_real("cage_angle", cage_angle, unit=" rad")
     Z = bearing.n_balls
     angles = theta0 + 2.0 * math.pi * np.arange(Z) / Z
-    # Upper bound on the displacement: the load carried by one ball on the load line alone.
-    span = gap + (W / K) ** (2.0 / 3.0) * 2.0 + 1e-12
+    # Upper bound on the displacement: the load carried by one ball on the load line alone (a
+    # preload, gap < 0, only shortens it).
+    span = abs(gap) + (W / K) ** (2.0 / 3.0) * 2.0 + 1e-12
 
     c, s, g = ball_set(angles, gap)  # once: brentq calls the force hundreds of times
 
