@@ -96,7 +96,7 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 
 # The slowest first, so that the last to finish are short ones: $(call slowest_first,PATTERN,LIST)
 # orders LIST by FIRST, PATTERN naming a notebook's item with @ for its stem (the rest after them).
-FIRST := 14_diagnosis_benchmark 13_sensor_signal 11_inner_race 12_rolling_element 16_synthetic_dataset 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
+FIRST := 14_diagnosis_benchmark 13_sensor_signal 11_inner_race 12_rolling_element 16_synthetic_dataset 17_prediction 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
 slowest_first = $(foreach n,$(FIRST),$(filter $(subst @,$(n),$(1)),$(2))) $(filter-out $(foreach n,$(FIRST),$(subst @,$(n),$(1))),$(2))
 # Seconds since the shell variable start=$${EPOCHREALTIME} was set, in a recipe.
 ELAPSED = $$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')

@@ -1,0 +1,464 @@
+# %% [markdown]
+# # 17 · Prediction across the grid: one declared fit set, every other record predicted, with a band
+#
+# Notebook 13 carries the model to the accelerometer and sets it beside nine CWRU records and MFPT's
+# load series. Here the question is the one its users ask: given a bearing, a fault and an operating
+# point the model was not fitted to, how large a signal does it predict, and how sure is it? The
+# protocol cannot flatter the model:
+#
+# 1. **the fit set** is declared once (`studies.prediction.FIT_SET`) and printed; no other record
+#    enters a fit, and `predict` refuses a record of the fit set;
+# 2. **what the rigs do not publish** (the radial load and its direction, the mounted clearance or
+#    preload, the direction in which the bearing's force drives the housing mode, the slip) is drawn
+#    per ensemble member over stated ranges (`studies.prediction.RANGES`, each with its source);
+# 3. **each member is fitted** on the fit set alone: its transfer path on the path record under its
+#    own parameters, and it is kept only if it then reproduces the fault's envelope line on every
+#    faulty fit record (`KEEP_FACTOR`);
+# 4. **every other record** of the CWRU 12 kHz drive-end grid (outer race at 3:00, 6:00 and 12:00,
+#    inner race, ball; 0.007-0.028 in; 0-3 hp) and of MFPT is predicted by the kept members: the
+#    median and a 90 % band, beside the measured value (`results/tables/x17_predictions.csv`);
+# 5. **the distance**, per location and size, against the targets it is held to, and what the model
+#    still cannot do.
+#
+# Two mechanisms of the model are used here that the paper's figures do not: a negative clearance
+# (a preload, `Case(clearance=...)`), which lets the load zone span the whole race, and the
+# direction of the housing mode (`measurement.housing_force(result, axis)`). Both are off by default,
+# so every other notebook is unchanged.
+
+# %% [markdown]
+# Parameters (papermill): the cell below holds every choice this notebook makes; `make figures`
+# runs it as it stands, and `make quick NB=17_prediction P="-p name value"` reruns it with other values
+# into `build/quick/` (papermill inserts the new values after this cell). A code cell that starts
+# with `# NBVAL_CHECK_OUTPUT` prints numbers that `make test` compares with the committed copy
+# (nbval), so a change that moves one of them fails the tests.
+
+# %% tags=["parameters"]
+candidates = {"CWRU": 128, "MFPT": 32}  # members drawn per data set before the fit set keeps some
+seed = 0  # the Latin hypercube's seed
+t_end = 1.5  # simulated time of each run [s] (1 s kept: 1 Hz bins)
+t_discard = 0.5  # start-up transient dropped [s]
+band_quantiles = (0.05, 0.95)  # the prediction band: 90 % of the kept members
+shows_sidebands = 0.3  # an inner-race record "shows sidebands" if its measured (lower + upper) / line is at least this
+targets = {"median_factor": 2.0, "worst_factor_Y": 5.0, "coverage": 0.8, "sideband_factor": 2.0}  # the issue's
+
+# %%
+
+import matplotlib.pyplot as plt
+import matplotlib.ticker as mticker
+import numpy as np
+import pandas as pd
+
+import bearingmodel as bm
+from bearingmodel.io import records as bmdata
+from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
+from studies import comparison as cmp
+from studies import prediction as pr
+
+use_style()
+reg = bmdata.registry()
+grades = cmp.smith_randall_grades()
+WIDTH = {"CWRU": None, "MFPT": cmp.MFPT_ASSUMED_WIDTH}
+
+# %% [markdown]
+# ## 1. The fit set and the ranges
+#
+# CWRU's rig publishes its bearing, speed, fault sizes and clock positions, but no radial load,
+# clearance, fit or structural data; MFPT publishes its load but not its fault's size (the model's
+# defect there is `comparison.MFPT_ASSUMED_WIDTH` wide, as in notebook 13). Each range below is a
+# statement about the rig, with its source; none was chosen by looking at a predicted record.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+for ds, fit in pr.FIT_SET.items():
+    print(
+        f"{ds} fit set ({len(pr.fit_records(ds))} records): path {fit['path']}, noise {fit['noise']}"
+        + (f", kept-member check {', '.join(fit['check'])}" if fit["check"] else "")
+    )
+for ds, ranges in pr.RANGES.items():
+    for name, (law, lo, hi, source) in ranges.items():
+        scale, unit = (
+            (1e6, "um")
+            if name == "clearance"
+            else (1.0, {"load": "N", "slip": "", "load_angle": "deg", "mode_axis": "deg"}[name])
+        )
+        print(f"{ds} {name:10s} {law} {lo * scale:g} to {hi * scale:g} {unit}: {source}")
+print(f"a member is kept if it gives each faulty fit record's envelope line within x{pr.KEEP_FACTOR:g}")
+
+# %% [markdown]
+# ## 2. The fit: each member's path on the path record, and the members the fit set keeps
+#
+# Every member runs the path record with its own load, clearance, directions and slip, and its
+# housing mode's resonance, damping and gain are fitted there
+# (`measurement.fit_transfer_path`, as `tools/fit_transfer_path.py` fits the stored path). The gain
+# makes the band's power equal to the record's, whatever the member's parameters; the envelope line
+# at the fault frequency, and on CWRU the line of the 3:00 record, are left for the rule to judge.
+# The kept members' spread is each fitted quantity's uncertainty.
+
+# %%
+fits = {}
+for ds, n in candidates.items():
+    rig = bm.load_rig(cmp.DATASET_RIG[ds])
+    members = pr.draw_members(ds, n, seed=seed)
+    paths, table, fit_rows = pr.fit_members(rig, ds, members, t_end=t_end, t_discard=t_discard, width=WIDTH[ds])
+    fits[ds] = dict(rig=rig, members=members, paths=paths, table=table, fit_rows=fit_rows)
+
+# %%
+# NBVAL_CHECK_OUTPUT
+fitted_rows = []
+for ds, f in fits.items():
+    t = f["table"]
+    k = t[t.kept]
+    print(f"{ds}: {len(k)} of {len(t)} members kept")
+    quantities = [c for c in pr.RANGES[ds]] + ["resonance_hz", "damping_ratio", "gain_per_kg"]
+    for q in quantities:
+        scale = 1e6 if q == "clearance" else 1.0
+        lo, med, hi = (float(np.quantile(k[q], p)) * scale for p in (band_quantiles[0], 0.5, band_quantiles[1]))
+        prior = f" (drawn {t[q].min() * scale:.3g} to {t[q].max() * scale:.3g})" if q in pr.RANGES[ds] else ""
+        fitted_rows.append(
+            {"dataset": ds, "parameter": q, "record": pr.FIT_SET[ds]["path"], "median": med, "lo": lo, "hi": hi}
+        )
+        print(f"  {q:14s} median {med:10.4g}, 90 % of kept members {lo:.4g} to {hi:.4g}{prior}")
+    if "clearance" in k:
+        print(f"  kept members with a preload (clearance < 0): {int((k.clearance < 0).sum())} of {len(k)}")
+fitted = pd.DataFrame(fitted_rows)
+save_table(fitted, "x17_fitted_parameters")
+
+# %%
+ranges = pr.RANGES["CWRU"]
+t = fits["CWRU"]["table"]
+names = list(ranges)
+fig, axes = plt.subplots(1, len(names), figsize=(13.0, 3.2), sharey=True)
+for ax, q in zip(axes, names):
+    law, lo, hi, _ = ranges[q]
+    scale, unit = (
+        (1e6, "µm")
+        if q == "clearance"
+        else (1.0, {"load": "N", "load_angle": "deg", "mode_axis": "deg", "slip": "-"}[q])
+    )
+    bins = np.geomspace(lo, hi, 9) if law == "log" else np.linspace(lo * scale, hi * scale, 9)
+    ax.hist(t[q] * scale, bins=bins, color="0.8", label="drawn")
+    ax.hist(t[t.kept][q] * scale, bins=bins, color=COLORS["model"], label="kept by the fit set")
+    if law == "log":
+        ax.set_xscale("log")
+        ax.set_xticks([50, 100, 200, 400])
+        ax.set_xticklabels(["50", "100", "200", "400"])
+        ax.xaxis.set_minor_formatter(mticker.NullFormatter())
+    ax.set_xlabel(f"{q.replace('_', ' ')} [{unit}]")
+axes[0].set_ylabel("members")
+fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=8)
+fig.suptitle(
+    f"CWRU: what the fit set ({', '.join(pr.fit_records('CWRU'))}) says about the unpublished parameters", fontsize=10
+)
+fig.tight_layout(rect=(0, 0.08, 1, 1))
+save_figure(fig, "x17_members")
+plt.show()
+
+# %% [markdown]
+# ## 3. Every other record, predicted
+#
+# Each kept member runs every record of the grid at the record's speed, with the record's fault
+# (its EDM diameter and clock position on CWRU), through its own path and with the noise of the fit
+# set's fault-free record; the same measures are taken of the model's signal and of the record over
+# the same length (`studies.prediction.measures`: notebook 13's, and for the inner race the
+# sideband ratio (lower + upper envelope line at BPFI ∓ the shaft rate) / line). The chaotic cases of
+# notebook 15 need no ensemble of their own here: each member is already another draw.
+
+# %%
+member_rows, measured_rows = [], []
+for ds, f in fits.items():
+    kept = f["table"].kept.to_numpy()
+    members = f["members"][kept]
+    paths = [p for p, k in zip(f["paths"], kept) if k]
+    names = [
+        n
+        for n, e in reg.items()
+        if e["dataset"] == ds
+        and n not in pr.fit_records(ds)
+        and (ds == "MFPT" or (float(e["fs_hz"]) == 12000.0 and e["fault"] != "none"))
+    ]
+    m = pr.predict(f["rig"], ds, names, members, paths, t_end=t_end, t_discard=t_discard, width=WIDTH[ds])
+    fit_m = f["fit_rows"][f["fit_rows"].member.isin(members.member)]
+    both = pd.concat([fit_m.assign(role="fit"), m.assign(role="predict")], ignore_index=True)
+    samples = m.attrs["samples"] | f["fit_rows"].attrs["samples"]
+    member_rows.append(both.assign(dataset=ds))
+    measured_rows.append(pr.measured_rows(sorted(set(both.record)), samples))
+members_all = pd.concat(member_rows, ignore_index=True)
+measured = pd.concat(measured_rows, ignore_index=True).set_index("record")
+
+
+def grade(name):
+    return "" if name not in grades.index or pd.isna(grades.loc[name, "overall"]) else grades.loc[name, "overall"]
+
+
+rows = []
+for (rec, role), g in members_all.groupby(["record", "role"], sort=False):
+    e = reg[rec]
+    for q, unit in pr.QUANTITIES.items():
+        if q not in g or g[q].isna().all():
+            continue
+        v = g[q].to_numpy()
+        lo, hi = (float(np.quantile(v, p)) for p in band_quantiles)
+        model, x = float(np.median(v)), float(measured.loc[rec, q])
+        rows.append(
+            {
+                "record": rec,
+                "dataset": e["dataset"],
+                "fault": e["fault"],
+                "size_in": float(e["fault_diameter_in"]) if e["fault_diameter_in"] else np.nan,
+                "position": e["fault_position"],
+                "load_hp": float(e["load"]) if e["dataset"] == "CWRU" else np.nan,
+                "smith_randall_grade": grade(rec),
+                "role": role,
+                "quantity": q,
+                "unit": unit,
+                "model": model,
+                "band_lo": lo,
+                "band_hi": hi,
+                "measured": x,
+                "ratio": model / x,
+                "inside_band": bool(lo <= x <= hi),
+            }
+        )
+pred = pd.DataFrame(rows)
+pred["factor"] = np.maximum(pred.ratio, 1.0 / pred.ratio)
+save_table(pred.drop(columns="factor"), "x17_predictions")
+assert not set(pred[pred.role == "predict"].record) & {r for ds in pr.FIT_SET for r in pr.fit_records(ds)}
+
+# %% [markdown]
+# ### The distance, per location and size
+#
+# The factor is max(model/measured, measured/model) of the median member; "inside" is the share of
+# records whose measured value lies in the band. Predicted rows only.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+p = pred[pred.role == "predict"]
+summary = (
+    p[p.quantity.isin(["rms", "env_line"])]
+    .groupby(["dataset", "fault", "size_in", "quantity"], dropna=False)
+    .agg(
+        records=("record", "size"),
+        median_factor=("factor", "median"),
+        worst_factor=("factor", "max"),
+        inside=("inside_band", "mean"),
+    )
+    .reset_index()
+)
+save_table(summary, "x17_summary")
+with pd.option_context("display.width", 140, "display.max_rows", 200):
+    print(summary.to_string(index=False, float_format=lambda v: f"{v:.3g}"))
+
+# %% [markdown]
+# ## 4. Model against measurement over size, position and load
+#
+# Each point a record (median member), each bar its band; the diagonal is 1x, the dashed and dotted
+# pairs 2x and 3x. Filled: predicted; open: the fit set's own records.
+
+# %%
+MARK = {0.007: "o", 0.014: "s", 0.021: "^", 0.028: "D"}
+LOC = {"outer race": "C0", "inner race": "C3", "ball": "C2"}
+fig, axes = plt.subplots(1, 2, figsize=(11.0, 5.0))
+for ax, q in zip(axes, ["env_line", "rms"]):
+    g = pred[pred.quantity == q]
+    for r in g.itertuples():
+        color = LOC.get(r.fault, "k") if r.dataset == "CWRU" else "C1"
+        marker = MARK.get(r.size_in, "v")
+        face = color if r.role == "predict" else "none"
+        ax.errorbar(
+            r.measured,
+            r.model,
+            yerr=[[r.model - r.band_lo], [r.band_hi - r.model]],
+            fmt="none",
+            ecolor=color,
+            alpha=0.35,
+            lw=0.8,
+        )
+        ax.plot(r.measured, r.model, marker, mfc=face, mec=color, ms=5)
+    lo = 0.5 * min(g.measured.min(), g.band_lo.min())
+    hi = 2.0 * max(g.measured.max(), g.band_hi.max())
+    ref = np.array([lo, hi])
+    ax.plot(ref, ref, color="k", lw=0.8)
+    for k, ls in ((2.0, "--"), (3.0, ":")):
+        ax.plot(ref, k * ref, color="0.4", lw=0.7, ls=ls)
+        ax.plot(ref, ref / k, color="0.4", lw=0.7, ls=ls)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(lo, hi)
+    ax.set_xlabel(f"measured {'envelope line at the fault frequency' if q == 'env_line' else 'RMS'} [m/s²]")
+    ax.set_ylabel("model, median member and 90 % band [m/s²]")
+handles = [plt.Line2D([], [], ls="none", marker="o", mfc=c, mec=c, label=f"CWRU {k}") for k, c in LOC.items()]
+handles += [plt.Line2D([], [], ls="none", marker="v", mfc="C1", mec="C1", label="MFPT outer race")]
+handles += [plt.Line2D([], [], ls="none", marker=m, mfc="0.5", mec="0.5", label=f"{s:g} in") for s, m in MARK.items()]
+handles += [plt.Line2D([], [], ls="none", marker="o", mfc="none", mec="k", label="fit set")]
+fig.legend(handles=handles, loc="lower center", ncol=5, fontsize=8, bbox_to_anchor=(0.5, 0.0))
+fig.suptitle("Predicted against measured, every record (1x solid, 2x dashed, 3x dotted)", fontsize=10)
+fig.tight_layout(rect=(0, 0.12, 1, 1))
+save_figure(fig, "x17_model_vs_measured")
+plt.show()
+
+# %%
+fig, axes = plt.subplots(1, 3, figsize=(12.0, 3.8), sharey=True)
+g = pred[(pred.quantity == "env_line") & (pred.dataset == "CWRU")]
+rng = np.random.default_rng(0)  # horizontal jitter only, so that the loads of one cell do not overlap
+size_at = {size: i for i, size in enumerate(MARK)}
+for j, (fault, color) in enumerate(LOC.items()):
+    s = g[g.fault == fault]
+    x = s.size_in.map(size_at) + 0.2 * (j - 1) + 0.04 * rng.standard_normal(len(s))
+    axes[0].plot(x, s.ratio, "o", color=color, ms=4, label=fault)
+o = g[g.fault == "outer race"]
+pos = {"3:00": 0, "6:00": 1, "12:00": 2}
+for size, marker in MARK.items():
+    s = o[o.size_in == size]
+    if len(s):
+        axes[1].plot(
+            s.position.map(pos) + 0.05 * rng.standard_normal(len(s)),
+            s.ratio,
+            marker,
+            color="C0",
+            ms=4,
+            label=f"{size:g} in",
+        )
+for fault, color in LOC.items():
+    s = g[g.fault == fault]
+    axes[2].plot(s.load_hp + 0.06 * rng.standard_normal(len(s)), s.ratio, "o", color=color, ms=4, label=fault)
+for ax in axes:
+    ax.set_yscale("log")
+    ax.axhline(1.0, color="k", lw=0.8)
+    for k, ls in ((2.0, "--"), (3.0, ":")):
+        ax.axhline(k, color="0.4", lw=0.7, ls=ls)
+        ax.axhline(1.0 / k, color="0.4", lw=0.7, ls=ls)
+axes[0].set_xticks(list(size_at.values()))
+axes[0].set_xticklabels([f"{s:g}" for s in MARK])
+axes[0].set_xlabel("fault diameter [in]")
+axes[1].set_xticks(list(pos.values()))
+axes[1].set_xticklabels(list(pos))
+axes[1].set_xlabel("outer-race fault position [clock]")
+axes[2].set_xticks([0, 1, 2, 3])
+axes[2].set_xlabel("motor load [hp]")
+axes[0].set_ylabel("envelope line, model / measured [-]")
+for ax in axes:
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=7)
+fig.suptitle("CWRU: the envelope line's ratio over size, position and load (1x, 2x, 3x lines)", fontsize=10)
+fig.tight_layout()
+save_figure(fig, "x17_ratio_axes")
+plt.show()
+
+# %% [markdown]
+# ## 5. Against the targets
+#
+# The targets of the fit / predict protocol: on the CWRU predicted rows, the median factor of the RMS
+# and of the envelope line, outer and inner race, and the worst over the records Smith & Randall grade
+# diagnosable (Y); on MFPT's, the median; the inner-race sideband ratio where the record shows
+# sidebands; the band's coverage over every predicted row.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+checks = []
+cw = p[(p.dataset == "CWRU") & p.fault.isin(["outer race", "inner race"])]
+for fault in ("outer race", "inner race"):
+    for q in ("rms", "env_line"):
+        s = cw[(cw.fault == fault) & (cw.quantity == q)]
+        y = s[s.smith_randall_grade.str.startswith("Y")]
+        checks.append((f"CWRU {fault} {q}: median factor", s.factor.median(), "<=", targets["median_factor"]))
+        checks.append(
+            (
+                f"CWRU {fault} {q}: worst factor over Y ({len(y)} records)",
+                y.factor.max(),
+                "<=",
+                targets["worst_factor_Y"],
+            )
+        )
+mf = p[p.dataset == "MFPT"]
+for q in ("rms", "env_line"):
+    checks.append((f"MFPT {q}: median factor", mf[mf.quantity == q].factor.median(), "<=", targets["median_factor"]))
+sb = p[(p.quantity == "sideband_ratio") & (p.measured >= shows_sidebands)]
+checks.append(
+    (
+        f"inner-race sideband ratio within x{targets['sideband_factor']:g} ({len(sb)} records that show sidebands): share",
+        (sb.factor <= targets["sideband_factor"]).mean(),
+        ">=",
+        1.0,
+    )
+)
+checks.append(
+    ("measured inside the 90 % band: share of predicted rows", p.inside_band.mean(), ">=", targets["coverage"])
+)
+n_fit = {ds: len(pr.fit_records(ds)) for ds in pr.FIT_SET}
+checks.append(("CWRU fit-set records", n_fit["CWRU"], "<=", 3))
+checks.append(("MFPT fit-set records (the path's and the noise's)", n_fit["MFPT"], "<=", 1))
+verdicts = pd.DataFrame(
+    [
+        {"check": c, "value": v, "target": f"{op} {tgt:g}", "met": bool(v <= tgt if op == "<=" else v >= tgt)}
+        for c, v, op, tgt in checks
+    ]
+)
+save_table(verdicts, "x17_targets")
+for r in verdicts.itertuples():
+    print(f"{'met    ' if r.met else 'NOT met'}  {r.check}: {r.value:.3g} (target {r.target})")
+
+# %% [markdown]
+# ## 6. What the model cannot do yet
+#
+# Printed from the table: where the prediction lands, size by size, and what the measured records
+# themselves do across sizes.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+env = pred[(pred.quantity == "env_line") & (pred.dataset == "CWRU")]
+for fault in ("outer race", "inner race", "ball"):
+    s = env[env.fault == fault].groupby("size_in")
+    line = ", ".join(
+        f"{size:g} in: model {g.model.median():.3g}, measured {g.measured.median():.3g} m/s^2 (x{g.ratio.median():.3g})"
+        for size, g in s
+    )
+    print(f"{fault}: median over records, {line}")
+o6 = env[(env.fault == "outer race") & (env.position == "6:00")].groupby("size_in").measured.median()
+print(
+    "measured outer race at 6:00, envelope line by size: "
+    + ", ".join(f"{s:g} in {v:.3g}" for s, v in o6.items())
+    + " m/s^2: not monotonic in the size"
+)
+geo = {s: bm.geometric_depth(fits["CWRU"]["rig"].bearing.ball_diameter, s * 0.0254) for s in MARK}
+print(
+    "the model's excitation, the geometric drop of the ball: "
+    + ", ".join(f"{s:g} in {d * 1e6:.3g} um" for s, d in geo.items())
+)
+
+# %% [markdown]
+# Read together. On the faults of the fit set's size (0.007 in) the model predicts the outer race at
+# 6:00 and 3:00 and, within the factors printed in section 3, the inner race; at 12:00 it gives far
+# less than the records (inside its band only because the band is wide there). On MFPT it predicts
+# the load series. That much the preload (a load zone that can reach round the race) and the housing
+# mode's direction buy, and the kept members say which combinations of the unpublished parameters
+# the two faulty fit records allow. The ball faults are predicted far too strong at every size.
+# On every fault larger than the fit set's the model fails by one to three orders of magnitude,
+# always too high: its excitation is the geometric drop of the ball into the defect (printed
+# above), which grows with the square of the diameter, and in the band the sensor reads the pulse's
+# area grows faster still. The measured records do not grow at all, and are not even monotonic in
+# the size (the 0.014 in outer-race records at 6:00 show almost no line). Smith & Randall (2015)
+# conclude from the same records that the assembly, remade for each bearing, changes the signals
+# more than the fault size does. What remains to build: an excitation whose size in the sensor's
+# band depends on the fault's edges and the speed rather than on the drop (the entry and exit
+# events of Sawalhi & Randall 2008 and Moazen-Ahmadi & Howard 2016), and a band for the assembly
+# itself.
+#
+# ## Summary
+#
+# * The fit set is three CWRU records (path, noise, and the 3:00 record that checks the members) and
+#   two MFPT records (path and noise: one more than the target).
+# * The kept members' parameters, with their 90 % ranges, are in `results/tables/x17_fitted_parameters.csv`;
+#   every prediction with its band in `results/tables/x17_predictions.csv`; the targets in
+#   `results/tables/x17_targets.csv`.
+# * Met and not met: the table of section 5.
+#
+# ## References
+#
+# * Kulkarni, P.G. & Sahasrabudhe, A.D. (2014), the model (Eqs. 5-11).
+# * Smith, W.A. & Randall, R.B. (2015), MSSP 64-65, 100-131: the CWRU benchmark, its grades, and the
+#   observation on assemblies.
+# * Sawalhi, N. & Randall, R.B. (2008), MSSP 22, 1924-1951; Moazen-Ahmadi, A. & Howard, C.Q. (2016),
+#   JSV 366: entry and exit of a ball at a defect.
+# * Harris, T.A. & Kotzalas, M.N. (2007), *Rolling Bearing Analysis*: load distribution with negative
+#   clearance.
+# * SKF, radial internal clearance of deep groove ball bearings (CN group for 25 mm bore).

@@ -1,0 +1,248 @@
+"""Notebook 17's protocol: one declared fit set, every other record predicted, with a band.
+
+The fit set is :data:`FIT_SET`, read from :data:`~.comparison.SENSOR_FITS` (the one place where the
+records a rig is fitted on are named). Everything a rig does not publish is drawn per ensemble
+member from :data:`RANGES` (each range with its source); each member's transfer path is then
+fitted on the fit record under that member's parameters (:func:`fit_members`), so that every member
+agrees with the fit record's band power, and a member whose model of the fit record does not show
+the fault as the record does is set aside by the rule :data:`KEEP_FACTOR` (decided on the fit record
+only). Every other record is predicted by the kept members (:func:`predict`); a quantity's band is the
+5-95 % range over them.
+
+The load's direction enters by the bearing's symmetry: the model's load is along its +X axis and
+its defect positions are angles from it, so a rig whose load points at the clock angle phi (from
+6:00 towards 3:00) is the model with every outer-race defect at (clock angle - phi). The ball set's
+phase against the defect is then shifted, which moves the impacts in time but not their size; a
+rotating defect (inner race, ball) feels the direction only through the sensor. The sensor reads one
+housing mode, driven by the bearing force's component along the mode's direction at the bearing
+(``mode_axis``, a clock angle; :func:`~bearingmodel.measurement.housing_force`'s ``axis`` is its angle
+from the load line).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pandas as pd
+
+from bearingmodel.io.records import load_record, registry
+from bearingmodel.measurement import fit_transfer_path, housing_force, noise_density_of, sensor_dt, sensor_signal
+from bearingmodel.model.dynamics import Case, simulate
+from bearingmodel.signal.spectra import envelope_spectrum, sidebands
+
+from . import comparison as cmp
+
+#: Every record a data set's model is fitted on, declared here and nowhere else: the transfer
+#: path's record and the fault-free record its noise is read from (as
+#: :data:`~.comparison.SENSOR_FITS` names them for the rig's stored path), and the records that
+#: decide which members are kept (``check``, :data:`KEEP_FACTOR`). No other record enters a fit.
+FIT_SET = {
+    "CWRU": {"path": "cwru_130", "noise": "cwru_97", "check": ("cwru_144",)},
+    "MFPT": {"path": "mfpt_OuterRaceFault_1", "noise": "mfpt_baseline_1", "check": ()},
+}
+
+
+def fit_records(dataset: str) -> tuple[str, ...]:
+    """Every record of ``dataset``'s fit set (:data:`FIT_SET`)."""
+    fit = FIT_SET[dataset]
+    return (fit["path"], fit["noise"], *fit["check"])
+
+
+#: What the rigs do not publish, drawn per member: (law, low, high, source). ``log``: uniform in
+#: the logarithm; ``lin``: uniform. SI units (N, m, deg, fraction of the ball spacing).
+RANGES = {
+    "CWRU": {
+        "load": (
+            "log",
+            42.4,
+            424.0,
+            "CWRU publishes no radial load (its hp are motor torque): from a tenth of the paper's 424 N "
+            "(about the drive-end share of a 2 hp motor's rotor weight, an estimate) to the paper's",
+        ),
+        "clearance": (
+            "lin",
+            -10e-6,
+            20e-6,
+            "SKF's normal (CN) radial internal clearance of a 6205 is 5-20 um before mounting; an "
+            "interference fit takes up to some 15 um of it (assumption), down to a preload",
+        ),
+        "load_angle": (
+            "lin",
+            0.0,
+            90.0,
+            "the rotor's weight points at 6:00 (0 deg); CWRU's description calls 3:00 (90 deg) "
+            "directly in the load zone (data README, CWRU caveat 3): anywhere between",
+        ),
+        "mode_axis": (
+            "lin",
+            -90.0,
+            90.0,
+            "the direction in which the bearing's force drives the housing mode the sensor reads "
+            "(deg from 6:00): not published; the 12:00 accelerometer reads the 3:00 faults as strongly "
+            "as the 6:00 ones (the records), so it is not assumed vertical",
+        ),
+        "slip": ("lin", 0.01, 0.02, "Smith & Randall (2015) measure 1-2 % slip on the CWRU records"),
+    },
+    "MFPT": {
+        "clearance": ("lin", -10e-6, 20e-6, "MFPT publishes no clearance: the range taken for the 6205 (assumption)"),
+        "slip": ("lin", 0.01, 0.02, "the CWRU range (Smith & Randall 2015), MFPT publishes none"),
+    },
+}
+
+#: The rule that keeps a member, decided on the fit set alone: its model of each faulty fit record
+#: (the path's record and the ``check`` records of :data:`FIT_SET`), through the path fitted on the
+#: first, must give that record's envelope line at the fault frequency within this factor. The
+#: fit sets the band's power on one record; how much of it is periodic at the fault, and how the
+#: fault's position changes it (the load's direction), it does not set.
+KEEP_FACTOR = 2.0
+
+#: The quantities predicted, with their units (``sideband_ratio``: inner-race records only).
+QUANTITIES = {"rms": "m/s^2", "kurtosis": "", "env_line": "m/s^2", "env_line_2": "m/s^2", "sideband_ratio": ""}
+
+
+def draw_members(dataset: str, n: int, seed: int = 0) -> pd.DataFrame:
+    """``n`` members' parameters for ``dataset``: a Latin hypercube over :data:`RANGES`
+    (scipy.stats.qmc, seeded), one row per member, with each member's slip and noise seed."""
+    from scipy.stats import qmc
+
+    ranges = RANGES[dataset]
+    u = qmc.LatinHypercube(d=len(ranges), seed=seed).random(n)
+    out = {"member": np.arange(n)}
+    for j, (name, (law, lo, hi, _)) in enumerate(ranges.items()):
+        out[name] = (
+            np.exp(np.log(lo) + u[:, j] * (np.log(hi) - np.log(lo))) if law == "log" else lo + u[:, j] * (hi - lo)
+        )
+    out["seed"] = 1000 * (seed + 1) + np.arange(n)
+    return pd.DataFrame(out)
+
+
+def member_case(name: str, member, width: float | None = None) -> Case:
+    """Record ``name``'s model case (:func:`~.comparison.record_case`) under ``member``'s parameters:
+    its load, clearance, slip and seed, and an outer-race defect moved to its angle from the load."""
+    base = cmp.record_case(name, width=width)
+    angle = math.radians(float(member.get("load_angle", 0.0)))
+    defects = tuple(d if d.location != "outer" else replace(d, position=d.position - angle) for d in base.defects)
+    load = float(member["load"]) if "load" in member else None
+    return Case(
+        load=base.load if base.load is not None else load,
+        defects=defects,
+        clearance=float(member["clearance"]),
+        speed=base.speed,
+        label=name,
+        slip=float(member["slip"]),
+        seed=int(member["seed"]),
+    )
+
+
+def sensor_axis(member) -> float:
+    """The angle [rad] from the load line of the direction in which the bearing force drives the
+    housing mode the sensor reads (:func:`~bearingmodel.measurement.housing_force`'s ``axis``):
+    ``mode_axis - load_angle``, both clock angles from 6:00 (0 where not drawn)."""
+    return math.radians(float(member.get("mode_axis", 0.0)) - float(member.get("load_angle", 0.0)))
+
+
+def _run(rig, names, members, fs, t_end, width):
+    cases = [member_case(n, m, width) for n in names for _, m in members.iterrows()]
+    outputs = ("ax", "ay") if {"load_angle", "mode_axis"} & set(members) else ("ax",)
+    return simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=outputs)
+
+
+def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discard=0.5, width=None):
+    """Each member's transfer path fitted on ``dataset``'s path record under its parameters, and
+    which members :data:`KEEP_FACTOR` keeps.
+
+    The path's form and band are those of :data:`~.comparison.SENSOR_FITS`; the records are read
+    through :func:`bearingmodel.io.records.load_record`, and only those of :func:`fit_records`.
+    Returns ``(paths, table, fit_rows)``: one :class:`~bearingmodel.measurement.TransferPath` per
+    member; one row per member with its parameters, its fitted path, its model of each faulty fit
+    record (``env_line_<record>``, ``factor_<record>``) and ``kept``; and, as :func:`predict` gives
+    them, the members' measures of the faulty fit records.
+    """
+    spec = cmp.SENSOR_FITS[cmp.DATASET_RIG[dataset]]
+    fit = FIT_SET[dataset]
+    rec, quiet = load_record(fit["path"]), load_record(fit["noise"])
+    density = noise_density_of(quiet.signal, quiet.fs)
+    run = _run(rig.with_(sensor=None), [fit["path"]], members, rec.fs, t_end, width).after(t_discard)
+    force = housing_force(run, [sensor_axis(m) for _, m in members.iterrows()])
+    paths = []
+    for f in force:
+        path, _, _ = fit_transfer_path(f, run.sample_rate, rec.signal, rec.fs, spec["band"], kind=spec["kind"])
+        paths.append(path.with_(noise_density=density))
+    table = members.assign(
+        resonance_hz=[p.frequency for p in paths],
+        damping_ratio=[p.damping for p in paths],
+        gain_per_kg=[p.gain for p in paths],
+    )
+    faulty = (fit["path"], *fit["check"])
+    model = predict(rig, dataset, faulty, members, paths, t_end=t_end, t_discard=t_discard, width=width, _fit=True)
+    n_model = {n: int(model.attrs["samples"][n]) for n in faulty}
+    measured = measured_rows(faulty, n_model).set_index("record")
+    kept = np.ones(len(members), bool)
+    for n in faulty:
+        got = model[model.record == n].set_index("member").env_line.reindex(members.member).to_numpy()
+        ref = float(measured.loc[n, "env_line"])
+        factor = np.maximum(got / ref, ref / got)
+        table[f"env_line_{n}"] = got
+        table[f"factor_{n}"] = factor
+        kept &= factor <= KEEP_FACTOR
+    table["kept"] = kept
+    return paths, table, model
+
+
+def measures(x, fs: float, name: str, band) -> dict:
+    """:func:`~.comparison.signal_measures` of one signal for record ``name`` and, for an inner-race
+    record, the sideband ratio (lower + upper envelope line at the line -+ the shaft rate) / line."""
+    out = cmp.signal_measures(x, fs, cmp.fault_line_hz(name), band)
+    entry = registry()[name]
+    if entry["fault"] == "inner race":
+        fr = float(entry["shaft_rpm"]) / 60.0
+        env = envelope_spectrum(np.asarray(x, float), fs, band=band)
+        line = env.amplitude_at(cmp.fault_line_hz(name), tolerance=0.02 * cmp.fault_line_hz(name))
+        lo, hi = sidebands(env, line[1], fr, 0.2 * fr)
+        out["sideband_ratio"] = (lo.amplitude + hi.amplitude) / line[0]
+    return out
+
+
+def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, width=None, chunk=4, _fit=False):
+    """Every record of ``names`` run by every member (its parameters, its path, its noise): one row
+    per (record, member) with :func:`measures` of the model's sensor signal; ``chunk`` records per
+    batch (memory: records x members x samples). A record of the fit set is refused (``_fit``: the
+    fit's own call). The model signals' lengths are in ``attrs["samples"]``."""
+    if not _fit:
+        inside = sorted(set(names) & set(fit_records(dataset)))
+        if inside:
+            raise ValueError(f"records {inside} are in {dataset}'s fit set (FIT_SET): they are fitted, not predicted")
+    spec = cmp.SENSOR_FITS[cmp.DATASET_RIG[dataset]]
+    reg = registry()
+    rows, samples = [], {}
+    by_rate = {}
+    for n in names:
+        by_rate.setdefault(float(reg[n]["fs_hz"]), []).append(n)
+    axes = [sensor_axis(m) for _, m in members.iterrows()]
+    k = len(members)
+    for fs, group in by_rate.items():
+        for i in range(0, len(group), chunk):
+            part = group[i : i + chunk]
+            run = _run(rig.with_(sensor=None), part, members, fs, t_end, width)
+            x = sensor_signal(run, list(paths) * len(part), fs, t_discard=t_discard, axis=axes * len(part))
+            x = x.acceleration.values
+            for j, n in enumerate(part):
+                samples[n] = x.shape[1]
+                for m, member in enumerate(members.member):
+                    rows.append({"record": n, "member": int(member)} | measures(x[j * k + m], fs, n, spec["band"]))
+    out = pd.DataFrame(rows)
+    out.attrs["samples"] = samples
+    return out
+
+
+def measured_rows(names, n_samples: dict) -> pd.DataFrame:
+    """:func:`measures` of each measured record over the model's length (``n_samples[name]``)."""
+    reg = registry()
+    rows = []
+    for n in names:
+        rec = load_record(n)
+        spec = cmp.SENSOR_FITS[cmp.DATASET_RIG[reg[n]["dataset"]]]
+        rows.append({"record": n} | measures(rec.signal[: n_samples[n]], rec.fs, n, spec["band"]))
+    return pd.DataFrame(rows)

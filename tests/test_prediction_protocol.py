@@ -1,0 +1,148 @@
+"""Notebook 17's mechanisms and protocol: a preload (negative clearance) against closed forms and
+the static solution, the housing force along a mode's axis, and a fit set that nothing else enters."""
+
+import math
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import bearingmodel as bm
+from bearingmodel.io import records as bmdata
+from bearingmodel.measurement import housing_force, sensor_dt
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "notebooks"))
+from studies import prediction as pr  # noqa: E402
+
+MIRROR = Path(os.environ.get(bmdata.MIRROR_ENV) or ROOT.parent / "shared" / "data")
+needs_mirror = pytest.mark.skipif(
+    not (MIRROR / "cwru" / "130.mat").is_file(), reason=f"no data mirror (set {bmdata.MIRROR_ENV})"
+)
+
+
+@pytest.mark.parametrize("gamma", [-10e-6, -2e-6])
+def test_a_preloaded_bearing_has_the_closed_form_stiffness_and_every_ball_loaded(bearing, gamma):
+    # With gamma < 0 every ball is pressed by -gamma at the centre; a small load W moves the ring by
+    # W / k with k = sum (3/2) K (-gamma)^(1/2) cos^2 theta_i = (3/4) Z K (-gamma)^(1/2) (Z >= 3).
+    # The first correction is odd in x and cancels over the ball set; the next is of order
+    # (x/gamma)^2, below 1e-4 here (x/gamma <= 4e-2).
+    K, Z, W = bearing.load_deflection_constant, bearing.n_balls, 1.0
+    eq = bm.static_equilibrium(bearing, W, clearance=gamma)
+    k = 0.75 * Z * K * math.sqrt(-gamma)
+    assert eq.x == pytest.approx(W / k, rel=1e-4)
+    # every ball carries about the preload K (-gamma)^(3/2), to first order in x/gamma (1.5 x/|gamma|)
+    q0 = K * (-gamma) ** 1.5
+    assert np.all(eq.ball_loads > 0)
+    assert np.all(np.abs(eq.ball_loads / q0 - 1) <= 1.5 * eq.x / -gamma * 1.01)
+
+
+def test_a_preloaded_rotor_settles_where_the_static_solution_puts_it(rig):
+    # The kernel (a second method) against the static solution: healthy, damped, the rotor's mean
+    # position after the transient. The static solution holds ball 1 on the load line, the running
+    # set passes through every phase, which moves the mean by about 2.5e-3 here: 5e-3 allowed. The
+    # preload's own effect is far larger (x falls by about a quarter from gamma = 0 to -5 um).
+    for gamma in (-5e-6, 0.0):
+        r = bm.simulate(rig, bm.Case(clearance=gamma), t_end=0.4).after(0.3)
+        eq = bm.static_equilibrium(rig.bearing, rig.load, clearance=gamma)
+        assert float(r.x[0].mean()) == pytest.approx(eq.x, rel=5e-3)
+
+
+def test_a_preload_beyond_the_bound_is_refused_by_name():
+    with pytest.raises(ValueError, match="clearance"):
+        bm.Case(clearance=-60e-6)
+    with pytest.raises(ValueError, match="clearance"):
+        bm.static_equilibrium(bm.load_bearing(), 100.0, clearance=-60e-6)
+
+
+def test_the_housing_force_along_an_axis_is_the_projection_of_the_rotor_inertia(rig):
+    r = bm.simulate(
+        rig,
+        [bm.Case(defects=(bm.Defect(position=0.3, width=1e-3),)), bm.Case()],
+        t_end=0.05,
+        dt=sensor_dt(12000.0),
+        outputs=("ax", "ay"),
+    )
+    M = rig.mass
+    assert np.array_equal(housing_force(r), -M * r.ax)  # the load line: the old arithmetic, to the bit
+    assert np.allclose(housing_force(r, math.pi / 2), -M * r.ay, rtol=0, atol=1e-12 * np.abs(M * r.ay).max())
+    a = np.array([0.4, -1.1])
+    want = -M * (r.ax * np.cos(a)[:, None] + r.ay * np.sin(a)[:, None])
+    assert np.allclose(housing_force(r, a), want, rtol=1e-14, atol=0)
+    ax_only = bm.simulate(rig, bm.Case(), t_end=0.01, outputs=("ax",))
+    with pytest.raises(ValueError, match="ay"):
+        housing_force(ax_only, 0.5)
+    with pytest.raises(ValueError, match="axis"):
+        housing_force(r, [0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match="axis"):
+        housing_force(r, 10.0)
+
+
+def test_the_fit_set_is_declared_once_and_within_the_limits():
+    cwru, mfpt = pr.fit_records("CWRU"), pr.fit_records("MFPT")
+    assert len(cwru) <= 3 and len(set(cwru)) == len(cwru)
+    # the stored paths (notebook 13, tools/fit_transfer_path.py) are fitted on fit-set records only
+    from studies import comparison as cmp
+
+    for ds, rig in cmp.DATASET_RIG.items():
+        spec = cmp.SENSOR_FITS[rig]
+        assert {spec["record"], spec["noise_record"]} <= set(pr.fit_records(ds))
+    assert mfpt == (pr.FIT_SET["MFPT"]["path"], pr.FIT_SET["MFPT"]["noise"])
+
+
+def test_predicting_a_fit_set_record_is_refused(rig):
+    members = pr.draw_members("CWRU", 2)
+    with pytest.raises(ValueError, match="fit set"):
+        pr.predict(rig, "CWRU", ["cwru_131", "cwru_144"], members, [None, None])
+
+
+@needs_mirror
+def test_the_fit_reads_only_fit_set_records(monkeypatch):
+    monkeypatch.setenv(bmdata.MIRROR_ENV, str(MIRROR))
+    read = []
+    real = pr.load_record
+
+    def spy(name, *args, **kwargs):
+        read.append(name)
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(pr, "load_record", spy)
+    members = pr.draw_members("CWRU", 2, seed=3)
+    paths, table, fit_rows = pr.fit_members(bm.load_rig("cwru_de"), "CWRU", members, t_end=0.8, t_discard=0.3)
+    assert read and set(read) <= set(pr.fit_records("CWRU"))
+    assert len(paths) == 2 and set(fit_rows.record) == {"cwru_130", "cwru_144"}
+    assert table.kept.dtype == bool
+
+
+def test_the_committed_predictions_keep_the_fit_set_apart():
+    path = ROOT / "results" / "tables" / "x17_predictions.csv"
+    if not path.exists():
+        pytest.skip("notebook 17 has not been run")
+    t = pd.read_csv(path)
+    fit = {r for ds in pr.FIT_SET for r in pr.fit_records(ds)}
+    assert not set(t[t.role == "predict"].record) & fit
+    assert set(t[t.role == "fit"].record) <= fit
+    # the band holds the median member
+    assert (t.band_lo <= t.model).all() and (t.model <= t.band_hi).all()
+
+
+def test_one_path_per_case_is_each_case_through_its_own_path(rig):
+    from bearingmodel.measurement import TransferPath, sensor_signal
+
+    r = bm.simulate(
+        rig,
+        [bm.Case(defects=(bm.Defect(position=0.0, width=1e-3),), seed=s) for s in (1, 2)],
+        t_end=0.05,
+        dt=sensor_dt(12000.0),
+    )
+    a, b = TransferPath(3000.0, 0.05, 0.25, noise_density=1e-3), TransferPath(4000.0, 0.02, 0.5, noise_density=2e-3)
+    both = sensor_signal(r, [a, b], 12000.0, t_discard=0.01)
+    for k, p in enumerate((a, b)):
+        alone = sensor_signal(r, p, 12000.0, t_discard=0.01)
+        assert np.array_equal(both.acceleration.values[k], alone.acceleration.values[k])  # the same arithmetic
+    assert list(both.resonance.values) == [3000.0, 4000.0] and "resonance_Hz" not in both.attrs
+    with pytest.raises(ValueError, match="one per case"):
+        sensor_signal(r, [a], 12000.0)
