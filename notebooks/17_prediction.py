@@ -8,17 +8,28 @@
 #
 # 1. **the fit set** is declared once (`studies.prediction.FIT_SET`) and printed; no other record
 #    enters a fit, and `predict` refuses a record of the fit set;
-# 2. **what the rigs do not publish** (the radial load and its direction, the mounted clearance or
-#    preload, the direction in which the bearing's force drives the housing mode, the slip) is drawn
-#    per ensemble member over stated ranges (`studies.prediction.RANGES`, each with its source);
+# 2. **what the rigs do not publish** is drawn per *member* (one model run of every record with one
+#    draw of the unknowns) over stated ranges (`studies.prediction.RANGES`, each with its source):
+#    on CWRU the radial load and its direction, the mounted clearance or preload, the direction in
+#    which the bearing's force drives the housing mode, and the slip (each ball's random wander, a
+#    fraction of the ball spacing); on MFPT, whose load is published, the clearance and the slip.
+#    Held at the rigs' stated assumptions, not drawn: the rotor's mass and damping
+#    (`bearingmodel/tables/rigs.csv`), MFPT's defect width and its mode on the load line;
 # 3. **each member is fitted** on the fit set alone: its transfer path on the path record under its
 #    own parameters, and it is kept only if it then reproduces the fault's envelope line on every
 #    faulty fit record (`KEEP_FACTOR`);
-# 4. **every other record** of the CWRU 12 kHz drive-end grid (outer race at 3:00, 6:00 and 12:00,
-#    inner race, ball; 0.007-0.028 in; 0-3 hp) and of MFPT is predicted by the kept members: the
-#    median and a 90 % band, beside the measured value (`results/tables/x17_predictions.csv`);
-# 5. **the distance**, per location and size, against the targets it is held to, and what the model
-#    still cannot do.
+# 4. **every other record** of the CWRU 12 kHz drive-end fault grid in the registry (outer race at
+#    3:00, 6:00 and 12:00 for 0.007 and 0.021 in, at 6:00 for 0.014 in; inner race and ball,
+#    0.007-0.028 in; 0-3 hp) and of MFPT is predicted by the kept members: the median member and a
+#    90 % prediction band, beside the measured value (`results/tables/x17_predictions.csv`);
+# 5. **the distance**, per location and size, against the targets it is held to, what each
+#    mechanism buys, and what the model still cannot do.
+#
+# Words used below: the *path record* is the record a member's transfer path is fitted on; a
+# *line* is the envelope spectrum's amplitude at the fault frequency (`env_line`; `env_line_2` at
+# twice it); the *factor* of a prediction is max(model/measured, measured/model); Smith & Randall's
+# grades are Y (diagnosable), P (partly) and N (not), 1 or 2 for clarity; "band" alone means the
+# prediction band, and the band the envelope is demodulated in is called the frequency band.
 #
 # Two mechanisms of the model are used here that the paper's figures do not: a negative clearance
 # (a preload, `Case(clearance=...)`), which lets the load zone span the whole race, and the
@@ -39,7 +50,9 @@ t_end = 1.5  # simulated time of each run [s] (1 s kept: 1 Hz bins)
 t_discard = 0.5  # start-up transient dropped [s]
 band_quantiles = (0.05, 0.95)  # the prediction band: 90 % of the kept members
 shows_sidebands = 0.3  # an inner-race record "shows sidebands" if its measured (lower + upper) / line is at least this
-targets = {"median_factor": 2.0, "worst_factor_Y": 5.0, "coverage": 0.8, "sideband_factor": 2.0}  # the issue's
+# the targets the protocol is held to: median and worst factor, coverage, sideband factor and the share within it
+targets = {"median_factor": 2.0, "worst_factor_Y": 5.0, "coverage": 0.8, "sideband_factor": 2.0, "sideband_share": 1.0}
+ablation_candidates = 64  # members drawn for each variant of section 5 (what each mechanism buys)
 
 # %%
 
@@ -92,7 +105,13 @@ print(f"a member is kept if it gives each faulty fit record's envelope line with
 # (`measurement.fit_transfer_path`, as `tools/fit_transfer_path.py` fits the stored path). The gain
 # makes the band's power equal to the record's, whatever the member's parameters; the envelope line
 # at the fault frequency, and on CWRU the line of the 3:00 record, are left for the rule to judge.
-# The kept members' spread is each fitted quantity's uncertainty.
+# For the fitted path the kept members' spread is its uncertainty. For a drawn parameter the kept
+# members against the drawn ones say how much the fit set narrows it: little for the load and the
+# slip, whose 90 % ranges stay close to the drawn ones, more for the two directions, which
+# the 3:00 record ties together (the mode axis splits into two groups, printed below; their joint
+# median sits between them). Every member, with its factor on each faulty fit record, is in
+# `results/tables/x17_members.csv`. On MFPT the rule cannot reject: the path is fitted on the only
+# faulty fit record, so every member keeps its line there.
 
 # %%
 fits = {}
@@ -114,14 +133,24 @@ for ds, f in fits.items():
         scale = 1e6 if q == "clearance" else 1.0
         lo, med, hi = (float(np.quantile(k[q], p)) * scale for p in (band_quantiles[0], 0.5, band_quantiles[1]))
         prior = f" (drawn {t[q].min() * scale:.3g} to {t[q].max() * scale:.3g})" if q in pr.RANGES[ds] else ""
-        fitted_rows.append(
-            {"dataset": ds, "parameter": q, "record": pr.FIT_SET[ds]["path"], "median": med, "lo": lo, "hi": hi}
+        how = (
+            f"drawn, kept by {', '.join((pr.FIT_SET[ds]['path'], *pr.FIT_SET[ds]['check']))}"
+            if q in pr.RANGES[ds]
+            else f"fitted on {pr.FIT_SET[ds]['path']}"
         )
+        fitted_rows.append({"dataset": ds, "parameter": q, "how": how, "median": med, "lo": lo, "hi": hi})
         print(f"  {q:14s} median {med:10.4g}, 90 % of kept members {lo:.4g} to {hi:.4g}{prior}")
     if "clearance" in k:
         print(f"  kept members with a preload (clearance < 0): {int((k.clearance < 0).sum())} of {len(k)}")
+    if "mode_axis" in k:
+        neg, pos = k.mode_axis[k.mode_axis < 0], k.mode_axis[k.mode_axis > 0]
+        print(
+            f"  kept mode axis below / above 0 deg: {len(neg)} / {len(pos)} members "
+            f"(their medians {neg.median():.3g} and {pos.median():.3g} deg)"
+        )
 fitted = pd.DataFrame(fitted_rows)
 save_table(fitted, "x17_fitted_parameters")
+save_table(pd.concat([f["table"].assign(dataset=ds) for ds, f in fits.items()], ignore_index=True), "x17_members")
 
 # %%
 ranges = pr.RANGES["CWRU"]
@@ -136,19 +165,21 @@ for ax, q in zip(axes, names):
         else (1.0, {"load": "N", "load_angle": "deg", "mode_axis": "deg", "slip": "-"}[q])
     )
     bins = np.geomspace(lo, hi, 9) if law == "log" else np.linspace(lo * scale, hi * scale, 9)
-    ax.hist(t[q] * scale, bins=bins, color="0.8", label="drawn")
-    ax.hist(t[t.kept][q] * scale, bins=bins, color=COLORS["model"], label="kept by the fit set")
+    drawn, _ = np.histogram(t[q] * scale, bins=bins)
+    kept_n, _ = np.histogram(t[t.kept][q] * scale, bins=bins)
+    ax.stairs(kept_n / np.maximum(drawn, 1), bins, fill=True, color=COLORS["model"], label="share of the draws kept")
+    ax.axhline(t.kept.mean(), color="0.3", ls="--", lw=0.8, label="share kept over all draws")
     if law == "log":
         ax.set_xscale("log")
-        ax.set_xticks([50, 100, 200, 400])
-        ax.set_xticklabels(["50", "100", "200", "400"])
+        ticks = [v for v in (50.0, 100.0, 200.0, 400.0) if lo <= v <= hi]
+        ax.set_xticks(ticks)
+        ax.set_xticklabels([f"{v:g}" for v in ticks])
         ax.xaxis.set_minor_formatter(mticker.NullFormatter())
     ax.set_xlabel(f"{q.replace('_', ' ')} [{unit}]")
-axes[0].set_ylabel("members")
+axes[0].set_ylabel("share of the draws kept [-]")
 fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=2, fontsize=8)
-fig.suptitle(
-    f"CWRU: what the fit set ({', '.join(pr.fit_records('CWRU'))}) says about the unpublished parameters", fontsize=10
-)
+kept_by = ", ".join((pr.FIT_SET["CWRU"]["path"], *pr.FIT_SET["CWRU"]["check"]))
+fig.suptitle(f"CWRU: which draws of the unpublished parameters the faulty fit records ({kept_by}) keep", fontsize=10)
 fig.tight_layout(rect=(0, 0.08, 1, 1))
 save_figure(fig, "x17_members")
 plt.show()
@@ -160,8 +191,12 @@ plt.show()
 # (its EDM diameter and clock position on CWRU), through its own path and with the noise of the fit
 # set's fault-free record; the same measures are taken of the model's signal and of the record over
 # the same length (`studies.prediction.measures`: notebook 13's, and for the inner race the
-# sideband ratio (lower + upper envelope line at BPFI ∓ the shaft rate) / line). The chaotic cases of
-# notebook 15 need no ensemble of their own here: each member is already another draw.
+# sideband ratio (lower + upper envelope line at BPFI ∓ the shaft rate) / line). Each (record, member)
+# pair has its own slip and noise seed. Notebook 15 finds some cases sensitive to their start (a
+# single run is then one draw of many); here each member already is another draw, so no ensemble of
+# twins is added. The `caveat` column carries what `docs/data.md` knows to be wrong with a record
+# before any model is set beside it (the NTN bearings of 3001-3008, clipping, a wrong speed label,
+# records without an outer-race signature).
 
 # %%
 member_rows, measured_rows = [], []
@@ -217,6 +252,7 @@ for (rec, role), g in members_all.groupby(["record", "role"], sort=False):
                 "measured": x,
                 "ratio": model / x,
                 "inside_band": bool(lo <= x <= hi),
+                "caveat": pr.CAVEATS.get(rec, ""),
             }
         )
 pred = pd.DataFrame(rows)
@@ -227,15 +263,16 @@ assert not set(pred[pred.role == "predict"].record) & {r for ds in pr.FIT_SET fo
 # %% [markdown]
 # ### The distance, per location and size
 #
-# The factor is max(model/measured, measured/model) of the median member; "inside" is the share of
-# records whose measured value lies in the band. Predicted rows only.
+# The factor of each record's median member, then its median and worst over the records of a cell;
+# "inside" is the share of those records whose measured value lies in the band. Predicted rows
+# only; the outer race is split by clock position.
 
 # %%
 # NBVAL_CHECK_OUTPUT
 p = pred[pred.role == "predict"]
 summary = (
     p[p.quantity.isin(["rms", "env_line"])]
-    .groupby(["dataset", "fault", "size_in", "quantity"], dropna=False)
+    .groupby(["dataset", "fault", "size_in", "position", "quantity"], dropna=False)
     .agg(
         records=("record", "size"),
         median_factor=("factor", "median"),
@@ -252,7 +289,8 @@ with pd.option_context("display.width", 140, "display.max_rows", 200):
 # ## 4. Model against measurement over size, position and load
 #
 # Each point a record (median member), each bar its band; the diagonal is 1x, the dashed and dotted
-# pairs 2x and 3x. Filled: predicted; open: the fit set's own records.
+# pairs 2x and 3x. Filled: predicted; open: the fit set's own records. A band is drawn only up to
+# the plot's top: the 12:00 records' bands reach from the noise floor to the 3:00 level.
 
 # %%
 MARK = {0.007: "o", 0.014: "s", 0.021: "^", 0.028: "D"}
@@ -260,10 +298,10 @@ LOC = {"outer race": "C0", "inner race": "C3", "ball": "C2"}
 fig, axes = plt.subplots(1, 2, figsize=(11.0, 5.0))
 for ax, q in zip(axes, ["env_line", "rms"]):
     g = pred[pred.quantity == q]
-    for r in g.itertuples():
+    for r in g.sort_values("role", ascending=False).itertuples():  # the predicted drawn over the fit set's
         color = LOC.get(r.fault, "k") if r.dataset == "CWRU" else "C1"
         marker = MARK.get(r.size_in, "v")
-        face = color if r.role == "predict" else "none"
+        face = color if r.role == "predict" else "white"
         ax.errorbar(
             r.measured,
             r.model,
@@ -273,9 +311,9 @@ for ax, q in zip(axes, ["env_line", "rms"]):
             alpha=0.35,
             lw=0.8,
         )
-        ax.plot(r.measured, r.model, marker, mfc=face, mec=color, ms=5)
-    lo = 0.5 * min(g.measured.min(), g.band_lo.min())
-    hi = 2.0 * max(g.measured.max(), g.band_hi.max())
+        ax.plot(r.measured, r.model, marker, mfc=face, mec=color, ms=5 if r.role == "predict" else 7)
+    lo = 0.5 * min(g.measured.min(), g.model.min())
+    hi = 2.0 * max(g.measured.max(), g.model.max())
     ref = np.array([lo, hi])
     ax.plot(ref, ref, color="k", lw=0.8)
     for k, ls in ((2.0, "--"), (3.0, ":")):
@@ -299,7 +337,7 @@ plt.show()
 
 # %%
 fig, axes = plt.subplots(1, 3, figsize=(12.0, 3.8), sharey=True)
-g = pred[(pred.quantity == "env_line") & (pred.dataset == "CWRU")]
+g = pred[(pred.quantity == "env_line") & (pred.dataset == "CWRU") & (pred.role == "predict")]
 rng = np.random.default_rng(0)  # horizontal jitter only, so that the loads of one cell do not overlap
 size_at = {size: i for i, size in enumerate(MARK)}
 for j, (fault, color) in enumerate(LOC.items()):
@@ -320,8 +358,10 @@ for size, marker in MARK.items():
             label=f"{size:g} in",
         )
 for fault, color in LOC.items():
-    s = g[g.fault == fault]
-    axes[2].plot(s.load_hp + 0.06 * rng.standard_normal(len(s)), s.ratio, "o", color=color, ms=4, label=fault)
+    s = g[(g.fault == fault) & (g.size_in == 0.007)]
+    axes[2].plot(
+        s.load_hp + 0.06 * rng.standard_normal(len(s)), s.ratio, "o", color=color, ms=4, label=f"{fault}, 0.007 in"
+    )
 for ax in axes:
     ax.set_yscale("log")
     ax.axhline(1.0, color="k", lw=0.8)
@@ -335,11 +375,13 @@ axes[1].set_xticks(list(pos.values()))
 axes[1].set_xticklabels(list(pos))
 axes[1].set_xlabel("outer-race fault position [clock]")
 axes[2].set_xticks([0, 1, 2, 3])
-axes[2].set_xlabel("motor load [hp]")
+axes[2].set_xlabel("motor load [hp] (in the model: the speed only)")
 axes[0].set_ylabel("envelope line, model / measured [-]")
 for ax in axes:
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=2, fontsize=7)
-fig.suptitle("CWRU: the envelope line's ratio over size, position and load (1x, 2x, 3x lines)", fontsize=10)
+fig.suptitle(
+    "CWRU, predicted records: the envelope line's ratio over size, position and load (1x, 2x, 3x lines)", fontsize=10
+)
 fig.tight_layout()
 save_figure(fig, "x17_ratio_axes")
 plt.show()
@@ -350,7 +392,9 @@ plt.show()
 # The targets of the fit / predict protocol: on the CWRU predicted rows, the median factor of the RMS
 # and of the envelope line, outer and inner race, and the worst over the records Smith & Randall grade
 # diagnosable (Y); on MFPT's, the median; the inner-race sideband ratio where the record shows
-# sidebands; the band's coverage over every predicted row.
+# sidebands (selected by the measured ratio, as the target is worded); the band's coverage over every
+# predicted (record, quantity) row, and beside it how wide the bands are, since a band that spans
+# decades covers easily.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -378,7 +422,7 @@ checks.append(
         f"inner-race sideband ratio within x{targets['sideband_factor']:g} ({len(sb)} records that show sidebands): share",
         (sb.factor <= targets["sideband_factor"]).mean(),
         ">=",
-        1.0,
+        targets["sideband_share"],
     )
 )
 checks.append(
@@ -396,12 +440,90 @@ verdicts = pd.DataFrame(
 save_table(verdicts, "x17_targets")
 for r in verdicts.itertuples():
     print(f"{'met    ' if r.met else 'NOT met'}  {r.check}: {r.value:.3g} (target {r.target})")
+decades = np.log10(p.band_hi / p.band_lo)
+narrow = decades <= 1.0
+print(
+    f"the bands: median width {decades.median():.2g} decades; {int((~narrow).sum())} of {len(p)} rows span more than one "
+    f"decade and cover {p.inside_band[~narrow].mean():.2g} of theirs; the other rows cover {p.inside_band[narrow].mean():.2g}"
+)
+print(
+    f"left out of the sideband check (measured ratio below {shows_sidebands:g}): "
+    + ", ".join(
+        f"{r.record} (x{r.factor:.3g})"
+        for r in p[(p.quantity == "sideband_ratio") & (p.measured < shows_sidebands)].itertuples()
+    )
+)
 
 # %% [markdown]
-# ## 6. What the model cannot do yet
+# ## 6. What each mechanism buys
 #
-# Printed from the table: where the prediction lands, size by size, and what the measured records
-# themselves do across sizes.
+# The same protocol on the 0.007 in outer-race records, the only size it predicts, with one
+# mechanism pinned at a time: no preload (the clearance drawn from 0 only), the housing mode
+# vertical (`mode_axis` 0), the load at 6:00 (`load_angle` 0). Each variant draws
+# `ablation_candidates` members, keeps them by the same rule on the same fit set, and predicts the
+# other 0.007 in outer-race records.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+cwru_rig = fits["CWRU"]["rig"]
+small_outer = [
+    n
+    for n, e in reg.items()
+    if e["dataset"] == "CWRU"
+    and e["fault"] == "outer race"
+    and e["fault_diameter_in"] == "0.007"
+    and n not in pr.fit_records("CWRU")
+]
+base = pr.RANGES["CWRU"]
+variants = {
+    "all on": base,
+    "no preload": base | {"clearance": ("lin", 0.0, base["clearance"][2], "clearance from 0 only")},
+    "mode vertical": base | {"mode_axis": ("lin", 0.0, 0.0, "pinned")},
+    "load at 6:00": base | {"load_angle": ("lin", 0.0, 0.0, "pinned")},
+}
+abl_rows = []
+for name, ranges in variants.items():
+    mem = pr.draw_members("CWRU", ablation_candidates, seed=seed, ranges=ranges)
+    paths_v, table_v, _ = pr.fit_members(cwru_rig, "CWRU", mem, t_end=t_end, t_discard=t_discard)
+    keep = table_v.kept.to_numpy()
+    if not keep.any():
+        print(f"{name:14s}: no member of {len(mem)} keeps the fit set's lines within x{pr.KEEP_FACTOR:g}")
+        continue
+    m_v = pr.predict(
+        cwru_rig,
+        "CWRU",
+        small_outer,
+        mem[keep],
+        [q for q, k in zip(paths_v, keep) if k],
+        t_end=t_end,
+        t_discard=t_discard,
+    )
+    meas_v = pr.measured_rows(small_outer, m_v.attrs["samples"]).set_index("record")
+    line = m_v.groupby("record").env_line.median()
+    ratio = line / meas_v.env_line.reindex(line.index)
+    for n, r in ratio.items():
+        abl_rows.append(
+            {"variant": name, "record": n, "position": reg[n]["fault_position"], "kept": int(keep.sum()), "ratio": r}
+        )
+ablation = pd.DataFrame(abl_rows)
+save_table(ablation, "x17_ablation")
+for name, g in ablation.groupby("variant", sort=False):
+    by_pos = g.groupby("position", sort=False).ratio.median()
+    print(
+        f"{name:14s}: {g.kept.iloc[0]} of {ablation_candidates} kept; envelope line model/measured "
+        + ", ".join(f"{pos} x{v:.3g}" for pos, v in by_pos.items())
+    )
+
+# %% [markdown]
+# Each variant draws its own members, so the printed ratios also carry the draw's luck (at 12:00,
+# where the bands are widest, most). The preload is what lets the 12:00 records be loaded at all.
+
+# %% [markdown]
+# ## 7. What the model cannot do yet
+#
+# Printed from the table: where the prediction lands, size by size (the median over the records of
+# the ratio of each record's median member, so not the ratio of the two medians printed beside it),
+# and what the measured records themselves do across sizes.
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -421,27 +543,55 @@ print(
 )
 geo = {s: bm.geometric_depth(fits["CWRU"]["rig"].bearing.ball_diameter, s * 0.0254) for s in MARK}
 print(
-    "the model's excitation, the geometric drop of the ball: "
-    + ", ".join(f"{s:g} in {d * 1e6:.3g} um" for s, d in geo.items())
+    "the model's excitation, the geometric drop of the ball on a flat race (the raceways' curvature changes it "
+    "little): " + ", ".join(f"{s:g} in {d * 1e6:.3g} um" for s, d in geo.items())
+)
+m6 = env[(env.fault == "outer race") & (env.position == "6:00")].groupby("size_in").model.median()
+print(
+    f"outer race at 6:00, 0.007 to 0.021 in: the drop grows x{geo[0.021] / geo[0.007]:.3g}, the model's line "
+    f"x{m6[0.021] / m6[0.007]:.3g}, the measured line x{o6[0.021] / o6[0.007]:.3g}"
+)
+mf = pred[(pred.dataset == "MFPT") & (pred.role == "predict") & (pred.quantity == "env_line")].copy()
+mf["lbf"] = [float(reg[n]["load"]) for n in mf.record]
+mf = mf.sort_values("lbf")
+print(
+    f"MFPT load series {mf.lbf.iloc[0]:g}-{mf.lbf.iloc[-1]:g} lbf: envelope line model/measured "
+    f"x{mf.ratio.min():.2g} to x{mf.ratio.max():.2g}, inside the band on {int(mf.inside_band.sum())} of {len(mf)}; "
+    f"over the series the model's line grows x{mf.model.iloc[-1] / mf.model.iloc[0]:.2g}, the measured "
+    f"x{mf.measured.iloc[-1] / mf.measured.iloc[0]:.2g}"
 )
 
 # %% [markdown]
-# Read together. On the faults of the fit set's size (0.007 in) the model predicts the outer race at
-# 6:00 and 3:00 and, within the factors printed in section 3, the inner race; at 12:00 it gives far
-# less than the records (inside its band only because the band is wide there). On MFPT it predicts
-# the load series. That much the preload (a load zone that can reach round the race) and the housing
-# mode's direction buy, and the kept members say which combinations of the unpublished parameters
-# the two faulty fit records allow. The ball faults are predicted far too strong at every size.
-# On every fault larger than the fit set's the model fails by one to three orders of magnitude,
-# always too high: its excitation is the geometric drop of the ball into the defect (printed
-# above), which grows with the square of the diameter, and in the band the sensor reads the pulse's
-# area grows faster still. The measured records do not grow at all, and are not even monotonic in
-# the size (the 0.014 in outer-race records at 6:00 show almost no line). Smith & Randall (2015)
-# conclude from the same records that the assembly, remade for each bearing, changes the signals
-# more than the fault size does. What remains to build: an excitation whose size in the sensor's
-# band depends on the fault's edges and the speed rather than on the drop (the entry and exit
-# events of Sawalhi & Randall 2008 and Moazen-Ahmadi & Howard 2016), and a band for the assembly
-# itself.
+# Read together:
+#
+# * **The fit set's size (0.007 in), outer race.** At 6:00 and 3:00 the median member lands within
+#   the factors printed in the summary, but these records are the fit records' own bearings at other
+#   motor loads, which in the model change only the speed: a weak test, and the narrow bands at 6:00
+#   still miss the measured values. At 12:00 the model gives a fraction of the measured line, inside
+#   its band only because that band reaches from the noise floor to the 3:00 level.
+# * **What the mechanisms buy** (section 6): without the preload the 12:00 records get almost
+#   nothing, since the load zone cannot reach them; the housing mode's direction sets how the 3:00
+#   and 12:00 records share the signal; the load's direction adds little once the other two are
+#   drawn.
+# * **The inner race at 0.007 in** is predicted about three times too strong; its sideband ratio is
+#   right on about half of the records that show sidebands.
+# * **MFPT**: the median factor meets the target, but the model is low on every record, its band never
+#   holds the measured value, and its line grows with the load far less than the measured one.
+# * **Every fault larger than the fit set's** is predicted one to four orders of magnitude too
+#   strong, and every ball fault too: the model's excitation is the geometric drop of the ball into
+#   the defect, which grows with the square of the diameter, and the line it makes grows faster still
+#   (printed above), while the measured records do not grow systematically and are not even monotonic
+#   in the size (the 0.014 in outer-race records at 6:00 show almost no line). Smith & Randall (2015)
+#   conclude from the same records that the assembly, remade for each bearing, changes the signals
+#   more than the fault size does.
+# * **The band**: most bands are narrow (the members agree, being fitted on the same record), so the
+#   coverage is far below the target; the wide ones, at 12:00, cover because they say little.
+#
+# What remains to build: an excitation whose size in the frequency band the sensor reads depends on
+# the fault's edges and the speed rather than on the drop (the entry and exit events of Sawalhi &
+# Randall 2008 and Moazen-Ahmadi & Howard 2016); a band for the assembly itself; and, since one
+# path serves every defect position here, a path that depends on where the force enters the housing
+# (a 12:00 defect sits under the 12:00 accelerometer).
 #
 # ## Summary
 #
@@ -450,7 +600,9 @@ print(
 # * The kept members' parameters, with their 90 % ranges, are in `results/tables/x17_fitted_parameters.csv`;
 #   every prediction with its band in `results/tables/x17_predictions.csv`; the targets in
 #   `results/tables/x17_targets.csv`.
-# * Met and not met: the table of section 5.
+# * Met: the MFPT median factors and the CWRU fit set's size. Not met: every CWRU factor, the
+#   sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
+# * What each mechanism changes, on the 0.007 in outer-race records: `results/tables/x17_ablation.csv`.
 #
 # ## References
 #

@@ -111,7 +111,7 @@ def test_bad_case_and_names(rig):
     with pytest.raises(ValueError, match="load"):
         Case(load=-1.0)
     with pytest.raises(ValueError, match="clearance"):
-        Case(clearance=-1e-6)
+        Case(clearance=-1e-4)  # below the largest preload allowed (-50 um)
     with pytest.raises(ValueError, match="cases"):
         simulate(rig, [], t_end=0.05)
     with pytest.raises(ValueError, match="bearing name"):

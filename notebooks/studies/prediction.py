@@ -72,16 +72,17 @@ RANGES = {
             "lin",
             0.0,
             90.0,
-            "the rotor's weight points at 6:00 (0 deg); CWRU's description calls 3:00 (90 deg) "
-            "directly in the load zone (data README, CWRU caveat 3): anywhere between",
+            "CWRU's data tables and Smith & Randall (2015, section 4) put the load at 6:00 (0 deg, the "
+            "shaft's weight; docs/data.md, CWRU quirk 3, which the other notebooks follow); one paragraph "
+            "of CWRU's site calls 3:00 (90 deg) directly in the load zone: anywhere between",
         ),
         "mode_axis": (
             "lin",
             -90.0,
             90.0,
-            "the direction in which the bearing's force drives the housing mode the sensor reads "
-            "(deg from 6:00): not published; the 12:00 accelerometer reads the 3:00 faults as strongly "
-            "as the 6:00 ones (the records), so it is not assumed vertical",
+            "the direction (deg from 6:00, positive towards 3:00) in which the bearing's force drives the "
+            "housing mode the 12:00 accelerometer reads: not published; the fit set's 3:00 record (144) "
+            "shows its fault about as strongly as its 6:00 record (130), so it is not assumed vertical",
         ),
         "slip": ("lin", 0.01, 0.02, "Smith & Randall (2015) measure 1-2 % slip on the CWRU records"),
     },
@@ -98,16 +99,27 @@ RANGES = {
 #: fault's position changes it (the load's direction), it does not set.
 KEEP_FACTOR = 2.0
 
+#: What is known to be wrong with a record before any model is set beside it (docs/data.md).
+CAVEATS = {
+    **{f"cwru_{n}": "NTN bearing of unpublished geometry, the 6205 assumed (CWRU quirk 10)" for n in range(3001, 3009)},
+    "cwru_236": "clipped in sections (CWRU quirk 5)",
+    "cwru_237": "clipped in sections (CWRU quirk 5)",
+    "cwru_158": "speed label off by about 1.4 % (CWRU quirk 6)",
+    **{f"cwru_{n}": "almost no outer-race signature (CWRU quirk 9)" for n in (197, 198, 199, 200)},
+}
+
 #: The quantities predicted, with their units (``sideband_ratio``: inner-race records only).
 QUANTITIES = {"rms": "m/s^2", "kurtosis": "", "env_line": "m/s^2", "env_line_2": "m/s^2", "sideband_ratio": ""}
 
 
-def draw_members(dataset: str, n: int, seed: int = 0) -> pd.DataFrame:
-    """``n`` members' parameters for ``dataset``: a Latin hypercube over :data:`RANGES`
-    (scipy.stats.qmc, seeded), one row per member, with each member's slip and noise seed."""
+def draw_members(dataset: str, n: int, seed: int = 0, ranges: dict | None = None) -> pd.DataFrame:
+    """``n`` members' parameters for ``dataset``: a Latin hypercube over :data:`RANGES` (or
+    ``ranges``, the same form; a range whose ends are equal pins its parameter), scipy.stats.qmc,
+    seeded; one row per member, with the member's seed (its cases' slip and noise seeds are made
+    from it and the record's name, :func:`member_case`)."""
     from scipy.stats import qmc
 
-    ranges = RANGES[dataset]
+    ranges = RANGES[dataset] if ranges is None else ranges
     u = qmc.LatinHypercube(d=len(ranges), seed=seed).random(n)
     out = {"member": np.arange(n)}
     for j, (name, (law, lo, hi, _)) in enumerate(ranges.items()):
@@ -120,7 +132,9 @@ def draw_members(dataset: str, n: int, seed: int = 0) -> pd.DataFrame:
 
 def member_case(name: str, member, width: float | None = None) -> Case:
     """Record ``name``'s model case (:func:`~.comparison.record_case`) under ``member``'s parameters:
-    its load, clearance, slip and seed, and an outer-race defect moved to its angle from the load."""
+    its load, clearance and slip, an outer-race defect moved to its angle from the load, and a seed
+    of its own for each (record, member) pair: the record's (:func:`~.comparison.record_seed`) plus
+    the member's, so that no two records of one member share their slip and noise draws."""
     base = cmp.record_case(name, width=width)
     angle = math.radians(float(member.get("load_angle", 0.0)))
     defects = tuple(d if d.location != "outer" else replace(d, position=d.position - angle) for d in base.defects)
@@ -132,7 +146,7 @@ def member_case(name: str, member, width: float | None = None) -> Case:
         speed=base.speed,
         label=name,
         slip=float(member["slip"]),
-        seed=int(member["seed"]),
+        seed=(cmp.record_seed(name) + int(member["seed"])) % 2**32,
     )
 
 

@@ -309,7 +309,7 @@ def sensor_dt(fs: float, max_dt: float | None = None) -> float:
 
 
 def housing_force(result, axis=0.0) -> np.ndarray:
-    """The dynamic force on the housing along the sensor's axis, ``-M a . n`` [N], shape (cases, samples).
+    """The dynamic force on the housing along an axis, the rotor's inertia projected [N], shape (cases, samples).
 
     Eq. (10): the balls' forces plus the damper's are ``W - M x''`` along the load line (and ``-M y''``
     across it); the constant W is left out. A sensor whose axis makes the angle ``axis`` with the
