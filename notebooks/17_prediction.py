@@ -196,10 +196,12 @@ plt.show()
 # single run is then one draw of many); here each member already is another draw, so no ensemble of
 # twins is added. The `caveat` column carries what `docs/data.md` knows to be wrong with a record
 # before any model is set beside it (the NTN bearings of 3001-3008, clipping, a wrong speed label,
-# records without an outer-race signature).
+# records without an outer-race signature). `measured_segments_lo` and `_hi` are the 5-95 % range of
+# the record's own measure over its consecutive segments of the model's length: a miss that lies
+# within it is within the record's own variation.
 
 # %%
-member_rows, measured_rows = [], []
+member_rows, measured_rows, model_samples = [], [], {}
 for ds, f in fits.items():
     kept = f["table"].kept.to_numpy()
     members = f["members"][kept]
@@ -215,10 +217,24 @@ for ds, f in fits.items():
     fit_m = f["fit_rows"][f["fit_rows"].member.isin(members.member)]
     both = pd.concat([fit_m.assign(role="fit"), m.assign(role="predict")], ignore_index=True)
     samples = m.attrs["samples"] | f["fit_rows"].attrs["samples"]
+    model_samples.update(samples)
     member_rows.append(both.assign(dataset=ds))
     measured_rows.append(pr.measured_rows(sorted(set(both.record)), samples))
 members_all = pd.concat(member_rows, ignore_index=True)
 measured = pd.concat(measured_rows, ignore_index=True).set_index("record")
+
+
+def segment_spread(name, n):
+    """The measures of the record's consecutive segments of the model's length ``n`` (how much the
+    record itself varies at the length it is compared at): their 5 % and 95 % quantiles."""
+    rec = bmdata.load_record(name)
+    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[reg[name]["dataset"]]]["band"]
+    starts = range(0, rec.signal.size - n + 1, n)
+    segs = pd.DataFrame([pr.measures(rec.signal[i : i + n], rec.fs, name, band) for i in starts])
+    return segs.quantile(band_quantiles[0]), segs.quantile(band_quantiles[1])
+
+
+spread = {rec: segment_spread(rec, model_samples[rec]) for rec in sorted(set(members_all.record))}
 
 
 def grade(name):
@@ -252,6 +268,8 @@ for (rec, role), g in members_all.groupby(["record", "role"], sort=False):
                 "measured": x,
                 "ratio": model / x,
                 "inside_band": bool(lo <= x <= hi),
+                "measured_segments_lo": float(spread[rec][0][q]),
+                "measured_segments_hi": float(spread[rec][1][q]),
                 "caveat": pr.CAVEATS.get(rec, ""),
             }
         )
@@ -446,6 +464,11 @@ print(
     f"the bands: median width {decades.median():.2g} decades; {int((~narrow).sum())} of {len(p)} rows span more than one "
     f"decade and cover {p.inside_band[~narrow].mean():.2g} of theirs; the other rows cover {p.inside_band[narrow].mean():.2g}"
 )
+overlap = (p.band_lo <= p.measured_segments_hi) & (p.measured_segments_lo <= p.band_hi)
+print(
+    f"the band overlaps the record's own 5-95 % range over its segments on {overlap.mean():.2g} of the predicted rows "
+    f"(the measured value of the first segment inside the band: {p.inside_band.mean():.2g})"
+)
 print(
     f"left out of the sideband check (measured ratio below {shows_sidebands:g}): "
     + ", ".join(
@@ -585,7 +608,9 @@ print(
 #   conclude from the same records that the assembly, remade for each bearing, changes the signals
 #   more than the fault size does.
 # * **The band**: most bands are narrow (the members agree, being fitted on the same record), so the
-#   coverage is far below the target; the wide ones, at 12:00, cover because they say little.
+#   coverage is far below the target; the wide ones, at 12:00, cover because they say little. The
+#   records' own variation does not explain the misses: a band meets the record's range over its
+#   segments hardly more often than it holds its first segment (section 5).
 #
 # What remains to build: an excitation whose size in the frequency band the sensor reads depends on
 # the fault's edges and the speed rather than on the drop (the entry and exit events of Sawalhi &
