@@ -27,6 +27,24 @@ band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the records' label 
 speed_search = 0.05  # the shaft rate is estimated within +-5 % of the file's label
 kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location, each graded Y by some method
 noise_records = 20  # Gaussian-noise records through the rule (section 1)
+# openConMo's DRS in method 3's place (section 4b) on the 0 hp record of each fault cell: it costs seconds per record
+drs_records = [
+    "cwru_130",
+    "cwru_144",
+    "cwru_156",
+    "cwru_197",
+    "cwru_234",
+    "cwru_246",
+    "cwru_258",
+    "cwru_105",
+    "cwru_169",
+    "cwru_209",
+    "cwru_3001",
+    "cwru_118",
+    "cwru_185",
+    "cwru_222",
+    "cwru_3005",
+]
 loop_cases = {  # the model's faults sent through the pipeline: location, width [mm], position [deg]
     "outer 0.18 mm at 0 deg": ("outer", 0.1778, 0.0),
     "outer 0.18 mm at 90 deg": ("outer", 0.1778, 90.0),
@@ -439,6 +457,57 @@ for r in graded[~graded.agree].itertuples():
 # hide it. The NTN records 3001-3008 are read with the 6205's frequencies (their geometry is not
 # published) and have no per-method grade of Smith & Randall's; their overall grade is shown in the
 # figure.
+#
+# ## 4b. The pre-whitening beside openConMo's
+#
+# Methods 2 and 3 whiten the signal before the envelope: method 2 by cepstrum prewhitening, method 3
+# by the residual of a linear predictor. openConMo (`openconmo`, the group that publishes the
+# benchmark's reproductions) implements the first and, for its benchmark method, the
+# discrete/random separation (DRS) Smith & Randall use in method 3's place. Below, each of
+# openConMo's pre-whitenings is put where ours stands and everything after it is ours (the
+# kurtogram, the envelope, the rule: `comparison.benchmark_beside_openconmo`), so that a difference
+# is the pre-whitening's. The cepstrum prewhitening on every 12 kHz drive-end record; DRS, which
+# costs seconds per record in openConMo's code, on the 0 hp record of each fault cell
+# (`drs_records`). `make bench` (h) times each against ours.
+
+# %%
+beside = cmp.benchmark_beside_openconmo(
+    [n for n in records if reg[n]["fs_hz"] == "12000"], FS, speed_search=speed_search, drs_names=drs_records
+)
+save_table(beside, "x14_openconmo_benchmark")
+
+# %%
+# NBVAL_CHECK_OUTPUT
+m2, m3 = beside[beside.method == 2], beside[beside.method == 3]
+big = m2[m2.prewhitened_difference > 1e-9]
+print(
+    f"method 2, cepstrum prewhitening, {len(m2)} records: the two whitened signals (each scaled to unit RMS) differ "
+    f"by at most {m2[m2.prewhitened_difference <= 1e-9].prewhitened_difference.max():.1e} on {len(m2) - len(big)}, by "
+    f"{', '.join(f'{v:.1e}' for v in big.prewhitened_difference)} on {', '.join(big.record)}; the same location found "
+    f"on {int(m2.same_found.sum())}, the same grade on {int((m2.ours_grade == m2.openconmo_grade).sum())}"
+)
+print(
+    f"method 3, DRS in the linear predictor's place, {len(m3)} records: the same location found on "
+    f"{int(m3.same_found.sum())}, the same grade on {int((m3.ours_grade == m3.openconmo_grade).sum())}; "
+    f"the record's own location found: ours {int((m3.ours_found == m3.fault.map(cmp.FAULT_LOCATION)).sum())}, "
+    f"with DRS {int((m3.openconmo_found == m3.fault.map(cmp.FAULT_LOCATION)).sum())}"
+)
+for r in m3.itertuples():
+    print(
+        f"  {r.record.split('_')[1]:>4s} {r.fault:10s}: LP residual {r.ours_found:5s} ({r.ours_grade or '-'}, line "
+        f"x{r.ours_line_ratio:.3g} the median), DRS {r.openconmo_found:5s} ({r.openconmo_grade or '-'}, x{r.openconmo_line_ratio:.3g})"
+    )
+
+# %% [markdown]
+# The cepstrum prewhitening is the same operation in both codes (the spectrum's magnitude set to one,
+# its phase kept), and on most records the two agree to rounding. Where they differ more, it is the
+# zero-frequency bin: after the mean is removed it holds only rounding, which openConMo always sets to
+# unit magnitude and ours only where it is not exactly zero, so one of the two carries a constant
+# offset of one bin, 1/√N of the whitened signal's RMS for N samples (twice that where the two bins
+# have opposite signs; `tests/test_kurtogram_reference.py` holds every record to it). The envelope's
+# band-pass removes it, and every grade of method 2 is the same. The DRS
+# and the linear predictor remove the deterministic part differently, and the table says where that
+# moves the grade or the location found.
 #
 # ## 5. Closing the loop: the model's faults through the same pipeline
 #

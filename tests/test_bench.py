@@ -36,4 +36,5 @@ def test_diagnosis_benchmark_quick_run(capsys):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     mod.main(["--quick"])
-    assert "(g)" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "(g)" in out and "(h)" in out

@@ -28,6 +28,7 @@ from studies.comparison import kurtogram_beside_openconmo  # noqa: E402
 MIRROR = os.environ.get(records.MIRROR_ENV) or str(Path(__file__).resolve().parents[2] / "shared" / "data")
 needs_mirror = pytest.mark.skipif(not Path(MIRROR, "cwru", "130.mat").is_file(), reason="no data mirror")
 FS = 12000.0
+ROOT = Path(__file__).resolve().parents[1]
 
 #: The records whose best bands are neither the same nor neighbours. 199, whose SK is low
 #: everywhere (0.65): openConMo's 4969-5062 Hz against our 4750-5000 Hz, a near tie (our SK in its
@@ -78,3 +79,27 @@ def test_the_best_band_is_openconmos_or_a_neighbour_on_every_cwru_record(monkeyp
             m.setattr(kurtogram, "_filters", lambda bank=swapped: bank)
             with_their_filter = sk_in(fast_kurtogram(x, FS, nlevel=6), *theirs)
         assert with_their_filter > 2 * ours_there, (row["record"], ours_there, with_their_filter)
+
+
+def test_the_cepstrum_prewhitening_is_openconmos_to_one_bin_and_grades_alike():
+    """Notebook 14's x14_openconmo_benchmark.csv: method 2 with openConMo's cepstrum prewhitening for
+    ours. The two may differ only in the zero-frequency bin, which holds rounding after the mean is
+    removed: a unit bin there is an offset of 1/N per sample against a unit-RMS signal's sqrt(N)/N,
+    so 1/sqrt(N) if one code has it, 2/sqrt(N) if the two have it with opposite signs."""
+    import math
+
+    import pandas as pd
+
+    from bearingmodel.io import records as bmdata
+
+    path = ROOT / "results" / "tables" / "x14_openconmo_benchmark.csv"
+    if not path.exists():
+        pytest.skip("notebook 14 has not been run")
+    t = pd.read_csv(path)
+    m2 = t[t.method == 2]
+    reg = bmdata.registry()
+    assert len(m2) >= 60
+    for r in m2.itertuples():
+        n = int(reg[r.record]["samples"])
+        assert r.prewhitened_difference <= 2.0 / math.sqrt(n) * (1 + 1e-5), r.record  # the table keeps 6 digits
+    assert m2.same_found.all() and (m2.ours_grade.fillna("") == m2.openconmo_grade.fillna("")).all()

@@ -340,3 +340,65 @@ def kurtogram_beside_openconmo(names, fs: float = 12000.0, nlevel: int = 6) -> p
             }
         )
     return pd.DataFrame(rows)
+
+
+def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float = 0.05, drs=(16384, 500), drs_names=()):
+    """Benchmark methods 2 and 3 with openConMo's pre-whitening in place of ours, record by record.
+
+    Method 2 with openConMo's cepstrum prewhitening (``cepstrum_prewhitening``) for ours; method 3
+    with openConMo's discrete/random separation (``DRS``, its benchmark method's first step, with
+    its defaults ``drs`` = (N, Delta) and its first N + Delta samples dropped, as it does) in place
+    of the linear-prediction residual, on the records ``drs_names`` only (DRS costs seconds per
+    record). Everything after the pre-whitening is ours (:func:`~bearingmodel.diagnosis.kurtogram_envelope`,
+    the envelope spectrum, :func:`~bearingmodel.diagnosis.grade`), so a difference is the
+    pre-whitening's. One row per record and method: the location each finds, the grade of the
+    record's own location, its line's ratio to the local median, and for method 2 the largest
+    difference of the two pre-whitened signals, each scaled to unit RMS. openconmo is a test and
+    comparison dependency.
+    """
+    import contextlib
+    import io
+
+    import numpy as np
+    from openconmo.benchmark_methods import DRS, cepstrum_prewhitening
+
+    from bearingmodel import diagnosis as dg
+    from bearingmodel.model.bearing import load_bearing
+
+    rows = []
+    for name in names:
+        entry = registry()[name]
+        rec = load_record(name)
+        x = rec.signal - rec.signal.mean()
+        bearing = load_bearing(entry["bearing"])
+        f_s = dg.estimate_shaft_speed(x, fs, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+        freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
+        highest = max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
+        true = FAULT_LOCATION.get(entry["fault"])
+        nyq = 0.5 * fs
+        whole = (0.01 * nyq, 0.99 * nyq)
+        ours_w = dg.cepstral_prewhitening(x)
+        _, theirs_w = cepstrum_prewhitening(x.copy(), fs)
+        pairs = {2: (envelope_spectrum(ours_w, fs, band=whole), envelope_spectrum(theirs_w, fs, band=whole))}
+        if name in drs_names:
+            n, delta = drs
+            with contextlib.redirect_stderr(io.StringIO()):  # openConMo's progress bar
+                random_part, _ = DRS(x.copy(), n, delta)
+            ours3 = dg.envelope_method(x, fs, 3, min_bandwidth=dg.MIN_BAND_ORDERS * highest)[0]
+            theirs3 = dg.kurtogram_envelope(random_part[n + delta :], fs, dg.MIN_BAND_ORDERS * highest)[0]
+            pairs[3] = (ours3, theirs3)
+        for method, (a, b) in pairs.items():
+            ga, gb = dg.grade(a, freqs), dg.grade(b, freqs)
+            row = {"record": name, "fault": entry["fault"], "method": method}
+            for who, g in (("ours", ga), ("openconmo", gb)):
+                row[f"{who}_found"] = g["found"] or "none"
+                row[f"{who}_grade"] = g["grades"][true].grade if true else ""
+                row[f"{who}_line_ratio"] = g["grades"][true].fundamental_ratio if true else float("nan")
+            row["same_found"] = row["ours_found"] == row["openconmo_found"]
+            row["prewhitened_difference"] = (  # the largest difference of the two, each scaled to unit RMS
+                float(np.max(np.abs(ours_w / np.std(ours_w) - theirs_w / np.std(theirs_w))))
+                if method == 2
+                else float("nan")
+            )
+            rows.append(row)
+    return pd.DataFrame(rows)

@@ -261,7 +261,49 @@ def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float =
         return envelope_spectrum(x, fs, band=band), tuple(band), None
     if method == 2:
         return envelope_spectrum(cepstral_prewhitening(x), fs, band=whole), whole, None
-    e = linear_prediction_residual(x)
+    return kurtogram_envelope(linear_prediction_residual(x), fs, min_bandwidth)
+
+
+def kurtogram_envelope(e, fs: float, min_bandwidth: float = 0.0):
+    """Method 3's last steps: the envelope spectrum of ``e`` in its fast kurtogram's best band.
+
+    The kurtogram (6 levels, :func:`~bearingmodel.signal.kurtogram.fast_kurtogram`) of ``e``, its
+    best band at least ``min_bandwidth`` wide, kept within 1-99 % of the Nyquist frequency, and the
+    envelope spectrum there. Method 3 gives it the linear-prediction residual; another
+    pre-whitening's output may be given instead (notebook 14 puts openConMo's DRS in its place).
+
+    Parameters
+    ----------
+    e : array_like
+        The pre-whitened signal.
+    fs : float
+        Its sample rate [Hz].
+    min_bandwidth : float, optional
+        The narrowest band that may be chosen [Hz] (default 0).
+
+    Returns
+    -------
+    env : Spectrum
+        The envelope spectrum.
+    band : tuple of float
+        The band demodulated [Hz].
+    best : dict
+        The kurtogram's best band (:meth:`~bearingmodel.signal.kurtogram.Kurtogram.best`) with the
+        kurtogram itself (``map``) and ``min_bandwidth_hz``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import kurtogram_envelope
+    >>> fs = 12000.0
+    >>> e = np.random.default_rng(0).standard_normal(24000)
+    >>> e[::120] += 8.0  # impulses at 100 Hz
+    >>> env, band, best = kurtogram_envelope(e, fs)
+    >>> bool(abs(env.amplitude_at(100.0, tolerance=1.0)[1] - 100.0) < 1.0)
+    True
+    """
+    nyq = 0.5 * fs
+    whole = (0.01 * nyq, 0.99 * nyq)
     kg = fast_kurtogram(e, fs, nlevel=6)
     best = kg.best(min_bandwidth=min_bandwidth) | {"map": kg, "min_bandwidth_hz": min_bandwidth}
     lo, hi = best["band_hz"]
