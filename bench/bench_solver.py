@@ -10,8 +10,8 @@ seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops ar
 gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
 the number of cases and the simulated time; (d) the cost of each defect location and speed profile
 against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
-each with its own slip seed, defect position, load and speed, or all of these as in the data set)
-against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
+each with its own slip seed, defect position, load and speed, or all of these as in the data set,
+and a preloaded batch) against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
 also for a seeded and a mixed batch.
 Before any time is reported, each workload's mean displacement is checked against the compiled
 loop's checksum (1e-6 relative).
@@ -211,7 +211,12 @@ HETEROGENEOUS = {
     "own defect position": 1.5,
     "own load and speed": None,
     "the data set's mix": 2.0,
+    "own load, preloaded": None,
 }
+
+#: The preload of (d2)'s last row [m]: a clearance of -5 um presses every ball, so that no ball can
+#: be skipped (notebook 17's mechanism; its cost against the uniform batch with the rig's 20 um).
+PRELOAD = -5e-6
 
 
 def heterogeneous_cases(kind, n):
@@ -229,6 +234,8 @@ def heterogeneous_cases(kind, n):
             kw["defects"] = (bm.Defect.from_mm_deg(1.0, 360.0 * k / n),)
         elif kind == "own load and speed":
             kw["speed"] = bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0)))
+        elif kind == "own load, preloaded":
+            kw["clearance"] = PRELOAD
         elif kind == "the data set's mix":
             location = ("outer", "inner", "ball", "none")[k % 4]
             width, position = float(rng.uniform(0.2, 1.5)), float(rng.uniform(0.0, 360.0))
