@@ -461,53 +461,70 @@ for r in graded[~graded.agree].itertuples():
 # ## 4b. The pre-whitening beside openConMo's
 #
 # Methods 2 and 3 whiten the signal before the envelope: method 2 by cepstrum prewhitening, method 3
-# by the residual of a linear predictor. openConMo (`openconmo`, the group that publishes the
-# benchmark's reproductions) implements the first and, for its benchmark method, the
-# discrete/random separation (DRS) Smith & Randall use in method 3's place. Below, each of
-# openConMo's pre-whitenings is put where ours stands and everything after it is ours (the
-# kurtogram, the envelope, the rule: `comparison.benchmark_beside_openconmo`), so that a difference
-# is the pre-whitening's. The cepstrum prewhitening on every 12 kHz drive-end record; DRS, which
-# costs seconds per record in openConMo's code, on the 0 hp record of each fault cell
-# (`drs_records`). `make bench` (h) times each against ours.
+# by the residual of a linear predictor, where Smith & Randall's method 3 uses the discrete/random
+# separation (DRS). openConMo (`openconmo` 0.0.6, whose examples include Smith & Randall's
+# benchmark) implements both. Below, each of openConMo's pre-whitenings is put where ours stands and
+# everything after it is ours (the kurtogram, the envelope, the rule:
+# `comparison.benchmark_beside_openconmo`), on the same samples, so that a difference is the
+# pre-whitening's. The cepstrum prewhitening on every 12 kHz drive-end record; DRS, which costs over
+# a second per record in openConMo's code (`make bench` (h)), on the 0 hp record of each fault cell
+# (`drs_records`). First, what each leaves of a stationary sine in white noise
+# (`comparison.drs_on_a_sine`): a separator that works leaves the noise.
 
 # %%
 beside = cmp.benchmark_beside_openconmo(
     [n for n in records if reg[n]["fs_hz"] == "12000"], FS, speed_search=speed_search, drs_names=drs_records
 )
 save_table(beside, "x14_openconmo_benchmark")
+sine = cmp.drs_on_a_sine(FS)
 
 # %%
 # NBVAL_CHECK_OUTPUT
-m2, m3 = beside[beside.method == 2], beside[beside.method == 3]
-big = m2[m2.prewhitened_difference > 1e-9]
 print(
-    f"method 2, cepstrum prewhitening, {len(m2)} records: the two whitened signals (each scaled to unit RMS) differ "
-    f"by at most {m2[m2.prewhitened_difference <= 1e-9].prewhitened_difference.max():.1e} on {len(m2) - len(big)}, by "
-    f"{', '.join(f'{v:.1e}' for v in big.prewhitened_difference)} on {', '.join(big.record)}; the same location found "
-    f"on {int(m2.same_found.sum())}, the same grade on {int((m2.ours_grade == m2.openconmo_grade).sum())}"
+    f"a sine in white noise (RMS {sine['input_rms']:.3g}, the noise's {sine['noise_rms']:g}): what is left by our "
+    f"linear predictor {sine['lp_residual_rms']:.3g}, by openConMo's DRS {sine['drs_residual_rms']:.3g}"
 )
+m2, m3 = beside[beside.method == 2], beside[beside.method == 3]
+n_samples = np.array([int(reg[r]["samples"]) for r in m2.record])
+bins = m2.prewhitened_difference.to_numpy() * np.sqrt(n_samples - 1)  # in units of one zero-frequency bin
 print(
-    f"method 3, DRS in the linear predictor's place, {len(m3)} records: the same location found on "
-    f"{int(m3.same_found.sum())}, the same grade on {int((m3.ours_grade == m3.openconmo_grade).sum())}; "
-    f"the record's own location found: ours {int((m3.ours_found == m3.fault.map(cmp.FAULT_LOCATION)).sum())}, "
-    f"with DRS {int((m3.openconmo_found == m3.fault.map(cmp.FAULT_LOCATION)).sum())}"
+    f"method 2, cepstrum prewhitening, {len(m2)} records: the two whitened signals (each scaled to unit RMS) differ by "
+    f"{', '.join(f'{v:.3g}' for v in sorted(set(np.round(bins, 3))))} zero-frequency bins (counts "
+    f"{', '.join(str(int((np.round(bins) == k).sum())) for k in (0, 1, 2))} for 0, 1, 2); the same location found on "
+    f"{int(m2.same_found.sum())}, the same grade of the record's own location on {int((m2.ours_grade == m2.openconmo_grade).sum())}"
+)
+ntn = m3.record.str.startswith("cwru_300")
+own = m3.fault.map(cmp.FAULT_LOCATION)
+print(
+    f"method 3, openConMo's DRS in the linear predictor's place, {len(m3)} records ({int(ntn.sum())} of them NTN, read "
+    f"with the 6205's frequencies): the same location found on {int(m3.same_found.sum())}, the same grade of the "
+    f"record's own location on {int((m3.ours_grade == m3.openconmo_grade).sum())}; the record's own location found: "
+    f"ours {int((m3.ours_found == own).sum())}, with openConMo's DRS {int((m3.openconmo_found == own).sum())}"
 )
 for r in m3.itertuples():
+    loc = cmp.FAULT_LOCATION[r.fault]
     print(
-        f"  {r.record.split('_')[1]:>4s} {r.fault:10s}: LP residual {r.ours_found:5s} ({r.ours_grade or '-'}, line "
-        f"x{r.ours_line_ratio:.3g} the median), DRS {r.openconmo_found:5s} ({r.openconmo_grade or '-'}, x{r.openconmo_line_ratio:.3g})"
+        f"  {r.record.split('_')[1]:>4s} {r.fault:10s}: LP residual finds {r.ours_found:5s}, {loc} {r.ours_grade} (line "
+        f"x{r.ours_line_ratio:.3g} the median, {r.ours_band_lo_hz:.0f}-{r.ours_band_hi_hz:.0f} Hz); openConMo's DRS finds "
+        f"{r.openconmo_found:5s}, {loc} {r.openconmo_grade} (x{r.openconmo_line_ratio:.3g}, "
+        f"{r.openconmo_band_lo_hz:.0f}-{r.openconmo_band_hi_hz:.0f} Hz)"
     )
 
 # %% [markdown]
-# The cepstrum prewhitening is the same operation in both codes (the spectrum's magnitude set to one,
-# its phase kept), and on most records the two agree to rounding. Where they differ more, it is the
-# zero-frequency bin: after the mean is removed it holds only rounding, which openConMo always sets to
-# unit magnitude and ours only where it is not exactly zero, so one of the two carries a constant
-# offset of one bin, 1/√N of the whitened signal's RMS for N samples (twice that where the two bins
-# have opposite signs; `tests/test_kurtogram_reference.py` holds every record to it). The envelope's
-# band-pass removes it, and every grade of method 2 is the same. The DRS
-# and the linear predictor remove the deterministic part differently, and the table says where that
-# moves the grade or the location found.
+# The cepstrum prewhitening is the same operation in both codes: the spectrum's magnitude set to a
+# constant (ours: one; openConMo's: the geometric mean of the magnitudes, the same after scaling),
+# its phase kept. They differ only in the zero-frequency bin, by the whole numbers of bins printed:
+# after the mean is removed that bin holds only rounding, which openConMo always sets to the constant
+# and ours only where it is not exactly zero, so one carries a constant offset of one bin, 1/√(N−1)
+# of the whitened signal's RMS for N samples, or two where the two bins have opposite signs
+# (`tests/test_kurtogram_reference.py` holds every record to it). The envelope's band-pass removes
+# it, and every grade of method 2 is the same.
+#
+# openConMo 0.0.6's DRS, run as its benchmark method runs it, does not separate: it leaves more of a
+# stationary sine than there was (printed above), where our linear predictor leaves the noise. So
+# the method-3 rows compare our residual with what openConMo's routine makes, not with DRS as Smith
+# & Randall use it; where the two agree on the records, the kurtogram and the rule after the
+# whitening carry it.
 #
 # ## 5. Closing the loop: the model's faults through the same pipeline
 #

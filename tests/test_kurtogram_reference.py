@@ -84,8 +84,10 @@ def test_the_best_band_is_openconmos_or_a_neighbour_on_every_cwru_record(monkeyp
 def test_the_cepstrum_prewhitening_is_openconmos_to_one_bin_and_grades_alike():
     """Notebook 14's x14_openconmo_benchmark.csv: method 2 with openConMo's cepstrum prewhitening for
     ours. The two may differ only in the zero-frequency bin, which holds rounding after the mean is
-    removed: a unit bin there is an offset of 1/N per sample against a unit-RMS signal's sqrt(N)/N,
-    so 1/sqrt(N) if one code has it, 2/sqrt(N) if the two have it with opposite signs."""
+    removed: a unit bin there is a constant 1/N per sample, against the whitened signal's RMS of
+    sqrt(N - 1)/N (np.std removes the mean), so the scaled difference is k/sqrt(N - 1) with k = 0, 1
+    (one code has the bin) or 2 (the two have it with opposite signs). k is whole to 1e-4: the table
+    keeps six digits (a relative 1e-6) and k = 0 stands for rounding of order 1e-12."""
     import math
 
     import pandas as pd
@@ -100,6 +102,18 @@ def test_the_cepstrum_prewhitening_is_openconmos_to_one_bin_and_grades_alike():
     reg = bmdata.registry()
     assert len(m2) >= 60
     for r in m2.itertuples():
-        n = int(reg[r.record]["samples"])
-        assert r.prewhitened_difference <= 2.0 / math.sqrt(n) * (1 + 1e-5), r.record  # the table keeps 6 digits
+        k = r.prewhitened_difference * math.sqrt(int(reg[r.record]["samples"]) - 1)
+        assert min(abs(k - j) for j in (0, 1, 2)) <= 1e-4, (r.record, k)
     assert m2.same_found.all() and (m2.ours_grade.fillna("") == m2.openconmo_grade.fillna("")).all()
+
+
+def test_openconmos_drs_leaves_a_sine_that_our_linear_predictor_removes():
+    """Notebook 14 says openConMo 0.0.6's DRS does not separate a stationary sine; the evidence, run
+    here: a unit sine plus white noise of RMS 0.3. Our linear predictor leaves the noise (within 5 %:
+    the predictor of order 100 cannot whiten white noise further); openConMo's DRS leaves more than
+    the input. If openConMo mends it, this test fails and notebook 14's reading must change."""
+    from studies.comparison import drs_on_a_sine
+
+    r = drs_on_a_sine()
+    assert r["lp_residual_rms"] == pytest.approx(r["noise_rms"], rel=0.05)
+    assert r["drs_residual_rms"] > r["input_rms"]

@@ -349,7 +349,8 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
     with openConMo's discrete/random separation (``DRS``, its benchmark method's first step, with
     its defaults ``drs`` = (N, Delta) and its first N + Delta samples dropped, as it does) in place
     of the linear-prediction residual, on the records ``drs_names`` only (DRS costs seconds per
-    record). Everything after the pre-whitening is ours (:func:`~bearingmodel.diagnosis.kurtogram_envelope`,
+    record); our method 3 then runs on the same samples (the first N + Delta dropped too), so that
+    both spectra have the same length. The kurtogram band each method 3 chose is kept. Everything after the pre-whitening is ours (:func:`~bearingmodel.diagnosis.kurtogram_envelope`,
     the envelope spectrum, :func:`~bearingmodel.diagnosis.grade`), so a difference is the
     pre-whitening's. One row per record and method: the location each finds, the grade of the
     record's own location, its line's ratio to the local median, and for method 2 the largest
@@ -384,9 +385,10 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
             n, delta = drs
             with contextlib.redirect_stderr(io.StringIO()):  # openConMo's progress bar
                 random_part, _ = DRS(x.copy(), n, delta)
-            ours3 = dg.envelope_method(x, fs, 3, min_bandwidth=dg.MIN_BAND_ORDERS * highest)[0]
-            theirs3 = dg.kurtogram_envelope(random_part[n + delta :], fs, dg.MIN_BAND_ORDERS * highest)[0]
+            ours3, band_ours, _ = dg.envelope_method(x[n + delta :], fs, 3, min_bandwidth=dg.MIN_BAND_ORDERS * highest)
+            theirs3, band_theirs, _ = dg.kurtogram_envelope(random_part[n + delta :], fs, dg.MIN_BAND_ORDERS * highest)
             pairs[3] = (ours3, theirs3)
+            bands = {"ours": band_ours, "openconmo": band_theirs}
         for method, (a, b) in pairs.items():
             ga, gb = dg.grade(a, freqs), dg.grade(b, freqs)
             row = {"record": name, "fault": entry["fault"], "method": method}
@@ -395,6 +397,9 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
                 row[f"{who}_grade"] = g["grades"][true].grade if true else ""
                 row[f"{who}_line_ratio"] = g["grades"][true].fundamental_ratio if true else float("nan")
             row["same_found"] = row["ours_found"] == row["openconmo_found"]
+            for who in ("ours", "openconmo"):
+                lo_hi = bands[who] if method == 3 else whole
+                row[f"{who}_band_lo_hz"], row[f"{who}_band_hi_hz"] = lo_hi
             row["prewhitened_difference"] = (  # the largest difference of the two, each scaled to unit RMS
                 float(np.max(np.abs(ours_w / np.std(ours_w) - theirs_w / np.std(theirs_w))))
                 if method == 2
@@ -402,3 +407,29 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
             )
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def drs_on_a_sine(fs: float = 12000.0, n: int = 120000, drs=(16384, 500), seed: int = 0) -> dict:
+    """What openConMo's DRS and our linear-prediction residual leave of a stationary sine in noise:
+    a unit-amplitude sine at 1000.3 Hz plus white noise of RMS 0.3 (seeded), the RMS of each
+    residual (the first N + Delta samples dropped from both, as openConMo's benchmark method
+    does). A separator that works leaves about the noise's RMS."""
+    import contextlib
+    import io
+
+    import numpy as np
+    from openconmo.benchmark_methods import DRS
+
+    from bearingmodel import diagnosis as dg
+
+    t = np.arange(n) / fs
+    x = np.sin(2 * np.pi * 1000.3 * t) + 0.3 * np.random.default_rng(seed).standard_normal(n)
+    k = drs[0] + drs[1]
+    with contextlib.redirect_stderr(io.StringIO()):
+        random_part, _ = DRS(x.copy(), *drs)
+    return {
+        "input_rms": float(np.std(x[k:])),
+        "noise_rms": 0.3,
+        "drs_residual_rms": float(np.std(random_part[k:])),
+        "lp_residual_rms": float(np.std(dg.linear_prediction_residual(x)[k:])),
+    }
