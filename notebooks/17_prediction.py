@@ -201,7 +201,7 @@ plt.show()
 # within it is within the record's own variation.
 
 # %%
-member_rows, measured_rows, model_samples = [], [], {}
+member_rows, model_samples = [], {}
 for ds, f in fits.items():
     kept = f["table"].kept.to_numpy()
     members = f["members"][kept]
@@ -216,25 +216,14 @@ for ds, f in fits.items():
     m = pr.predict(f["rig"], ds, names, members, paths, t_end=t_end, t_discard=t_discard, width=WIDTH[ds])
     fit_m = f["fit_rows"][f["fit_rows"].member.isin(members.member)]
     both = pd.concat([fit_m.assign(role="fit"), m.assign(role="predict")], ignore_index=True)
-    samples = m.attrs["samples"] | f["fit_rows"].attrs["samples"]
-    model_samples.update(samples)
+    model_samples.update(m.attrs["samples"] | f["fit_rows"].attrs["samples"])
     member_rows.append(both.assign(dataset=ds))
-    measured_rows.append(pr.measured_rows(sorted(set(both.record)), samples))
 members_all = pd.concat(member_rows, ignore_index=True)
-measured = pd.concat(measured_rows, ignore_index=True).set_index("record")
-
-
-def segment_spread(name, n):
-    """The measures of the record's consecutive segments of the model's length ``n`` (how much the
-    record itself varies at the length it is compared at): their 5 % and 95 % quantiles."""
-    rec = bmdata.load_record(name)
-    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[reg[name]["dataset"]]]["band"]
-    starts = range(0, rec.signal.size - n + 1, n)
-    segs = pd.DataFrame([pr.measures(rec.signal[i : i + n], rec.fs, name, band) for i in starts])
-    return segs.quantile(band_quantiles[0]), segs.quantile(band_quantiles[1])
-
-
-spread = {rec: segment_spread(rec, model_samples[rec]) for rec in sorted(set(members_all.record))}
+# each record's measures over its consecutive segments of the model's length: the first is the one
+# predicted, the 5-95 % range how much the record itself varies at that length
+segments = {rec: pr.measured_segments(rec, model_samples[rec]) for rec in sorted(set(members_all.record))}
+measured = pd.DataFrame({rec: seg.iloc[0] for rec, seg in segments.items()}).T
+spread = {rec: (seg.quantile(band_quantiles[0]), seg.quantile(band_quantiles[1])) for rec, seg in segments.items()}
 
 
 def grade(name):

@@ -146,3 +146,27 @@ def test_one_path_per_case_is_each_case_through_its_own_path(rig):
     assert list(both.resonance.values) == [3000.0, 4000.0] and "resonance_Hz" not in both.attrs
     with pytest.raises(ValueError, match="one per case"):
         sensor_signal(r, [a], 12000.0)
+
+
+def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
+    """README: "the 0.007 in outer-race faults at 6:00 and 3:00 within 2x, every larger fault far
+    too strong". Within 2x: the median factor of RMS and envelope line of those cells
+    (x17_summary.csv); far too strong: every larger CWRU fault's predicted RMS and envelope line
+    above the 3x line (x17_predictions.csv)."""
+    summary, pred = ROOT / "results" / "tables" / "x17_summary.csv", ROOT / "results" / "tables" / "x17_predictions.csv"
+    if not summary.exists():
+        pytest.skip("notebook 17 has not been run")
+    assert (
+        "0.007 in outer-race faults at 6:00 and 3:00 within 2x, every larger fault far too strong"
+        in (ROOT / "README.md").read_text()
+    )
+    s = pd.read_csv(summary)
+    small = s[
+        (s.dataset == "CWRU") & (s.fault == "outer race") & (s.size_in == 0.007) & s.position.isin(["6:00", "3:00"])
+    ]
+    assert len(small) == 4 and (small.median_factor <= 2.0).all()
+    t = pd.read_csv(pred)
+    large = t[
+        (t.role == "predict") & (t.dataset == "CWRU") & (t.size_in > 0.007) & t.quantity.isin(["rms", "env_line"])
+    ]
+    assert len(large) > 0 and (large.ratio > 3.0).all()

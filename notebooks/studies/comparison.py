@@ -213,20 +213,20 @@ def fault_line_hz(name: str) -> float:
     return LOCATIONS[FAULT_LOCATION.get(entry["fault"], "outer")].characteristic_frequency(fr)
 
 
-def signal_measures(x, fs: float, line_hz: float, band) -> dict:
+def signal_measures(x, fs: float, line_hz: float, band, env=None) -> dict:
     """The quantities model and measurement are compared by, from one acceleration signal [m/s^2].
 
     ``rms`` [m/s^2]; ``kurtosis`` (Pearson's, 3 for a Gaussian signal); the envelope spectrum's
     (``band``, :func:`~bearingmodel.signal.spectra.envelope_spectrum`) largest line within 2 % (the slip)
     of ``line_hz`` and of 2 ``line_hz``: ``env_line``, ``env_line_2`` [m/s^2]; ``resonance_hz``, the
     centroid of the power spectral density (Welch, 25 Hz bins) over ``band``: where the signal's
-    high-frequency power sits.
+    high-frequency power sits. ``env``: that envelope spectrum where the caller has it already.
     """
     import numpy as np
     from scipy import signal, stats
 
     x = np.asarray(x, float)
-    env = envelope_spectrum(x, fs, band=band)
+    env = envelope_spectrum(x, fs, band=band) if env is None else env
     f, p = signal.welch(x, fs, nperseg=int(round(fs / 25.0)))
     sel = (f >= band[0]) & (f <= band[1])
     return {
@@ -342,6 +342,19 @@ def kurtogram_beside_openconmo(names, fs: float = 12000.0, nlevel: int = 6) -> p
     return pd.DataFrame(rows)
 
 
+def _openconmo_drs(x, n: int, delta: int):
+    """openConMo's DRS of ``x`` with (N, Delta) = (``n``, ``delta``), its progress bar silenced, and
+    its first N + Delta samples dropped as its benchmark method drops them: the random part."""
+    import contextlib
+    import io
+
+    from openconmo.benchmark_methods import DRS
+
+    with contextlib.redirect_stderr(io.StringIO()):
+        random_part, _ = DRS(x.copy(), n, delta)
+    return random_part[n + delta :]
+
+
 def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float = 0.05, drs=(16384, 500), drs_names=()):
     """Benchmark methods 2 and 3 with openConMo's pre-whitening in place of ours, record by record.
 
@@ -357,11 +370,8 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
     difference of the two pre-whitened signals, each scaled to unit RMS. openconmo is a test and
     comparison dependency.
     """
-    import contextlib
-    import io
-
     import numpy as np
-    from openconmo.benchmark_methods import DRS, cepstrum_prewhitening
+    from openconmo.benchmark_methods import cepstrum_prewhitening
 
     from bearingmodel import diagnosis as dg
     from bearingmodel.model.bearing import load_bearing
@@ -374,22 +384,24 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
         bearing = load_bearing(entry["bearing"])
         f_s = dg.estimate_shaft_speed(x, fs, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
         freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
-        highest = max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
         true = FAULT_LOCATION.get(entry["fault"])
         nyq = 0.5 * fs
         whole = (0.01 * nyq, 0.99 * nyq)
         ours_w = dg.cepstral_prewhitening(x)
         _, theirs_w = cepstrum_prewhitening(x.copy(), fs)
-        pairs = {2: (envelope_spectrum(ours_w, fs, band=whole), envelope_spectrum(theirs_w, fs, band=whole))}
+        # method -> (ours, openConMo's), each (envelope spectrum, band demodulated)
+        pairs = {
+            2: (
+                (envelope_spectrum(ours_w, fs, band=whole), whole),
+                (envelope_spectrum(theirs_w, fs, band=whole), whole),
+            )
+        }
         if name in drs_names:
             n, delta = drs
-            with contextlib.redirect_stderr(io.StringIO()):  # openConMo's progress bar
-                random_part, _ = DRS(x.copy(), n, delta)
-            ours3, band_ours, _ = dg.envelope_method(x[n + delta :], fs, 3, min_bandwidth=dg.MIN_BAND_ORDERS * highest)
-            theirs3, band_theirs, _ = dg.kurtogram_envelope(random_part[n + delta :], fs, dg.MIN_BAND_ORDERS * highest)
-            pairs[3] = (ours3, theirs3)
-            bands = {"ours": band_ours, "openconmo": band_theirs}
-        for method, (a, b) in pairs.items():
+            narrow = dg.narrowest_band(freqs)
+            ours3 = dg.envelope_method(x[n + delta :], fs, 3, min_bandwidth=narrow)[:2]
+            pairs[3] = (ours3, dg.kurtogram_envelope(_openconmo_drs(x, n, delta), fs, narrow)[:2])
+        for method, ((a, band_a), (b, band_b)) in pairs.items():
             ga, gb = dg.grade(a, freqs), dg.grade(b, freqs)
             row = {"record": name, "fault": entry["fault"], "method": method}
             for who, g in (("ours", ga), ("openconmo", gb)):
@@ -397,9 +409,8 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
                 row[f"{who}_grade"] = g["grades"][true].grade if true else ""
                 row[f"{who}_line_ratio"] = g["grades"][true].fundamental_ratio if true else float("nan")
             row["same_found"] = row["ours_found"] == row["openconmo_found"]
-            for who in ("ours", "openconmo"):
-                lo_hi = bands[who] if method == 3 else whole
-                row[f"{who}_band_lo_hz"], row[f"{who}_band_hi_hz"] = lo_hi
+            row["ours_band_lo_hz"], row["ours_band_hi_hz"] = band_a
+            row["openconmo_band_lo_hz"], row["openconmo_band_hi_hz"] = band_b
             row["prewhitened_difference"] = (  # the largest difference of the two, each scaled to unit RMS
                 float(np.max(np.abs(ours_w / np.std(ours_w) - theirs_w / np.std(theirs_w))))
                 if method == 2
@@ -414,22 +425,16 @@ def drs_on_a_sine(fs: float = 12000.0, n: int = 120000, drs=(16384, 500), seed: 
     a unit-amplitude sine at 1000.3 Hz plus white noise of RMS 0.3 (seeded), the RMS of each
     residual (the first N + Delta samples dropped from both, as openConMo's benchmark method
     does). A separator that works leaves about the noise's RMS."""
-    import contextlib
-    import io
-
     import numpy as np
-    from openconmo.benchmark_methods import DRS
 
     from bearingmodel import diagnosis as dg
 
     t = np.arange(n) / fs
     x = np.sin(2 * np.pi * 1000.3 * t) + 0.3 * np.random.default_rng(seed).standard_normal(n)
     k = drs[0] + drs[1]
-    with contextlib.redirect_stderr(io.StringIO()):
-        random_part, _ = DRS(x.copy(), *drs)
     return {
         "input_rms": float(np.std(x[k:])),
         "noise_rms": 0.3,
-        "drs_residual_rms": float(np.std(random_part[k:])),
+        "drs_residual_rms": float(np.std(_openconmo_drs(x, *drs))),
         "lp_residual_rms": float(np.std(dg.linear_prediction_residual(x)[k:])),
     }

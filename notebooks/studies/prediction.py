@@ -1,13 +1,13 @@
 """Notebook 17's protocol: one declared fit set, every other record predicted, with a band.
 
-The fit set is :data:`FIT_SET`, read from :data:`~.comparison.SENSOR_FITS` (the one place where the
-records a rig is fitted on are named). Everything a rig does not publish is drawn per ensemble
-member from :data:`RANGES` (each range with its source); each member's transfer path is then
-fitted on the fit record under that member's parameters (:func:`fit_members`), so that every member
-agrees with the fit record's band power, and a member whose model of the fit record does not show
-the fault as the record does is set aside by the rule :data:`KEEP_FACTOR` (decided on the fit record
-only). Every other record is predicted by the kept members (:func:`predict`); a quantity's band is the
-5-95 % range over them.
+The fit set is :data:`FIT_SET`: the path and noise records of :data:`~.comparison.SENSOR_FITS`
+(where the records a rig's stored path is fitted on are named) and the check records of
+:data:`CHECKS`. Everything a rig does not publish is drawn per ensemble member from :data:`RANGES`
+(each range with its source); each member's transfer path is then fitted on the path record under
+that member's parameters (:func:`fit_members`), so that every member agrees with that record's band
+power, and a member whose model of a faulty fit record does not show the fault as the record does
+is set aside by the rule :data:`KEEP_FACTOR` (decided on the fit set only). Every other record is
+predicted by the kept members (:func:`predict`); a quantity's band is the 5-95 % range over them.
 
 The load's direction enters by the bearing's symmetry: the model's load is along its +X axis and
 its defect positions are angles from it, so a rig whose load points at the clock angle phi (from
@@ -34,13 +34,19 @@ from bearingmodel.signal.spectra import envelope_spectrum, sidebands
 
 from . import comparison as cmp
 
-#: Every record a data set's model is fitted on, declared here and nowhere else: the transfer
-#: path's record and the fault-free record its noise is read from (as
-#: :data:`~.comparison.SENSOR_FITS` names them for the rig's stored path), and the records that
-#: decide which members are kept (``check``, :data:`KEEP_FACTOR`). No other record enters a fit.
+#: The records, beyond the path's, that decide which members are kept (:data:`KEEP_FACTOR`).
+CHECKS = {"CWRU": ("cwru_144",), "MFPT": ()}
+
+#: Every record a data set's model is fitted on: the transfer path's record and the fault-free
+#: record its noise is read from, as :data:`~.comparison.SENSOR_FITS` names them for the rig's stored
+#: path, and the :data:`CHECKS`. No other record enters a fit.
 FIT_SET = {
-    "CWRU": {"path": "cwru_130", "noise": "cwru_97", "check": ("cwru_144",)},
-    "MFPT": {"path": "mfpt_OuterRaceFault_1", "noise": "mfpt_baseline_1", "check": ()},
+    ds: {
+        "path": cmp.SENSOR_FITS[rig]["record"],
+        "noise": cmp.SENSOR_FITS[rig]["noise_record"],
+        "check": CHECKS[ds],
+    }
+    for ds, rig in cmp.DATASET_RIG.items()
 }
 
 
@@ -178,8 +184,15 @@ def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discar
     fit = FIT_SET[dataset]
     rec, quiet = load_record(fit["path"]), load_record(fit["noise"])
     density = noise_density_of(quiet.signal, quiet.fs)
-    run = _run(rig.with_(sensor=None), [fit["path"]], members, rec.fs, t_end, width).after(t_discard)
-    force = housing_force(run, [sensor_axis(m) for _, m in members.iterrows()])
+    faulty = (fit["path"], *fit["check"])
+    rates = {float(registry()[n]["fs_hz"]) for n in faulty}
+    if rates != {rec.fs}:
+        raise ValueError(
+            f"{dataset}'s faulty fit records {faulty} must share the path record's rate; got {sorted(rates)} Hz"
+        )
+    run = _run(rig.with_(sensor=None), faulty, members, rec.fs, t_end, width)  # the path record's cases first
+    k = len(members)
+    force = housing_force(run.after(t_discard), [sensor_axis(m) for _, m in members.iterrows()] * len(faulty))[:k]
     paths = []
     for f in force:
         path, _, _ = fit_transfer_path(f, run.sample_rate, rec.signal, rec.fs, spec["band"], kind=spec["kind"])
@@ -189,11 +202,9 @@ def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discar
         damping_ratio=[p.damping for p in paths],
         gain_per_kg=[p.gain for p in paths],
     )
-    faulty = (fit["path"], *fit["check"])
-    model = predict(rig, dataset, faulty, members, paths, t_end=t_end, t_discard=t_discard, width=width, _fit=True)
-    n_model = {n: int(model.attrs["samples"][n]) for n in faulty}
-    measured = measured_rows(faulty, n_model).set_index("record")
-    kept = np.ones(len(members), bool)
+    model = _measure_run(run, faulty, members, paths, rec.fs, t_discard, spec["band"])
+    measured = measured_rows(faulty, model.attrs["samples"]).set_index("record")
+    kept = np.ones(k, bool)
     for n in faulty:
         got = model[model.record == n].set_index("member").env_line.reindex(members.member).to_numpy()
         ref = float(measured.loc[n, "env_line"])
@@ -208,51 +219,74 @@ def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discar
 def measures(x, fs: float, name: str, band) -> dict:
     """:func:`~.comparison.signal_measures` of one signal for record ``name`` and, for an inner-race
     record, the sideband ratio (lower + upper envelope line at the line -+ the shaft rate) / line."""
-    out = cmp.signal_measures(x, fs, cmp.fault_line_hz(name), band)
+    x = np.asarray(x, float)
+    line_hz = cmp.fault_line_hz(name)
+    env = envelope_spectrum(x, fs, band=band)
+    out = cmp.signal_measures(x, fs, line_hz, band, env=env)
     entry = registry()[name]
     if entry["fault"] == "inner race":
         fr = float(entry["shaft_rpm"]) / 60.0
-        env = envelope_spectrum(np.asarray(x, float), fs, band=band)
-        line = env.amplitude_at(cmp.fault_line_hz(name), tolerance=0.02 * cmp.fault_line_hz(name))
+        line = env.amplitude_at(line_hz, tolerance=0.02 * line_hz)
         lo, hi = sidebands(env, line[1], fr, 0.2 * fr)
         out["sideband_ratio"] = (lo.amplitude + hi.amplitude) / line[0]
     return out
 
 
-def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, width=None, chunk=4, _fit=False):
+def _measure_run(run, names, members, paths, fs, t_discard, band) -> pd.DataFrame:
+    """:func:`measures` of every case of ``run`` (the cases of :func:`_run`: ``names`` x ``members``)
+    through its member's path: one row per (record, member); the signals' length in ``attrs["samples"]``."""
+    k = len(members)
+    axes = [sensor_axis(m) for _, m in members.iterrows()]
+    x = sensor_signal(
+        run, list(paths) * len(names), fs, t_discard=t_discard, axis=axes * len(names)
+    ).acceleration.values
+    rows = [
+        {"record": n, "member": int(member)} | measures(x[j * k + m], fs, n, band)
+        for j, n in enumerate(names)
+        for m, member in enumerate(members.member)
+    ]
+    out = pd.DataFrame(rows)
+    out.attrs["samples"] = {n: x.shape[1] for n in names}
+    return out
+
+
+def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, width=None, chunk=4):
     """Every record of ``names`` run by every member (its parameters, its path, its noise): one row
     per (record, member) with :func:`measures` of the model's sensor signal; ``chunk`` records per
-    batch (memory: records x members x samples). A record of the fit set is refused (``_fit``: the
-    fit's own call). The model signals' lengths are in ``attrs["samples"]``."""
-    if not _fit:
-        inside = sorted(set(names) & set(fit_records(dataset)))
-        if inside:
-            raise ValueError(f"records {inside} are in {dataset}'s fit set (FIT_SET): they are fitted, not predicted")
-    spec = cmp.SENSOR_FITS[cmp.DATASET_RIG[dataset]]
+    batch (memory: records x members x samples). A record of the fit set is refused. The model
+    signals' lengths are in ``attrs["samples"]``."""
+    inside = sorted(set(names) & set(fit_records(dataset)))
+    if inside:
+        raise ValueError(f"records {inside} are in {dataset}'s fit set (FIT_SET): they are fitted, not predicted")
+    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[dataset]]["band"]
     reg = registry()
-    rows, samples = [], {}
     by_rate = {}
     for n in names:
         by_rate.setdefault(float(reg[n]["fs_hz"]), []).append(n)
-    axes = [sensor_axis(m) for _, m in members.iterrows()]
-    k = len(members)
+    parts = []
     for fs, group in by_rate.items():
         for i in range(0, len(group), chunk):
             part = group[i : i + chunk]
             run = _run(rig.with_(sensor=None), part, members, fs, t_end, width)
-            x = sensor_signal(run, list(paths) * len(part), fs, t_discard=t_discard, axis=axes * len(part))
-            x = x.acceleration.values
-            for j, n in enumerate(part):
-                samples[n] = x.shape[1]
-                for m, member in enumerate(members.member):
-                    rows.append({"record": n, "member": int(member)} | measures(x[j * k + m], fs, n, spec["band"]))
-    out = pd.DataFrame(rows)
-    out.attrs["samples"] = samples
+            parts.append(_measure_run(run, part, members, paths, fs, t_discard, band))
+    out = pd.concat(parts, ignore_index=True)
+    out.attrs["samples"] = {n: v for p in parts for n, v in p.attrs["samples"].items()}
     return out
 
 
+def measured_segments(name: str, n: int) -> pd.DataFrame:
+    """:func:`measures` of record ``name`` over each of its consecutive segments of ``n`` samples (the
+    model's length), one row per segment; the first is what a prediction is set beside."""
+    rec = load_record(name)
+    band = cmp.SENSOR_FITS[cmp.DATASET_RIG[registry()[name]["dataset"]]]["band"]
+    return pd.DataFrame(
+        [measures(rec.signal[i : i + n], rec.fs, name, band) for i in range(0, rec.signal.size - n + 1, n)]
+    )
+
+
 def measured_rows(names, n_samples: dict) -> pd.DataFrame:
-    """:func:`measures` of each measured record over the model's length (``n_samples[name]``)."""
+    """:func:`measures` of each measured record over the model's length (``n_samples[name]``): the
+    first segment of :func:`measured_segments`."""
     reg = registry()
     rows = []
     for n in names:

@@ -264,6 +264,21 @@ def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float =
     return kurtogram_envelope(linear_prediction_residual(x), fs, min_bandwidth)
 
 
+def narrowest_band(freqs) -> float:
+    """The narrowest kurtogram band method 3 may choose [Hz]: :data:`MIN_BAND_ORDERS` times the
+    highest characteristic frequency of ``freqs`` (:class:`~bearingmodel.model.kinematics.DefectFrequencies`).
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.diagnosis import narrowest_band
+    >>> f = bm.defect_frequencies(bm.load_bearing(), bm.rpm_to_rad_s(1797.0))
+    >>> print(f"{narrowest_band(f):.0f} Hz = 3.5 x BPFI {f.bpfi:.1f} Hz")
+    568 Hz = 3.5 x BPFI 162.2 Hz
+    """
+    return MIN_BAND_ORDERS * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
+
+
 def kurtogram_envelope(e, fs: float, min_bandwidth: float = 0.0):
     """Method 3's last steps: the envelope spectrum of ``e`` in its fast kurtogram's best band.
 
@@ -863,7 +878,6 @@ def diagnose(
         f_s = estimate_shaft_speed(x, fs, lo, hi)
         estimated = True
     freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
-    highest = max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
-    env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=MIN_BAND_ORDERS * highest)
+    env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=narrowest_band(freqs))
     g = grade(env, freqs, threshold=threshold)
     return Report(g["found"], g["grades"], f_s, estimated, used, method, kg, env)

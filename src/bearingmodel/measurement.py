@@ -574,12 +574,13 @@ def sensor_signal(
         snr_db = check_real("snr_db", snr_db, lo=-60.0, hi=200.0, unit=" dB")
     if noise_density is not None and (np.ndim(noise_density) > 1 or np.size(noise_density) not in (1, B)):
         raise ValueError(f"noise_density must be one value or one per case ({B}); got shape {np.shape(noise_density)}")
-    if noise_density is None:
-        density = [p.noise_density for p in paths] if paths is not None else np.broadcast_to(path.noise_density, (B,))
-    else:
-        density = np.broadcast_to(noise_density, (B,))
     if noise_density is not None:
-        density = [check_real("noise_density", v, lo=0.0, unit=" (m/s^2)/sqrt(Hz)") for v in density]
+        density = [
+            check_real("noise_density", v, lo=0.0, unit=" (m/s^2)/sqrt(Hz)")
+            for v in np.broadcast_to(noise_density, (B,))
+        ]
+    else:
+        density = [p.noise_density for p in paths] if paths is not None else np.broadcast_to(path.noise_density, (B,))
     model_fs = result.sample_rate
     q = _factor(model_fs, fs)
     force = housing_force(result, axis)
