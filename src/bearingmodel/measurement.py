@@ -482,6 +482,35 @@ def noise(seed: int, n: int, rms: float) -> np.ndarray:
     return rms * rng.standard_normal(n)
 
 
+def path_variables(paths) -> dict:
+    """The parameters of one transfer path per case, as the Dataset variables on ``case`` that
+    :func:`~bearingmodel.measurement.sensor_signal` returns for them: ``resonance`` [Hz],
+    ``damping_ratio`` and ``gain`` [1/kg].
+
+    Parameters
+    ----------
+    paths : sequence of TransferPath
+        One path per case.
+
+    Returns
+    -------
+    dict
+        ``{name: ("case", values, attrs)}``, for ``xarray.Dataset``.
+
+    Examples
+    --------
+    >>> from bearingmodel.measurement import TransferPath, path_variables
+    >>> v = path_variables([TransferPath(3000.0, 0.05, 0.25), TransferPath(9000.0, 0.03, 0.01)])
+    >>> print(v["resonance"][1], v["resonance"][2]["units"])
+    [3000.0, 9000.0] Hz
+    """
+    return {
+        "resonance": ("case", [p.frequency for p in paths], {"units": "Hz", "long_name": "the path's resonance"}),
+        "damping_ratio": ("case", [p.damping for p in paths], {"units": "1", "long_name": "the path's damping ratio"}),
+        "gain": ("case", [p.gain for p in paths], {"units": "1/kg", "long_name": "the path's gain"}),
+    }
+
+
 def sensor_signal(
     result,
     path,
@@ -612,15 +641,7 @@ def sensor_signal(
         )
     else:
         path_attrs = {}
-        path_vars = {
-            "resonance": ("case", [p.frequency for p in paths], {"units": "Hz", "long_name": "the path's resonance"}),
-            "damping_ratio": (
-                "case",
-                [p.damping for p in paths],
-                {"units": "1", "long_name": "the path's damping ratio"},
-            ),
-            "gain": ("case", [p.gain for p in paths], {"units": "1/kg", "long_name": "the path's gain"}),
-        }
+        path_vars = path_variables(paths)
     ds = xr.Dataset(
         {
             "acceleration": (

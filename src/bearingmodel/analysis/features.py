@@ -84,8 +84,8 @@ def envelope_band(ds) -> tuple[float, float]:
 
     Parameters
     ----------
-    ds : xarray.Dataset
-        A Dataset with the attribute ``sample_rate_Hz`` (and ``resonance_Hz`` for a sensor signal).
+    ds : xarray.Dataset or dict
+        A Dataset with the attribute ``sample_rate_Hz`` (and ``resonance_Hz`` for a sensor signal), or those attributes.
 
     Returns
     -------
@@ -101,9 +101,10 @@ def envelope_band(ds) -> tuple[float, float]:
     >>> print(envelope_band(xr.Dataset(attrs={"sample_rate_Hz": 60000.0})))
     (1000.0, 24000.0)
     """
-    fs = float(ds.attrs["sample_rate_Hz"])
-    if "resonance_Hz" in ds.attrs:
-        f_r = float(ds.attrs["resonance_Hz"])
+    attrs = ds if isinstance(ds, dict) else ds.attrs
+    fs = float(attrs["sample_rate_Hz"])
+    if "resonance_Hz" in attrs:
+        f_r = float(attrs["resonance_Hz"])
         return 0.6 * f_r, min(1.6 * f_r, 0.45 * fs)
     return 1000.0, 0.4 * fs
 
@@ -161,7 +162,6 @@ def case_features(ds, rig, band: tuple[float, float] | None = None):
     sig = signal_of(ds)
     suffix = unit_suffix(SIGNAL_UNITS[sig])
     fs = check_positive("sample_rate_Hz", float(ds.attrs["sample_rate_Hz"]), " Hz")
-    band = envelope_band(ds) if band is None else band
     # C order: numpy's reductions and FFTs then give a case the same bits in any batch (an
     # F-ordered array, as xarray may hand over, sums in another order)
     x = np.ascontiguousarray(ds[sig].values, dtype=float)
@@ -175,7 +175,13 @@ def case_features(ds, rig, band: tuple[float, float] | None = None):
         "crest_factor": np.max(np.abs(dev), axis=-1) / rms,
     }
     spec = amplitude_spectrum(x, fs, window="flattop")
-    env = envelope_spectrum(x, fs, band=band)
+    per_case = band is None and "resonance" in ds.coords and ds["resonance"].dims == ("case",)
+    if per_case:  # a path per case: each case's band about its own resonance
+        bands = [envelope_band(ds.attrs | {"resonance_Hz": float(f)}) for f in ds["resonance"].values]
+        env = [envelope_spectrum(x[b], fs, band=bands[b]) for b in range(x.shape[0])]
+    else:
+        band = envelope_band(ds) if band is None else band
+        env = envelope_spectrum(x, fs, band=band)
     res = spec.resolution
     B = x.shape[0]
     freqs = [defect_frequencies(rig.bearing, w) for w in _speeds(ds)]  # once per case
@@ -187,8 +193,8 @@ def case_features(ds, rig, band: tuple[float, float] | None = None):
             for k in range(N_HARMONICS):
                 win = _window(spec.freq, (k + 1) * f0, max(SLIP * (k + 1) * f0, 1.5 * res))
                 lines[b, k] = spec.amplitude[b, win].max()
-            one = type(env)(env.freq, env.amplitude[b], env.window)
-            line = find_line(one, f0, max(SLIP * f0, 1.5 * env.resolution))
+            one = env[b] if per_case else type(env)(env.freq, env.amplitude[b], env.window)
+            line = find_line(one, f0, max(SLIP * f0, 1.5 * one.resolution))
             env_line[b], env_ratio[b] = line.amplitude, line.to_floor
         short = f_name.replace("two_", "2")
         for k in range(N_HARMONICS):

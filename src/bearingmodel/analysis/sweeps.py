@@ -66,7 +66,7 @@ import numpy as np
 
 from .._checks import check_int, check_positive
 from ..io.records import sha256
-from ..measurement import TransferPath, sensor_dt, sensor_signal
+from ..measurement import TransferPath, path_variables, sensor_dt, sensor_signal
 from ..model.bearing import Rig
 from ..model.dynamics import describe, simulate
 from ..model.results import OUTPUT_ATTRS, OUTPUTS, label_axes_of, label_cases, sweep_cases
@@ -75,6 +75,8 @@ from .features import case_features
 #: Version of the store's layout; a store of another version is refused. Version 2 added the
 #: checksums (the crc32c codec and the SHA-256 of every file in sweep.json and the done records).
 STORE_VERSION = 2
+#: The labels of a sweep whose cases each have their own transfer path (``sensor=`` a list).
+PATH_COORDS = ("resonance", "damping_ratio", "gain")
 #: The names of a store's parts (module docstring).
 SIGNALS, FEATURES, DONE, SPEC = "signals.zarr", "features", "done", "sweep.json"
 #: Write the checksums (codec and hashes). Switched off only by ``make bench`` (f3), which measures
@@ -156,8 +158,9 @@ class Job:
             The start-up transient dropped [s] (default 0).
         simulate_kwargs : dict, optional
             Further arguments of :func:`~bearingmodel.model.dynamics.simulate` (dt, outputs, every, ...).
-        sensor : bearingmodel.measurement.TransferPath or bool, optional
-            The transfer path to the accelerometer, True for the rig's, None (default) for none.
+        sensor : bearingmodel.measurement.TransferPath, list or bool, optional
+            The transfer path to the accelerometer, True for the rig's, a list of one per case, None
+            (default) for none.
         fs : float, optional
             The sensor's sample rate [Hz], required with ``sensor`` and refused without.
         dtype : str, optional
@@ -193,12 +196,20 @@ class Job:
                 raise ValueError(
                     f"sensor=True: rig {rig.name!r} has no sensor transfer path (the rigs table's sensor_* columns)"
                 )
+        if sensor is not None and not isinstance(sensor, TransferPath):
+            paths = tuple(sensor) if isinstance(sensor, (list, tuple)) else ()
+            if not paths or not all(isinstance(p, TransferPath) for p in paths):
+                raise ValueError(
+                    "sensor must be a TransferPath, a list of them (one per case), True or None; "
+                    f"got {type(sensor).__name__}" + (" of other items" if paths else "")
+                )
+            sensor = paths
         if sensor is not None:
-            if not isinstance(sensor, TransferPath):
-                raise ValueError(f"sensor must be a TransferPath, True or None; got {type(sensor).__name__}")
             if fs is None:
                 raise ValueError("sensor= needs fs, the sensor's sample rate [Hz]")
-            fs = sensor.check_rate(check_positive("fs", fs, " Hz"), "fs")
+            fs = check_positive("fs", fs, " Hz")
+            for p in (sensor,) if isinstance(sensor, TransferPath) else sensor:
+                p.check_rate(fs, "fs")
             kwargs.setdefault("dt", sensor_dt(fs))
             asked = kwargs.get("outputs", ("ax",))
             if tuple((asked,) if isinstance(asked, str) else asked) != ("ax",):
@@ -212,6 +223,25 @@ class Job:
         if dtype not in ("float64", "float32"):
             raise ValueError(f"dtype = {dtype!r}: allowed 'float64' or 'float32'")
         return cls(rig, float(t_end), float(t_discard), tuple(sorted(kwargs.items())), sensor, fs, dtype=dtype, **kw)
+
+    def paths(self, start: int, n: int):
+        """The transfer path of cases ``start`` .. ``start + n - 1``: the job's one, or their own (a list).
+
+        Parameters
+        ----------
+        start : int
+            The position of the first case in the sweep.
+        n : int
+            The number of cases.
+
+        Returns
+        -------
+        TransferPath or list of TransferPath
+            The shared path, or one per case.
+        """
+        if isinstance(self.sensor, TransferPath):
+            return self.sensor
+        return list(self.sensor[start : start + n])
 
     @property
     def variables(self) -> tuple:
@@ -291,8 +321,14 @@ def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: i
         ds = (res.after(job.t_discard) if job.t_discard else res).to_xarray(defect_slots)
     else:
         ds = sensor_signal(
-            res, job.sensor, job.fs, noise_density=noise, t_discard=job.t_discard, defect_slots=defect_slots
+            res,
+            job.paths(start, len(cases)),
+            job.fs,
+            noise_density=noise,
+            t_discard=job.t_discard,
+            defect_slots=defect_slots,
         )
+        ds = ds.set_coords([v for v in PATH_COORDS if v in ds.data_vars])  # a path per case: labels
     ds = ds.drop_vars([v for v in ds.data_vars if v not in job.variables])
     ds = ds.assign_coords(case_number=("case", start + np.arange(len(cases)), ds["case_number"].attrs))
     return label_cases(ds, index, job.dict_axes, job.label_axes)
@@ -347,8 +383,13 @@ def template(job: Job, cases, index, defect_slots: int, chunk: int):
         var_attrs = {v: {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]} for v in job.variables}
     else:  # the sensor's time axis and attributes: those of one silent case through the same chain
         probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))))
-        probe = sensor_signal(probe, job.sensor, job.fs, noise_density=0.0, t_discard=job.t_discard)
+        shared = isinstance(job.sensor, TransferPath)
+        probe = sensor_signal(
+            probe, job.sensor if shared else job.paths(0, 1), job.fs, noise_density=0.0, t_discard=job.t_discard
+        )
         coords = desc.to_xarray(defect_slots).drop_vars("time")
+        if not shared:  # each case's path, as the chunks label them
+            coords = coords.assign_coords(path_variables(job.sensor))
         attrs, time = probe.attrs, probe["time"]
         var_attrs = {v: probe[v].attrs for v in job.variables}
     coords = label_cases(coords, index, job.dict_axes, job.label_axes)
@@ -490,7 +531,9 @@ def _spec(job, cases, index, noise, chunk, fp) -> dict:
         "t_end_s": job.t_end,
         "t_discard_s": job.t_discard,
         "simulate": {k: repr(v) for k, v in job.kwargs.items()},
-        "sensor": repr(job.sensor),
+        "sensor": repr(job.sensor)
+        if isinstance(job.sensor, TransferPath) or job.sensor is None
+        else f"a path per case ({len(job.sensor)}): the coordinates {', '.join(PATH_COORDS)}",
         "fs_Hz": job.fs,
         "dtype": job.dtype,
     }
@@ -1276,9 +1319,10 @@ def sweep(
         default 0).
     simulate_kwargs : dict, optional
         Further arguments of :func:`~bearingmodel.model.dynamics.simulate` (dt, outputs, every, ...).
-    sensor : bearingmodel.measurement.TransferPath or bool, optional
-        The transfer path to the accelerometer, or True for the rig's (default None: the rotor's own
-        outputs).
+    sensor : bearingmodel.measurement.TransferPath, list or bool, optional
+        The transfer path to the accelerometer, True for the rig's, or a list of one path per case
+        (in the order of the cases; labelled by the coordinates ``resonance`` [Hz], ``damping_ratio``
+        and ``gain`` [1/kg]); default None: the rotor's own outputs.
     fs : float, optional
         The sensor's sample rate [Hz], with ``sensor``.
     executor : concurrent.futures.Executor or dask.distributed.Client, optional
@@ -1323,6 +1367,8 @@ def sweep(
     47.264
     """
     cases, index, noise = sweep_cases(axes, defect, zipped, healthy, sensor=sensor is not None)
+    if isinstance(sensor, (list, tuple)) and len(sensor) != len(cases):
+        raise ValueError(f"sensor: a list of {len(sensor)} transfer paths for {len(cases)} cases; give one per case")
     job = Job.make(
         rig,
         t_end=t_end,
