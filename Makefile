@@ -53,7 +53,7 @@ SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel
   $(wildcard notebooks/studies/*.py data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 
-.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick docs docs-check dataset install-check
+.PHONY: help figures notebooks test unit lock lint clean venv readme bench reproducible quick docs docs-check dataset dataset-sim2real install-check
 
 help: ## List the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_.-]+:.*## / {printf "  make %-12s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -96,7 +96,7 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 
 # The slowest first, so that the last to finish are short ones: $(call slowest_first,PATTERN,LIST)
 # orders LIST by FIRST, PATTERN naming a notebook's item with @ for its stem (the rest after them).
-FIRST := 14_diagnosis_benchmark 13_sensor_signal 11_inner_race 12_rolling_element 16_synthetic_dataset 17_prediction 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
+FIRST := 14_diagnosis_benchmark 18_sim2real 13_sensor_signal 11_inner_race 12_rolling_element 16_synthetic_dataset 17_prediction 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
 slowest_first = $(foreach n,$(FIRST),$(filter $(subst @,$(n),$(1)),$(2))) $(filter-out $(foreach n,$(FIRST),$(subst @,$(n),$(1))),$(2))
 # Seconds since the shell variable start=$${EPOCHREALTIME} was set, in a recipe.
 ELAPSED = $$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')
@@ -111,6 +111,9 @@ $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 	  > $(WORK)/$*.log 2>&1 || { echo "FAILED  $* (log: $(WORK)/$*.log)"; tail -n 30 $(WORK)/$*.log; exit 1; }; \
 	mv $(WORK)/$*.run.ipynb $@; \
 	printf "ok      %-28s %6.1f s\n" "$*" "$(ELAPSED)"
+
+# Notebook 18 reads notebook 14's diagnosis of every CWRU record.
+$(RESULTS)/notebooks/18_sim2real.ipynb: $(RESULTS)/notebooks/14_diagnosis_benchmark.ipynb
 
 # The claims table reads the tables of every other notebook: it runs last.
 $(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))
@@ -194,7 +197,7 @@ unit: $(STAMP) ## Unit tests only
 
 bench: $(STAMP) ## Speed and memory of the solver against the compiled loops of shared/bench, of sweeps at scale, and one FFT length of the diagnosis; writes docs/performance.md's table
 	@mkdir -p build
-	{ $(PY) bench/bench_solver.py && $(PY) bench/bench_sweep.py && $(PY) bench/bench_diagnosis.py; } | tee build/bench.txt
+	{ $(PY) bench/bench_solver.py && $(PY) bench/bench_sweep.py && $(PY) bench/bench_diagnosis.py && $(PY) bench/bench_sim2real.py; } | tee build/bench.txt
 	$(PY) tools/write_bench.py build/bench.txt
 
 # The labelled synthetic fault data set (notebooks/studies/dataset.py, notebook 16): signals as Zarr, features
@@ -206,6 +209,12 @@ SEED ?= 0
 WORKERS ?= $(JOBS)
 dataset: $(STAMP) ## The labelled synthetic fault data set in $(DATASET) (CASES=4096 SEED=0 WORKERS=<cores>; DATACARD.md inside)
 	PYTHONPATH=notebooks $(PY) -m studies.dataset --out $(DATASET) --cases $(CASES) --seed $(SEED) --workers $(WORKERS)
+
+# Notebook 18's training set (notebooks/studies/sim2real.py): two stores of simulated cases and their
+# classifier features under data/cache/sim2real, with DATACARD.md; notebook 18 makes it if it is missing.
+dataset-sim2real: $(STAMP) ## Notebook 18's simulated training set in data/cache/sim2real (CASES_PER_RIG=1024; DATACARD.md inside)
+	PYTHONPATH=notebooks $(PY) -m studies.sim2real --cases $(CASES_PER_RIG) --seed $(SEED) --workers $(JOBS)
+CASES_PER_RIG ?= 1024
 
 # make lock: every lock from requirements.in with uv, which resolves for another Python and platform
 # than the one it runs on. One line per target: <lock file> <python version> <uv platform>. uv starts

@@ -385,6 +385,41 @@ def _read(freq, amp, f, half, floor_half, threshold):
     return float(freq[win[j]]), ratio, bool(0 < j < win.size - 1 and ratio >= threshold)
 
 
+def local_line_ratio(env: Spectrum, f: float, half: float, floor_half: float) -> float:
+    """The largest line of ``env`` within ``f`` +- ``half`` [Hz] over its local floor, the median
+    over ``f`` +- ``floor_half`` outside that window: the ratio the grading rule reads (0 if the
+    window holds fewer than 3 bins or the floor is not positive).
+
+    Parameters
+    ----------
+    env : bearingmodel.signal.spectra.Spectrum
+        A 1-D spectrum.
+    f : float
+        The frequency [Hz].
+    half : float
+        The window's half-width [Hz].
+    floor_half : float
+        The half-width of the neighbourhood the floor is the median of [Hz].
+
+    Returns
+    -------
+    float
+        The line/median ratio [-].
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from bearingmodel.diagnosis import local_line_ratio
+    >>> from bearingmodel.signal.spectra import Spectrum
+    >>> freq = np.arange(0.0, 200.0, 0.5)
+    >>> amp = np.ones_like(freq)
+    >>> amp[200] = 10.0  # 100 Hz
+    >>> print(local_line_ratio(Spectrum(freq, amp, "hann"), 100.0, 2.0, 25.0))
+    10.0
+    """
+    return _read(env.freq, env.amplitude, f, half, floor_half, THRESHOLD)[1]
+
+
 def _mask_near(freq, amp, centres, half):
     """A copy of ``amp`` with the bins within ``half`` [Hz] of any of ``centres`` set to NaN."""
     out = amp.copy()
