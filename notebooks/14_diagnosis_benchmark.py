@@ -352,6 +352,31 @@ print(
     f"{len(y_outer) - len(missed)}" + (f"; missed: {', '.join(missed.record)}" if len(missed) else "")
 )
 
+# %% [markdown]
+# **The blind protocol** other benchmarks score a method by leaves the grades aside: of the records
+# Smith & Randall grade diagnosable (Y, either clarity, in their overall column), the share whose
+# true location is the one the method ranks first (`found_location`), and, on the fault-free
+# records, how many the method names a location on (false alarms), per method
+# (`results/tables/x14_blind.csv`).
+
+# %%
+overall = bench.record.map(sr["overall"]).fillna("")
+blind_rows = []
+for m, g in bench.assign(overall=overall).groupby("method"):
+    y = g[g.overall.str.startswith("Y")]
+    healthy = g[g.fault == "none"]
+    row = {"method": m, "diagnosable_records": len(y), "ranked_first": int(y.found_true_location.sum())}
+    row["share_ranked_first"] = row["ranked_first"] / len(y)
+    for fault, f in y.groupby("fault", sort=False):
+        row[f"ranked_first_{fault.split()[0]}"] = f"{int(f.found_true_location.sum())}/{len(f)}"
+    row["fault_free_records"] = len(healthy)
+    row["false_alarms"] = int((healthy.found_location != "none").sum())
+    blind_rows.append(row)
+blind = pd.DataFrame(blind_rows)
+save_table(blind, "x14_blind")
+# NBVAL_CHECK_OUTPUT
+print(blind.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+
 # %%
 order = {"outer race": 0, "inner race": 1, "ball": 2, "none": 3}
 
