@@ -9,9 +9,10 @@
 # 1. **the training set** is simulated over what a real rig does not tell, each quantity drawn per
 #    case over a stated range (`studies.sim2real.RANGES`), on two bearings at two rates: CWRU's
 #    drive-end 6205 at 12 kHz and MFPT's bearing at 24414 Hz (a quarter of MFPT's 97656 Hz, half
-#    its 48828 Hz). Every transfer path to the sensor is drawn, none is a fit to a measured record;
-#    the only quantity a measured record lends is the level of each rig's sensor noise, read from its
-#    fault-free record (`bearingmodel/tables/rigs.csv`);
+#    its 48828 Hz). Every transfer path to the sensor is drawn, none is a fit to a measured record.
+#    Two quantities do come from measured records that are also test records: the level of each
+#    rig's sensor noise, read from its fault-free record (`bearingmodel/tables/rigs.csv`), and the
+#    clearance's range, notebook 17's, whose preload end rests partly on CWRU's 12:00 records;
 # 2. **the features** are those a diagnostician reads, speed- and rate-normalised
 #    (`bearingmodel.analysis.classifier`): envelope-spectrum lines at the fault orders over their
 #    neighbourhood, in the kurtogram's best band and in the cepstrum-prewhitened whole band, the
@@ -44,7 +45,8 @@ curve_sizes = (64, 128, 256, 512, 1024, 2048)  # training-set sizes of the train
 targets = {"cwru_diagnosable": 0.9, "mfpt": 0.8}  # record-level accuracy the issue asks for
 workers = 2  # processes computing the training set's features
 example_records = ("cwru_3005", "mfpt_OuterRaceFault_vload_1")  # classify() shown on these
-yardstick_draws = 5  # random subsets the ablation's narrowed sets are compared with
+yardstick_draws = 10  # random subsets the ablation's narrowed sets are compared with
+forest_seeds = 10  # seeds of the chosen model's own randomness, refitted to show its spread
 
 # %%
 
@@ -72,7 +74,7 @@ CLASS_COLORS = {"none": COLORS["healthy"], "outer": "C0", "inner": "C3", "ball":
 # Each quantity below is drawn per case, uniformly (`lin`) or uniformly in its logarithm (`log`),
 # with where its range comes from. The resonance's upper end is 0.4 times the rate of the rig's
 # signals. Held as the rigs table states them (`bearingmodel/tables/rigs.csv`): the rotor's mass and
-# damping (the paper's), the clearance, and each bearing's geometry. The slip and the noise of a
+# damping (the paper's) and each bearing's geometry. The slip and the noise of a
 # case come from its own seed. A quarter of the cases of each rig have no defect, a quarter each an
 # outer-race, inner-race or rolling-element defect.
 
@@ -138,11 +140,12 @@ label = {
 rec_means = segments.groupby("record").agg(
     {**{c: "mean" for c in clf.feature_names()}, "fault": "first", "dataset": "first"}
 )
+DRAW_ORDER = ["outer", "inner", "ball", "none"]  # the healthy cases last, so that they are not buried
 for ax, (fx, fy) in zip(axes, pairs):
-    for c in CLASSES:
+    for c in DRAW_ORDER:
         sim = train_table[train_table["location"] == c]
         ax.scatter(sim[fx], sim[fy], s=4, alpha=0.25, color=CLASS_COLORS[c], label=f"simulated: {c}")
-    for c in CLASSES:
+    for c in DRAW_ORDER:
         for ds_name, marker in (("CWRU", "o"), ("MFPT", "s")):
             m = rec_means[(rec_means["fault"] == c) & (rec_means["dataset"] == ds_name)]
             if len(m):
@@ -189,6 +192,7 @@ clf.save_model(
     speed_range=speeds,
     segment_s=s2r.SEGMENT_S,
     trained_on=f"{len(train_table)} simulated cases (studies.sim2real, seed {seed}); no measured record",
+    bearings=[bm.load_rig(r).bearing.name for r, _ in s2r.RIGS.values()],
 )
 saved = clf.load_model(model_path)
 # NBVAL_CHECK_OUTPUT
@@ -256,7 +260,7 @@ def accuracy_rows(t):
     rows = []
     diagnosable = t["smith_randall_grade"].str.startswith("Y")
     subsets = [
-        ("CWRU, diagnosable (Y)", (t["dataset"] == "CWRU") & (diagnosable | (t["fault"] == "none"))),
+        ("CWRU, diagnosable (Y)", (t["dataset"] == "CWRU") & diagnosable),
         ("CWRU, all", t["dataset"] == "CWRU"),
         ("MFPT, all", t["dataset"] == "MFPT"),
     ] + [(f"{d}, {c}", (t["dataset"] == d) & (t["fault"] == c)) for d in ("CWRU", "MFPT") for c in CLASSES]
@@ -275,8 +279,20 @@ def accuracy_rows(t):
         row["cross_rig_baseline"] = (
             (g["cross_rig_predicted"] == g["fault"]).mean() if name.startswith("MFPT") else np.nan
         )
+        rig = t[t["dataset"] == g["dataset"].iloc[0]]  # the trivial yardstick: always the rig's commonest fault
+        row["majority_class"] = (g["fault"] == rig["fault"].mode().iloc[0]).mean()
         rows.append(row)
     return pd.DataFrame(rows)
+
+
+BLANK = dict(diagnose_found="", diagnose_found_m2="", diagnose_found_m3="", cross_rig_predicted="")
+
+
+def scores_of_model(est):
+    """accuracy_rows of a model's record votes alone (no diagnose or baseline columns)."""
+    v = s2r.record_votes(est, segments)
+    v["smith_randall_grade"] = v["record"].map(grades).fillna("")
+    return accuracy_rows(v.assign(**BLANK)).set_index("subset"), v
 
 
 accuracy = accuracy_rows(table)
@@ -290,23 +306,30 @@ print(accuracy.to_string(index=False, float_format=lambda v: f"{v:.2f}"))
 
 # %%
 def confusion(t, col):
-    return pd.crosstab(t["fault"], t[col]).reindex(index=CLASSES, columns=CLASSES, fill_value=0)
+    rows = [c for c in CLASSES if c in set(t["fault"])]  # the locations the rig has records of
+    return pd.crosstab(t["fault"], t[col]).reindex(index=rows, columns=CLASSES, fill_value=0)
 
 
 panels = [
     ("CWRU: trained on simulations", confusion(table[table["dataset"] == "CWRU"], "predicted")),
-    ("MFPT: trained on simulations", confusion(table[table["dataset"] == "MFPT"], "predicted")),
-    ("MFPT: trained on CWRU records", confusion(table[table["dataset"] == "MFPT"], "cross_rig_predicted")),
+    (
+        "MFPT: trained on simulations\n(no inner-race or ball records)",
+        confusion(table[table["dataset"] == "MFPT"], "predicted"),
+    ),
+    (
+        "MFPT: trained on CWRU records\n(no inner-race or ball records)",
+        confusion(table[table["dataset"] == "MFPT"], "cross_rig_predicted"),
+    ),
 ]
 fig, axes = plt.subplots(1, 3, figsize=(12, 4.2), constrained_layout=True)
 for ax, (title, cm) in zip(axes, panels):
     ax.imshow(cm.to_numpy(), cmap="Blues")
-    for i in range(len(CLASSES)):
-        for j in range(len(CLASSES)):
+    for i in range(cm.shape[0]):
+        for j in range(cm.shape[1]):
             v = int(cm.iloc[i, j])
             ax.text(j, i, str(v), ha="center", va="center", color="white" if v > cm.to_numpy().max() / 2 else "black")
-    ax.set_xticks(range(len(CLASSES)), CLASSES)
-    ax.set_yticks(range(len(CLASSES)), CLASSES)
+    ax.set_xticks(range(cm.shape[1]), cm.columns)
+    ax.set_yticks(range(cm.shape[0]), cm.index)
     ax.set_xlabel("predicted location")
     ax.set_ylabel("true location")
     ax.set_title(title, fontsize=10)
@@ -314,8 +337,26 @@ save_figure(fig, "x18_confusion")
 
 # %% [markdown]
 # ## 5. The targets, and where the simulated training wins and loses
+#
+# A random forest's trees are drawn with a seed: the same model refitted with other seeds
+# (`forest_seeds` of them) says how far its scores move by that draw alone (`x18_seeds.csv`).
 
 # %%
+seed_rows = []
+for k in range(forest_seeds):
+    a, v = scores_of_model(s2r.fit_one(train_table, chosen["model"], chosen_params, random_state=k))
+    cw = v[v["dataset"] == "CWRU"]
+    seed_rows.append(
+        {
+            "random_state": k,
+            "cwru_diagnosable": a.loc["CWRU, diagnosable (Y)", "classifier"],
+            "mfpt": a.loc["MFPT, all", "classifier"],
+            "cwru_ball_named_ball": int(((cw["fault"] == "ball") & (cw["predicted"] == "ball")).sum()),
+            "false_alarms": int(((v["fault"] == "none") & (v["predicted"] != "none")).sum()),
+        }
+    )
+seed_spread = pd.DataFrame(seed_rows)
+save_table(seed_spread, "x18_seeds")
 acc = accuracy.set_index("subset")
 ball = table[(table["dataset"] == "CWRU") & (table["fault"] == "ball")]
 healthy = table[table["fault"] == "none"]
@@ -346,6 +387,12 @@ target_rows = [
         "met": (healthy["predicted"] == "none").all(),
     },
 ]
+for row, col in zip(target_rows, ("cwru_diagnosable", "mfpt", "cwru_ball_named_ball", "false_alarms")):
+    row["over_seeds"] = f"{seed_spread[col].min():.3g} - {seed_spread[col].max():.3g}"
+target_rows[0]["met_every_seed"] = bool((seed_spread["cwru_diagnosable"] >= targets["cwru_diagnosable"]).all())
+target_rows[1]["met_every_seed"] = bool((seed_spread["mfpt"] >= targets["mfpt"]).all())
+target_rows[2]["met_every_seed"] = bool((seed_spread["cwru_ball_named_ball"] > best_diag_ball).all())
+target_rows[3]["met_every_seed"] = bool((seed_spread["false_alarms"] == 0).all())
 targets_table = pd.DataFrame(target_rows)
 save_table(targets_table, "x18_targets")
 # NBVAL_CHECK_OUTPUT
@@ -377,23 +424,27 @@ print(
 )
 
 # %% [markdown]
-# What the tables show, read off the rows above, `x18_accuracy.csv` and the features' figure:
+# What the tables show, read off the rows above, `x18_accuracy.csv`, `x18_seeds.csv` and the
+# features' figure:
 #
+# * **The CWRU target** is met with the seed of the candidates' grid and missed with at least one
+#   other seed (`over_seeds` in the targets' table): the classifier stands at the target, not clear
+#   of it.
 # * **Where the simulated training wins**: on the rolling-element records, where `diagnose()`'s rule
 #   looks for the 2 x BSF line and its cage sidebands and finds another location's lines first (its
 #   method 1 names the ball on fewer records than the classifier: `x18_targets.csv`); every record
-#   it names right where method 1 is wrong is a ball record. And on MFPT, where the cross-rig
-#   baseline, fitted on CWRU's records with their one fault-free record, calls MFPT's fault-free
-#   record a fault: the simulated training had seen MFPT's bearing and rate with drawn paths and
-#   noise, and healthy cases as many as faulty ones.
+#   it names right where method 1 is wrong is a ball record.
+# * **MFPT is a weak test**: its records are outer-race faults and one fault-free record, so always
+#   answering "outer race" scores as the `majority_class` column says, above the target. The
+#   cross-rig baseline, fitted on CWRU's records with their one fault-free record, scores just that:
+#   it calls MFPT's fault-free record a fault.
 # * **Where it loses**: the 0.028 in inner-race records and the 0.021 in ball records, which it names
 #   as another location's, and the 0.007 in ball records and the 0.014 in outer-race records at
 #   6:00, which it names fault-free. Smith & Randall grade most of these N (no method of theirs
-#   diagnoses them), and `diagnose()` names most of the 0.021 in ball records inner race too. The
-#   features' figure shows why the ball records are hard for a model-trained classifier: the
-#   simulated ball faults show a strong 2 x BSF line in the kurtogram's band, the measured ones a weak
-#   one and lines near the inner race's instead; the model's rolling-element defect strikes more
-#   cleanly than the measured ones do.
+#   diagnoses them), and `diagnose()` names most of the 0.021 in ball records inner race too. In the
+#   features' figure the simulated ball faults show a strong 2 x BSF line in the kurtogram's band;
+#   the measured ball records do not, most of them sitting among the healthy and outer-race cases,
+#   the 0.021 in ones among the inner-race cases.
 # * **Against `diagnose()`** on the diagnosable records, the envelope rule with its best method
 #   names more of them right than the classifier does: the rule reads the same lines with the
 #   record's own speed estimated, and where a fault's lines stand clear, a fixed rule needs no
@@ -402,7 +453,8 @@ print(
 # ## 6. The training curve
 #
 # The chosen model with its settings, fitted on stratified subsets of the training set (by rig and
-# location, seeded), scored on the simulated cases outside the subset and on the measured records.
+# location, seeded), scored on the simulated cases outside the subset (the share of cases named
+# right; at the full size none is left out) and on the measured records (the share of records).
 
 # %%
 rng = np.random.default_rng(seed)
@@ -419,11 +471,7 @@ for n in curve_sizes:
     held = (
         float((est.predict(rest[clf.feature_names()].to_numpy()) == rest["location"]).mean()) if len(rest) else np.nan
     )
-    v = s2r.record_votes(est, segments)
-    v["smith_randall_grade"] = v["record"].map(grades).fillna("")
-    a = accuracy_rows(
-        v.assign(diagnose_found="", diagnose_found_m2="", diagnose_found_m3="", cross_rig_predicted="")
-    ).set_index("subset")
+    a, _ = scores_of_model(est)
     curve.append(
         {
             "cases": len(sub),
@@ -473,34 +521,32 @@ ax.set_xscale("log", base=2)
 ax.set_xticks(curve["cases"], [str(n) for n in curve["cases"]])
 ax.minorticks_off()
 ax.set_xlabel("simulated training cases (both rigs)")
-ax.set_ylabel("accuracy (records; cases for the simulated)")
+ax.set_ylabel("share named right")
 ax.set_ylim(0, 1.05)
 ax.legend(loc="lower left", fontsize=8)
 save_figure(fig, "x18_training_curve")
 
 # %% [markdown]
-# The curve is flat: the smallest training set already scores about as well on the measured records
-# as the largest, and the simulated cases held out are named right more often than the measured
-# records are. More cases of this model do not close that distance; what limits the classifier is
-# how far the model's signals lie from the measured ones (section 5), not how many of them it saw.
+# No curve rises with the number of cases beyond what one fit per size moves it by: the smallest
+# training set scores on the measured records about as the largest does, and the CWRU records as a
+# whole are named right less often than the simulated cases held out. More cases of this model do not
+# close that distance; what limits the classifier is how far the model's signals lie from the
+# measured ones (section 5), not how many of them it saw.
 #
 # ## 7. Which randomised quantity matters
 #
 # For each quantity drawn per case, the model is refitted on the cases whose value lies in the
 # middle third of the rig's draws (the randomisation narrowed to a third of its range; the cases
 # without a defect, which have no width or position, a random third of them) and, as its yardstick,
-# on random subsets of the same size (`yardstick_draws` of them: their mean and range); all are scored
-# on the measured records. No case is
-# simulated again: narrowing stands in for removing the randomisation, which would need a training
-# set per quantity.
+# on random subsets of the same size (`yardstick_draws` of them: their mean and standard deviation);
+# all are scored on the measured records, and `z` is the narrowed set's distance below the
+# yardstick's mean in its standard deviations. No case is simulated again: narrowing stands in for
+# removing the randomisation, which would need a training set per quantity.
 
 
 # %%
 def scores_of(sub):
-    v = s2r.record_votes(s2r.fit_one(sub, chosen["model"], chosen_params), segments)
-    v["smith_randall_grade"] = v["record"].map(grades).fillna("")
-    blank = dict(diagnose_found="", diagnose_found_m2="", diagnose_found_m3="", cross_rig_predicted="")
-    return accuracy_rows(v.assign(**blank)).set_index("subset")
+    return scores_of_model(s2r.fit_one(sub, chosen["model"], chosen_params))[0]
 
 
 ablation = []
@@ -510,6 +556,7 @@ quantities = {
     "width": "width",
     "position": "position",
     "slip": "slip",
+    "clearance": "clearance",
     "resonance": "resonance",
     "damping_ratio": "damping_ratio",
     "gain": "gain",
@@ -537,10 +584,10 @@ for q, col in quantities.items():
         yard.append(scores_of(sub).loc[["CWRU, all", "MFPT, all"], "classifier"].to_numpy())
     yard = np.array(yard)
     row["random_cwru_all"], row["random_mfpt"] = yard.mean(axis=0)
-    row["random_cwru_min"], row["random_cwru_max"] = yard[:, 0].min(), yard[:, 0].max()
+    row["random_cwru_sd"] = yard[:, 0].std(ddof=1)
     row["drop_cwru_all"] = row["random_cwru_all"] - row["narrowed_cwru_all"]
     row["drop_mfpt"] = row["random_mfpt"] - row["narrowed_mfpt"]
-    row["outside_yardstick"] = not row["random_cwru_min"] <= row["narrowed_cwru_all"] <= row["random_cwru_max"]
+    row["z"] = row["drop_cwru_all"] / row["random_cwru_sd"] if row["random_cwru_sd"] > 0 else np.nan
     ablation.append(row)
 ablation = pd.DataFrame(ablation).sort_values("drop_cwru_all", ascending=False, kind="stable")
 save_table(ablation, "x18_ablation")
@@ -548,13 +595,10 @@ save_table(ablation, "x18_ablation")
 print(ablation.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
 
 # %% [markdown]
-# Read against the yardstick's range (`outside_yardstick`): narrowing the slip or the mode's damping
-# costs accuracy on the CWRU records beyond what a random subset of the same size loses, so the
-# classifier leans on having seen lines smeared by slip and rung out by modes of other dampings.
-# Narrowing the defect's position or the speed scores above the yardstick: a third of those ranges
-# still spans the records' own values, and fewer unlike cases sharpen the classes there. MFPT's
-# records are named right whatever is narrowed. With a yardstick that moves by a few records
-# between its draws, only the flagged rows say more than that noise.
+# How to read it: a row whose `z` is above 2 costs the CWRU records more than random subsets of the
+# same size do, one below -2 gains; between them, the narrowing changes no more than which cases are
+# drawn does (among the rows, about one in twenty would pass 2 by chance alone). MFPT's column barely
+# moves: its records are named right whatever is narrowed. The rows are sorted by that cost.
 #
 # ## 8. On a record of your own
 #

@@ -120,6 +120,11 @@ def test_to_rate_decimates_whole_multiples_only():
     assert abs(np.sqrt(np.mean(y[1000:-1000] ** 2)) - 1 / math.sqrt(2)) < 0.01
     with pytest.raises(ValueError, match="fs = 10000 Hz is outside"):
         clf.to_rate(x, 10000.0, (12000.0, 24414.0))
+    # a rate within the tolerance of a trained one keeps its own value (the features use the true rate)
+    y, r = clf.to_rate(x[:12100], 12100.0, (12000.0, 24414.0))
+    assert r == 12100.0 and y.size == 12100
+    y, r = clf.to_rate(x, 97656.0 * 1.005, (12000.0, 24414.0))
+    assert r == 97656.0 * 1.005 / 4
 
 
 def test_saved_model_is_byte_stable_and_loads_the_same(small_set, tmp_path):
@@ -132,6 +137,7 @@ def test_saved_model_is_byte_stable_and_loads_the_same(small_set, tmp_path):
     m = clf.load_model(a)
     X = table[clf.feature_names()].to_numpy()
     assert np.array_equal(m["estimator"].predict_proba(X), est.predict_proba(X))
+    assert m["classes"] == list(est.classes_)  # the order of the probabilities' columns
     # a file holding a type outside TRUSTED is refused before anything in it runs
     import skops.io as sio
 
@@ -160,6 +166,11 @@ def test_classify_refuses_what_it_was_not_trained_on(small_set, tmp_path):
         clf.classify(x[:6000], 12000.0, b, w_lo, path)
     with pytest.raises(ValueError, match="NaN or infinite"):
         clf.classify(np.full(12000, np.nan), 12000.0, b, w_lo, path)
+    with pytest.raises(ValueError, match="signal is constant"):
+        clf.classify(np.zeros(12000), 12000.0, b, w_lo, path)
+    m = clf.load_model(path) | {"bearings": ["MFPT_NICE"]}
+    with pytest.warns(UserWarning, match="not one the model was trained on"):
+        clf.classify(x, 12000.0, b, w_lo, m)
 
 
 def test_committed_table_columns_and_no_measured_training():

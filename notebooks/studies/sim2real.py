@@ -4,8 +4,10 @@ The training set (:func:`generate`) is drawn per case over what a real rig does 
 (:data:`RANGES`, each with its source), on two bearings at two rates (:data:`RIGS`): the CWRU
 drive-end 6205 at 12 kHz and the MFPT bearing at 24,414 Hz (a quarter of MFPT's 97,656 Hz and half
 its 48,828 Hz: measured records at those rates are decimated to it). Every transfer path is drawn,
-none is the fit of a measured record; the noise is drawn about the level of each rig's fault-free
-record, which is the only quantity a measured record lends the training set. Each case is simulated
+none is the fit of a measured record. Two quantities come from measured records, both of which are
+also test records: the noise is drawn about the level of each rig's fault-free record (cwru_97,
+mfpt_baseline_1, as the rigs table holds it), and the clearance's range is notebook 17's, whose
+preload end rests partly on CWRU's 12:00 records. Each case is simulated
 for :data:`T_END` with :data:`T_DISCARD` dropped, leaving one segment of :data:`SEGMENT_S`, and
 stored by :func:`~bearingmodel.analysis.sweeps.sweep` (Zarr + Parquet, checksummed); the
 classifier's features (:func:`~bearingmodel.analysis.classifier.fault_features`) are computed once
@@ -181,18 +183,6 @@ def _source_digest() -> str:
     return hashlib.sha256(Path(clf.__file__).read_bytes()).hexdigest()[:16]
 
 
-def _case_rows(args):
-    store, key, lo, hi = args
-    rig, fs = load_rig(RIGS[key][0]), RIGS[key][1]
-    ds = sweeps.open_store(store).isel(case=slice(lo, hi))
-    x = np.asarray(ds["acceleration"].values, float)
-    speeds = ds["speed"].values
-    rows = []
-    for b in range(x.shape[0]):
-        rows.append(list(clf.fault_features(x[b], fs, rig.bearing, float(speeds[b])).values()))
-    return rows
-
-
 def training_table(stores: dict, workers: int = 1) -> pd.DataFrame:
     """The classifier's features of every simulated case with its labels (one row per case), cached
     beside each store under the store's fingerprint and the feature code's digest."""
@@ -216,6 +206,7 @@ def training_table(stores: dict, workers: int = 1) -> pd.DataFrame:
                 "load",
                 "speed",
                 "slip",
+                "clearance",
                 "noise_density",
                 "resonance",
                 "damping_ratio",
@@ -223,14 +214,17 @@ def training_table(stores: dict, workers: int = 1) -> pd.DataFrame:
             ]
         ]
         bounds = sweeps.chunk_bounds(len(labels), 32)
-        jobs = [(store, key, lo, hi) for lo, hi in bounds]
-        if workers > 1:  # fresh interpreters (spawn): a forked child of a threaded parent can hang
+        jobs = [(store, lo, hi) for lo, hi in bounds]
+        if workers > 1:  # fresh interpreters (spawn): a forked child of a threaded parent can hang;
+            # the package's function, which a fresh interpreter imports (this module may not be on its path)
             with ProcessPoolExecutor(workers, mp_context=multiprocessing.get_context("spawn")) as pool:
-                parts = list(pool.map(_case_rows, jobs))
+                parts = list(pool.map(clf.store_features, *zip(*jobs)))
         else:
-            parts = [_case_rows(j) for j in jobs]
-        feats = pd.DataFrame([r for p in parts for r in p], columns=clf.feature_names())
+            parts = [clf.store_features(*j) for j in jobs]
+        feats = pd.DataFrame(np.concatenate(parts), columns=clf.feature_names())
         table = pd.concat([labels.reset_index(drop=True).assign(rig=key, fs_Hz=RIGS[key][1]), feats], axis=1)
+        for old in Path(store).parent.glob(f"{Path(store).name}.features-*.parquet"):
+            old.unlink()  # the features of an older store or feature code: never read again
         table.to_parquet(cache, index=False)
         tables.append(table)
     out = pd.concat(tables, ignore_index=True)
@@ -338,12 +332,15 @@ def train(table: pd.DataFrame, features=None, folds: int = 5, seed: int = SEED):
     return best[2], scores
 
 
-def fit_one(table: pd.DataFrame, model: str, params: dict, features=None):
-    """The candidate ``model`` with ``params`` fitted on the simulated ``table`` (no search)."""
+def fit_one(table: pd.DataFrame, model: str, params: dict, features=None, random_state=None):
+    """The candidate ``model`` with ``params`` fitted on the simulated ``table`` (no search); with
+    ``random_state``, that seed of the estimator's own randomness instead of its default."""
     from sklearn.base import clone
 
     _check_simulated(table)
     est = clone(candidates()[model][0]).set_params(**params)
+    if random_state is not None and "random_state" in est.get_params():
+        est.set_params(random_state=random_state)
     features = features or clf.feature_names()
     return est.fit(table[features].to_numpy(), table["location"].to_numpy())
 

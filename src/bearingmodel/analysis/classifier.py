@@ -27,6 +27,7 @@ from elsewhere cannot run code when it is loaded. scikit-learn and skops are imp
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -45,7 +46,7 @@ from ..model.bearing import Bearing
 from ..model.defects import LOCATIONS
 from ..model.kinematics import defect_frequencies
 
-#: The classes, in the order of the probabilities.
+#: The classes (a trained estimator orders its probabilities by its own ``classes_``).
 CLASSES = ("none", "outer", "inner", "ball")
 #: The envelope spectra read: the kurtogram's band (method 3) and the cepstrum-prewhitened whole band (method 2).
 SPECTRA = ("kurtogram", "prewhitened")
@@ -101,9 +102,9 @@ def to_rate(signal, fs: float, rates):
     Returns
     -------
     x : numpy.ndarray
-        The signal at that rate.
+        The signal, decimated by q.
     rate : float
-        The rate [Hz].
+        Its rate, ``fs / q`` [Hz] (within :data:`RATE_TOLERANCE` of the trained rate it matched).
 
     Raises
     ------
@@ -125,7 +126,7 @@ def to_rate(signal, fs: float, rates):
     for q in range(1, MAX_DECIMATION + 1):
         for r in rates:
             if abs(fs - q * r) <= RATE_TOLERANCE * fs:
-                return (x if q == 1 else resample_poly(x, 1, q)), float(r)
+                return (x if q == 1 else resample_poly(x, 1, q)), fs / q
     raise ValueError(
         f"fs = {fs:g} Hz is outside the rates the model was trained at ({', '.join(f'{r:g}' for r in rates)} Hz) "
         f"and their multiples up to {MAX_DECIMATION} (+-{RATE_TOLERANCE:.0%}): resample the record to one of them"
@@ -159,7 +160,8 @@ def fault_features(signal, fs: float, bearing: Bearing, shaft_speed: float) -> d
     Raises
     ------
     ValueError
-        If the signal is not 1-D or holds NaN or infinite samples, or ``fs`` or ``shaft_speed`` is not positive.
+        If the signal is not 1-D, holds NaN or infinite samples or is constant, or ``fs`` or
+        ``shaft_speed`` is not positive.
 
     Examples
     --------
@@ -179,6 +181,8 @@ def fault_features(signal, fs: float, bearing: Bearing, shaft_speed: float) -> d
     x = check_signal("signal", signal)
     fs = check_positive("fs", fs, " Hz")
     shaft_speed = check_positive("shaft_speed", shaft_speed, " rad/s")
+    if not np.ptp(x) > 0.0:
+        raise ValueError(f"signal is constant ({x.size} samples of {x[0]!r}): it holds no vibration to classify")
     freqs = defect_frequencies(bearing, shaft_speed)
     kg_env, band, best = kurtogram_envelope(linear_prediction_residual(x), fs, narrowest_band(freqs))
     pw_env, _, _ = envelope_method(x, fs, 2)
@@ -199,6 +203,35 @@ def fault_features(signal, fs: float, bearing: Bearing, shaft_speed: float) -> d
     out["band_kurtosis"] = math.log10(1.0 + max(float(best["kurtosis"]), 0.0))
     out["band_centre"] = float(np.mean(band)) / (0.5 * fs)
     return out
+
+
+def store_features(store, start: int = 0, stop: int | None = None) -> np.ndarray:
+    """:func:`fault_features` of cases ``start`` .. ``stop - 1`` of a sweep store of sensor signals
+    (:func:`~bearingmodel.analysis.sweeps.sweep` with ``sensor=``), each at the store's rate, on its
+    bearing, at the case's own speed; verified first, as every reader of a store does.
+
+    Parameters
+    ----------
+    store : str or pathlib.Path
+        The store.
+    start, stop : int, optional
+        The cases (default: all).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (cases, features), the columns of :func:`feature_names`.
+    """
+    from ..model.bearing import load_bearing
+    from .sweeps import open_store
+
+    ds = open_store(store).isel(case=slice(start, stop))
+    fs = float(ds.attrs["sample_rate_Hz"])
+    bearing = load_bearing(ds.attrs["bearing"])
+    speed = ds["speed_value"] if "speed_value" in ds.coords else ds["speed"]
+    x = np.asarray(ds["acceleration"].values, float)
+    rows = [list(fault_features(x[b], fs, bearing, float(speed.values[b])).values()) for b in range(x.shape[0])]
+    return np.asarray(rows, float).reshape(len(rows), len(feature_names()))
 
 
 @dataclass(frozen=True)
@@ -250,7 +283,7 @@ TRUSTED = (
 )
 
 
-def save_model(path, estimator, *, rates, speed_range, segment_s: float, trained_on: str) -> Path:
+def save_model(path, estimator, *, rates, speed_range, segment_s: float, trained_on: str, bearings=()) -> Path:
     """Save a fitted estimator with what :func:`classify` checks (skops), written atomically.
 
     Parameters
@@ -267,6 +300,8 @@ def save_model(path, estimator, *, rates, speed_range, segment_s: float, trained
         The length of a training signal [s].
     trained_on : str
         What it was trained on (a sentence for the reader).
+    bearings : sequence of str, optional
+        The names of the bearings trained on (:func:`classify` warns for another).
 
     Returns
     -------
@@ -283,7 +318,8 @@ def save_model(path, estimator, *, rates, speed_range, segment_s: float, trained
     bundle = {
         "estimator": estimator,
         "features": feature_names(),
-        "classes": list(CLASSES),
+        "classes": [str(c) for c in estimator.classes_],  # the order of predict_proba's columns
+        "bearings": [str(b) for b in bearings],
         "rates_Hz": [float(r) for r in rates],
         "speed_range_rad_s": [float(v) for v in speed_range],
         "segment_s": float(segment_s),
@@ -338,7 +374,8 @@ def load_model(path) -> dict:
     Returns
     -------
     dict
-        ``estimator``, ``features``, ``classes``, ``rates_Hz``, ``speed_range_rad_s``, ``segment_s``, ``trained_on``.
+        ``estimator``, ``features``, ``classes`` (the order of the estimator's probabilities),
+        ``bearings``, ``rates_Hz``, ``speed_range_rad_s``, ``segment_s``, ``trained_on``.
 
     Raises
     ------
@@ -361,7 +398,9 @@ def classify(signal, fs: float, bearing: Bearing, shaft_speed: float, model) -> 
     """The fault location of one record by a trained ``model``, with the probability of each.
 
     The record is cut into whole segments of the model's training length (the rest dropped), each
-    segment's :func:`fault_features` scored, and the probabilities averaged.
+    segment's :func:`fault_features` scored, and the probabilities averaged. A bearing the model was
+    not trained on is classified with a warning: the features are in its own fault orders, but the
+    model never simulated its dynamics.
 
     Parameters
     ----------
@@ -386,9 +425,15 @@ def classify(signal, fs: float, bearing: Bearing, shaft_speed: float, model) -> 
     ------
     ValueError
         Each by name: a rate or a speed outside the training's, a signal shorter than one segment,
-        not 1-D or with NaN or infinite samples.
+        not 1-D, constant, or with NaN or infinite samples.
     """
     m = model if isinstance(model, dict) else load_model(model)
+    if m.get("bearings") and getattr(bearing, "name", None) not in m["bearings"]:
+        warnings.warn(
+            f"bearing {getattr(bearing, 'name', bearing)!r} is not one the model was trained on "
+            f"({', '.join(m['bearings'])}): the features are in its own fault orders, but its dynamics were not simulated",
+            stacklevel=2,
+        )
     x = check_signal("signal", signal)
     fs = check_positive("fs", fs, " Hz")
     w = check_positive("shaft_speed", shaft_speed, " rad/s")
