@@ -31,8 +31,9 @@ from studies import sim2real as s2r  # noqa: E402
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--cases", type=int, default=s2r.CASES_PER_RIG, help="cases per rig (notebook 18's default)")
+    ap.add_argument("--quick", action="store_true", help="20 cases per rig (a smoke test)")
     args = ap.parse_args(argv)
-    n = args.cases
+    n = 20 if args.quick else args.cases
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         stores = s2r.generate(Path(tmp), n, s2r.SEED)

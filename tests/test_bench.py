@@ -38,3 +38,13 @@ def test_diagnosis_benchmark_quick_run(capsys):
     mod.main(["--quick"])
     out = capsys.readouterr().out
     assert "(g)" in out and "(h)" in out
+
+
+def test_sim2real_benchmark_quick_run(capsys):
+    """`make bench`'s part (i) runs end to end: a small training set made, trained and used."""
+    spec = importlib.util.spec_from_file_location("bench_sim2real", ROOT / "bench" / "bench_sim2real.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    mod.main(["--quick"])
+    out = capsys.readouterr().out
+    assert "(i)" in out and "model chosen and fitted" in out

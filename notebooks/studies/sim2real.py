@@ -104,7 +104,7 @@ RANGES = {
 _TEMPLATE = Defect(position=0.0, width=0.5e-3)
 CHUNK = 64
 #: Cases per rig in the training set, and the seed of its design.
-CASES_PER_RIG = 512
+CASES_PER_RIG = 1024
 SEED = 0
 #: The measured records' labels in the class names.
 FAULT_CLASS = {"none": "none", "outer race": "outer", "inner race": "inner", "ball": "ball"}
