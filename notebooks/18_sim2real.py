@@ -95,8 +95,9 @@ for key, (rig, fs) in s2r.RIGS.items():
 # simulated cases (section 3) then confused half of the simulated outer-race faults with healthy
 # bearings, for a defect outside the load zone of a bearing with clearance is never struck. The
 # clearance is now drawn down to a preload over notebook 17's range, where every ball is loaded and
-# a defect anywhere on the race is struck (notebook 17 found the 12:00 records need it). Nothing
-# else was changed, and no range was chosen for its score on a measured record.
+# a defect anywhere on the race is struck. Nothing else was changed. That range was not tuned
+# here, but its preload end rests partly on CWRU's 12:00 records (notebook 17), which are test
+# records here too; so do the noise levels, read from the two fault-free records.
 #
 # The set is simulated into a store per rig (`bearingmodel.analysis.sweeps`, checksummed) under
 # `data/cache/sim2real/`, and its features are cached beside each store under the store's
@@ -113,7 +114,7 @@ print(f"{len(train_table)} simulated cases, {len(clf.feature_names())} features 
 # ## 2. The measured records
 #
 # Every record is cut into whole segments of one second after the decimation to its rig's rate
-# (`classifier.to_rate`: CWRU's fault-free record from 48 kHz, MFPT's from 97,656 and 48828 Hz).
+# (`classifier.to_rate`: CWRU's fault-free record from 48 kHz, MFPT's from 97656 and 48828 Hz).
 # None of them is read before this cell.
 
 # %%
@@ -124,9 +125,9 @@ print(
 )
 
 # %% [markdown]
-# How the simulated cases and the measured records stand in three of the features: the line of
-# each fault in the kurtogram's band over its neighbourhood. Small dots: simulated cases; large
-# markers: the mean of each measured record's segments.
+# How the simulated cases and the measured records stand in four of the features: the line of
+# each fault in the kurtogram's band over its neighbourhood, and the inner race's sidebands. Small
+# dots: simulated cases; large markers: the mean of each measured record's segments.
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.6), constrained_layout=True)
