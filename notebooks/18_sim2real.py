@@ -496,28 +496,18 @@ for col, lab, style in (
     ("mfpt", "MFPT records", "D-"),
 ):
     ax.plot(curve["cases"], curve[col], style, label=lab)
-ax.axhline(targets["cwru_diagnosable"], color="grey", ls=":", lw=1)
-ax.axhline(targets["mfpt"], color="grey", ls="--", lw=1)
-ax.text(
-    1.0,
-    targets["cwru_diagnosable"],
-    "CWRU target ",
-    transform=ax.get_yaxis_transform(),
-    ha="right",
-    va="top",
-    fontsize=8,
-    color="grey",
-)
-ax.text(
-    1.0,
-    targets["mfpt"],
-    "MFPT target ",
-    transform=ax.get_yaxis_transform(),
-    ha="right",
-    va="top",
-    fontsize=8,
-    color="grey",
-)
+for key, name, ls in (("cwru_diagnosable", "CWRU", ":"), ("mfpt", "MFPT", "--")):
+    ax.axhline(targets[key], color="grey", ls=ls, lw=1)
+    ax.text(
+        1.0,
+        targets[key],
+        f"{name} target ",
+        transform=ax.get_yaxis_transform(),
+        ha="right",
+        va="top",
+        fontsize=8,
+        color="grey",
+    )
 ax.set_xscale("log", base=2)
 ax.set_xticks(curve["cases"], [str(n) for n in curve["cases"]])
 ax.minorticks_off()
