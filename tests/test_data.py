@@ -223,3 +223,28 @@ def test_diagnose_finds_the_outer_race_in_every_record_smith_and_randall_grade_y
         r = bmdata.load_record(n)
         report = diagnose(r.signal, r.fs, bearing, 2 * math.pi * r.shaft_hz, method=1, band=(2000.0, 5500.0))
         assert report.found == "outer", (n, {k: g.grade for k, g in report.grades.items()})
+
+
+@needs_mirror
+def test_method_4_names_no_location_on_the_fault_free_record_and_the_true_one_on_clear_faults(mirror):
+    """The cyclostationary method (4) against Smith & Randall's grades (2015, as transcribed): no
+    location on the fault-free record 97 (the issue's requirement: no alarm), and the record's own
+    on one record of each location they grade Y: outer 130, inner 105, ball 3005 (0.028 in)."""
+    import math
+
+    from bearingmodel.diagnosis import diagnose
+    from studies.comparison import smith_randall_grades
+
+    grades = smith_randall_grades()
+    bearing = load_bearing("SKF6205")
+    for name, true in (("cwru_97", None), ("cwru_130", "outer"), ("cwru_105", "inner"), ("cwru_3005", "ball")):
+        if true is not None:
+            assert str(grades.loc[name, "overall"]).startswith("Y"), name  # the premise: graded Y
+        r = bmdata.load_record(name)
+        x = r.signal
+        if round(r.fs) != 12000:  # 97.mat is sampled at 48 kHz (docs/data.md, CWRU quirks)
+            from scipy.signal import resample_poly
+
+            x = resample_poly(x, 1, round(r.fs / 12000.0))
+        report = diagnose(x, 12000.0, bearing, 2 * math.pi * r.shaft_hz, method=4)
+        assert report.found == true, (name, {k: g.grade for k, g in report.grades.items()})

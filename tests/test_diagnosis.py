@@ -160,7 +160,7 @@ def test_the_linear_predictor_is_the_one_of_the_autocorrelation_summed_directly(
 
 
 @pytest.mark.parametrize("bearing_name", ["SKF6205", "SKF6203"])
-@pytest.mark.parametrize("method", [1, 2, 3])
+@pytest.mark.parametrize("method", [1, 2, 3, 4])
 def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name, method):
     bearing = bm.load_bearing(bearing_name)
     shaft = 2 * math.pi * 29.5
@@ -182,16 +182,20 @@ def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name
 
 def test_pure_noise_is_rarely_graded_anything_but_not_diagnosable():
     """The threshold is designed for about 1 % false features per diagnosis of noise: 60 diagnoses
-    (20 records, 3 methods) may show a few; 4 would be more than 6 times the design rate."""
+    (20 records, methods 1-3) may show a few; 4 would be more than 6 times the design rate."""
     bearing = bm.load_bearing("SKF6205")
-    false = 0
+    false = {m: 0 for m in dg.METHODS}
     for seed in range(20):
         x = np.random.default_rng(100 + seed).standard_normal(N)
-        for method in (1, 2, 3):
+        for method in dg.METHODS:
             r = dg.diagnose(x, FS, bearing, 2 * math.pi * 29.9, method=method, band=(2000.0, 5500.0))
-            false += r.found is not None
+            false[method] += r.found is not None
             assert all(g.grade != "Y" for g in r.grades.values())  # never a Y: that needs two features
-    assert false <= 3
+    assert sum(false[m] for m in (1, 2, 3)) <= 3
+    # method 4 reads 31 bands and keeps the clearest: its IES averages |gamma| over at least four
+    # carriers, whose tail is far lighter than an envelope spectrum's Rayleigh bins, so that the
+    # 31 looks do not add up to more alarms than the other methods' one
+    assert false[4] <= 1, false
 
 
 def test_harmonics_without_their_fundamental_are_not_the_location_and_a_modulated_outer_race_is_no_ball_fault():
@@ -247,4 +251,8 @@ def test_bad_input_to_diagnose_is_refused_by_name():
     with pytest.raises(ValueError, match="too short"):
         dg.diagnose(x, FS, bearing, 2 * math.pi * 1.0)  # 10 turns in 10 s
     with pytest.raises(ValueError, match="method"):
-        dg.diagnose(x, FS, bearing, w, method=4)
+        dg.diagnose(x, FS, bearing, w, method=5)
+    with pytest.raises(ValueError, match="empty"):
+        dg.diagnose(np.array([]), FS, bearing, w)
+    with pytest.raises(ValueError, match="real"):
+        dg.diagnose(x + 0j, FS, bearing, w)

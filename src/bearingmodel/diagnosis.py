@@ -15,6 +15,15 @@ spectrum, and :func:`~bearingmodel.diagnosis.grade` reads it by a rule written d
    Section 3), then the band of largest spectral kurtosis (:mod:`bearingmodel.signal.kurtogram`),
    then its envelope.
 
+A fourth method, which Smith & Randall did not run, reads the signal's cyclostationarity:
+
+4. **Cepstral prewhitening, spectral coherence, improved envelope spectrum** (:func:`~bearingmodel.diagnosis.coherence_envelope`):
+   the spectral coherence of the prewhitened signal (:mod:`bearingmodel.signal.cyclostationary`),
+   averaged over the carrier band of a dyadic tree in which the rule reads a fault clearest (the
+   IESFOgram's choice; Mauricio, Smith, Randall, Antoni & Gryllias 2020, MSSP 144, 106891). The
+   coherence weighs a carrier by how strongly its energy is modulated, not by its energy, so that
+   a weak resonance the impacts ring counts as much as a strong one that carries noise.
+
 **The grading rule** (:func:`~bearingmodel.diagnosis.grade`), for each location (outer race: BPFO;
 inner race: BPFI, with sidebands at the shaft rate f_s; ball: 2 x BSF, with sidebands at the cage
 rate FTF):
@@ -69,6 +78,7 @@ METHODS = {
     1: "envelope of the raw signal in a fixed band",
     2: "cepstral prewhitening, envelope of the whole band",
     3: "linear prediction, kurtogram band, envelope",
+    4: "spectral coherence, improved envelope of the clearest carrier band",
 }
 #: Shaft turns a signal must cover (the envelope spectrum must resolve f_s and its sidebands).
 MIN_TURNS = 20
@@ -78,6 +88,13 @@ LP_ORDER = 100
 #: The kurtogram band of method 3 must be at least this many times the highest fault frequency
 #: wide, so that its envelope holds the fundamental's 3rd harmonic and sidebands.
 MIN_BAND_ORDERS = 3.5
+#: Method 4's STFT window [s]: 10.7 ms (128 samples at 12 kHz), carriers 94 Hz apart, finer than
+#: the bandwidth of a resonance the impacts ring (2 zeta f_n: 300 Hz at 3 kHz and 5 % damping).
+#: Chosen among 128, 256 and 512 samples on the CWRU records (notebook 14, section 4c, shows all).
+IES_WINDOW = 128 / 12000.0
+#: The deepest level of method 4's tree of carrier bands: 2^4 bands of 375 Hz at 12 kHz, four
+#: carriers each (chosen among 3, 4 and 5 with the window).
+IES_LEVELS = 4
 
 
 def cepstral_prewhitening(x) -> np.ndarray:
@@ -324,6 +341,124 @@ def kurtogram_envelope(e, fs: float, min_bandwidth: float = 0.0):
     lo, hi = best["band_hz"]
     chosen = (max(lo, whole[0]), min(hi, whole[1]))
     return envelope_spectrum(e, fs, band=chosen), chosen, best
+
+
+def _dyadic_bands(fs: float, levels: int) -> list[tuple[int, tuple[float, float]]]:
+    """The carrier bands method 4 chooses among: level l splits 0 to fs/2 into 2^l equal bands
+    (l = 0 .. ``levels``), each clipped to 1-99 % of the Nyquist frequency."""
+    nyq = 0.5 * fs
+    out = []
+    for level in range(levels + 1):
+        width = nyq / 2**level
+        for j in range(2**level):
+            out.append((level, (max(j * width, 0.01 * nyq), min((j + 1) * width, 0.99 * nyq))))
+    return out
+
+
+def coherence_envelope(
+    x,
+    fs: float,
+    freqs,
+    threshold: float = THRESHOLD,
+    levels: int = IES_LEVELS,
+    window: float = IES_WINDOW,
+    prewhitening: str | None = "cepstral",
+):
+    """Method 4: the improved envelope spectrum over the carrier band in which the rule reads a fault
+    clearest.
+
+    The signal is pre-whitened (by default as method 2 does it,
+    :func:`~bearingmodel.diagnosis.cepstral_prewhitening`: the shaft's and the machine's lines are
+    periodic, and a periodic part has a spectral coherence of its own at the differences of its
+    lines; Antoni 2007, JSV 304, Section 5). Its spectral coherence
+    (:func:`~bearingmodel.signal.cyclostationary.spectral_coherence`, an STFT window of ``window``
+    seconds) is taken for cyclic frequencies up to 4 times the highest characteristic frequency;
+    its improved envelope spectrum over every band of a dyadic tree of carriers (level l: 2^l equal
+    bands of 0 to fs/2, l = 0 .. ``levels``, clipped to 1-99 % of the Nyquist frequency, none
+    narrower than a carrier's spacing) is graded by the rule (:func:`~bearingmodel.diagnosis.grade`),
+    and the band kept is the one in which the best location's grade is highest, then its features'
+    largest ratio (the order :func:`~bearingmodel.diagnosis.grade` ranks locations by). This is the
+    choice the IESFOgram makes (Mauricio et al. 2020, MSSP 144, 106891: the band whose IES shows a
+    fault's lines best), with the written rule as its measure; with no feature in any band, the
+    whole band is kept.
+
+    Parameters
+    ----------
+    x : array_like
+        The signal, 1-D (units of the signal).
+    fs : float
+        Its sample rate [Hz].
+    freqs : bearingmodel.model.kinematics.DefectFrequencies
+        The characteristic frequencies [Hz] at the shaft speed.
+    threshold : float, optional
+        The rule's threshold (default :data:`~bearingmodel.diagnosis.THRESHOLD`).
+    levels : int, optional
+        The deepest level of the tree of carrier bands, 0 to 6 (default :data:`~bearingmodel.diagnosis.IES_LEVELS`).
+    window : float, optional
+        The STFT window [s] (default :data:`~bearingmodel.diagnosis.IES_WINDOW`); rounded to a
+        multiple of 4 samples.
+    prewhitening : str or None, optional
+        ``"cepstral"`` (default), ``"linear prediction"``
+        (:func:`~bearingmodel.diagnosis.linear_prediction_residual`) or None (none).
+
+    Returns
+    -------
+    env : bearingmodel.signal.spectra.Spectrum
+        The improved envelope spectrum of the band kept (over cyclic frequency [Hz]; dimensionless).
+    band : tuple of float
+        The carrier band kept [Hz].
+    selection : dict
+        ``level`` and ``band_hz`` of the band kept, ``graded``: the location the rule found there
+        (None: none in any band), ``bands``: the number of bands graded, and ``nperseg``.
+
+    Raises
+    ------
+    ValueError
+        If ``levels``, ``window`` or ``prewhitening`` is out of range.
+
+    Examples
+    --------
+    Impulses of random sign at BPFO in white noise:
+
+    >>> import numpy as np
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.diagnosis import coherence_envelope
+    >>> freqs = bm.defect_frequencies(bm.load_bearing("SKF6205"), 2 * np.pi * 29.95)
+    >>> fs, rng = 12000.0, np.random.default_rng(0)
+    >>> x = rng.standard_normal(24000)
+    >>> hits = (np.arange(0, 1.99, 1 / freqs.bpfo) * fs).astype(int)
+    >>> x[hits] += 8.0 * rng.choice([-1.0, 1.0], hits.size)
+    >>> env, band, sel = coherence_envelope(x, fs, freqs)
+    >>> print(sel["graded"], sel["bands"], f"{env.amplitude_at(freqs.bpfo, tolerance=1.0)[0]:.2f}")
+    outer 31 0.36
+    """
+    from .signal.cyclostationary import spectral_coherence
+
+    levels = check_int("levels", levels, lo=0, hi=6)
+    window = check_real("window", window, lo=16 / fs, hi=0.25 * np.size(x) / fs, unit=" s")
+    check_choice("prewhitening", prewhitening, ("cepstral", "linear prediction", None))
+    if prewhitening == "cepstral":
+        x = cepstral_prewhitening(x)
+    elif prewhitening == "linear prediction":
+        x = linear_prediction_residual(x)
+    top = 4.0 * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
+    nperseg = max(16, 4 * round(window * fs / 4))
+    sc = spectral_coherence(x, fs, alpha_max=min(top, 0.5 * fs), nperseg=nperseg)
+    rank = {"Y": 2, "P": 1, "N": 0}
+    bands = [(lv, b) for lv, b in _dyadic_bands(fs, levels) if b[1] - b[0] >= sc.df]
+    means = sc._band_means(np.array([b for _, b in bands]))
+    best, key, found = 0, (-1, -1.0), None
+    for i, amp in enumerate(means):
+        g = grade(Spectrum(sc.alpha, amp, "hann"), freqs, threshold=threshold)
+        if g["found"] is None:
+            continue
+        lg = g["grades"][g["found"]]
+        k = (rank[lg.grade], max(lg.features.values(), default=0.0))
+        if k > key:
+            best, key, found = i, k, g["found"]
+    level, band = bands[best]
+    selection = {"level": level, "band_hz": band, "graded": found, "bands": len(bands), "nperseg": nperseg}
+    return Spectrum(sc.alpha, means[best], "hann"), band, selection
 
 
 @dataclass(frozen=True)
@@ -715,14 +850,17 @@ class Report:
     speed_estimated : bool
         Whether ``shaft_hz`` was estimated from the signal (:func:`~bearingmodel.diagnosis.estimate_shaft_speed`).
     band_hz : tuple of float
-        The band demodulated ``(f_lo, f_hi)`` [Hz].
+        The band demodulated ``(f_lo, f_hi)`` [Hz] (method 4: the carriers averaged).
     method : int
-        The benchmark method, 1, 2 or 3.
+        The method, 1 to 4.
     kurtogram : dict or None
         Method 3: the kurtogram's best band with the kurtogram itself (:func:`~bearingmodel.diagnosis.envelope_method`);
-        None for methods 1 and 2.
+        None for the others.
     envelope : bearingmodel.signal.spectra.Spectrum
-        The envelope spectrum read.
+        The envelope spectrum read (method 4: the improved envelope spectrum, dimensionless).
+    carrier_band : dict or None, optional
+        Method 4: the carrier band kept and how it was chosen (the ``selection`` of
+        :func:`~bearingmodel.diagnosis.coherence_envelope`); None for the others.
 
     See Also
     --------
@@ -747,6 +885,7 @@ class Report:
     method: int
     kurtogram: dict | None
     envelope: Spectrum
+    carrier_band: dict | None = None
 
     def grade_of(self, location: str) -> str:
         """The grade, ``"Y"``, ``"P"`` or ``"N"``, of ``location`` (``"outer"``, ``"inner"``, ``"ball"``).
@@ -778,7 +917,8 @@ def diagnose(
     """Diagnose one acceleration ``signal`` sampled at ``fs`` [Hz] on ``bearing``.
 
     The envelope spectrum of ``signal`` by benchmark ``method``
-    (:func:`~bearingmodel.diagnosis.envelope_method`) is graded by the written rule
+    (:func:`~bearingmodel.diagnosis.envelope_method`; method 4, the improved envelope spectrum of
+    :func:`~bearingmodel.diagnosis.coherence_envelope`) is graded by the written rule
     (:func:`~bearingmodel.diagnosis.grade`, module docstring) at the characteristic frequencies of
     the shaft speed. The speed is given, or estimated from the signal's shaft harmonics
     (:func:`~bearingmodel.diagnosis.estimate_shaft_speed`) within ``speed_range``, which must then
@@ -799,7 +939,7 @@ def diagnose(
     shaft_speed : float, optional
         The shaft speed [rad/s] if known; None estimates it within ``speed_range``.
     method : int, optional
-        The benchmark method, 1, 2 or 3 (module docstring; default 1).
+        The method, 1 to 4 (module docstring; default 1).
     band : tuple of float, optional
         Method 1's fixed band ``(f_lo, f_hi)`` [Hz] (default: fs/6 to fs/2.2, CWRU's 2-5.5 kHz at
         12 kHz).
@@ -827,7 +967,8 @@ def diagnose(
 
     See Also
     --------
-    bearingmodel.diagnosis.envelope_method : The three methods.
+    bearingmodel.diagnosis.envelope_method : Methods 1-3.
+    bearingmodel.diagnosis.coherence_envelope : Method 4.
     bearingmodel.diagnosis.grade : The grading rule.
 
     References
@@ -869,6 +1010,7 @@ def diagnose(
     if not isinstance(bearing, Bearing):
         raise ValueError(f"bearing must be a Bearing (bearingmodel.load_bearing); got {type(bearing).__name__}")
     fs = check_positive("fs", fs, " Hz")
+    method = check_int("method", method, lo=1, hi=len(METHODS))
     x = check_signal("signal", signal)
     duration = x.size / fs
     f_min, f_max = speed_limits(bearing, fs, duration)
@@ -913,6 +1055,11 @@ def diagnose(
         f_s = estimate_shaft_speed(x, fs, lo, hi)
         estimated = True
     freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
-    env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=narrowest_band(freqs))
+    if method == 4:
+        env, used, selection = coherence_envelope(x, fs, freqs, threshold=threshold)
+        kg = None
+    else:
+        env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=narrowest_band(freqs))
+        selection = None
     g = grade(env, freqs, threshold=threshold)
-    return Report(g["found"], g["grades"], f_s, estimated, used, method, kg, env)
+    return Report(g["found"], g["grades"], f_s, estimated, used, method, kg, env, selection)

@@ -1,10 +1,12 @@
 """Signal processing: arrays and a sampling rate in, no model types (in the manner of scipy.signal).
 
-:mod:`~bearingmodel.signal.spectra` (amplitude and envelope spectra, lines and sidebands) and
+:mod:`~bearingmodel.signal.spectra` (amplitude and envelope spectra, lines and sidebands),
 :mod:`~bearingmodel.signal.kurtogram` (the fast kurtogram, spectral kurtosis over the 1/3-binary
-tree of bands).
+tree of bands) and :mod:`~bearingmodel.signal.cyclostationary` (the fast spectral coherence and the
+improved envelope spectrum).
 """
 
+from .cyclostationary import SpectralCoherence, spectral_coherence
 from .kurtogram import Kurtogram, fast_kurtogram, spectral_kurtosis
 from .spectra import (
     Line,
@@ -21,6 +23,7 @@ from .spectra import (
 __all__ = [
     "Kurtogram",
     "Line",
+    "SpectralCoherence",
     "Spectrum",
     "amplitude_spectrum",
     "envelope",
@@ -30,5 +33,6 @@ __all__ = [
     "find_line",
     "read_line_and_sidebands",
     "sidebands",
+    "spectral_coherence",
     "spectral_kurtosis",
 ]
