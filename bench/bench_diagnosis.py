@@ -4,7 +4,10 @@ predictor's autocorrelation (bearingmodel.diagnosis.linear_prediction_residual, 
 to 2n, as before, against the next fast length >= n + p, after checking that both give the same
 lags. (h): the pre-whitenings beside openConMo's (notebook 14, section 4b): cepstrum prewhitening,
 ours against openConMo's, and method 3's linear-prediction residual against openConMo's DRS with its
-defaults. Medians of ``--repeats``; no data files needed (seeded noise).
+defaults. (j): one diagnose() call per method (1-4) on 10 s at 12 kHz, a synthetic outer-race fault
+(jittered impacts ringing 3 kHz) in noise, against the issue's targets (100 ms for methods 1-3, 1 s for method 4), with openConMo's
+benchmark method (DRS, its kurtogram, squared envelope) timed in the same rounds. Medians of
+``--repeats``; no data files needed (seeded noise).
 """
 
 from __future__ import annotations
@@ -71,6 +74,62 @@ def main(argv=None):
     print(
         f"    method 3's whitening: our linear-prediction residual {t_lp * 1e3:7.1f} ms, openConMo's DRS "
         f"(N 16384, Delta 500) {t_drs * 1e3:7.1f} ms (DRS / ours {t_drs / t_lp:.1f})"
+    )
+
+    diagnose_timings(rep)
+
+
+def diagnose_timings(rep):
+    """Part (j): the rounds alternate the methods, so that the machine's noise falls on all alike."""
+    import contextlib
+    import io
+    import math
+
+    from openconmo.benchmark_methods import benchmark_method
+
+    from bearingmodel import defect_frequencies, load_bearing
+    from bearingmodel.diagnosis import METHODS, diagnose
+
+    fs, f_s = 12000.0, 29.95
+    bearing = load_bearing("SKF6205")
+    bpfo = defect_frequencies(bearing, 2 * math.pi * f_s).bpfo
+    rng = np.random.default_rng(1)
+    x = rng.standard_normal(120000)
+    n = np.arange(60)
+    ring = np.exp(-0.05 * n) * np.sin(2 * np.pi * 3000.0 * n / fs)
+    # impacts 1/BPFO apart, each interval 1 % jittered (slip): a train that is random, as a bearing's
+    # is, not a comb of lines that prewhitening would flatten with the rest
+    hits = np.cumsum((1.0 + 0.01 * rng.standard_normal(int(9.9 * bpfo))) / bpfo)
+    for k in (hits[hits < 9.99] * fs).astype(int):
+        x[k : k + 60] += 3.0 * ring
+    runs = {m: (lambda m=m: diagnose(x, fs, bearing, 2 * math.pi * f_s, method=m)) for m in METHODS}
+
+    def openconmo():
+        with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(io.StringIO()):
+            return benchmark_method(x.copy(), fs)
+
+    runs["openConMo"] = openconmo
+    times = {k: [] for k in runs}
+    found = {}
+    for _ in range(max(3, rep)):
+        for k, fn in runs.items():
+            t0 = time.perf_counter()
+            out = fn()
+            times[k].append(time.perf_counter() - t0)
+            found[k] = getattr(out, "found", None)
+    med = {k: statistics.median(v) for k, v in times.items()}
+    print(
+        f"\n(j) one diagnose() call on 10 s at 12 kHz (a synthetic outer-race fault), one core, medians of {len(times[1])} alternating rounds"
+    )
+    for m in METHODS:
+        target = 1.0 if m == 4 else 0.1
+        verdict = "ok" if med[m] <= target else "OVER"
+        print(
+            f"    method {m} ({METHODS[m]}): {med[m] * 1e3:7.1f} ms, found {found[m]} (target <= {target * 1e3:.0f} ms: {verdict})"
+        )
+    print(
+        f"    openConMo's benchmark_method (DRS N 16384, Delta 500; its kurtogram, squared envelope; no grading): "
+        f"{med['openConMo'] * 1e3:7.1f} ms = {med['openConMo'] / med[3]:.1f} x our method 3, {med['openConMo'] / med[4]:.1f} x method 4"
     )
 
 

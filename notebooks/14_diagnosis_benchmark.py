@@ -5,14 +5,16 @@
 # methods on every CWRU record and graded each one by eye: Y (diagnosable), P (partly), N (not).
 # Their table is the field's reference. This notebook reruns that benchmark with a grading rule
 # written down (`bearingmodel.diagnosis`) on every 12 kHz drive-end record in the data registry,
-# sets the grades beside theirs record by record, and then sends the model's own signals (notebook
-# 13's chain: slip, housing resonance, noise) through the same pipeline, to see at what
-# signal-to-noise ratio each method stops finding each fault.
+# sets the grades beside theirs record by record, adds a fourth method that reads the signal's
+# cyclostationarity (the spectral coherence, which the field has turned to since), and then sends
+# the model's own signals (notebook 13's chain: slip, housing resonance, noise) through the same
+# pipeline, to see at what signal-to-noise ratio each method stops finding each fault.
 #
 # 1. the grading rule and its threshold, set on noise;
 # 2. the fast kurtogram (Antoni 2007) of a few records;
-# 3. the benchmark: every record through the three methods;
-# 4. the grades beside Smith & Randall's, and every disagreement;
+# 3. the benchmark: every record through the four methods;
+# 4. the grades beside Smith & Randall's, and every disagreement; (4b) the pre-whitenings beside
+#    openConMo's; (4c) method 4, the spectral coherence, and what its choices change;
 # 5. the model's signals: detection against the signal-to-noise ratio.
 
 # %% [markdown]
@@ -27,6 +29,14 @@ band_hz = (2000.0, 5500.0)  # method 1's fixed band at CWRU (the records' label 
 speed_search = 0.05  # the shaft rate is estimated within +-5 % of the file's label
 kurtogram_records = ["cwru_130", "cwru_105", "cwru_222"]  # one per location, each graded Y by some method
 noise_records = 20  # Gaussian-noise records through the rule (section 1)
+coherence_record = "cwru_3006"  # method 4's spectral coherence shown for this ball record (section 4c)
+method4_windows = [128, 256, 512]  # method 4's STFT windows tried [samples at 12 kHz] (section 4c)
+method4_levels = [3, 4, 5]  # the deepest levels of its tree of carrier bands tried
+method4_prewhitenings = [
+    "cepstral",
+    "linear prediction",
+    None,
+]  # its pre-whitenings tried (the first with every window)
 # openConMo's DRS in method 3's place (section 4b) on the 0 hp record of each fault cell: it costs seconds per record
 drs_records = [
     "cwru_130",
@@ -224,14 +234,15 @@ print(
 )
 
 # %% [markdown]
-# ## 3. The benchmark: every 12 kHz drive-end record, three methods
+# ## 3. The benchmark: every 12 kHz drive-end record, four methods
 #
 # Each record is diagnosed at a shaft rate estimated from its own shaft harmonics, searched within
 # `speed_search` of the file's label (`diagnosis.estimate_shaft_speed`). Some labels are off, 158.mat
 # most of all: its header says 1773 rpm, but its shaft harmonics fit 29.95 Hz, 1797 rpm, as
 # printed below (docs/data.md, CWRU quirks). The table `x14_benchmark.csv` has one row per record
 # and method: the grade of the record's own fault location, the location the rule finds, the grade
-# of every location, and Smith & Randall's grade for that method as transcribed.
+# of every location, and Smith & Randall's grade for that method as transcribed (none for method 4,
+# which they did not run).
 
 
 # %%
@@ -249,7 +260,7 @@ for n in records:
     true = cmp.FAULT_LOCATION.get(e["fault"])  # None: the normal record
     for m in dg.METHODS:
         r = dg.diagnose(x, FS, bearing, 2 * math.pi * est, method=m, band=band_hz)
-        theirs = sr.loc[n, f"method_{m}"] if n in sr.index else ""
+        theirs = sr.loc[n, f"method_{m}"] if n in sr.index and f"method_{m}" in sr else ""
         theirs = "" if pd.isna(theirs) else str(theirs)
         ours = r.grade_of(true) if true else ""
         rows.append(
@@ -298,7 +309,7 @@ print(
 # %% [markdown]
 # ## 4. The grades beside Smith & Randall's
 #
-# Agreement counts the records where Smith & Randall give a grade for that method. A grade agrees
+# Agreement counts the records where Smith & Randall give a grade for that method (methods 1-3). A grade agrees
 # when its letter is the same; their clarity digits 1/2 are not compared. Where two sources
 # transcribe different grades (for example 156: Y1/Y2), either letter counts. The figure shows
 # every record: our grade, with theirs after the slash, on blue where the two agree, on hatched
@@ -317,14 +328,15 @@ agreement = (
 per_method = graded.groupby("method").agg(records=("agree", "size"), agree=("agree", "sum")).reset_index()
 per_method["percent"] = 100 * per_method.agree / per_method.records
 save_table(agreement, "x14_agreement")
-# the README's copy (make readme splices it in; a test keeps the two in step)
-md = ["| fault | " + " | ".join(f"method {m}" for m in dg.METHODS) + " |", "|---|" + "---|" * len(dg.METHODS)]
+# the README's copy (make readme splices it in; a test keeps the two in step): the methods they graded
+theirs_methods = [m for m in dg.METHODS if f"method_{m}" in sr]
+md = ["| fault | " + " | ".join(f"method {m}" for m in theirs_methods) + " |", "|---|" + "---|" * len(theirs_methods)]
 cell = lambda d: f"{int(d.agree)}/{int(d.records)} ({d.percent:.0f} %)"  # noqa: E731
 for fault, g in agreement.groupby("fault", sort=False):
     g = g.set_index("method")
-    md.append(f"| {fault} | " + " | ".join(cell(g.loc[m]) if m in g.index else "-" for m in dg.METHODS) + " |")
+    md.append(f"| {fault} | " + " | ".join(cell(g.loc[m]) if m in g.index else "-" for m in theirs_methods) + " |")
 pm = per_method.set_index("method")
-md.append("| all graded | " + " | ".join(cell(pm.loc[m]) for m in dg.METHODS) + " |")
+md.append("| all graded | " + " | ".join(cell(pm.loc[m]) for m in theirs_methods) + " |")
 save_text("\n".join(md) + "\n", "x14_agreement.md")
 
 # %%
@@ -390,7 +402,7 @@ def size_label(inches):
 AGREE, DISAGREE, NO_GRADE = "#9ecae1", "#fdb863", "0.88"
 recs = sorted(records, key=lambda n: (order[reg[n]["fault"]], int(n.split("_")[1])))
 half = (len(recs) + 1) // 2
-fig, axes = plt.subplots(1, 2, figsize=(11.0, 0.22 * half + 1.7))
+fig, axes = plt.subplots(1, 2, figsize=(13.0, 0.22 * half + 1.7))
 for ax, part in zip(axes, (recs[:half], recs[half:])):
     for i, n in enumerate(part):
         for m in dg.METHODS:
@@ -410,9 +422,13 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
             # the text on a box of the cell's colour, clear of the hatching
             box = dict(boxstyle="square,pad=0.15", fc=color, lw=0) if color == DISAGREE else None
             ax.text(m, i, text, ha="center", va="center", fontsize=6.5, bbox=box)
-    ax.set_xlim(0.5, 3.5)
+    ax.set_xlim(0.5, len(dg.METHODS) + 0.5)
     ax.set_ylim(len(part) - 0.5, -0.5)
-    ax.set_xticks([1, 2, 3], ["method 1\nenvelope", "method 2\nCPW", "method 3\nLP + SK"], fontsize=7)
+    ax.set_xticks(
+        list(dg.METHODS),
+        ["method 1\nenvelope", "method 2\nCPW", "method 3\nLP + SK", "method 4\nCPW + IES"],
+        fontsize=7,
+    )
     ax.set_yticks(
         range(len(part)),
         [
@@ -434,7 +450,7 @@ fig.legend(
     handles=[
         Patch(fc=AGREE, label="the two agree (normal record: nothing found)"),
         Patch(fc=DISAGREE, hatch="////", ec="#e08214", lw=0, label="they disagree"),
-        Patch(fc=NO_GRADE, label="no grade of theirs for that method"),
+        Patch(fc=NO_GRADE, label="no grade of theirs for that method (none for method 4)"),
     ],
     loc="lower center",
     ncol=3,
@@ -551,12 +567,164 @@ for r in m3.itertuples():
 # & Randall use it; where the two agree on the records, the kurtogram and the rule after the
 # whitening carry it.
 #
+# ## 4c. Method 4: the spectral coherence, and what its choices change
+#
+# A bearing's impacts repeat at the fault frequency, but not exactly: the balls slip. Its signal is
+# then *cyclostationary*: the energy of the carriers the impacts ring is modulated at the fault
+# frequency. The spectral coherence |γ(α, f)| measures that modulation at cyclic frequency α in
+# carrier f, from 0 to 1 whatever the carrier's level (`bearingmodel.signal.cyclostationary`, the
+# fast estimator of Antoni, Xin & Hamzaoui 2017, checked against closed forms and a direct
+# estimator in `tests/test_cyclostationary.py`). Its mean over a band of carriers, the improved
+# envelope spectrum (IES), is read by the same rule as the envelope spectra of methods 1-3. Method 4
+# (`diagnosis.coherence_envelope`) prewhitens the record as method 2 does (shaft and gear lines are
+# periodic and have a coherence of their own at the differences of their frequencies), grades the
+# IES of every band of a dyadic tree of carriers, and keeps the band in which the rule reads a
+# fault clearest: the IESFOgram's choice (Mauricio et al. 2020), with the rule as its measure.
+#
+# Below: the coherence of one ball record and the IES of the band method 4 kept.
+
+# %%
+from bearingmodel.signal.cyclostationary import spectral_coherence
+
+rec_c, x_c = load_12k(coherence_record)
+row_c = bench[(bench.record == coherence_record) & (bench.method == 4)].iloc[0]
+freqs_c = bm.defect_frequencies(
+    bm.load_bearing(reg[coherence_record]["bearing"]), 2 * math.pi * row_c.shaft_hz_estimated
+)
+report_c = dg.diagnose(
+    x_c, FS, bm.load_bearing(reg[coherence_record]["bearing"]), 2 * math.pi * row_c.shaft_hz_estimated, method=4
+)
+top_c = 4.0 * max(freqs_c.bpfo, freqs_c.bpfi, freqs_c.two_bsf)
+sc = spectral_coherence(dg.cepstral_prewhitening(x_c), FS, alpha_max=top_c, nperseg=report_c.carrier_band["nperseg"])
+fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(10.0, 7.0), height_ratios=(1.3, 1.0), sharex=True, layout="constrained")
+keep = sc.alpha > 5.0
+grid = np.ma.masked_invalid(sc.coherence[keep])  # masked: no carrier pair (f - alpha/2 below 0)
+alpha_grid = np.broadcast_to(sc.alpha[keep][:, None], grid.shape)
+cmap = plt.get_cmap("viridis").with_extremes(bad="w")
+im = ax0.pcolormesh(
+    alpha_grid,
+    sc.carriers()[keep] / 1e3,
+    grid,
+    shading="nearest",
+    cmap=cmap,
+    vmax=np.percentile(grid.compressed(), 99.9),
+)
+lo_c, hi_c = report_c.band_hz
+ax0.axhspan(lo_c / 1e3, hi_c / 1e3, fill=False, ec="w", lw=1.2)
+ax0.set_ylabel("carrier f [kHz]")
+ax0.grid(False)
+ax0.set_ylim(0.0, FS / 2e3)
+fig.colorbar(im, cax=ax0.inset_axes((1.01, 0.0, 0.015, 1.0)), label="spectral coherence |γ| [-]")
+ax1.plot(report_c.envelope.freq, report_c.envelope.amplitude, color="k", lw=0.6)
+marks = {"BPFO": (freqs_c.bpfo, "C0"), "BPFI": (freqs_c.bpfi, "C1"), "2 × BSF": (freqs_c.two_bsf, "C3")}
+for label, (f0, c) in marks.items():
+    for h in (1, 2, 3):
+        ax1.axvline(h * f0, color=c, ls="--", lw=0.9, alpha=0.8, label=f"{label} × 1-3" if h == 1 else None)
+for h in range(1, int(top_c / freqs_c.shaft) + 1):  # the shaft's harmonics, which the rule leaves out
+    ax1.axvline(h * freqs_c.shaft, color="0.6", ls=":", lw=0.7, label="shaft harmonics" if h == 1 else None)
+ax1.set_xlim(5.0, top_c)
+ax1.set_ylim(0, 1.15 * np.nanmax(report_c.envelope.amplitude[report_c.envelope.freq > 5.0]))
+ax1.set_xlabel("cyclic frequency α [Hz]")
+ax1.set_ylabel("IES: mean |γ| over the band [-]")
+ax1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+fig.suptitle(
+    f"{coherence_record.split('_')[1]}.mat ({reg[coherence_record]['fault']}, {reg[coherence_record]['fault_diameter_in']} in): "
+    f"spectral coherence of the prewhitened record; white box: the carrier band method 4 kept "
+    f"({lo_c:.0f}-{hi_c:.0f} Hz)",
+    fontsize=9,
+)
+save_figure(fig, "x14_coherence")
+plt.show()
+
+# %%
+# NBVAL_CHECK_OUTPUT
+print(
+    f"{coherence_record}: method 4 kept {lo_c:.0f}-{hi_c:.0f} Hz (level {report_c.carrier_band['level']} of "
+    f"{report_c.carrier_band['bands']} bands), found {report_c.found}; 2 x BSF line/median "
+    f"{report_c.grades['ball'].fundamental_ratio:.1f}, features: "
+    + ", ".join(f"{k} {v:.1f}" for k, v in report_c.grades["ball"].features.items())
+)
+
+# %% [markdown]
+# **What the choices change.** Method 4 has three choices the papers leave open: the STFT window
+# (the carriers' resolution), how deep the tree of carrier bands goes (how narrow a band may be
+# kept), and the pre-whitening. Its defaults (`diagnosis.IES_WINDOW`, `diagnosis.IES_LEVELS`,
+# cepstral prewhitening) were chosen on these same records, among the choices below, by a rule
+# printed with the table: no wrong location on the outer- and inner-race records and no alarm on
+# the fault-free record; then the ball named most often; then the fewest ball records given another
+# location (a wrong location misleads more than none); then the first in the table. The method-4
+# rows above are therefore not a blind test; the table shows how far each choice moves them
+# (`results/tables/x14_method4_variants.csv`).
+
+# %%
+variant_rows = []
+for n in records:
+    e = reg[n]
+    _, x = load_12k(n)
+    est = bench[(bench.record == n) & (bench.method == 4)].shaft_hz_estimated.iloc[0]
+    freqs_n = bm.defect_frequencies(bm.load_bearing(e["bearing"]), 2 * math.pi * est)
+    for v in cmp.method4_variants(
+        x, FS, freqs_n, windows=method4_windows, levels=method4_levels, prewhitenings=method4_prewhitenings
+    ):
+        variant_rows.append({"record": n, "fault": e["fault"], **v})
+variants = pd.DataFrame(variant_rows)
+variants["found"] = variants.found.fillna("none")
+true_loc = variants.fault.map(cmp.FAULT_LOCATION).fillna("none")
+variants["right"] = variants.found == true_loc
+race = variants.fault.isin(["outer race", "inner race"])
+summary_v = (
+    variants.assign(
+        ball_right=(variants.fault == "ball") & variants.right,
+        ball_other=(variants.fault == "ball") & ~variants.right & (variants.found != "none"),
+        race_right=race & variants.right,
+        race_wrong=race & ~variants.right & (variants.found != "none"),
+        alarm=(variants.fault == "none") & (variants.found != "none"),
+    )
+    .groupby(["prewhitening", "window_samples", "levels"], sort=False)[
+        ["ball_right", "ball_other", "race_right", "race_wrong", "alarm"]
+    ]
+    .sum()
+    .reset_index()
+)
+summary_v["default"] = (
+    (summary_v.prewhitening == "cepstral")
+    & (summary_v.window_samples == round(dg.IES_WINDOW * FS))
+    & (summary_v.levels == dg.IES_LEVELS)
+)
+save_table(summary_v, "x14_method4_variants")
+faults_4 = bench[bench.method == 4].fault
+n_ball, n_race = int((faults_4 == "ball").sum()), int(faults_4.isin(["outer race", "inner race"]).sum())
+# NBVAL_CHECK_OUTPUT
+print(
+    f"method 4's choices on the {len(records)} records: the ball named on ball_right of {n_ball} ball records "
+    f"(ball_other: another location), race_right / race_wrong of {n_race} outer- and inner-race records, "
+    "alarm: the fault-free record"
+)
+print(summary_v.to_string(index=False))
+ok = summary_v[(summary_v.race_wrong == 0) & (summary_v.alarm == 0)]
+pick = ok.sort_values(["ball_right", "ball_other"], ascending=[False, True], kind="stable").iloc[0]
+print(
+    f"the rule's choice: {pick.prewhitening}, window {pick.window_samples} samples, levels {pick.levels}; "
+    f"the package's defaults {'are' if pick.default else 'are NOT'} that choice"
+)
+
+# %% [markdown]
+# Read from the table: the pre-whitening matters most. Without it, or with the linear predictor's
+# residual, the lines of the machine keep a coherence of their own, and method 4 names a location
+# on the fault-free record and wrong locations on race records; the cepstral prewhitening removes
+# them. Among windows and depths the ball count moves by a record or two, and none of them names the
+# ball on more records than the best of methods 1-3 (the location table of section 4). The ball
+# records it misses are those the other methods miss: the 0.007 in records (118-121) read as the
+# outer race, the 0.014 in ones (185-188) show nothing, 224-225 read as the inner race, as in
+# methods 1-3 and in Smith & Randall's grading. Reading the coherence, not the energy, does not by
+# itself separate a ball fault from these records' other lines.
+#
 # ## 5. Closing the loop: the model's faults through the same pipeline
 #
 # The model's signal at the accelerometer comes from notebook 13's chain: the CWRU rig, its stored
 # housing resonance, slip. Here the noise is not the rig's. It is set at a given signal-to-noise
 # ratio (RMS of the noiseless signal over the noise's) and drawn several times per ratio. Each
-# signal is diagnosed by the three methods at the shaft rate of the case. A detection counts when
+# signal is diagnosed by the four methods at the shaft rate of the case. A detection counts when
 # the location found is the case's own. The SNR at which a method stops finding a fault is the
 # lowest SNR at which it still finds it in at least half of the draws.
 
@@ -626,13 +794,13 @@ print(table.to_string(float_format=lambda v: f"{v:.0f}"))
 # %%
 locs = ["outer", "inner", "ball"]
 fig, axes = plt.subplots(1, 3, figsize=(12.0, 4.0), sharey=True)
-styles = {1: ("C0", "o"), 2: ("C1", "s"), 3: ("C2", "^")}
+styles = {1: ("C0", "o"), 2: ("C1", "s"), 3: ("C2", "^"), 4: ("C3", "D")}
 for ax, loc in zip(axes, locs):
     names = [n for n, (lc, _, _) in loop_cases.items() if lc == loc]
     for n, ls in zip(names, ("-", "--", ":")):
         for m, (c, mk) in styles.items():
             g = rate[(rate.case == n) & (rate.method == m)]
-            shift = 0.5 * (m - 2)  # methods side by side: 0.5 dB apart, so that equal curves do not hide each other
+            shift = 0.5 * (m - 2.5)  # methods side by side: 0.5 dB apart, so that equal curves do not hide each other
             ax.plot(g.snr_db + shift, g.detected_fraction, ls=ls, marker=mk, ms=4, color=c)
         ax.plot([], [], ls=ls, color="k", label=n)  # the line style of the case
     ax.axhline(0.5, color="0.6", lw=2.0, alpha=0.4, zorder=0)
@@ -645,7 +813,7 @@ fig.legend(
     [plt.Line2D([], [], color=c, marker=mk, ls="-") for c, mk in styles.values()],
     [f"method {m}: {dg.METHODS[m]}" for m in styles],
     loc="lower center",
-    ncol=3,
+    ncol=2,
     fontsize=8,
 )
 fig.suptitle(
@@ -653,7 +821,7 @@ fig.suptitle(
     "against the noise; grey: half the draws",
     fontsize=10,
 )
-fig.tight_layout(rect=(0, 0.08, 1, 1))
+fig.tight_layout(rect=(0, 0.12, 1, 1))
 save_figure(fig, "x14_detection")
 plt.show()
 
@@ -690,13 +858,27 @@ plt.show()
 #   still finds each of the model's faults. They are for 2 s signals (60 shaft turns), not the
 #   records' 10 s, so they are conservative against the benchmark's records. Read from the table:
 #   the model's faults in the load zone are found well below the noise by methods 1 and 3. The
-#   outer-race defect at 90°, outside the zone, needs more signal. Method 2 (prewhitening) never
-#   finds the model's ball faults at these SNRs. It flattens the spectrum, so the one resonance
-#   that carries the model's impacts weighs no more than the noise elsewhere.
+#   outer-race defect at 90°, outside the zone, needs more signal. Methods 2 and 4, both
+#   prewhitened by the cepstrum, never find the model's ball faults at these SNRs. The prewhitening
+#   flattens the spectrum, so the one resonance that carries the model's impacts weighs no more
+#   than the noise elsewhere.
+# * **Method 4, the spectral coherence** (section 4c), finds no location in pure noise or on the
+#   fault-free record and never the wrong one on an outer- or inner-race record, but it misses more
+#   race records than methods 1 and 3 (the location table of section 4 gives the counts,
+#   `x14_method4_variants.csv` how its choices move them). Its
+#   defaults were chosen on these records. On the ball records Smith & Randall grade diagnosable it
+#   ranks the ball first a little more often than methods 1-3 (the blind table); over all ball
+#   records, no more often than method 2. The claim that cyclostationary tools find the CWRU ball
+#   faults that envelope analysis misses is not borne out here, by this estimator read with this
+#   rule.
 #
 # ## References
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).
 # * J. Antoni, Mech. Syst. Signal Process. 21 (2007) 108-124 (the fast kurtogram).
+# * J. Antoni, J. Sound Vib. 304 (2007) 497-529 (cyclic spectral analysis of bearing signals).
+# * J. Antoni, G. Xin, N. Hamzaoui, Mech. Syst. Signal Process. 92 (2017) 248-277 (the fast spectral correlation).
+# * A. Mauricio, W. A. Smith, R. B. Randall, J. Antoni, K. Gryllias, Mech. Syst. Signal Process. 144 (2020)
+#   106891 (the IESFOgram).
 # * openConMo (`openconmo` 0.0.6 on PyPI): a Python port of Antoni's fast kurtogram code, the reference of section 2.
 # * R. B. Randall, J. Antoni, Mech. Syst. Signal Process. 25 (2011) 485-520 (tutorial; linear prediction).
 # * P. Borghesani, P. Pennacchi, R. B. Randall, N. Sawalhi, R. Ricci, Mech. Syst. Signal Process. 36 (2013)

@@ -34,7 +34,7 @@ def test_sweep_benchmark_quick_run(capsys):
 def test_diagnosis_benchmark_quick_run(capsys):
     """`make bench`'s part (g) runs end to end; it exits if the two autocorrelations disagree."""
     out = quick_output("bench_diagnosis", capsys)
-    assert "(g)" in out and "(h)" in out
+    assert "(g)" in out and "(h)" in out and "(j)" in out
 
 
 def test_sim2real_benchmark_quick_run(capsys):

@@ -192,9 +192,9 @@ def test_pure_noise_is_rarely_graded_anything_but_not_diagnosable():
             false[method] += r.found is not None
             assert all(g.grade != "Y" for g in r.grades.values())  # never a Y: that needs two features
     assert sum(false[m] for m in (1, 2, 3)) <= 3
-    # method 4 reads 31 bands and keeps the clearest: its IES averages |gamma| over at least four
+    # method 4 reads 15 bands and keeps the clearest: its IES averages |gamma| over at least eight
     # carriers, whose tail is far lighter than an envelope spectrum's Rayleigh bins, so that the
-    # 31 looks do not add up to more alarms than the other methods' one
+    # 15 looks do not add up to more alarms than the other methods' one
     assert false[4] <= 1, false
 
 

@@ -438,3 +438,24 @@ def drs_on_a_sine(fs: float = 12000.0, n: int = 120000, drs=(16384, 500), seed: 
         "drs_residual_rms": float(np.std(_openconmo_drs(x, *drs))),
         "lp_residual_rms": float(np.std(dg.linear_prediction_residual(x)[k:])),
     }
+
+
+def method4_variants(x, fs: float, freqs, windows=(128, 256, 512), levels=(3, 4, 5), prewhitenings=("cepstral",)):
+    """The location method 4 finds in one signal for every choice of its STFT window [samples],
+    deepest level of carrier bands and pre-whitening: one row per choice, ``found`` (None: none).
+
+    Each window and pre-whitening is run once to the deepest of ``levels``
+    (:func:`~bearingmodel.diagnosis.coherence_envelope`); a shallower tree's choice is read from its
+    table of bands (the best key among the bands of that level and above, the first on a tie, as
+    the function itself chooses). Pre-whitenings other than the first are run with the first window.
+    """
+    from bearingmodel import diagnosis as dg
+
+    rows = []
+    for pw in prewhitenings:
+        for nw in windows if pw == prewhitenings[0] else windows[:1]:
+            sel = dg.coherence_envelope(x, fs, freqs, levels=max(levels), window=nw / fs, prewhitening=pw)[2]
+            for lv in levels:
+                best = max((b for b in sel["table"] if b["level"] <= lv), key=lambda b: b["key"])
+                rows.append({"window_samples": nw, "levels": lv, "prewhitening": pw or "none", "found": best["found"]})
+    return rows

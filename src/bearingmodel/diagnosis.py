@@ -92,9 +92,9 @@ MIN_BAND_ORDERS = 3.5
 #: the bandwidth of a resonance the impacts ring (2 zeta f_n: 300 Hz at 3 kHz and 5 % damping).
 #: Chosen among 128, 256 and 512 samples on the CWRU records (notebook 14, section 4c, shows all).
 IES_WINDOW = 128 / 12000.0
-#: The deepest level of method 4's tree of carrier bands: 2^4 bands of 375 Hz at 12 kHz, four
+#: The deepest level of method 4's tree of carrier bands: 2^3 bands of 750 Hz at 12 kHz, eight
 #: carriers each (chosen among 3, 4 and 5 with the window).
-IES_LEVELS = 4
+IES_LEVELS = 3
 
 
 def cepstral_prewhitening(x) -> np.ndarray:
@@ -409,7 +409,9 @@ def coherence_envelope(
         The carrier band kept [Hz].
     selection : dict
         ``level`` and ``band_hz`` of the band kept, ``graded``: the location the rule found there
-        (None: none in any band), ``bands``: the number of bands graded, and ``nperseg``.
+        (None: none in any band), ``bands``: the number of bands graded, ``nperseg``, and
+        ``table``: for every band its ``level``, ``band_hz``, the location ``found`` and the
+        ``key`` it was ranked by (grade rank 2/1/0 for Y/P/N and largest feature ratio; -1 for none).
 
     Raises
     ------
@@ -430,7 +432,7 @@ def coherence_envelope(
     >>> x[hits] += 8.0 * rng.choice([-1.0, 1.0], hits.size)
     >>> env, band, sel = coherence_envelope(x, fs, freqs)
     >>> print(sel["graded"], sel["bands"], f"{env.amplitude_at(freqs.bpfo, tolerance=1.0)[0]:.2f}")
-    outer 31 0.36
+    outer 15 0.33
     """
     from .signal.cyclostationary import spectral_coherence
 
@@ -447,17 +449,23 @@ def coherence_envelope(
     rank = {"Y": 2, "P": 1, "N": 0}
     bands = [(lv, b) for lv, b in _dyadic_bands(fs, levels) if b[1] - b[0] >= sc.df]
     means = sc._band_means(np.array([b for _, b in bands]))
-    best, key, found = 0, (-1, -1.0), None
+    best, key, found, table = 0, (-1, -1.0), None, []
     for i, amp in enumerate(means):
         g = grade(Spectrum(sc.alpha, amp, "hann"), freqs, threshold=threshold)
-        if g["found"] is None:
-            continue
-        lg = g["grades"][g["found"]]
-        k = (rank[lg.grade], max(lg.features.values(), default=0.0))
+        lg = g["grades"][g["found"]] if g["found"] else None
+        k = (rank[lg.grade], max(lg.features.values(), default=0.0)) if lg else (-1, -1.0)
+        table.append({"level": bands[i][0], "band_hz": bands[i][1], "found": g["found"], "key": k})
         if k > key:
             best, key, found = i, k, g["found"]
     level, band = bands[best]
-    selection = {"level": level, "band_hz": band, "graded": found, "bands": len(bands), "nperseg": nperseg}
+    selection = {
+        "level": level,
+        "band_hz": band,
+        "graded": found,
+        "bands": len(bands),
+        "nperseg": nperseg,
+        "table": table,
+    }
     return Spectrum(sc.alpha, means[best], "hann"), band, selection
 
 
