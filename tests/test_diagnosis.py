@@ -89,6 +89,25 @@ def test_a_record_whose_ends_do_not_meet_shows_no_band_at_the_nyquist_frequency(
     assert max(top) < 0.5, top  # noise there too (at most the mirrored edge's 0.18 + its spread)
 
 
+def test_each_split_is_scipys_polyphase_filter_and_decimation_inside_the_record():
+    """The filter bank's split, a strided matrix-vector product, against scipy.signal.upfirdn (an
+    independent polyphase filter and decimator), the samples whose window lies inside the node
+    kept: the same to rounding, for the real signal and a complex node, halves and thirds."""
+    from scipy.signal import upfirdn
+
+    from bearingmodel.signal.kurtogram import _filters, _split
+
+    rng = np.random.default_rng(5)
+    for s in (rng.standard_normal(4001), rng.standard_normal(3000) + 1j * rng.standard_normal(3000)):
+        for filters in _filters():
+            q = len(filters)
+            for k, (h, y) in enumerate(zip(filters, _split(s, filters))):
+                ref = upfirdn(h, s, down=q)[-(-(h.size - 1) // q) : (s.size - 1) // q + 1]
+                if k % 2:
+                    ref = ref * np.where(np.arange(ref.size) % 2, -1.0, 1.0)
+                np.testing.assert_allclose(y, ref, rtol=0, atol=1e-12 * np.abs(ref).max())
+
+
 def test_the_tree_has_antonis_levels_and_band_counts():
     from bearingmodel.signal.kurtogram import _levels
 

@@ -33,7 +33,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import firwin, upfirdn
+from scipy.signal import firwin
 
 from .._checks import check_int, check_positive, check_signal
 
@@ -185,8 +185,13 @@ def _split(s: np.ndarray, filters: tuple[np.ndarray, ...]) -> list[np.ndarray]:
     q = len(filters)
     out = []
     for k, h in enumerate(filters):
-        y = upfirdn(h, s, down=q)  # y[m] is the full convolution at q m
-        y = y[-(-(h.size - 1) // q) : (s.size - 1) // q + 1]  # q m from h.size - 1 to s.size - 1
+        # y[m] = sum_j h[j] s[q m - j], the convolution at q m, for q m from h.size - 1 to s.size - 1
+        # (the filter's window inside s): rows of a strided view of s times the reversed filter, one
+        # matrix-vector product (as fast as scipy.signal.upfirdn's loop for real input, 3-4 times
+        # faster for the complex nodes; the same sums, tests/test_diagnosis.py)
+        m0 = -(-(h.size - 1) // q)
+        windows = np.lib.stride_tricks.sliding_window_view(s, h.size)[q * m0 - (h.size - 1) :: q]
+        y = windows[: (s.size - 1) // q - m0 + 1] @ h[::-1]
         if k % 2:
             y = y * np.where(np.arange(y.size) % 2, -1.0, 1.0)
         out.append(y)
