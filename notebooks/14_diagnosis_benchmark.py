@@ -37,24 +37,8 @@ method4_prewhitenings = [
     "linear prediction",
     None,
 ]  # its pre-whitenings tried (the first with every window)
-# openConMo's DRS in method 3's place (section 4b) on the 0 hp record of each fault cell: it costs seconds per record
-drs_records = [
-    "cwru_130",
-    "cwru_144",
-    "cwru_156",
-    "cwru_197",
-    "cwru_234",
-    "cwru_246",
-    "cwru_258",
-    "cwru_105",
-    "cwru_169",
-    "cwru_209",
-    "cwru_3001",
-    "cwru_118",
-    "cwru_185",
-    "cwru_222",
-    "cwru_3005",
-]
+# openConMo's DRS in method 3's place (section 4b) on these records; None: every 12 kHz drive-end record
+drs_records = None
 loop_cases = {  # the model's faults sent through the pipeline: location, width [mm], position [deg]
     "outer 0.18 mm at 0 deg": ("outer", 0.1778, 0.0),
     "outer 0.18 mm at 90 deg": ("outer", 0.1778, 90.0),
@@ -507,14 +491,15 @@ for r in graded[~graded.agree].itertuples():
 # benchmark) implements both. Below, each of openConMo's pre-whitenings is put where ours stands and
 # everything after it is ours (the kurtogram, the envelope, the rule:
 # `comparison.benchmark_beside_openconmo`), on the same samples, so that a difference is the
-# pre-whitening's. The cepstrum prewhitening on every 12 kHz drive-end record; DRS, which costs over
-# a second per record in openConMo's code (`make bench` (h)), on the 0 hp record of each fault cell
-# (`drs_records`). First, what each leaves of a stationary sine in white noise
+# pre-whitening's. Both on every 12 kHz drive-end record (DRS costs over a second per record in
+# openConMo's code, `make bench` (h); `drs_records` can name fewer). First, what each leaves of a
+# stationary sine in white noise
 # (`comparison.drs_on_a_sine`): a separator that works leaves the noise.
 
 # %%
+twelve_k = [n for n in records if reg[n]["fs_hz"] == "12000"]
 beside = cmp.benchmark_beside_openconmo(
-    [n for n in records if reg[n]["fs_hz"] == "12000"], FS, speed_search=speed_search, drs_names=drs_records
+    twelve_k, FS, speed_search=speed_search, drs_names=twelve_k if drs_records is None else drs_records
 )
 save_table(beside, "x14_openconmo_benchmark")
 sine = cmp.drs_on_a_sine(FS)
@@ -542,7 +527,11 @@ print(
     f"record's own location on {int((m3.ours_grade == m3.openconmo_grade).sum())}; the record's own location found: "
     f"ours {int((m3.ours_found == own).sum())}, with openConMo's DRS {int((m3.openconmo_found == own).sum())}"
 )
-for r in m3.itertuples():
+differ = m3[(m3.ours_found != m3.openconmo_found) | (m3.ours_grade != m3.openconmo_grade)]
+print(
+    f"the records where the two differ in the location found or the grade ({len(differ)}; every record in x14_openconmo_benchmark.csv):"
+)
+for r in differ.itertuples():
     loc = cmp.FAULT_LOCATION[r.fault]
     print(
         f"  {r.record.split('_')[1]:>4s} {r.fault:10s}: LP residual finds {r.ours_found:5s}, {loc} {r.ours_grade} (line "
