@@ -55,6 +55,7 @@ loop_t_end = 3.0  # simulated time [s] (the first second dropped: 2 s of signal,
 
 # %%
 import math
+import warnings
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -586,40 +587,47 @@ report_c = dg.diagnose(
 top_c = 4.0 * max(freqs_c.bpfo, freqs_c.bpfi, freqs_c.two_bsf)
 sc = spectral_coherence(dg.cepstral_prewhitening(x_c), FS, alpha_max=top_c, nperseg=report_c.carrier_band["nperseg"])
 fig, (ax0, ax1) = plt.subplots(2, 1, figsize=(10.0, 7.0), height_ratios=(1.3, 1.0), sharex=True, layout="constrained")
-keep = sc.alpha > 5.0
-grid = np.ma.masked_invalid(sc.coherence[keep])  # masked: no carrier pair (f - alpha/2 below 0)
-alpha_grid = np.broadcast_to(sc.alpha[keep][:, None], grid.shape)
+# for the screen: each column the largest of `pool` neighbouring cyclic bins, so that a line one bin
+# wide is not lost between pixels (the map has thousands of cyclic bins)
+keep = np.flatnonzero(sc.alpha > 5.0)
+pool = int(np.ceil(keep.size / 1500))
+keep = keep[: keep.size // pool * pool].reshape(-1, pool)
+with np.errstate(all="ignore"), warnings.catch_warnings():
+    warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN groups: no carrier pair, masked below
+    pooled = np.nanmax(sc.coherence[keep], axis=1)
+grid = np.ma.masked_invalid(pooled)  # masked (white): no carrier pair, f - alpha/2 below 0 or f + alpha/2 above fs/2
+alpha_grid = np.broadcast_to(sc.alpha[keep[:, 0]][:, None], grid.shape)
 cmap = plt.get_cmap("viridis").with_extremes(bad="w")
-im = ax0.pcolormesh(
-    alpha_grid,
-    sc.carriers()[keep] / 1e3,
-    grid,
-    shading="nearest",
-    cmap=cmap,
-    vmax=np.percentile(grid.compressed(), 99.9),
-)
+clip = np.percentile(grid.compressed(), 99.9)
+im = ax0.pcolormesh(alpha_grid, sc.carriers()[keep[:, 0]] / 1e3, grid, shading="nearest", cmap=cmap, vmax=clip)
 lo_c, hi_c = report_c.band_hz
 ax0.axhspan(lo_c / 1e3, hi_c / 1e3, fill=False, ec="w", lw=1.2)
 ax0.set_ylabel("carrier f [kHz]")
 ax0.grid(False)
 ax0.set_ylim(0.0, FS / 2e3)
-fig.colorbar(im, cax=ax0.inset_axes((1.01, 0.0, 0.015, 1.0)), label="spectral coherence |γ| [-]")
+fig.colorbar(
+    im,
+    cax=ax0.inset_axes((1.01, 0.0, 0.015, 1.0)),
+    label=f"|γ| [-], largest of {pool} cyclic bins (top: 99.9th percentile)",
+)
 ax1.plot(report_c.envelope.freq, report_c.envelope.amplitude, color="k", lw=0.6)
 marks = {"BPFO": (freqs_c.bpfo, "C0"), "BPFI": (freqs_c.bpfi, "C1"), "2 × BSF": (freqs_c.two_bsf, "C3")}
 for label, (f0, c) in marks.items():
     for h in (1, 2, 3):
         ax1.axvline(h * f0, color=c, ls="--", lw=0.9, alpha=0.8, label=f"{label} × 1-3" if h == 1 else None)
+for h in range(1, 6):  # the cage's: a ball is loaded once per cage turn, the source of 2 x BSF's sidebands
+    ax1.axvline(h * freqs_c.ftf, color="C4", ls="-.", lw=0.8, label="FTF × 1-5 (cage)" if h == 1 else None)
 for h in range(1, int(top_c / freqs_c.shaft) + 1):  # the shaft's harmonics, which the rule leaves out
     ax1.axvline(h * freqs_c.shaft, color="0.6", ls=":", lw=0.7, label="shaft harmonics" if h == 1 else None)
 ax1.set_xlim(5.0, top_c)
 ax1.set_ylim(0, 1.15 * np.nanmax(report_c.envelope.amplitude[report_c.envelope.freq > 5.0]))
 ax1.set_xlabel("cyclic frequency α [Hz]")
-ax1.set_ylabel("IES: mean |γ| over the band [-]")
+ax1.set_ylabel("IES: mean |γ| over the band [-]\n(its floor: the estimate's bias on noise)")
 ax1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
 fig.suptitle(
     f"{coherence_record.split('_')[1]}.mat ({reg[coherence_record]['fault']}, {reg[coherence_record]['fault_diameter_in']} in): "
     f"spectral coherence of the prewhitened record; white box: the carrier band method 4 kept "
-    f"({lo_c:.0f}-{hi_c:.0f} Hz)",
+    f"({lo_c:.0f}-{hi_c:.0f} Hz); white: no carrier pair",
     fontsize=9,
 )
 save_figure(fig, "x14_coherence")
@@ -635,15 +643,30 @@ print(
 )
 
 # %% [markdown]
+# Method 4 grades the IES of every band of its tree and keeps the best: a search over several
+# spectra, so that its chance of a false feature per diagnosis is not the rule's per-spectrum design
+# rate of section 1. The evidence against false alarms is what this notebook measures: the noise
+# records of section 1 and the fault-free record. Each ball record's location, by method:
+
+# %%
+# NBVAL_CHECK_OUTPUT
+ball_by_method = bench[bench.fault == "ball"].pivot(index="record", columns="method", values="found_location")
+ball_by_method.columns = [f"method {m}" for m in ball_by_method.columns]
+ball_by_method.insert(0, "size_in", [reg[n]["fault_diameter_in"] for n in ball_by_method.index])
+print(ball_by_method.to_string())
+
+# %% [markdown]
 # **What the choices change.** Method 4 has three choices the papers leave open: the STFT window
 # (the carriers' resolution), how deep the tree of carrier bands goes (how narrow a band may be
 # kept), and the pre-whitening. Its defaults (`diagnosis.IES_WINDOW`, `diagnosis.IES_LEVELS`,
 # cepstral prewhitening) were chosen on these same records, among the choices below, by a rule
 # printed with the table: no wrong location on the outer- and inner-race records and no alarm on
 # the fault-free record; then the ball named most often; then the fewest ball records given another
-# location (a wrong location misleads more than none); then the first in the table. The method-4
-# rows above are therefore not a blind test; the table shows how far each choice moves them
-# (`results/tables/x14_method4_variants.csv`).
+# location (a wrong location misleads more than none); then the first in the table (which decides
+# between windows that tie: the window's physical reason in `diagnosis.IES_WINDOW` came after). The
+# other pre-whitenings were tried with the first window only. The method-4 rows above, the blind
+# table's among them, are therefore not a blind test; the table shows how far each choice moves
+# them (`results/tables/x14_method4_variants.csv`).
 
 # %%
 variant_rows = []
@@ -698,15 +721,16 @@ print(
 )
 
 # %% [markdown]
-# Read from the table: the pre-whitening matters most. Without it, or with the linear predictor's
+# Read from the tables: the pre-whitening matters most. Without it, or with the linear predictor's
 # residual, the lines of the machine keep a coherence of their own, and method 4 names a location
 # on the fault-free record and wrong locations on race records; the cepstral prewhitening removes
 # them. Among windows and depths the ball count moves by a record or two, and none of them names the
-# ball on more records than the best of methods 1-3 (the location table of section 4). The ball
-# records it misses are those the other methods miss: the 0.007 in records (118-121) read as the
-# outer race, the 0.014 in ones (185-188) show nothing, 224-225 read as the inner race, as in
-# methods 1-3 and in Smith & Randall's grading. Reading the coherence, not the energy, does not by
-# itself separate a ball fault from these records' other lines.
+# ball on more records than the best of methods 1-3 (the location table of section 4). By record
+# (the table before): method 4 names the ball on a 0.021 in record that methods 1-3 give the inner
+# race, and misses the 0.014 in records method 2 names; on the smallest faults it mostly names
+# nothing where method 1 names the outer race, a miss where it gives a wrong location. Reading the
+# coherence, not the energy, does not by itself separate these ball faults from the records' other
+# lines.
 #
 # ## 5. Closing the loop: the model's faults through the same pipeline
 #
@@ -855,11 +879,11 @@ plt.show()
 #   fault-free record and never the wrong one on an outer- or inner-race record, but it misses more
 #   race records than methods 1 and 3 (the location table of section 4 gives the counts,
 #   `x14_method4_variants.csv` how its choices move them). Its
-#   defaults were chosen on these records. On the ball records Smith & Randall grade diagnosable it
-#   ranks the ball first a little more often than methods 1-3 (the blind table); over all ball
-#   records, no more often than method 2. The claim that cyclostationary tools find the CWRU ball
-#   faults that envelope analysis misses is not borne out here, by this estimator read with this
-#   rule.
+#   defaults were chosen on these records, and it grades several bands and keeps the best, so that
+#   its lead on the ball records Smith & Randall grade diagnosable (the blind table) is measured on
+#   the records it was tuned on; over all ball records it names the ball less often than method 2.
+#   The claim that cyclostationary tools find the CWRU ball faults that envelope analysis misses is
+#   not borne out here, by this estimator read with this rule.
 #
 # ## References
 # * W. A. Smith, R. B. Randall, Mech. Syst. Signal Process. 64-65 (2015) 100-131 (the CWRU benchmark).

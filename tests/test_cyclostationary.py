@@ -60,8 +60,9 @@ def test_amplitude_modulated_noise_has_the_closed_form_coherence_at_its_modulati
     m, a0 = 0.8, 25.0
     sc = spectral_coherence(am_noise(m, a0, N_GRID), FS, alpha_max=60.0, nperseg=64)
     ies = sc.improved_envelope(band=(100.0, 400.0))
-    # the mean of |gamma| over ~20 carriers of K ~ 12500 frames: each estimate's standard error is
-    # about 1.4/sqrt(K) ~ 0.013 (the taper's loss of averages), the mean's less
+    # the mean of |gamma| over ~20 carriers of K = 10000 frames: each estimate's scatter is about
+    # 1.5/sqrt(K) ~ 0.015 (the taper's and the overlap's loss of averages), the mean's less; 0.02 is
+    # 3 % of the first line and 16 % of the second
     j1 = int(np.argmin(np.abs(sc.alpha - a0)))
     j2 = int(np.argmin(np.abs(sc.alpha - 2 * a0)))
     assert ies.amplitude[j1] == pytest.approx(m / (1 + m**2 / 2), abs=0.02)
@@ -88,6 +89,40 @@ def test_random_impulses_in_noise_have_their_share_of_the_spectrum_at_every_mult
             # the shift p of 25 k Hz is 1.6 k bins: every cyclic frequency read off a product of
             # bins up to 7 apart, each corrected by the window's cyclic response
             assert ies.amplitude[j] == pytest.approx(expected, abs=0.02), (k, noise_var)
+
+
+def test_a_line_between_cyclic_bins_loses_at_most_the_tapers_scalloping():
+    """AM noise modulated half a cyclic bin off the grid: the frames' Hann taper loses at most
+    15 % of a line between bins (its scalloping loss, 1.42 dB), so that the largest of the two
+    bins about it reads 0.85 to 1 times the closed form (0.02 for the estimate's scatter)."""
+    m = 0.8
+    grid = spectral_coherence(np.zeros(N_GRID) + np.arange(N_GRID) % 2, FS, alpha_max=60.0, nperseg=64).alpha
+    a0 = 25.0 + 0.5 * grid[1]  # midway between two cyclic bins
+    ies = spectral_coherence(am_noise(m, a0, N_GRID), FS, alpha_max=60.0, nperseg=64).improved_envelope((100.0, 400.0))
+    peak = ies.amplitude_at(a0, tolerance=grid[1])[0]
+    closed = m / (1 + m**2 / 2)
+    assert 0.85 * closed - 0.02 <= peak <= closed + 0.02, (peak, closed)
+    assert peak < 0.95 * closed  # the loss is there: the line is not read as if on a bin
+
+
+def test_a_modulation_confined_to_one_band_of_carriers_is_found_there_and_not_elsewhere():
+    """Noise band-limited to 200-300 Hz and modulated at 25 Hz, in white noise of 0.3 its RMS:
+    the IES of 200-300 Hz reads the modulation, one of 350-450 Hz only the floor, and the
+    carriers where the coherence at 25 Hz is high lie in the modulated band (carriers() places
+    each cell at the centre of its pair of bins)."""
+    rng = np.random.default_rng(6)
+    t = np.arange(N_GRID) / FS
+    b, a = signal.butter(6, (200.0, 300.0), btype="bandpass", fs=FS)
+    narrow = signal.filtfilt(b, a, rng.standard_normal(t.size))
+    x = (1.0 + 0.8 * np.cos(2 * np.pi * 25.0 * t)) * narrow + 0.3 * np.std(narrow) * rng.standard_normal(t.size)
+    sc = spectral_coherence(x, FS, alpha_max=60.0, nperseg=64)
+    j = int(np.argmin(np.abs(sc.alpha - 25.0)))
+    inside = sc.improved_envelope((200.0, 300.0)).amplitude[j]
+    outside = sc.improved_envelope((350.0, 450.0)).amplitude[j]
+    assert inside > 0.3 and outside < 0.05, (inside, outside)
+    carriers = sc.carriers()[j]
+    high = carriers[np.nan_to_num(sc.coherence[j]) > 0.3]
+    assert high.size and high.min() >= 180.0 and high.max() <= 320.0, high  # within a bin (15.6 Hz) or so of the band
 
 
 def test_the_fast_estimator_is_the_direct_one_on_short_signals():

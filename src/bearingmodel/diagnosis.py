@@ -90,7 +90,8 @@ LP_ORDER = 100
 MIN_BAND_ORDERS = 3.5
 #: Method 4's STFT window [s]: 10.7 ms (128 samples at 12 kHz), carriers 94 Hz apart, finer than
 #: the bandwidth of a resonance the impacts ring (2 zeta f_n: 300 Hz at 3 kHz and 5 % damping).
-#: Chosen among 128, 256 and 512 samples on the CWRU records (notebook 14, section 4c, shows all).
+#: Chosen among 128, 256 and 512 samples on the CWRU records, where 128 and 256 tie and the order
+#: of the table decides (notebook 14, section 4c, shows every choice and the rule).
 IES_WINDOW = 128 / 12000.0
 #: The deepest level of method 4's tree of carrier bands: 2^3 bands of 750 Hz at 12 kHz, eight
 #: carriers each (chosen among 3, 4 and 5 with the window).
@@ -380,7 +381,11 @@ def coherence_envelope(
     largest ratio (the order :func:`~bearingmodel.diagnosis.grade` ranks locations by). This is the
     choice the IESFOgram makes (Mauricio et al. 2020, MSSP 144, 106891: the band whose IES shows a
     fault's lines best), with the written rule as its measure; with no feature in any band, the
-    whole band is kept.
+    whole band is kept. Keeping the best of several graded spectra is a search: its chance of a
+    false feature in noise is not the rule's per-spectrum design rate (module docstring) but that
+    of the best of the bands; the IES's floor, an average over the band's carriers and the frames,
+    has a lighter tail than an envelope spectrum's Rayleigh bins, and tests/test_diagnosis.py and
+    notebook 14 measure it on noise and on the fault-free record.
 
     Parameters
     ----------

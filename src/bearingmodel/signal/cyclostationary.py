@@ -25,18 +25,26 @@ product of bins ``p`` apart, ``X_i(k) X_i*(k - p)``, is modulated at the cyclic 
 ``p Delta f`` and its Fourier transform over the frames ``i`` (weighed by a Hann taper) gives ``S(alpha, f)`` for
 ``|alpha - p Delta f| <= Delta f / 2`` at the carrier ``f = (k - p/2) Delta f``, once divided by
 the window's cyclic response ``R_w(delta) = sum w^2 exp(-2 pi j delta n / fs) / sum w^2``
-(``delta = alpha - p Delta f``). The frames' rate, 4 Delta f, is twice the cyclic width of a
-Hann window's product (``R_w`` falls to zero at 3 Delta f), so no cyclic frequency is folded onto
-another. The cyclic resolution is that of the whole record (``fs / (R K)``, ``K`` frames, about
-its inverse duration); the carrier resolution is ``Delta f``. The spectral coherence divides by the
-spectrum of the same frames (the same taper) at bins ``k`` and ``k - p``.
+(``delta = alpha - p Delta f``). Only ``|delta| <= Delta f / 2`` is read from each product; the
+frames' rate, 4 Delta f, folds onto it only what lies at ``|delta| >= 3.5 Delta f``, beyond the
+main lobe of ``R_w`` (which ends at 3 Delta f; ``|R_w| < 0.004`` there), so that no cyclic
+frequency is taken for another. The cyclic resolution is that of the whole record (``fs / (R K)``,
+``K`` frames, about its inverse duration); the carrier resolution is ``Delta f``. The spectral
+coherence divides by the spectrum of the same frames (the same taper) at bins ``k`` and ``k - p``.
+
+Two properties of the estimate a reader of its numbers needs: (1) on noise, ``|gamma|`` is not 0
+but the magnitude of an average of ``K`` overlapping frames, of order ``1.5 / sqrt(K)`` (0.025 for
+10 s at 12 kHz with ``nperseg`` 128); averaging over carriers does not lower this floor, which is
+the IES's floor. (2) The window correction assumes the spectrum flat across a bin: a line between
+bins whose carrier is not may read up to ``1 / |R_w(Delta f / 2)|`` = 1.11 times its coherence,
+above 1.
 
 scipy.signal has no spectral correlation. tests/test_cyclostationary.py checks this one against
 closed forms (an amplitude-modulated white noise, ``|gamma| = m / (1 + m^2/2)`` at its modulation
 frequency; a train of random impulses in noise, ``|gamma|`` = the impulses' share of the spectrum
-at every multiple of their rate) and against a slow, direct estimator on short signals (the
-averaged cyclic periodogram: the signal shifted by ``+- alpha/2`` in frequency, then
-scipy.signal.csd).
+at every multiple of their rate), on a modulation confined to one band of carriers, and against a
+slow, direct estimator on short signals (the averaged cyclic periodogram: the signal shifted in
+frequency against itself, framed by scipy.signal.stft).
 
 References
 ----------
@@ -123,7 +131,8 @@ class SpectralCoherence:
         Returns
         -------
         bearingmodel.signal.spectra.Spectrum
-            The IES over ``alpha`` (dimensionless, 0 to 1; ``window`` "hann", the STFT's); NaN at
+            The IES over ``alpha`` (dimensionless; its floor is the estimator's bias on noise, the
+            module docstring; ``window`` "hann", the STFT's); NaN at
             the cyclic frequencies for which the band holds no carrier pair (a carrier ``f`` pairs
             ``f +- alpha/2``, so that a band ending below ``alpha/2`` has none).
 
@@ -189,7 +198,7 @@ def spectral_coherence(x, fs: float, alpha_max: float, nperseg: int = 256) -> Sp
     STFT (Hann window of ``nperseg`` samples, hop ``nperseg // 4``), the products of its bins
     ``p = 0, 1, ..., ceil(alpha_max / df)`` apart Fourier-transformed over the frames (zero-padded
     to a fast length, a multiple of 8), each divided by the window's cyclic response and by the
-    Welch spectrum at the two bins.
+    Hann-weighted mean of the two bins' power over the frames.
 
     Parameters
     ----------
@@ -201,7 +210,8 @@ def spectral_coherence(x, fs: float, alpha_max: float, nperseg: int = 256) -> Sp
         The highest cyclic frequency [Hz], above 0 and at most fs/2.
     nperseg : int, optional
         The STFT window's length, a multiple of 4 from 16 to ``len(x) // 4`` (default 256: 21 ms,
-        ``df`` 47 Hz at 12 kHz, shorter than a bearing's 30-80 ms between impacts).
+        ``df`` 47 Hz at 12 kHz). It sets the carriers' resolution, not the cyclic one: it may be
+        longer than the time between impacts.
 
     Returns
     -------
