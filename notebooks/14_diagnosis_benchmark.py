@@ -387,7 +387,7 @@ def size_label(inches):
 AGREE, DISAGREE, NO_GRADE = "#9ecae1", "#fdb863", "0.88"
 recs = sorted(records, key=lambda n: (order[reg[n]["fault"]], int(n.split("_")[1])))
 half = (len(recs) + 1) // 2
-fig, axes = plt.subplots(1, 2, figsize=(13.0, 0.22 * half + 1.7))
+fig, axes = plt.subplots(1, 2, figsize=(12.0, 0.22 * half + 1.7))
 for ax, part in zip(axes, (recs[:half], recs[half:])):
     for i, n in enumerate(part):
         for m in dg.METHODS:
@@ -406,21 +406,21 @@ for ax, part in zip(axes, (recs[:half], recs[half:])):
                 text += f"  (all: {sr.loc[n, 'overall']})"
             # the text on a box of the cell's colour, clear of the hatching
             box = dict(boxstyle="square,pad=0.15", fc=color, lw=0) if color == DISAGREE else None
-            ax.text(m, i, text, ha="center", va="center", fontsize=6.5, bbox=box)
+            ax.text(m, i, text, ha="center", va="center", fontsize=7.5, bbox=box)
     ax.set_xlim(0.5, len(dg.METHODS) + 0.5)
     ax.set_ylim(len(part) - 0.5, -0.5)
     ax.set_xticks(
         list(dg.METHODS),
         ["method 1\nenvelope", "method 2\nCPW", "method 3\nLP + SK", "method 4\nCPW + IES"],
-        fontsize=7,
+        fontsize=7.5,
     )
     ax.set_yticks(
         range(len(part)),
         [
-            f"{n.split('_')[1]}  {reg[n]['fault']} {size_label(reg[n]['fault_diameter_in'])} {reg[n]['fault_position']}".strip()
+            f"{n.split('_')[1]}  {reg[n]['fault'].replace(' race', '')} {size_label(reg[n]['fault_diameter_in'])} {reg[n]['fault_position']}".strip()
             for n in part
         ],
-        fontsize=6.5,
+        fontsize=7.5,
     )
     ax.tick_params(length=0)
     ax.grid(False)
