@@ -163,6 +163,30 @@ def test_the_window_correction_is_one_on_a_bin_and_falls_across_it():
     # at one bin 2/3 of its value at zero, in the continuous limit of a long window
     assert r[2] == pytest.approx(2.0 / 3.0, abs=0.02)
     assert r[0] > r[1] > r[2]
+    # half a bin: the same coefficients times sinc(u - k) at u = 1/2, (3/8 s(1/2) + 1/4 (s(-1/2) +
+    # s(3/2)) + 1/16 (s(-3/2) + s(5/2))) / (3/8) = 0.905; the module docstring's bound on a line
+    # read between bins, 1/|R_w(df/2)| = 1.11, rests on it
+    u = np.array([0.5, -0.5, 1.5, -1.5, 2.5])
+    sinc = np.sinc(u)
+    half = (3 / 8 * sinc[0] + 1 / 4 * (sinc[1] + sinc[2]) + 1 / 16 * (sinc[3] + sinc[4])) / (3 / 8)
+    assert r[1] == pytest.approx(half, abs=0.01) and 1.0 / r[1] == pytest.approx(1.11, abs=0.01)
+    # what the frames' rate (4 bins) folds onto the half bin read comes from 3.5 bins and beyond,
+    # past the main lobe: below 0.004 there (the module docstring's aliasing argument)
+    far = np.abs(window_cyclic_response(w, np.linspace(3.5, 12.0, 400) * FS / 64, FS))
+    assert far.max() < 0.004
+
+
+def test_the_coherence_of_white_noise_has_the_floor_the_module_docstring_states():
+    """|gamma| of white noise, 10 s at 12 kHz with nperseg 128 (as method 4 reads CWRU's records):
+    its mean is 1.5 / sqrt(K) for K frames, 0.025 (within 5 %: the mean of ~400,000 cells), and
+    averaging over carriers leaves it there, the floor of the IES."""
+    x = np.random.default_rng(11).standard_normal(120000)
+    sc = spectral_coherence(x, 12000.0, alpha_max=650.0, nperseg=128)
+    cells = sc.coherence[sc.alpha > 5.0]
+    floor = float(np.nanmean(cells))
+    assert floor == pytest.approx(1.5 / np.sqrt(sc.frames), rel=0.05) and floor == pytest.approx(0.025, abs=0.0015)
+    ies = sc.improved_envelope().amplitude[sc.alpha > 5.0]
+    assert np.mean(ies) == pytest.approx(floor, rel=0.02)
 
 
 def test_bad_input_is_refused_by_name():
