@@ -19,7 +19,9 @@ unclear (``docs/model_notes.md``, "Hertz constant"). Both are offered: :data:`PA
 
 :func:`ball_load` is the one ball-force law of the model (Eq. 6a), summed by :func:`ball_forces`
 (Eqs. 5b, 6b-6d), compiled with numba: the statics (through :func:`ball_set` and
-:func:`ball_loads`) and the time-stepping kernel call it.
+:func:`ball_loads`) and the time-stepping kernel call it. They are compiled as the kernel is, with
+numba's ``error_model="numpy"`` (IEEE division, no zero test to keep loops from vectorising; see
+:mod:`bearingmodel.model.dynamics`).
 """
 
 from __future__ import annotations
@@ -279,7 +281,7 @@ def bearing_stiffness(bearing: Bearing) -> float:
     return combine_stiffness(race_stiffness(bearing, "inner"), race_stiffness(bearing, "outer"))
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def ball_load(K, d):
     """Load of one ball, Eq. (6a) with the positive part: Q = K d^(3/2) for d > 0, else 0 [N].
 
@@ -339,7 +341,7 @@ def ball_load_array(K, d):
     return ball_load(K, d)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def ball_forces(x, y, c, s, K, gaps, row):
     """Resultant of the ball loads on the inner ring, Eqs. (5b), (6b)-(6d).
 
@@ -393,7 +395,7 @@ def ball_forces(x, y, c, s, K, gaps, row):
     return fx, fy
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
     """:func:`ball_forces` for a batch of n cases at once, case innermost (the kernel's layout).
 
@@ -444,7 +446,7 @@ def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
             fy[b] += f * si
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
     """:func:`ball_forces_batch` for cases whose balls stand at their own angles (slip, speeds).
 
@@ -494,7 +496,7 @@ def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
             fy[b] += f * si[b]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def ball_loads(x, y, c, s, K, gaps, q):
     """Load Q_i [N] of every ball of row 0 (:func:`ball_load` of its deflection), written into ``q``.
 

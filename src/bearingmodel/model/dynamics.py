@@ -84,7 +84,16 @@ class IntegrationDiverged(RuntimeError):
 
 
 # ----------------------------------------------------------------------------------------------
-# The compiled kernel. Its inputs, grouped:
+# The compiled kernel. Every function of it is compiled with numba's error_model="numpy": a float
+# division by a value known only at run time then follows IEEE 754 (x/0 = inf) instead of testing
+# for zero to raise ZeroDivisionError, a branch that keeps the loops over cases from vectorising
+# (the case-by-case angles of cases with their own speeds ran in scalar code). No divisor of the
+# kernel can be zero (the ball spacing, the mass, a slot's width only where the ball is inside it),
+# and a quotient is the same bits under either model. Likewise it floors with np.floor (a float),
+# not math.floor (numba's, like Python's, an integer, converted back to a float at every use):
+# the same value for every angle the kernel sees (far below 2^53), without the conversions, which
+# AVX2 has no vector instruction for. No result changes (make figures rebuilds results/ byte for byte).
+# Its inputs, grouped:
 #   Angles   base (Z,) ball offsets, cbase, sbase (Z,) their cosines and sines; table (P, S, 4, steps):
 #            the angles (rows fixed, shaft, spin, cage) of each of the run's P speed profiles at t
 #            (S = 1), and for RK4 also at t + dt/2 and t + dt (S = 3); profile (B,): each case's row
@@ -182,7 +191,7 @@ SINCOS_LIMIT = 2.0**19 * math.pi / 2.0
 BATCH_MIN = 8
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _ball_defect_gaps(df, g, st, R, phis, bacc, gaps):
     """The ball defects of defect set g (slots R..J-1) on top of :func:`_gaps`.
 
@@ -197,14 +206,14 @@ def _ball_defect_gaps(df, g, st, R, phis, bacc, gaps):
         bacc[i] = 0.0
     for j in range(R, df.position.shape[1]):
         w = df.width[g, j]
-        rel = phis[j] - _TWO_PI * math.floor(phis[j] / _TWO_PI)
+        rel = phis[j] - _TWO_PI * np.floor(phis[j] / _TWO_PI)
         if rel < w:
             bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
     for i in range(bacc.shape[0]):
         gaps[st, i] += bacc[i]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _gaps(df, g, table, st, r, th, clearance, phis, gaps):
     """gaps[st, i] = gamma + the Deltas of every race defect of set g that ball i is in (Eq. 5b).
 
@@ -223,20 +232,20 @@ def _gaps(df, g, table, st, r, th, clearance, phis, gaps):
         acc = 0.0
         for j in range(R):
             rel = df.direction[g, j] * (th[st, i] - phis[j])
-            rel -= _TWO_PI * math.floor(rel / _TWO_PI)
+            rel -= _TWO_PI * np.floor(rel / _TWO_PI)
             if rel < df.width[g, j]:
                 acc += df.depth[g, j] * shape_value(df.shape[g, j], rel / df.width[g, j])
         gaps[st, i] = clearance + acc
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _accel(x, y, vx, vy, c, s, gaps, st, W, C, invM, K):
     """Eqs. (10)-(11) solved for the accelerations of one case at stage st."""
     fx, fy = ball_forces(x, y, c, s, K, gaps, st)
     return (W - C * vx - fx) * invM, (-C * vy - fy) * invM
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _angles(table, base, r, th, c, s):
     """The ball angles of every stage at step r, cage + base_i, their cosines and sines (libm), for
     the profile of ``table`` (S, 4, steps): those of every case of that profile without slip."""
@@ -248,7 +257,7 @@ def _angles(table, base, r, th, c, s):
             s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _slip_frame(table, ang, spacing, r, pc, w):
     """What every slipping case of the profile of ``table`` shares at step r, stage by stage:
     pc[st, 0, i], pc[st, 1, i] the cosine and sine of cage + base_i as the rotation of the cage's
@@ -260,7 +269,7 @@ def _slip_frame(table, ang, spacing, r, pc, w):
             pc[st, 0, i] = cc * ang.cbase[i] - sc * ang.sbase[i]
             pc[st, 1, i] = sc * ang.cbase[i] + cc * ang.sbase[i]
         u = cage / spacing
-        m = math.floor(u)
+        m = np.floor(u)
         f = u - m
         g = 1.0 - f
         w[st, 0] = m
@@ -270,24 +279,24 @@ def _slip_frame(table, ang, spacing, r, pc, w):
         w[st, 4] = f * f * f / 6.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _sincos_poly(x):
     """(sin x, cos x) without libm, so that it vectorises, for |x| <= SINCOS_LIMIT: x = k pi/2 + r by
     Cody & Waite's three-part reduction (exact products for |k| < 2^20), the Taylor series of sin r
     to r^17 and of cos r to r^18 on |r| <= pi/4 (within two ulps of libm's), the quadrant by selects."""
-    k = math.floor(x * _TWO_OVER_PI + 0.5)
+    k = np.floor(x * _TWO_OVER_PI + 0.5)
     r = ((x - k * _PIO2_1) - k * _PIO2_2) - k * _PIO2_3
     z = r * r
     sp = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * (_S6 + z * (_S7 + z * _S8)))))))
     cp = 1.0 + z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * (_C6 + z * (_C7 + z * (_C8 + z * _C9))))))))
-    q = k - 4.0 * math.floor(k * 0.25)
+    q = k - 4.0 * np.floor(k * 0.25)
     odd = (q == 1.0) | (q == 3.0)
     s0 = cp if odd else sp
     c0 = sp if odd else cp
     return (-s0 if q >= 2.0 else s0), (-c0 if (q == 1.0) | (q == 2.0) else c0)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _sincos(x):
     """(sin x, cos x): :func:`_sincos_poly`, libm's beyond |x| = SINCOS_LIMIT."""
     if abs(x) > SINCOS_LIMIT:
@@ -295,13 +304,13 @@ def _sincos(x):
     return _sincos_poly(x)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _slip_delta(coef, m, i, b, w1, w2, w3, w4):
     """delta_i of case b on span m (kinematics.slip_deviations' order of operations)."""
     return coef[m, i, b] * w1 + coef[m + 1, i, b] * w2 + coef[m + 2, i, b] * w3 + coef[m + 3, i, b] * w4
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _rotate_small(c0, s0, d):
     """cos and sin of (theta + d) from c0 = cos theta, s0 = sin theta and the Taylor series of d."""
     z = d * d
@@ -310,7 +319,7 @@ def _rotate_small(c0, s0, d):
     return c0 * cd - s0 * sd, s0 * cd + c0 * sd
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _case_angles(table, ang, slp, b, r, pc, w, th, c, s):
     """The ball angles of case b (its own profile ``table``) at step r, every stage, into th, c, s
     (S, Z): with slip the rotation of :func:`_slip_frame` by delta; without, :func:`_angles`."""
@@ -331,7 +340,7 @@ def _case_angles(table, ang, slp, b, r, pc, w, th, c, s):
                 s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over the steps k0..k1-1, case by case within each step (small chunks).
 
@@ -442,7 +451,7 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
             state[b, 3] = vy
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
     """Eqs. (10)-(11) solved for the accelerations of every case of a batch: (W - C v - F) / M."""
     for b in range(W.shape[0]):
@@ -450,7 +459,7 @@ def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
         ay[b] = (-C * vy[b] - fy[b]) * invM
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _batch_gaps(df, g, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
     """G[st, i, b] = (gamma_b + race Deltas) + ball Deltas for every case b of a chunk whose cases
     all have defect set g and the shared ball angles th: the Deltas computed once (:func:`_gaps`
@@ -471,7 +480,7 @@ def _batch_gaps(df, g, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
             G[st, i, b] = (clearance[b] + dr_i) + db_i
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _case_slots(df, grp):
     """The race slots of each case of a chunk, case innermost: (R, n) position, width, depth, shape,
     frame, direction (R the most race slots of any case; a case's unused ones of zero width)."""
@@ -493,7 +502,7 @@ def _case_slots(df, grp):
     return pos, wid, dep, code, frame, dirn
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _slot_windows(slots):
     """The race slots of a chunk of one profile, sorted for :func:`_window_gaps`: slot by slot, the
     cases grouped by (frame, direction) and ordered by their position modulo 2 pi. Returns the
@@ -514,7 +523,7 @@ def _slot_windows(slots):
                 for b in range(n):
                     if wid[j, b] > 0.0 and frame[j, b] == f and dirn[j, b] == dsign:
                         lanes[count] = b
-                        keys[count] = pos[j, b] - _TWO_PI * math.floor(pos[j, b] / _TWO_PI)
+                        keys[count] = pos[j, b] - _TWO_PI * np.floor(pos[j, b] / _TWO_PI)
                         widest = max(widest, wid[j, b])
                         count += 1
                 if count > start:
@@ -534,7 +543,7 @@ def _slot_windows(slots):
     return lanes[:count], keys[:count], groups[:ng]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _window_gaps(
     df,
     grp,
@@ -602,7 +611,7 @@ def _window_gaps(
                 inside = 0
                 for b in range(n):
                     v = dsign * (TH[st, i, b] - phi)
-                    v -= _TWO_PI * math.floor(v / _TWO_PI)
+                    v -= _TWO_PI * np.floor(v / _TWO_PI)
                     held[b] = v
                     inside += 1 if v < widest else 0
                 if inside:
@@ -622,8 +631,8 @@ def _window_gaps(
                     tb = ang.table[pb, st, CAGE, r] + ang.base[0]
                     ob = ang.table[pb, st, f, r]
                     u = ks[c] - (tb - ob - (back + 1e-13 * (abs(tb) + abs(ob))))
-                u -= _TWO_PI * math.floor(u * _INV_TWO_PI)
-                w = u - spacing * math.floor(u * inv_spacing)
+                u -= _TWO_PI * np.floor(u * _INV_TWO_PI)
+                w = u - spacing * np.floor(u * inv_spacing)
                 hs[c] = u if w <= span else -1.0
                 count += 1 if w <= span else 0
             if count == 0:
@@ -635,7 +644,7 @@ def _window_gaps(
             if held[c] == -1.0:
                 continue
             b = lanes[c]
-            first = 0 if held[c] == -2.0 else int(math.floor(held[c] * inv_spacing))
+            first = 0 if held[c] == -2.0 else int(np.floor(held[c] * inv_spacing))
             last = Z - 1 if held[c] == -2.0 else first
             for ii in range(first, last + 1):
                 i = ii % Z
@@ -644,7 +653,7 @@ def _window_gaps(
                 phi = pos[j, b] + ang.table[prof[b], st, frame[j, b], r]
                 t = th[st, i] if shared else TH[st, i, b]
                 v = dirn[j, b] * (t - phi)
-                v -= _TWO_PI * math.floor(v / _TWO_PI)
+                v -= _TWO_PI * np.floor(v / _TWO_PI)
                 if v < wid[j, b]:
                     accZ[i, b] += dep[j, b] * shape_value(code[j, b], v / wid[j, b])
     for i in range(Z):  # (accZ is left at zero for the next call)
@@ -664,7 +673,7 @@ def _window_gaps(
         for j in range(R, J):
             phi = df.position[g, j] + table[st, df.frame[g, j], r]
             w = df.width[g, j]
-            rel = phi - _TWO_PI * math.floor(phi / _TWO_PI)
+            rel = phi - _TWO_PI * np.floor(phi / _TWO_PI)
             if rel < w:
                 bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
         for j in range(R, J):  # (a ball's sum added once: the first of its slots adds it, and clears it)
@@ -673,7 +682,7 @@ def _window_gaps(
             bacc[i] = 0.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _near_slots(common, slots, th_nom, st, r, ang, prof0, reach, near):
     """near[j, i] for stage st: False only where slot j is the same for every case (``common[j]``)
     and ball i's nominal angle th_nom[i] is farther from it than every case's deviation ``reach``."""
@@ -686,11 +695,11 @@ def _near_slots(common, slots, th_nom, st, r, ang, prof0, reach, near):
         phi = pos[j, 0] + ang.table[prof0, st, frame[j, 0], r]
         for i in range(near.shape[1]):
             v = dirn[j, 0] * (th_nom[i] - phi)
-            v -= _TWO_PI * math.floor(v / _TWO_PI)
+            v -= _TWO_PI * np.floor(v / _TWO_PI)
             near[j, i] = v < wid[j, 0] + reach or v > _TWO_PI - reach
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei, live):
     """live[i]: whether any case of the chunk can press ball i against the race at this step.
 
@@ -726,7 +735,7 @@ def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei,
         live[i] = count > 0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _lane_frames(ang, spacing, prof, st, r, LF):
     """Each case's cage angle at stage st and step r, its sine and cosine (:func:`_sincos`) and its
     B-spline span and weights (:func:`_slip_frame`'s arithmetic), case innermost: LF (S, 8, n)."""
@@ -736,7 +745,7 @@ def _lane_frames(ang, spacing, prof, st, r, LF):
         cage = ang.table[prof[b], st, CAGE, r]
         sc, cc = _sincos_poly(cage)
         u = cage / spacing
-        m = math.floor(u)
+        m = np.floor(u)
         f = u - m
         g = 1.0 - f
         LF[st, 0, b] = cage
@@ -755,7 +764,7 @@ def _lane_frames(ang, spacing, prof, st, r, LF):
                 LF[st, 2, b] = math.cos(LF[st, 0, b])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _span_coefficients(coef, on, lo, st, LF, m_span, span):
     """span[st, q, i, b] = coef[m_b + q, i, lo + b], each case's four B-spline coefficients on its
     current span m_b (LF), copied case innermost when the span changes (every few hundred steps),
@@ -770,7 +779,7 @@ def _span_coefficients(coef, on, lo, st, LF, m_span, span):
                     span[st, q, i, b] = coef[m + q, i, lo + b]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _angles_live(table, base, r, st, live, th, c, s):
     """:func:`_angles` at one stage for the live balls only."""
     cage = table[st, CAGE, r]
@@ -781,7 +790,7 @@ def _angles_live(table, base, r, st, live, th, c, s):
             s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _large_slip(D, st, i, TH, CC, SS):
     """The cosine and sine from libm for the cases whose |delta| exceeds SMALL_ANGLE (counted first,
     without a branch, so that the loop vectorises)."""
@@ -796,7 +805,7 @@ def _large_slip(D, st, i, TH, CC, SS):
                 SS[st, i, b] = math.sin(TH[st, i, b])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _batch_angles(
     ang, slp, lo, st, r, live, one, hasA, uq, loc, thA, cA, sA, pcB, wB, LF, span, all_slip, D, TH, CC, SS
 ):
@@ -878,7 +887,7 @@ def _batch_angles(
         _large_slip(D, st, i, TH, CC, SS)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _rk_stage(h, x, y, vx, vy, vx_prev, vy_prev, ax_prev, ay_prev, xs, ys, vx_new, vy_new):
     """One Runge-Kutta stage's state for every case: position x + h v_prev, velocity v + h a_prev."""
     for b in range(x.shape[0]):
@@ -894,7 +903,7 @@ def _rk_stage(h, x, y, vx, vy, vx_prev, vy_prev, ax_prev, ay_prev, xs, ys, vx_ne
 TILE = 32
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _flush(out, slot, lo, j0, count, tile):
     """out[slot[q], lo + b, j0 : j0 + count] = tile[q, b, :count] for every kept output q."""
     for q in range(6):
@@ -905,7 +914,7 @@ def _flush(out, slot, lo, j0, count, tile):
                     out[row, lo + b, j0 + t] = tile[q, b, t]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _case_deltas(
     shared, one, p0, st, r, df, grp, ang, prof, th, TH, live, near, reach, gap, window, phis, bacc, scratch, G
 ):
@@ -940,7 +949,7 @@ def _case_deltas(
     )
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def _forces(shared_angles, x, y, c, s, CC, SS, K, G, st, fx, fy):
     if shared_angles:
         ball_forces_batch(x, y, c, s, K, G, st, fx, fy)
@@ -948,7 +957,7 @@ def _forces(shared_angles, x, y, c, s, CC, SS, K, G, st, fx, fy):
         ball_forces_cases(x, y, CC, SS, K, G, st, fx, fy)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _chunk_profiles(prof, P):
     """The distinct profiles of a chunk in order of first use (uq) and each case's place in it (loc)."""
     n = prof.shape[0]
@@ -967,7 +976,7 @@ def _chunk_profiles(prof, P):
     return uq, loc
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over the steps k0..k1-1, case innermost (:func:`_integrate_one_by_one`'s work).
 
@@ -1275,7 +1284,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         state[lo + b, 3] = vy[b]
 
 
-@numba.njit(cache=True, nogil=True)
+@numba.njit(cache=True, error_model="numpy", nogil=True)
 def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over steps k0..k1-1: case innermost for chunks of BATCH_MIN cases or more."""
     if hi - lo >= BATCH_MIN:
@@ -1284,7 +1293,7 @@ def _integrate_cases(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status)
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, error_model="numpy", parallel=True)
 def _integrate(n_chunks, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """The cases split into ``n_chunks`` contiguous chunks, one per thread (numba prange).
 

@@ -26,7 +26,7 @@ from ..._checks import check_choice
 SHAPES = {"hermite": 0, "rectangular": 1, "triangular": 2, "half_sine": 3, "hermite_flipped": 4}
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, error_model="numpy", inline="always")
 def shape_value(code, u):
     """S(u) of shape ``code`` at u in [0, 1): the one definition of every shape.
 
