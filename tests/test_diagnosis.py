@@ -197,6 +197,9 @@ def test_diagnose_finds_each_location_at_a_bearings_own_frequencies(bearing_name
         r = dg.diagnose(x, FS, bearing, shaft, method=method, band=(2000.0, 5500.0))
         assert r.found == location, (location, {k: (g.grade, g.features) for k, g in r.grades.items()})
         assert r.grade_of(location) == "Y"
+        if method == 4:  # its grades are those of the band kept, graded once there: the same as grading its IES
+            again = dg.grade(r.envelope, f)
+            assert again["found"] == r.found and again["grades"] == r.grades
 
 
 def test_pure_noise_is_rarely_graded_anything_but_not_diagnosable():

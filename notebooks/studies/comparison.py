@@ -448,13 +448,16 @@ def method4_variants(x, fs: float, freqs, windows=(128, 256, 512), levels=(3, 4,
     (:func:`~bearingmodel.diagnosis.coherence_envelope`); a shallower tree's choice is read from its
     table of bands (the best key among the bands of that level and above, the first on a tie, as
     the function itself chooses). Pre-whitenings other than the first are run with the first window.
+    Each pre-whitening is applied once and its residual shared by the windows.
     """
     from bearingmodel import diagnosis as dg
 
+    whiten = {"cepstral": dg.cepstral_prewhitening, "linear prediction": dg.linear_prediction_residual, None: None}
     rows = []
     for pw in prewhitenings:
+        xw = x if whiten[pw] is None else whiten[pw](x)
         for nw in windows if pw == prewhitenings[0] else windows[:1]:
-            sel = dg.coherence_envelope(x, fs, freqs, levels=max(levels), window=nw / fs, prewhitening=pw)[2]
+            sel = dg.coherence_envelope(xw, fs, freqs, levels=max(levels), window=nw / fs, prewhitening=None)[2]
             for lv in levels:
                 best = max((b for b in sel["table"] if b["level"] <= lv), key=lambda b: b["key"])
                 rows.append({"window_samples": nw, "levels": lv, "prewhitening": pw or "none", "found": best["found"]})

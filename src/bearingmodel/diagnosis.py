@@ -414,7 +414,8 @@ def coherence_envelope(
         The carrier band kept [Hz].
     selection : dict
         ``level`` and ``band_hz`` of the band kept, ``graded``: the location the rule found there
-        (None: none in any band), ``bands``: the number of bands graded, ``nperseg``, and
+        (None: none in any band), ``grading``: :func:`~bearingmodel.diagnosis.grade`'s result for
+        that band, ``bands``: the number of bands graded, ``nperseg``, and
         ``table``: for every band its ``level``, ``band_hz``, the location ``found`` and the
         ``key`` it was ranked by (grade rank 2/1/0 for Y/P/N and largest feature ratio; -1 for none).
 
@@ -453,20 +454,21 @@ def coherence_envelope(
     sc = spectral_coherence(x, fs, alpha_max=min(top, 0.5 * fs), nperseg=nperseg)
     rank = {"Y": 2, "P": 1, "N": 0}
     bands = [(lv, b) for lv, b in _dyadic_bands(fs, levels) if b[1] - b[0] >= sc.df]
-    means = sc._band_means(np.array([b for _, b in bands]))
-    best, key, found, table = 0, (-1, -1.0), None, []
+    means = sc.band_means([b for _, b in bands])
+    best, key, kept, table = 0, None, None, []
     for i, amp in enumerate(means):
         g = grade(Spectrum(sc.alpha, amp, "hann"), freqs, threshold=threshold)
         lg = g["grades"][g["found"]] if g["found"] else None
         k = (rank[lg.grade], max(lg.features.values(), default=0.0)) if lg else (-1, -1.0)
         table.append({"level": bands[i][0], "band_hz": bands[i][1], "found": g["found"], "key": k})
-        if k > key:
-            best, key, found = i, k, g["found"]
+        if key is None or k > key:
+            best, key, kept = i, k, g
     level, band = bands[best]
     selection = {
         "level": level,
         "band_hz": band,
-        "graded": found,
+        "graded": kept["found"],
+        "grading": kept,
         "bands": len(bands),
         "nperseg": nperseg,
         "table": table,
@@ -1070,9 +1072,9 @@ def diagnose(
     freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
     if method == 4:
         env, used, selection = coherence_envelope(x, fs, freqs, threshold=threshold)
-        kg = None
+        kg, g = None, selection["grading"]  # (graded there already)
     else:
         env, used, kg = envelope_method(x, fs, method, band=band, min_bandwidth=narrowest_band(freqs))
         selection = None
-    g = grade(env, freqs, threshold=threshold)
+        g = grade(env, freqs, threshold=threshold)
     return Report(g["found"], g["grades"], f_s, estimated, used, method, kg, env, selection)

@@ -156,12 +156,53 @@ class SpectralCoherence:
         f1, f2 = (0.01 * nyq, 0.99 * nyq) if band is None else band
         f1 = check_real("band[0]", f1, lo=0.0, hi=nyq, unit=" Hz")
         f2 = check_real("band[1]", f2, lo=f1, hi=nyq, lo_open=True, unit=" Hz")
-        return Spectrum(self.alpha, self._band_means(np.array([[f1, f2]]))[0], "hann")
+        return Spectrum(self.alpha, self.band_means([(f1, f2)])[0], "hann")
 
-    def _band_means(self, bands: np.ndarray) -> np.ndarray:
-        """``|gamma|`` averaged over the carriers of each band ``(f1, f2)`` of ``bands``, one row per
-        band (NaN where the band holds no carrier pair): cumulative sums along the carriers, so that
-        a band costs one subtraction per row."""
+    def band_means(self, bands) -> np.ndarray:
+        """The improved envelope spectrum of many carrier bands at once: ``|gamma|`` averaged over the
+        carriers of each band, one row per band.
+
+        The values of :meth:`improved_envelope` for each band, from cumulative sums along the
+        carriers made once, so that each band costs one subtraction per cyclic frequency (the tree
+        of bands of :func:`~bearingmodel.diagnosis.coherence_envelope` is graded this way).
+
+        Parameters
+        ----------
+        bands : array_like
+            The bands ``(f1, f2)`` [Hz], shape (n, 2), each within 0 to fs/2 with f1 < f2.
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape (n, len(alpha)) [-]; NaN where a band holds no carrier pair.
+
+        Raises
+        ------
+        ValueError
+            If ``bands`` is not of shape (n, 2) or a band is not within 0 to fs/2 with f1 < f2.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from bearingmodel.signal.cyclostationary import spectral_coherence
+        >>> rng = np.random.default_rng(0)
+        >>> fs, t = 1000.0, np.arange(20000) / 1000.0
+        >>> x = (1 + 0.8 * np.cos(2 * np.pi * 25.0 * t)) * rng.standard_normal(t.size)
+        >>> sc = spectral_coherence(x, fs, alpha_max=60.0, nperseg=64)
+        >>> means = sc.band_means([(10.0, 240.0), (250.0, 490.0)])
+        >>> j = np.argmin(np.abs(sc.alpha - 25.0))
+        >>> print(means.shape, " ".join(f"{v:.2f}" for v in means[:, j]))
+        (2, 1229) 0.61 0.61
+        """
+        bands = np.asarray(bands, dtype=float)
+        nyq = 0.5 * self.fs
+        if bands.ndim != 2 or bands.shape[1] != 2:
+            raise ValueError(f"bands must have shape (n, 2), rows (f1, f2) [Hz]; got shape {bands.shape}")
+        bad = ~((bands[:, 0] >= 0.0) & (bands[:, 0] < bands[:, 1]) & (bands[:, 1] <= nyq))
+        if bad.any():
+            raise ValueError(
+                f"bands[{int(np.argmax(bad))}] = {tuple(bands[bad][0])} Hz: each band needs 0 <= f1 < f2 <= {nyq:g} Hz (fs/2)"
+            )
         ok = ~np.isnan(self.coherence)
         ncar = self.coherence.shape[1]
         total = np.zeros((self.alpha.size, ncar + 1))
