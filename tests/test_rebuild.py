@@ -1,7 +1,8 @@
 """A killed `make figures` leaves only complete files; the next run recovers and rebuilds results/
 byte for byte.
 
-One rebuild serves three checks, because it is the expensive part (two to three minutes here):
+One rebuild serves three checks, because it is the expensive part (two `make figures` runs, of which
+the first is killed: most of `make test`'s time):
 * interrupted runs: the run is killed (SIGKILL, no clean-up) when its first notebook is done and
   others are mid-run; every file in the results folder must then be complete: identical to the
   committed version, since a rebuild gives the same bytes (old and new versions coincide);
