@@ -19,9 +19,9 @@ unclear (``docs/model_notes.md``, "Hertz constant"). Both are offered: :data:`PA
 
 :func:`ball_load` is the one ball-force law of the model (Eq. 6a), summed by :func:`ball_forces`
 (Eqs. 5b, 6b-6d), compiled with numba: the statics (through :func:`ball_set` and
-:func:`ball_loads`) and the time-stepping kernel call it. They are compiled as the kernel is, with
-numba's ``error_model="numpy"`` (IEEE division, no zero test to keep loops from vectorising; see
-:mod:`bearingmodel.model.dynamics`).
+:func:`ball_loads`) and the time-stepping kernel call it. They are compiled as the rest of the kernel
+is, with numba's ``error_model="numpy"`` (:mod:`bearingmodel.model.dynamics` says why; nothing here
+divides, so it changes nothing in this module).
 """
 
 from __future__ import annotations

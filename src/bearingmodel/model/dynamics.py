@@ -85,14 +85,18 @@ class IntegrationDiverged(RuntimeError):
 
 # ----------------------------------------------------------------------------------------------
 # The compiled kernel. Every function of it is compiled with numba's error_model="numpy": a float
-# division by a value known only at run time then follows IEEE 754 (x/0 = inf) instead of testing
-# for zero to raise ZeroDivisionError, a branch that keeps the loops over cases from vectorising
-# (the case-by-case angles of cases with their own speeds ran in scalar code). No divisor of the
-# kernel can be zero (the ball spacing, the mass, a slot's width only where the ball is inside it),
-# and a quotient is the same bits under either model. Likewise it floors with np.floor (a float),
-# not math.floor (numba's, like Python's, an integer, converted back to a float at every use):
-# the same value for every angle the kernel sees (far below 2^53), without the conversions, which
-# AVX2 has no vector instruction for. No result changes (make figures rebuilds results/ byte for byte).
+# division by a value known only at run time then follows IEEE 754 instead of first testing the
+# divisor for zero to raise ZeroDivisionError. The test is a branch, and with it loops over the cases
+# of _integrate_batch and _lane_frames stay scalar (numba 0.68: 634 and 68 AVX2 instructions on
+# packed doubles with the test, 747 and 181 without; make bench (d2) times the effect). The divisors
+# are 2 pi, the ball spacing 2 pi / Z, Z, the mass, dt, a slot's width (positive: the unused slots,
+# of zero width, are skipped before any division) and a group's widest width, so none is zero and
+# every quotient is the bits it was. The floors use np.floor, a float, not
+# math.floor, an integer converted back at every use (a float-int-float round trip in the chain of
+# each floor; AVX2 has no packed conversion for it); the two agree on every finite value below 2^63
+# in magnitude but -0.0 (np.floor keeps its sign, which the kernel only compares or adds to +0.0).
+# No result changes: make figures rebuilds every figure and table byte for byte (the data card's
+# hash of the source aside).
 # Its inputs, grouped:
 #   Angles   base (Z,) ball offsets, cbase, sbase (Z,) their cosines and sines; table (P, S, 4, steps):
 #            the angles (rows fixed, shaft, spin, cage) of each of the run's P speed profiles at t
@@ -207,7 +211,7 @@ def _ball_defect_gaps(df, g, st, R, phis, bacc, gaps):
     for j in range(R, df.position.shape[1]):
         w = df.width[g, j]
         rel = phis[j] - _TWO_PI * np.floor(phis[j] / _TWO_PI)
-        if rel < w:
+        if 0.0 < w and rel < w:  # (an unused slot, of zero width, is never inside)
             bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
     for i in range(bacc.shape[0]):
         gaps[st, i] += bacc[i]
@@ -674,7 +678,7 @@ def _window_gaps(
             phi = df.position[g, j] + table[st, df.frame[g, j], r]
             w = df.width[g, j]
             rel = phi - _TWO_PI * np.floor(phi / _TWO_PI)
-            if rel < w:
+            if 0.0 < w and rel < w:  # (an unused slot, of zero width, is never inside)
                 bacc[df.ball[g, j]] += df.depth[g, j] * shape_value(df.shape[g, j], rel / w)
         for j in range(R, J):  # (a ball's sum added once: the first of its slots adds it, and clears it)
             i = df.ball[g, j]
@@ -741,14 +745,15 @@ def _lane_frames(ang, spacing, prof, st, r, LF):
     B-spline span and weights (:func:`_slip_frame`'s arithmetic), case innermost: LF (S, 8, n)."""
     n = prof.shape[0]
     big = 0
+    for b in range(n):  # the cages gathered first: with the gather in it, the loop below does not vectorise
+        LF[st, 0, b] = ang.table[prof[b], st, CAGE, r]
     for b in range(n):
-        cage = ang.table[prof[b], st, CAGE, r]
+        cage = LF[st, 0, b]
         sc, cc = _sincos_poly(cage)
         u = cage / spacing
         m = np.floor(u)
         f = u - m
         g = 1.0 - f
-        LF[st, 0, b] = cage
         LF[st, 1, b] = sc
         LF[st, 2, b] = cc
         LF[st, 3, b] = m
@@ -1402,7 +1407,8 @@ def _pack_defects(bearing, cases):
         group[b] = keys.setdefault(key, len(keys))
     sets = list(keys)
     shape = (len(sets), max([len(row) for row in slots] + [1]))
-    # unused slots: zero width (no ball is ever inside, so nothing divides by it) and zero depth
+    # unused slots: zero width and depth; the kernel tests a slot's width before it divides by it,
+    # and the race loops visit only slots of positive width (Defect refuses a width of zero)
     pos, width, depth = np.zeros(shape), np.zeros(shape), np.zeros(shape)
     code, frame, ball = (
         np.zeros(shape, dtype=np.int64),
