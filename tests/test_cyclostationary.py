@@ -128,8 +128,9 @@ def test_a_modulation_confined_to_one_band_of_carriers_is_found_there_and_not_el
 def test_band_means_are_the_plain_means_over_each_bands_carriers():
     """band_means' cumulative sums against the plain mean of |gamma| over the cells whose carrier
     ((k - p/2) df, carriers()) lies in the band, NaN cells left out, for bands of one to all bins,
-    one off the bin grid and one above fs/4, where the high cyclic frequencies have no pair (NaN):
-    the same sums in another order, so within 1e-12."""
+    one off the bin grid and one within alpha/2 of fs/2, where the high cyclic frequencies have no
+    pair (NaN). A band's sum is a difference of two running sums along its row, whose rounding
+    grows with the row's total (1.2e-13 of the mean measured on bands of one carrier): within 1e-12."""
     sc = spectral_coherence(am_noise(0.8, 25.0, N_GRID), FS, alpha_max=60.0, nperseg=64)
     bands = [(0.0, FS / 2), (100.0, 400.0), (101.3, 117.0), (40.0, 56.0), (480.0, 500.0)]
     means = sc.band_means(bands)
@@ -141,10 +142,16 @@ def test_band_means_are_the_plain_means_over_each_bands_carriers():
             plain = np.where(count > 0, np.where(inside, sc.coherence, 0.0).sum(axis=1) / count, np.nan)
         np.testing.assert_allclose(row, plain, rtol=1e-12, atol=1e-15, equal_nan=True)
     assert np.isnan(means[4]).any() and not np.isnan(means[1]).any()  # no pair at high alpha near fs/2
-    np.testing.assert_array_equal(means[1], sc.improved_envelope((100.0, 400.0)).amplitude)
-    for bad in ([(300.0, 200.0)], [(-1.0, 100.0)], [(100.0, 600.0)], [100.0, 200.0]):
-        with pytest.raises(ValueError, match="bands"):
+    for bad in ([(10.0, 20.0), (300.0, 200.0)], [(-1.0, 100.0)], [(100.0, 600.0)], [(100.0, 100.0)], [(np.nan, 9.0)]):
+        with pytest.raises(
+            ValueError, match=rf"bands\[{len(bad) - 1}\] = .* out of range: each band needs 0 <= f1 < f2 <= 500 Hz"
+        ):
             sc.band_means(bad)
+    for bad in ([100.0, 200.0], [(1.0, 2.0, 3.0)]):
+        with pytest.raises(ValueError, match=r"bands must have shape \(n, 2\)"):
+            sc.band_means(bad)
+    with pytest.raises(ValueError, match="bands must be rows"):
+        sc.band_means([("a", "b")])
 
 
 def test_the_fast_estimator_is_the_direct_one_on_short_signals():

@@ -254,6 +254,20 @@ def test_the_shaft_speed_is_estimated_from_its_harmonics():
         dg.diagnose(x, FS, bearing)
 
 
+def test_bad_input_to_coherence_envelope_is_refused_by_name():
+    f = bm.defect_frequencies(bm.load_bearing("SKF6205"), 2 * math.pi * 29.9)
+    x = np.random.default_rng(0).standard_normal(N)
+    with pytest.raises(
+        ValueError,
+        match=r"prewhitening = 'bogus' is not one of the allowed values \['cepstral', 'linear prediction', None\]",
+    ):
+        dg.coherence_envelope(x, FS, f, prewhitening="bogus")  # (the allowed values mix names and None)
+    with pytest.raises(ValueError, match="levels"):
+        dg.coherence_envelope(x, FS, f, levels=7)
+    with pytest.raises(ValueError, match="window"):
+        dg.coherence_envelope(x, FS, f, window=1e-4)  # 1.2 samples
+
+
 def test_bad_input_to_diagnose_is_refused_by_name():
     bearing = bm.load_bearing("SKF6205")
     x = np.random.default_rng(0).standard_normal(N)

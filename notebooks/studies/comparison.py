@@ -452,10 +452,9 @@ def method4_variants(x, fs: float, freqs, windows=(128, 256, 512), levels=(3, 4,
     """
     from bearingmodel import diagnosis as dg
 
-    whiten = {"cepstral": dg.cepstral_prewhitening, "linear prediction": dg.linear_prediction_residual, None: None}
     rows = []
     for pw in prewhitenings:
-        xw = x if whiten[pw] is None else whiten[pw](x)
+        xw = x if dg.PREWHITENINGS[pw] is None else dg.PREWHITENINGS[pw](x)
         for nw in windows if pw == prewhitenings[0] else windows[:1]:
             sel = dg.coherence_envelope(xw, fs, freqs, levels=max(levels), window=nw / fs, prewhitening=None)[2]
             for lv in levels:

@@ -76,7 +76,11 @@ def check_signal(name: str, x) -> np.ndarray:
 
 def check_choice(name: str, value, choices) -> str:
     if value not in choices:
-        raise ValueError(f"{name} = {value!r} is not one of the allowed values {sorted(choices)}")
+        try:
+            allowed = sorted(choices)
+        except TypeError:  # choices of mixed types (such as None among names): in their given order
+            allowed = list(choices)
+        raise ValueError(f"{name} = {value!r} is not one of the allowed values {allowed}")
     return value
 
 

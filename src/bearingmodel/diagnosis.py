@@ -212,6 +212,11 @@ def linear_prediction_residual(x, order: int = LP_ORDER) -> np.ndarray:
     return signal.lfilter(np.concatenate(([1.0], -a)), [1.0], x)[p:]
 
 
+#: The pre-whitenings :func:`~bearingmodel.diagnosis.coherence_envelope` offers, by name, with the
+#: function of each (None: the signal as it is).
+PREWHITENINGS = {"cepstral": cepstral_prewhitening, "linear prediction": linear_prediction_residual, None: None}
+
+
 def envelope_method(x, fs: float, method: int, band=None, min_bandwidth: float = 0.0):
     """The envelope spectrum of ``x`` by benchmark method 1, 2 or 3, and the band demodulated.
 
@@ -444,11 +449,9 @@ def coherence_envelope(
 
     levels = check_int("levels", levels, lo=0, hi=6)
     window = check_real("window", window, lo=16 / fs, hi=0.25 * np.size(x) / fs, unit=" s")
-    check_choice("prewhitening", prewhitening, ("cepstral", "linear prediction", None))
-    if prewhitening == "cepstral":
-        x = cepstral_prewhitening(x)
-    elif prewhitening == "linear prediction":
-        x = linear_prediction_residual(x)
+    check_choice("prewhitening", prewhitening, tuple(PREWHITENINGS))
+    if PREWHITENINGS[prewhitening] is not None:
+        x = PREWHITENINGS[prewhitening](x)
     top = 4.0 * max(LOCATIONS[loc].characteristic_frequency(freqs) for loc in LOCATIONS)
     nperseg = max(16, 4 * round(window * fs / 4))
     sc = spectral_coherence(x, fs, alpha_max=min(top, 0.5 * fs), nperseg=nperseg)

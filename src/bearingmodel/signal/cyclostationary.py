@@ -194,14 +194,19 @@ class SpectralCoherence:
         >>> print(means.shape, " ".join(f"{v:.2f}" for v in means[:, j]))
         (2, 1229) 0.61 0.61
         """
-        bands = np.asarray(bands, dtype=float)
         nyq = 0.5 * self.fs
+        try:
+            bands = np.asarray(bands, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"bands must be rows (f1, f2) of numbers [Hz]; got {bands!r}") from None
         if bands.ndim != 2 or bands.shape[1] != 2:
             raise ValueError(f"bands must have shape (n, 2), rows (f1, f2) [Hz]; got shape {bands.shape}")
-        bad = ~((bands[:, 0] >= 0.0) & (bands[:, 0] < bands[:, 1]) & (bands[:, 1] <= nyq))
+        bad = ~((bands[:, 0] >= 0.0) & (bands[:, 0] < bands[:, 1]) & (bands[:, 1] <= nyq))  # (NaN: bad)
         if bad.any():
+            i = int(np.argmax(bad))
             raise ValueError(
-                f"bands[{int(np.argmax(bad))}] = {tuple(bands[bad][0])} Hz: each band needs 0 <= f1 < f2 <= {nyq:g} Hz (fs/2)"
+                f"bands[{i}] = ({bands[i, 0]:g}, {bands[i, 1]:g}) Hz is out of range: "
+                f"each band needs 0 <= f1 < f2 <= {nyq:g} Hz (fs/2)"
             )
         ok = ~np.isnan(self.coherence)
         ncar = self.coherence.shape[1]
