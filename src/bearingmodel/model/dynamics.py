@@ -84,9 +84,9 @@ class IntegrationDiverged(RuntimeError):
 
 
 # ----------------------------------------------------------------------------------------------
-# The compiled kernel. Every function of it is compiled with numba's error_model="numpy": a float
-# division by a value known only at run time then follows IEEE 754 instead of first testing the
-# divisor for zero to raise ZeroDivisionError. The test is a branch, and with it loops over the cases
+# The compiled kernel. Its functions are compiled with numba's error_model="numpy" (all but the
+# one-case path, _integrate_one_by_one): a float division by a value known only at run time then
+# follows IEEE 754 instead of first testing the divisor for zero to raise ZeroDivisionError. The test is a branch, and with it loops over the cases
 # of _integrate_batch and _lane_frames stay scalar (numba 0.68: 634 and 68 AVX2 instructions on
 # packed doubles with the test, 747 and 181 without; make bench (d2) times the effect). The divisors
 # are 2 pi, the ball spacing 2 pi / Z, Z, the mass, dt, a slot's width (positive: the unused slots,
@@ -344,7 +344,9 @@ def _case_angles(table, ang, slp, b, r, pc, w, th, c, s):
                 s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True, error_model="numpy")
+# (Python's error model here: the one-case path is scalar, so the zero tests block nothing, and with
+# them it ran 2-6 % faster than with numba's numpy model, same-process rounds of make bench (a).)
+@numba.njit(cache=True)
 def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, df, rec, state, status):
     """Cases lo..hi-1 over the steps k0..k1-1, case by case within each step (small chunks).
 
