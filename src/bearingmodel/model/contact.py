@@ -395,7 +395,7 @@ def ball_forces(x, y, c, s, K, gaps, row):
     return fx, fy
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
     """:func:`ball_forces` for a batch of n cases at once, case innermost (the kernel's layout).
 
@@ -446,8 +446,8 @@ def ball_forces_batch(x, y, c, s, K, gaps, row, fx, fy):
             fy[b] += f * si
 
 
-@numba.njit(cache=True, error_model="numpy")
-def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy, live=None):
     """:func:`ball_forces_batch` for cases whose balls stand at their own angles (slip, speeds).
 
     The same arithmetic, case by case, as :func:`ball_forces`, with ``c`` and ``s`` of every case:
@@ -467,6 +467,10 @@ def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
         The stage to use.
     fx, fy : numpy.ndarray
         Output: the resultants [N], shape (n,), overwritten.
+    live : numpy.ndarray of bool, optional
+        Shape (Z,): False for a ball that no case can press against the race (its gap ``gaps`` is
+        then +inf, its load +0.0): it is skipped, which leaves every sum as it would have been.
+        Default: every ball is computed.
 
     Examples
     --------
@@ -487,6 +491,8 @@ def ball_forces_cases(x, y, c, s, K, gaps, row, fx, fy):
         fx[b] = 0.0
         fy[b] = 0.0
     for i in range(c.shape[1]):
+        if live is not None and not live[i]:
+            continue
         ci = c[row, i]
         si = s[row, i]
         g = gaps[row, i]

@@ -97,6 +97,10 @@ class IntegrationDiverged(RuntimeError):
 # in magnitude but -0.0 (np.floor keeps its sign, which the kernel only compares or adds to +0.0).
 # No result changes: make figures rebuilds every figure and table byte for byte (the data card's
 # hash of the source aside).
+# The batch's step loop (_batch_steps) and the passes it calls are compiled without numba's reference
+# counting (_nrt=False): they allocate nothing (_integrate_batch makes every array first and holds
+# it), and with the counts each call of a pass, each namedtuple field and each slice paid an atomic
+# increment and decrement, every step.
 # Its inputs, grouped:
 #   Angles   base (Z,) ball offsets, cbase, sbase (Z,) their cosines and sines; table (P, S, 4, steps):
 #            the angles (rows fixed, shaft, spin, cage) of each of the run's P speed profiles at t
@@ -195,7 +199,7 @@ SINCOS_LIMIT = 2.0**19 * math.pi / 2.0
 BATCH_MIN = 8
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _ball_defect_gaps(df, g, st, R, phis, bacc, gaps):
     """The ball defects of defect set g (slots R..J-1) on top of :func:`_gaps`.
 
@@ -249,7 +253,7 @@ def _accel(x, y, vx, vy, c, s, gaps, st, W, C, invM, K):
     return (W - C * vx - fx) * invM, (-C * vy - fy) * invM
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _angles(table, base, r, th, c, s):
     """The ball angles of every stage at step r, cage + base_i, their cosines and sines (libm), for
     the profile of ``table`` (S, 4, steps): those of every case of that profile without slip."""
@@ -261,7 +265,7 @@ def _angles(table, base, r, th, c, s):
             s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _slip_frame(table, ang, spacing, r, pc, w):
     """What every slipping case of the profile of ``table`` shares at step r, stage by stage:
     pc[st, 0, i], pc[st, 1, i] the cosine and sine of cage + base_i as the rotation of the cage's
@@ -323,7 +327,7 @@ def _rotate_small(c0, s0, d):
     return c0 * cd - s0 * sd, s0 * cd + c0 * sd
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _case_angles(table, ang, slp, b, r, pc, w, th, c, s):
     """The ball angles of case b (its own profile ``table``) at step r, every stage, into th, c, s
     (S, Z): with slip the rotation of :func:`_slip_frame` by delta; without, :func:`_angles`."""
@@ -457,7 +461,7 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
             state[b, 3] = vy
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
     """Eqs. (10)-(11) solved for the accelerations of every case of a batch: (W - C v - F) / M."""
     for b in range(W.shape[0]):
@@ -465,7 +469,7 @@ def _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay):
         ay[b] = (-C * vy[b] - fy[b]) * invM
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _batch_gaps(df, g, table, st, r, th, phis, dr, bacc, scratch, clearance, G):
     """G[st, i, b] = (gamma_b + race Deltas) + ball Deltas for every case b of a chunk whose cases
     all have defect set g and the shared ball angles th: the Deltas computed once (:func:`_gaps`
@@ -549,7 +553,7 @@ def _slot_windows(slots):
     return lanes[:count], keys[:count], groups[:ng]
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _window_gaps(
     df,
     grp,
@@ -688,7 +692,7 @@ def _window_gaps(
             bacc[i] = 0.0
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _near_slots(common, slots, th_nom, st, r, ang, prof0, reach, near):
     """near[j, i] for stage st: False only where slot j is the same for every case (``common[j]``)
     and ball i's nominal angle th_nom[i] is farther from it than every case's deviation ``reach``."""
@@ -705,7 +709,7 @@ def _near_slots(common, slots, th_nom, st, r, ang, prof0, reach, near):
             near[j, i] = v < wid[j, 0] + reach or v > _TWO_PI - reach
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei, live):
     """live[i]: whether any case of the chunk can press ball i against the race at this step.
 
@@ -741,7 +745,7 @@ def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei,
         live[i] = count > 0
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _lane_frames(ang, spacing, prof, st, r, LF):
     """Each case's cage angle at stage st and step r, its sine and cosine (:func:`_sincos`) and its
     B-spline span and weights (:func:`_slip_frame`'s arithmetic), case innermost: LF (S, 8, n)."""
@@ -771,7 +775,7 @@ def _lane_frames(ang, spacing, prof, st, r, LF):
                 LF[st, 2, b] = math.cos(LF[st, 0, b])
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _span_coefficients(coef, on, lo, st, LF, m_span, span):
     """span[st, q, i, b] = coef[m_b + q, i, lo + b], each case's four B-spline coefficients on its
     current span m_b (LF), copied case innermost when the span changes (every few hundred steps),
@@ -786,7 +790,7 @@ def _span_coefficients(coef, on, lo, st, LF, m_span, span):
                     span[st, q, i, b] = coef[m + q, i, lo + b]
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _angles_live(table, base, r, st, live, th, c, s):
     """:func:`_angles` at one stage for the live balls only."""
     cage = table[st, CAGE, r]
@@ -797,7 +801,7 @@ def _angles_live(table, base, r, st, live, th, c, s):
             s[st, i] = math.sin(th[st, i])
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _large_slip(D, st, i, TH, CC, SS):
     """The cosine and sine from libm for the cases whose |delta| exceeds SMALL_ANGLE (counted first,
     without a branch, so that the loop vectorises)."""
@@ -812,7 +816,7 @@ def _large_slip(D, st, i, TH, CC, SS):
                 SS[st, i, b] = math.sin(TH[st, i, b])
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _batch_angles(
     ang, slp, lo, st, r, live, one, hasA, uq, loc, thA, cA, sA, pcB, wB, LF, span, all_slip, D, TH, CC, SS
 ):
@@ -894,7 +898,7 @@ def _batch_angles(
         _large_slip(D, st, i, TH, CC, SS)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _rk_stage(h, x, y, vx, vy, vx_prev, vy_prev, ax_prev, ay_prev, xs, ys, vx_new, vy_new):
     """One Runge-Kutta stage's state for every case: position x + h v_prev, velocity v + h a_prev."""
     for b in range(x.shape[0]):
@@ -910,7 +914,7 @@ def _rk_stage(h, x, y, vx, vy, vx_prev, vy_prev, ax_prev, ay_prev, xs, ys, vx_ne
 TILE = 32
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _flush(out, slot, lo, j0, count, tile):
     """out[slot[q], lo + b, j0 : j0 + count] = tile[q, b, :count] for every kept output q."""
     for q in range(6):
@@ -957,11 +961,11 @@ def _case_deltas(
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
-def _forces(shared_angles, x, y, c, s, CC, SS, K, G, st, fx, fy):
+def _forces(shared_angles, x, y, c, s, CC, SS, K, G, st, fx, fy, live):
     if shared_angles:
         ball_forces_batch(x, y, c, s, K, G, st, fx, fy)
     else:
-        ball_forces_cases(x, y, CC, SS, K, G, st, fx, fy)
+        ball_forces_cases(x, y, CC, SS, K, G, st, fx, fy, live[st])
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -993,6 +997,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     contact forces of every case (:func:`~bearingmodel.model.contact.ball_forces_batch` or
     :func:`~bearingmodel.model.contact.ball_forces_cases`, vectorised over cases), the
     accelerations, the update. Every case's arithmetic is that of :func:`_integrate_one_by_one`.
+    This function makes the chunk's arrays; :func:`_batch_steps` runs the steps.
     """
     base = ang.base
     Z = base.shape[0]
@@ -1009,7 +1014,6 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         else:
             hasA[loc[b]] = True
     shared_angles = nq == 1 and not hasB[0]
-    table0 = ang.table[uq[0]]
     th = np.empty((S, Z))
     c = np.empty((S, Z))
     s = np.empty((S, Z))
@@ -1083,17 +1087,6 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     th_nom = np.empty(Z)
     windows = _slot_windows(slots)
     window = (ball_lanes, slots, windows, accZ, rel)
-    invM = 1.0 / rotor.mass
-    C = rotor.damping
-    limit = rotor.limit
-    slot = rec.slot
-    out = rec.out
-    every = rec.every
-    bad, stop = status.bad, status.stop
-    v_limit = 1e3 * limit / dt
-    tile = np.empty((6, hi - lo, TILE))
-    n_tile = 0
-    j0 = 0
     W = cs.load[lo:hi].copy()
     K = cs.stiffness[lo:hi].copy()
     gap = cs.clearance[lo:hi].copy()
@@ -1106,6 +1099,60 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     xs, ys = np.empty(m), np.empty(m)
     ax2, ay2, ax3, ay3, ax4, ay4 = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
     vx2, vy2, vx3, vy3, vx4, vy4 = np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m)
+    tile = np.empty((6, n, TILE))
+    _batch_steps(
+        lo,
+        method,
+        k0,
+        k1,
+        n_steps,
+        dt,
+        ang,
+        slp,
+        rotor,
+        df,
+        rec,
+        state,
+        status,
+        (shared_angles, shared_gaps, one, skip, all_slip, reach),
+        (prof, uq, loc, hasA, grp, slots, window, common, dmax, balldep, slack, W, K, gap),
+        (th, c, s, G, scratch, dr, bacc, phis, th_nom, e, ei, live, near),
+        (TH, CC, SS, thA, cA, sA, pcB, wB, D, LF, span, m_span),
+        (x, y, vx, vy, fx, fy, ax, ay, tile),
+        (xs, ys, ax2, ay2, ax3, ay3, ax4, ay4, vx2, vy2, vx3, vy3, vx4, vy4),
+    )
+
+
+# Without reference counting (see the comment block above Angles): the counts were a fifth of a
+# seeded batch's time (perf, 64 cases); make bench (d2) times the effect.
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def _batch_steps(
+    lo, method, k0, k1, n_steps, dt, ang, slp, rotor, df, rec, state, status, flags, chunk, work, lanes, motion, rk
+):
+    """The step loop of :func:`_integrate_batch` over the steps k0..k1-1, with the chunk's arrays
+    it made: its flags and fixed arrays (``flags``, ``chunk``), the passes' work arrays (``work``,
+    ``lanes``), the rotor's state and forces (``motion``) and the Runge-Kutta stages (``rk``)."""
+    shared_angles, shared_gaps, one, skip, all_slip, reach = flags
+    prof, uq, loc, hasA, grp, slots, window, common, dmax, balldep, slack, W, K, gap = chunk
+    th, c, s, G, scratch, dr, bacc, phis, th_nom, e, ei, live, near = work
+    TH, CC, SS, thA, cA, sA, pcB, wB, D, LF, span, m_span = lanes
+    x, y, vx, vy, fx, fy, ax, ay, tile = motion
+    xs, ys, ax2, ay2, ax3, ay3, ax4, ay4, vx2, vy2, vx3, vy3, vx4, vy4 = rk
+    base = ang.base
+    Z = base.shape[0]
+    S = ang.table.shape[1]
+    n = x.shape[0]
+    table0 = ang.table[uq[0]]
+    invM = 1.0 / rotor.mass
+    C = rotor.damping
+    limit = rotor.limit
+    slot = rec.slot
+    out = rec.out
+    every = rec.every
+    bad, stop = status.bad, status.stop
+    v_limit = 1e3 * limit / dt
+    n_tile = 0
+    j0 = 0
     for k in range(k0, k1):
         if stop[0]:
             return
@@ -1203,7 +1250,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         if shared_angles:
             ball_forces_batch(x, y, c, s, K, G, 0, fx, fy)
         else:
-            ball_forces_cases(x, y, CC, SS, K, G, 0, fx, fy)
+            ball_forces_cases(x, y, CC, SS, K, G, 0, fx, fy, live[0])
         _accelerations(W, C, invM, vx, vy, fx, fy, ax, ay)
         if k % every == 0:
             if n_tile == 0:
@@ -1261,13 +1308,13 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
                     )
             h2 = 0.5 * dt
             _rk_stage(h2, x, y, vx, vy, vx, vy, ax, ay, xs, ys, vx2, vy2)
-            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy, live)
             _accelerations(W, C, invM, vx2, vy2, fx, fy, ax2, ay2)
             _rk_stage(h2, x, y, vx, vy, vx2, vy2, ax2, ay2, xs, ys, vx3, vy3)
-            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 1, fx, fy, live)
             _accelerations(W, C, invM, vx3, vy3, fx, fy, ax3, ay3)
             _rk_stage(dt, x, y, vx, vy, vx3, vy3, ax3, ay3, xs, ys, vx4, vy4)
-            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 2, fx, fy)
+            _forces(shared_angles, xs, ys, c, s, CC, SS, K, G, 2, fx, fy, live)
             _accelerations(W, C, invM, vx4, vy4, fx, fy, ax4, ay4)
             for b in range(n):
                 x[b] += dt / 6.0 * (vx[b] + 2.0 * vx2[b] + 2.0 * vx3[b] + vx4[b])
