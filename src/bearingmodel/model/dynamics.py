@@ -1046,15 +1046,14 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     R = slots[0].shape[0]
     rel = np.empty(max(ng, R * ng))  # (the window pass keeps one value per race slot of each case here)
     accZ = np.zeros((Z, ng))
-    n_ball = 0  # the cases with a ball defect
+    # the cases with a ball defect: a used slot (of positive width) after their race slots. A case
+    # with fewer slots than the chunk's widest set has unused ones there, which add nothing: leaving
+    # it out changes no bit (the data set's mix: 16 of 64 cases, not all 64)
+    has_ball = np.zeros(n, dtype=np.bool_)
     for b in range(n):
-        n_ball += 1 if df.races[grp[b]] < df.position.shape[1] else 0
-    ball_lanes = np.empty(n_ball, dtype=np.int64)
-    n_ball = 0
-    for b in range(n):
-        if df.races[grp[b]] < df.position.shape[1]:
-            ball_lanes[n_ball] = b
-            n_ball += 1
+        for j in range(df.races[grp[b]], df.position.shape[1]):
+            has_ball[b] = has_ball[b] or df.width[grp[b], j] > 0.0
+    ball_lanes = np.flatnonzero(has_ball)
     # What rules a ball out (:func:`_live_balls`, semi-implicit and forward Euler only: their one
     # stage sees the state of the step): each case's largest slip deviation and its lowest gap.
     # (with shared angles, or a profile per case, the test costs more than it saves)
