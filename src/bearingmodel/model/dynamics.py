@@ -86,9 +86,10 @@ class IntegrationDiverged(RuntimeError):
 # ----------------------------------------------------------------------------------------------
 # The compiled kernel. Its functions are compiled with numba's error_model="numpy" (all but the
 # one-case path, _integrate_one_by_one): a float division by a value known only at run time then
-# follows IEEE 754 instead of first testing the divisor for zero to raise ZeroDivisionError. The test is a branch, and with it loops over the cases
-# of _integrate_batch and _lane_frames stay scalar (numba 0.68: 634 and 68 AVX2 instructions on
-# packed doubles with the test, 747 and 181 without; make bench (d2) times the effect). The divisors
+# follows IEEE 754 instead of first testing the divisor for zero to raise ZeroDivisionError. The
+# test is a branch, and with it the loops over the cases of the step (_batch_steps) and of
+# _lane_frames stay scalar (numba's inspect_asm shows their packed-double AVX2 instructions, fewer
+# with the test; make bench (d2) times the effect). The divisors
 # are 2 pi, the ball spacing 2 pi / Z, Z, the mass, dt, a slot's width (positive: the unused slots,
 # of zero width, are skipped before any division) and a group's widest width, so none is zero and
 # every quotient is the bits it was. The floors use np.floor, a float, not
