@@ -88,8 +88,8 @@ class IntegrationDiverged(RuntimeError):
 # one-case path, _integrate_one_by_one): a float division by a value known only at run time then
 # follows IEEE 754 instead of first testing the divisor for zero to raise ZeroDivisionError. The
 # test is a branch, and with it the loops over the cases of the step (_batch_steps) and of
-# _lane_frames stay scalar (numba's inspect_asm shows their packed-double AVX2 instructions, fewer
-# with the test; make bench (d2) times the effect). The divisors
+# _lane_frames stay scalar (numba's inspect_asm shows which loops use packed-double AVX2
+# instructions). The divisors
 # are 2 pi, the ball spacing 2 pi / Z, Z, the mass, dt, a slot's width (positive: the unused slots,
 # of zero width, are skipped before any division) and a group's widest width, so none is zero and
 # every quotient is the bits it was. The floors use np.floor, a float, not
@@ -99,9 +99,9 @@ class IntegrationDiverged(RuntimeError):
 # No result changes: make figures rebuilds every figure and table byte for byte (the data card's
 # hash of the source aside).
 # The batch's step loop (_batch_steps) and the passes it calls are compiled without numba's reference
-# counting (_nrt=False): they allocate nothing (_integrate_batch makes every array first and holds
-# it), and with the counts each call of a pass, each namedtuple field and each slice paid an atomic
-# increment and decrement, every step.
+# counting (_nrt=False): they allocate nothing (numba refuses to compile an allocation there;
+# _integrate_batch makes every array first and holds it), and with the counts each call of a pass,
+# each namedtuple field and each slice paid an atomic increment and decrement, every step.
 # Its inputs, grouped:
 #   Angles   base (Z,) ball offsets, cbase, sbase (Z,) their cosines and sines; table (P, S, 4, steps):
 #            the angles (rows fixed, shaft, spin, cage) of each of the run's P speed profiles at t
@@ -198,6 +198,14 @@ SINCOS_LIMIT = 2.0**19 * math.pi / 2.0
 #: Chunks of at least this many cases run case-innermost (vectorised over cases); smaller ones case
 #: by case, where the state stays in registers. Both do the same arithmetic (tested to the bit).
 BATCH_MIN = 8
+
+
+@numba.njit(cache=True, error_model="numpy", inline="always")
+def _has_ball_defect(df, g):
+    """Whether defect set g holds a ball defect: its ball slots follow its race slots, and a set with
+    fewer slots than the widest has unused ones there (ball -1), which add nothing to any gap."""
+    R = df.races[g]
+    return R < df.position.shape[1] and df.ball[g, R] >= 0
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -405,7 +413,8 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
             g = df.group[b]
             R = df.races[g]
             _gaps(df, g, table, 0, r, th, gb, phis, gaps)
-            if R < J:
+            ball = _has_ball_defect(df, g)
+            if ball:
                 _ball_defect_gaps(df, g, 0, R, phis, bacc, gaps)
             axk, ayk = _accel(x, y, vx, vy, c, s, gaps, 0, Wb, C, invM, Kb)
             if record:
@@ -436,7 +445,7 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
             else:
                 for st in (1, 2):
                     _gaps(df, g, table, st, r, th, gb, phis, gaps)
-                    if R < J:
+                    if ball:
                         _ball_defect_gaps(df, g, st, R, phis, bacc, gaps)
                 h2 = 0.5 * dt
                 vx2 = vx + h2 * axk
@@ -1047,13 +1056,9 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     R = slots[0].shape[0]
     rel = np.empty(max(ng, R * ng))  # (the window pass keeps one value per race slot of each case here)
     accZ = np.zeros((Z, ng))
-    # the cases with a ball defect: a used slot (of positive width) after their race slots. A case
-    # with fewer slots than the chunk's widest set has unused ones there, which add nothing: leaving
-    # it out changes no bit (the data set's mix: 16 of 64 cases, not all 64)
-    has_ball = np.zeros(n, dtype=np.bool_)
+    has_ball = np.zeros(n, dtype=np.bool_)  # (the data set's mix: 16 of 64 cases)
     for b in range(n):
-        for j in range(df.races[grp[b]], df.position.shape[1]):
-            has_ball[b] = has_ball[b] or df.width[grp[b], j] > 0.0
+        has_ball[b] = _has_ball_defect(df, grp[b])
     ball_lanes = np.flatnonzero(has_ball)
     # What rules a ball out (:func:`_live_balls`, semi-implicit and forward Euler only: their one
     # stage sees the state of the step): each case's largest slip deviation and its lowest gap.
@@ -1123,8 +1128,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     )
 
 
-# Without reference counting (see the comment block above Angles): the counts were a fifth of a
-# seeded batch's time (perf, 64 cases); make bench (d2) times the effect.
+# Without reference counting: see the comment block above Angles.
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _batch_steps(
     lo, method, k0, k1, n_steps, dt, ang, slp, rotor, df, rec, state, status, flags, chunk, work, lanes, motion, rk
