@@ -61,7 +61,6 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 from matplotlib.patches import Patch, Rectangle
-from scipy.signal import resample_poly
 
 import bearingmodel as bm
 from bearingmodel import diagnosis as dg
@@ -80,8 +79,7 @@ records = [n for n, e in reg.items() if e["dataset"] == "CWRU"]
 def load_12k(name):
     """The drive-end signal at 12 kHz (97.mat is sampled at 48 kHz, not 12: resampled; docs/data.md, CWRU quirks)."""
     rec = bmdata.load_record(name)
-    q = round(rec.fs / FS)
-    return rec, (rec.signal if q == 1 else resample_poly(rec.signal, 1, q))
+    return rec, cmp.at_rate(rec, FS)[0]
 
 
 # %% [markdown]
@@ -263,7 +261,7 @@ for n in records:
     e = reg[n]
     rec, x = load_12k(n)
     bearing = bm.load_bearing(e["bearing"])
-    est = dg.estimate_shaft_speed(x, FS, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+    est = cmp.shaft_rate(x, FS, rec, speed_search)
     true = cmp.FAULT_LOCATION.get(e["fault"])  # None: the normal record
     for m in dg.METHODS:
         r = dg.diagnose(x, FS, bearing, 2 * math.pi * est, method=m, band=band_hz)
@@ -483,9 +481,9 @@ for r in graded[~graded.agree].itertuples():
 # %% [markdown]
 # Read from the list above, the disagreements fall into five groups:
 #
-# * **Y where they say P or N**: the 0.014 in outer-race records 197-199 with method 1. The
-#   fundamental passes the threshold and its harmonics stand well above their floors, so the rule
-#   grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
+# * **Y where they say P or N**: the 0.014 in outer-race records 197-199 with method 1, and 198 and
+#   199 with method 3. The fundamental passes the threshold and its harmonics stand well above
+#   their floors, so the rule grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
 #   clearly above everything else. These records are the benchmark's well-known hard group
 #   (Smith & Randall, Tables 5 and B2; docs/data.md, CWRU quirks).
 # * **171 by method 1**: every feature stands far above the threshold, yet the transcription says

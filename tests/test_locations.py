@@ -236,3 +236,13 @@ def test_the_case_innermost_kernel_equals_the_case_by_case_one_to_the_bit(rig, i
         alone = simulate(rig, cases[k], t_end=t_end, integrator=integrator, outputs=("x", "y", "ax"))
         for name in ("x", "y", "ax"):
             assert np.array_equal(getattr(batch, name)[k], getattr(alone, name)[0]), (k, name)
+
+
+def test_a_location_read_at_its_modulation_line_must_have_a_modulation():
+    # diagnosis.grade_location reads a modulation_line location's line at getattr(freqs, modulation):
+    # a location that sets the flag without the rate is refused where it is defined
+    from bearingmodel.model.defects.outer import OuterRace
+
+    with pytest.raises(TypeError, match="modulation_line = True needs a modulation"):
+        type("Broken", (OuterRace,), {"modulation_line": True})
+    assert all(loc.modulation is not None for loc in LOCATIONS.values() if loc.modulation_line)

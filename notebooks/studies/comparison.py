@@ -29,6 +29,23 @@ from bearingmodel.signal.spectra import envelope_spectrum, fast_length, read_lin
 from .paths import DATA
 
 
+def at_rate(rec, fs: float):
+    """A CWRU record's signal at ``fs`` [Hz] and its rate: decimated by the integer ratio where the
+    file is sampled faster (97.mat and the 48 kHz fan-end files; docs/data.md, CWRU quirks)."""
+    from scipy.signal import resample_poly
+
+    q = max(1, round(rec.fs / fs))
+    return (rec.signal, rec.fs) if q == 1 else (resample_poly(rec.signal, 1, q), rec.fs / q)
+
+
+def shaft_rate(x, fs: float, rec, speed_search: float) -> float:
+    """The shaft rate [Hz] of signal ``x`` at ``fs`` [Hz], estimated within ``speed_search`` of the
+    record's label (:func:`~bearingmodel.diagnosis.estimate_shaft_speed`; some labels are off)."""
+    from bearingmodel import diagnosis as dg
+
+    return dg.estimate_shaft_speed(x, fs, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+
+
 def smith_randall_grades():
     """Smith & Randall's (2015) drive-end grades by record name, as transcribed (data/ file's header)."""
     return pd.read_csv(DATA / "smith_randall_2015_de_grades.csv", comment="#").set_index("record")
@@ -382,7 +399,7 @@ def benchmark_beside_openconmo(names, fs: float = 12000.0, speed_search: float =
         rec = load_record(name)
         x = rec.signal - rec.signal.mean()
         bearing = load_bearing(entry["bearing"])
-        f_s = dg.estimate_shaft_speed(x, fs, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+        f_s = shaft_rate(x, fs, rec, speed_search)
         freqs = defect_frequencies(bearing, 2 * math.pi * f_s)
         true = FAULT_LOCATION.get(entry["fault"])
         nyq = 0.5 * fs
@@ -475,7 +492,6 @@ def cage_line_elsewhere(fs: float = 12000.0, speed_search: float = 0.05) -> pd.D
     """
     import numpy as np
     from scipy.io import whosmat
-    from scipy.signal import resample_poly
 
     from bearingmodel import diagnosis as dg
 
@@ -486,12 +502,12 @@ def cage_line_elsewhere(fs: float = 12000.0, speed_search: float = 0.05) -> pd.D
             if not fe:
                 continue
             rec, sensor = load_record(name, channel=fe[0]), "CWRU fan end"
-        else:
+            x, rate = at_rate(rec, fs)
+        else:  # at its own rate
             rec, sensor = load_record(name), "MFPT"
-        q = max(1, round(rec.fs / fs)) if sensor != "MFPT" else 1
-        x, rate = (rec.signal, rec.fs) if q == 1 else (resample_poly(rec.signal, 1, q), rec.fs / q)
+            x, rate = rec.signal, rec.fs
         bearing = load_bearing(e["bearing"])
-        est = dg.estimate_shaft_speed(x, rate, (1 - speed_search) * rec.shaft_hz, (1 + speed_search) * rec.shaft_hz)
+        est = shaft_rate(x, rate, rec, speed_search)
         for m in dg.METHODS:
             r = dg.diagnose(x, rate, bearing, 2 * np.pi * est, method=m)
             rows.append(
@@ -501,7 +517,7 @@ def cage_line_elsewhere(fs: float = 12000.0, speed_search: float = 0.05) -> pd.D
                     "fault": e["fault"],
                     "method": m,
                     "found": r.found or "none",
-                    "by_cage_line_alone": r.found == "ball" and set(r.grades["ball"].features) == {"FTF"},
+                    "by_cage_line_alone": r.found == "ball" and not r.grades["ball"].fault_line_read,
                 }
             )
     return pd.DataFrame(rows)

@@ -537,6 +537,19 @@ class LocationGrade:
     fundamental_ratio: float
     features: dict = field(default_factory=dict)
 
+    @property
+    def fault_line_read(self) -> bool:
+        """Whether the location's own fault line (BPFO, BPFI, 2xBSF) is among its features: False
+        for N, and for a ball graded P by its cage line alone.
+
+        Examples
+        --------
+        >>> from bearingmodel.diagnosis import LocationGrade
+        >>> LocationGrade("ball", "P", 141.0, 1.2, {"FTF": 20.0}).fault_line_read
+        False
+        """
+        return LOCATIONS[self.location].line_name in self.features
+
 
 def _read(freq, amp, f, half, floor_half, threshold):
     """The largest bin of ``amp`` within ``f`` +- ``half`` [Hz] (NaN bins, masked, never chosen) and
@@ -735,8 +748,7 @@ def rank_key(g: LocationGrade) -> tuple[int, bool, float]:
     >>> print(rank_key(outer) > rank_key(ball))
     True
     """
-    line = LOCATIONS[g.location].line_name
-    return (_GRADE_RANK[g.grade], line in g.features, max(g.features.values(), default=0.0))
+    return (_GRADE_RANK[g.grade], g.fault_line_read, max(g.features.values(), default=0.0))
 
 
 def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP) -> dict:
@@ -806,7 +818,7 @@ def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP
         out[best.location] = best
         remaining.remove(best.location)
         found = found or best.location
-        if LOCATIONS[best.location].line_name not in best.features:  # a ball by its cage line alone
+        if not best.fault_line_read:  # a ball by its cage line alone
             fm = getattr(freqs, LOCATIONS[best.location].modulation)
             explained |= np.abs(env.freq - fm) <= _cage_half(fm, slip, env.resolution)
             continue

@@ -158,6 +158,11 @@ class Location(ABC):
     on_ball: bool = False
     direction: float = 1.0
 
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        if cls.modulation_line and cls.modulation is None:  # the line is read at the modulation's rate
+            raise TypeError(f"{cls.__name__}: modulation_line = True needs a modulation (None here)")
+
     @property
     def frame_code(self) -> int:
         """Row of the kernel's angle table the defect turns with (:data:`~bearingmodel.model.kinematics.FRAMES`)."""
