@@ -1,16 +1,16 @@
 """A killed `make figures` leaves only complete files; the next run recovers and rebuilds results/
 byte for byte.
 
-One rebuild serves three checks, because it is the expensive part (two `make figures` runs, of which
-the first is killed: most of `make test`'s time):
-* interrupted runs: the run is killed (SIGKILL, no clean-up) when its first notebook is done and
-  others are mid-run; every file in the results folder must then be complete: identical to the
-  committed version, since a rebuild gives the same bytes (old and new versions coincide);
+The rebuild runs on a few short notebooks (REBUILT), on a copy of results/: two `make figures`
+runs, of which the first is killed when one notebook is done and another is mid-run:
+* interrupted runs: after the SIGKILL (no clean-up) every file in the results folder must be
+  complete: identical to the committed version, since a rebuild gives the same bytes (old and new
+  versions coincide);
 * recovery: a second `make figures` finishes the work;
-* committed results are current: the rebuilt folder (every notebook re-executed from the current
-  code) must equal the committed results/ file for file, figures and tables included. When it does
-  not, run `make figures` and commit results/.
-`make reproducible` adds a second clean rebuild and compares the two.
+* the rebuilt folder, executed notebooks included, must equal the committed results/ file for file.
+That every other notebook's figures and tables are current is checked without a second execution:
+nbval re-executes every notebook in `make test`, and tools/results_current.py requires each result
+file it writes to be the bytes it was. `make reproducible` rebuilds everything twice from clean.
 """
 
 import filecmp
@@ -26,9 +26,12 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-#: The kill comes when the first notebook has finished (the longest run first, so the first to end
-#: takes 35-50 s here and the others are mid-run); a run that prints no such line within this is a failure.
-FIRST_DONE_WITHIN_S = 600.0
+#: The notebooks rebuilt: short ones (about 15 s each here), more than the cores, so that one is
+#: mid-run when the first is done; every other result is left as the copy holds it.
+REBUILT = ("04_time_response", "05_defect_position", "06_radial_load", "07_defect_size")
+#: The kill comes when the first notebook has finished; a run that prints no such line within this
+#: is a failure.
+FIRST_DONE_WITHIN_S = 300.0
 
 
 def tree(folder, temporary=False):
@@ -50,8 +53,9 @@ def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
     scratch = tmp_path / "results"
     shutil.copytree(RESULTS, scratch)
     for p in scratch.rglob("*"):
-        os.utime(p, (0, 0))  # older than every source: make re-executes every notebook
-    cmd = ["make", "-C", str(ROOT), "--no-print-directory", "figures", f"RESULTS={scratch}"]
+        os.utime(p, (0, 0))  # older than every source: make re-executes every notebook asked for
+    notebooks = " ".join(f"notebooks/{n}.py" for n in REBUILT)
+    cmd = ["make", "-C", str(ROOT), "--no-print-directory", "figures", f"RESULTS={scratch}", f"NOTEBOOKS={notebooks}"]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     printed, deadline = [], time.monotonic() + FIRST_DONE_WITHIN_S
     with selectors.DefaultSelector() as sel:  # read make's lines until a notebook is done
@@ -75,8 +79,40 @@ def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
 
     rerun = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert rerun.returncode == 0, rerun.stdout[-3000:]
+    ran = {line.split()[1] for line in (done_before_kill + rerun.stdout).splitlines() if line.startswith("ok ")}
+    assert ran == set(REBUILT), f"the notebooks executed are not those asked for: {sorted(ran)}"
     assert tree(scratch, temporary=True) == [], "temporary files left after recovery"
     diff = differences(scratch, RESULTS)
     assert diff == [], (
         f"the rebuilt results differ from the committed results/ (run `make figures` and commit results/): {diff}"
     )
+
+
+def test_the_results_check_names_a_changed_a_new_and_a_left_over_file(tmp_path, capsys):
+    # tools/results_current.py, as make test runs it around nbval, on a folder of four files
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("results_current", ROOT / "tools" / "results_current.py")
+    rc = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(rc)
+    res, state = tmp_path / "results", tmp_path / "state.json"
+    for name in ("same.csv", "changed.csv", "left.csv"):
+        (res / "tables").mkdir(parents=True, exist_ok=True)
+        (res / "tables" / name).write_text(name)
+        os.utime(res / "tables" / name, (0, 0))  # written long before, as a checkout's files are
+    assert rc.main("snapshot", str(state), str(res)) == 0
+    (res / "tables" / "same.csv").write_text("same.csv")  # written again, the same bytes
+    (res / "tables" / "changed.csv").write_text("other bytes")
+    (res / "figures").mkdir()
+    (res / "figures" / "new.png").write_bytes(b"png")
+    assert rc.main("check", str(state), str(res)) == 1
+    out = capsys.readouterr().out
+    assert "differs from the committed bytes: tables/changed.csv" in out
+    assert "not committed: figures/new.png" in out
+    assert "left over): tables/left.csv" in out
+    assert "same.csv" not in out
+    # all written again, the same bytes: current
+    (res / "figures" / "new.png").unlink()
+    for name in ("changed.csv", "left.csv"):
+        (res / "tables" / name).write_text(name)
+    assert rc.main("check", str(state), str(res)) == 0
