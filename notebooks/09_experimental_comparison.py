@@ -137,6 +137,7 @@ print(
 # compares the 0.53 mm record's measures one by one; 0.36 mm is only here).
 
 # %%
+# NBVAL_CHECK_OUTPUT
 sizes_mm = {n: float(reg[n]["fault_diameter_in"]) * 25.4 for n in size_records}
 sensor_model = model_sensor_signals(
     bm.load_rig("cwru_de"), size_records, 12000.0, slip=sensor_slip, t_end=sensor_t_end, t_discard=t_discard

@@ -41,6 +41,23 @@ def test_executed_copy_matches_source(source):
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=[s.stem for s in SOURCES])
+def test_every_cell_that_prints_is_compared_by_nbval(source):
+    """nbval runs --nbval-lax: it compares only the cells marked NBVAL_CHECK_OUTPUT. With every
+    printing cell marked, make test compares every printed number of every notebook, and its results
+    check (tools/results_current.py) every figure and table: the whole of results/ but the figures'
+    inline copies in the executed notebooks."""
+    run = nbformat.read(ROOT / "results" / "notebooks" / f"{source.stem}.ipynb", as_version=4)
+    unmarked = [
+        c.source.splitlines()[0]
+        for c in run.cells
+        if c.cell_type == "code"
+        and any(o.get("output_type") in ("stream", "execute_result") for o in c.get("outputs", []))
+        and "# NBVAL_CHECK_OUTPUT" not in (line.strip() for line in c.source.splitlines())  # nbval's reading
+    ]
+    assert not unmarked, f"{source.name}: cells that print but are not marked # NBVAL_CHECK_OUTPUT: {unmarked}"
+
+
+@pytest.mark.parametrize("source", SOURCES, ids=[s.stem for s in SOURCES])
 def test_executed_copy_holds_no_machine_specific_paths(source):
     """An absolute path in an output would differ on every machine (and break byte-identical rebuilds)."""
     executed = ROOT / "results" / "notebooks" / f"{source.stem}.ipynb"
