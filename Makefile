@@ -160,19 +160,19 @@ reproducible: $(STAMP) ## Rebuild results/ twice from clean into build/repro and
 	diff -r build/repro/a build/repro/b && echo "reproducible: two clean rebuilds are identical ($$(find build/repro/a -type f | wc -l) files)"
 	diff -r build/repro/a results && echo "reproducible: and identical to the committed results/"
 
-test: $(STAMP) lint ## Lint, doctests of the docstrings' Examples, unit tests (the site's build among them), notebook/source sync, nbval over the executed notebooks, which must write every result file back byte for byte
+test: $(STAMP) lint ## Lint, doctests of the docstrings' Examples, unit tests (the site's build among them), notebook/source sync, nbval over the executed notebooks, whose figures, tables and models must be those of results/ byte for byte
 	$(PY) -m pytest -q -p no:cacheprovider --doctest-modules src/bearingmodel
 	$(PY) -m pytest -q tests
 	@if ls results/notebooks/*.ipynb >/dev/null 2>&1; then \
-	  $(PY) tools/results_current.py snapshot build/nbval/results.json && \
-	  $(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) nbval && \
-	  $(PY) tools/results_current.py check build/nbval/results.json; \
+	  $(PY) tools/results_current.py prepare build/nbval/results && \
+	  $(if $(filter 1,$(JOBS)),,NUMBA_NUM_THREADS=1) $(MAKE) --no-print-directory -j$(JOBS) nbval RESULTS=build/nbval/results && \
+	  $(PY) tools/results_current.py check build/nbval/results; \
 	else echo "no executed notebooks in results/notebooks yet: nbval skipped"; fi
 
 # nbval re-executes each executed notebook in a pytest of its own, JOBS at a time, the slowest first
 # (one pytest over all of them ran them one by one); each prints one line, or its log if it fails.
-# Each notebook writes its figures and tables into results/ as make figures does: under make test,
-# tools/results_current.py then requires every one of them to be the bytes it was (results current).
+# Each notebook writes its figures, tables and models into $(RESULTS): make test points it at a copy
+# of results/, and tools/results_current.py then requires the copy to equal results/ byte for byte.
 # Its kernels start in results/notebooks/: the notebooks' studies package is put on their path.
 NBVAL_RUNS := $(patsubst results/notebooks/%.ipynb,nbval-%,$(wildcard results/notebooks/*.ipynb))
 .PHONY: nbval $(NBVAL_RUNS)

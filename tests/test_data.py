@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from bearingmodel import defect_frequencies, envelope_spectrum, load_bearing
+from bearingmodel.analysis.classifier import to_rate
 from bearingmodel.io import records as bmdata
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -241,10 +242,6 @@ def test_method_4_names_no_location_on_the_fault_free_record_and_the_true_one_on
         if true is not None:
             assert str(grades.loc[name, "overall"]).startswith("Y"), name  # the premise: graded Y
         r = bmdata.load_record(name)
-        x = r.signal
-        if round(r.fs) != 12000:  # 97.mat is sampled at 48 kHz (docs/data.md, CWRU quirks)
-            from scipy.signal import resample_poly
-
-            x = resample_poly(x, 1, round(r.fs / 12000.0))
+        x, _ = to_rate(r.signal, r.fs, (12000.0,))  # 97.mat is sampled at 48 kHz (docs/data.md, CWRU quirks)
         report = diagnose(x, 12000.0, bearing, 2 * math.pi * r.shaft_hz, method=4)
         assert report.found == true, (name, {k: g.grade for k, g in report.grades.items()})

@@ -46,15 +46,25 @@ def test_every_cell_that_prints_is_compared_by_nbval(source):
     printing cell marked, make test compares every printed number of every notebook, and its results
     check (tools/results_current.py) every figure and table: the whole of results/ but the figures'
     inline copies in the executed notebooks."""
+
+    def marked(cell):  # nbval reads its markers from any line of the cell
+        return "# NBVAL_CHECK_OUTPUT" in (line.strip() for line in cell.source.splitlines())
+
     run = nbformat.read(ROOT / "results" / "notebooks" / f"{source.stem}.ipynb", as_version=4)
-    unmarked = [
+    printed = [  # in the committed copy: the cells that printed
         c.source.splitlines()[0]
         for c in run.cells
         if c.cell_type == "code"
         and any(o.get("output_type") in ("stream", "execute_result") for o in c.get("outputs", []))
-        and "# NBVAL_CHECK_OUTPUT" not in (line.strip() for line in c.source.splitlines())  # nbval's reading
+        and not marked(c)
     ]
-    assert not unmarked, f"{source.name}: cells that print but are not marked # NBVAL_CHECK_OUTPUT: {unmarked}"
+    assert not printed, f"{source.name}: cells that print but are not marked # NBVAL_CHECK_OUTPUT: {printed}"
+    calls = [  # in the source: the cells that call print or display (a cell may print only in new code)
+        c.source.splitlines()[0]
+        for c in jupytext.read(source).cells
+        if c.cell_type == "code" and re.search(r"\b(print|display)\(", c.source) and not marked(c)
+    ]
+    assert not calls, f"{source.name}: cells that print but are not marked # NBVAL_CHECK_OUTPUT: {calls}"
 
 
 @pytest.mark.parametrize("source", SOURCES, ids=[s.stem for s in SOURCES])

@@ -1,16 +1,17 @@
-"""A killed `make figures` leaves only complete files; the next run recovers and rebuilds results/
-byte for byte.
+"""A killed `make figures` leaves only complete files, and the next run recovers and rebuilds the
+same bytes; and the results check of `make test` (tools/results_current.py) finds what it should.
 
 The rebuild runs on a few short notebooks (REBUILT), on a copy of results/: two `make figures`
-runs, of which the first is killed when one notebook is done and another is mid-run:
+runs, of which the first is killed when one notebook is done and the others are still running:
 * interrupted runs: after the SIGKILL (no clean-up) every file in the results folder must be
   complete: identical to the committed version, since a rebuild gives the same bytes (old and new
   versions coincide);
 * recovery: a second `make figures` finishes the work;
 * the rebuilt folder, executed notebooks included, must equal the committed results/ file for file.
-That every other notebook's figures and tables are current is checked without a second execution:
-nbval re-executes every notebook in `make test`, and tools/results_current.py requires each result
-file it writes to be the bytes it was. `make reproducible` rebuilds everything twice from clean.
+That every notebook's figures, tables and models are current is checked without a second
+execution: in `make test` nbval re-executes every notebook into a copy of results/, and
+tools/results_current.py requires the copy to equal results/. `make reproducible` rebuilds
+everything twice from clean.
 """
 
 import filecmp
@@ -26,8 +27,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "results"
-#: The notebooks rebuilt: short ones (about 15 s each here), more than the cores, so that one is
-#: mid-run when the first is done; every other result is left as the copy holds it.
+#: The notebooks rebuilt: four short ones (6-15 s each here), so that with two cores or more some
+#: are still running when the first is done; every other result is left as the copy holds it.
 REBUILT = ("04_time_response", "05_defect_position", "06_radial_load", "07_defect_size")
 #: The kill comes when the first notebook has finished; a run that prints no such line within this
 #: is a failure.
@@ -80,7 +81,9 @@ def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
     rerun = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     assert rerun.returncode == 0, rerun.stdout[-3000:]
     ran = {line.split()[1] for line in (done_before_kill + rerun.stdout).splitlines() if line.startswith("ok ")}
-    assert ran == set(REBUILT), f"the notebooks executed are not those asked for: {sorted(ran)}"
+    assert ran <= set(REBUILT), f"notebooks executed that were not asked for: {sorted(ran - set(REBUILT))}"
+    # each asked for was executed again (its copy dated 1970 above; "ok" may be lost to the kill)
+    assert all((scratch / "notebooks" / f"{n}.ipynb").stat().st_mtime > 0 for n in REBUILT)
     assert tree(scratch, temporary=True) == [], "temporary files left after recovery"
     diff = differences(scratch, RESULTS)
     assert diff == [], (
@@ -88,31 +91,46 @@ def test_killed_run_leaves_complete_files_and_the_next_run_recovers(tmp_path):
     )
 
 
-def test_the_results_check_names_a_changed_a_new_and_a_left_over_file(tmp_path, capsys):
-    # tools/results_current.py, as make test runs it around nbval, on a folder of four files
+def test_the_results_check_names_a_changed_a_new_a_deleted_and_a_left_over_file(tmp_path, capsys):
+    # tools/results_current.py as make test runs it around nbval: prepare the copy, let the
+    # "notebooks" write into it, check it against results/, which is never written
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("results_current", ROOT / "tools" / "results_current.py")
     rc = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(rc)
-    res, state = tmp_path / "results", tmp_path / "state.json"
-    for name in ("same.csv", "changed.csv", "left.csv"):
-        (res / "tables").mkdir(parents=True, exist_ok=True)
+    res, copy = tmp_path / "results", tmp_path / "copy"
+    names = ("same.csv", "changed.csv", "left.csv", "deleted.csv")
+    (res / "tables").mkdir(parents=True)
+    (res / "notebooks").mkdir()
+    for name in names:
         (res / "tables" / name).write_text(name)
-        os.utime(res / "tables" / name, (0, 0))  # written long before, as a checkout's files are
-    assert rc.main("snapshot", str(state), str(res)) == 0
-    (res / "tables" / "same.csv").write_text("same.csv")  # written again, the same bytes
-    (res / "tables" / "changed.csv").write_text("other bytes")
-    (res / "figures").mkdir()
-    (res / "figures" / "new.png").write_bytes(b"png")
-    assert rc.main("check", str(state), str(res)) == 1
+    (res / "notebooks" / "01.ipynb").write_text("{}")  # not a notebook's output: not copied, not checked
+    (res / "tables" / ".tmp-x.csv").write_text("a killed save")  # hidden: not a result
+    assert rc.main("prepare", str(copy), str(res)) == 0
+    assert sorted(p.name for p in copy.rglob("*") if p.is_file()) == sorted(names)
+
+    def write(name, text):  # as save_table does: a new file moved into place
+        tmp = copy / "tables" / f".tmp-{name}"
+        tmp.write_text(text)
+        os.replace(tmp, copy / "tables" / name)
+
+    write("same.csv", "same.csv")  # the same bytes again
+    write("changed.csv", "other bytes")
+    (copy / "tables" / "deleted.csv").unlink()
+    (copy / "figures").mkdir()
+    (copy / "figures" / "new.png").write_bytes(b"png")
+    assert rc.main("check", str(copy), str(res)) == 1
     out = capsys.readouterr().out
-    assert "differs from the committed bytes: tables/changed.csv" in out
-    assert "not committed: figures/new.png" in out
+    assert "differs from what the notebook writes now: tables/changed.csv" in out
+    assert "not in results/: figures/new.png" in out
     assert "left over): tables/left.csv" in out
-    assert "same.csv" not in out
-    # all written again, the same bytes: current
-    (res / "figures" / "new.png").unlink()
-    for name in ("changed.csv", "left.csv"):
-        (res / "tables" / name).write_text(name)
-    assert rc.main("check", str(state), str(res)) == 0
+    assert "deleted by a notebook: tables/deleted.csv" in out
+    assert "same.csv" not in out and "ipynb" not in out and ".tmp-" not in out
+    assert (res / "tables" / "changed.csv").read_text() == "changed.csv", "results/ was written"
+    # every file written again with the bytes results/ holds: current
+    (copy / "figures" / "new.png").unlink()
+    for name in names[1:]:
+        write(name, name)
+    assert rc.main("check", str(copy), str(res)) == 0
+    assert "all 4 result files" in capsys.readouterr().out

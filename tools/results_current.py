@@ -1,59 +1,66 @@
-"""Whether nbval's re-execution wrote every result file back as it was (`make test`).
+"""Whether nbval's re-execution of the notebooks makes results/ as it is (`make test`).
 
-    python tools/results_current.py snapshot STATE.json   # before nbval
-    python tools/results_current.py check STATE.json      # after it
+    python tools/results_current.py prepare COPY   # before nbval, which then writes into COPY
+    python tools/results_current.py check COPY     # after it
 
 nbval re-executes every notebook from the current code, and each notebook writes its figures,
-tables and models into results/ as `make figures` does. So after nbval each of those files must
-hold the bytes it held before (the results were current) and must have been written again (no
-notebook leaves behind a file it no longer makes), and no file may appear that results/ did not
-hold (a result not committed). `snapshot` records each file's SHA-256, and its own time stamp is
-the moment; `check` compares and names every file that fails, with the command that mends it. The
-executed notebooks themselves are checked by nbval (the cells marked NBVAL_CHECK_OUTPUT), by
-tests/test_notebook_sync.py (their cells equal their sources) and, for the notebooks it rebuilds,
-by tests/test_rebuild.py.
+tables and models where ``$BEARINGMODEL_RESULTS`` points, as under `make figures`. `make test`
+points it at COPY, a copy of results/ (its executed notebooks aside) whose files are all dated
+1970, so that results/ itself is never written and a stale file keeps failing until `make figures`
+is run and its output committed. Afterwards every file of results/ must be in COPY with the same
+bytes and a new date (written again: no notebook leaves behind a file it no longer makes), and
+COPY may hold no file results/ does not (a result not committed). Notebooks that read another's
+tables (18 reads 14's, 10 reads every other's) read COPY's, which are the committed bytes, or the
+same bytes written again when the results are current. Hidden files (the temporary files of a
+save) are not results. The executed notebooks themselves are checked by nbval (every cell that
+prints), by tests/test_notebook_sync.py (their cells equal their sources) and, for the notebooks it
+rebuilds, by tests/test_rebuild.py; `make reproducible` compares the whole of results/.
 """
 
-import hashlib
-import json
+import os
+import shutil
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-FOLDERS = ("figures", "tables", "models")  # what the notebooks write; results/notebooks/ is papermill's
+SKIP = ("notebooks",)  # papermill's executed notebooks: nbval reads them, the notebooks do not write them
 
 
-def files(results: Path) -> dict:
-    """{path relative to results: SHA-256} of every result file (temporary files of a save excluded)."""
-    out = {}
-    for folder in FOLDERS:
-        for p in sorted((results / folder).rglob("*")):
-            if p.is_file() and not p.name.startswith(".tmp-"):
-                out[str(p.relative_to(results))] = hashlib.sha256(p.read_bytes()).hexdigest()
-    return out
+def files(results: Path) -> list:
+    """Every result file below ``results`` (relative paths): hidden files and SKIP's folders aside."""
+    return sorted(
+        p.relative_to(results)
+        for p in results.rglob("*")
+        if p.is_file() and not p.name.startswith(".") and p.relative_to(results).parts[0] not in SKIP
+    )
 
 
-def main(mode: str, state: str, results: str = str(ROOT / "results")) -> int:
-    results, state = Path(results), Path(state)
-    if mode == "snapshot":
-        state.parent.mkdir(parents=True, exist_ok=True)
-        state.write_text(json.dumps({"files": files(results)}))
+def main(mode: str, copy: str, results: str = str(ROOT / "results")) -> int:
+    results, copy = Path(results), Path(copy)
+    if mode == "prepare":
+        shutil.rmtree(copy, ignore_errors=True)
+        for p in files(results):
+            (copy / p).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(results / p, copy / p)
+            os.utime(copy / p, (0, 0))
         return 0
     if mode != "check":
-        raise SystemExit(f"mode = {mode!r}: allowed snapshot, check")
-    before = json.loads(state.read_text())
-    since = state.stat().st_mtime_ns  # the file system's own clock, which stamps the files too
-    after = files(results)
-    changed = [p for p in after if p in before["files"] and after[p] != before["files"][p]]
-    new = [p for p in after if p not in before["files"]]
-    stale = [p for p in after if p in before["files"] and (results / p).stat().st_mtime_ns < since]
-    problems = [f"differs from the committed bytes: {p}" for p in changed]
-    problems += [f"written by a notebook, not committed: {p}" for p in new]
-    problems += [f"written by no notebook (left over): {p}" for p in stale]
+        raise SystemExit(f"mode = {mode!r}: allowed prepare, check")
+    ours, theirs = files(results), set(files(copy))
+    problems = [f"deleted by a notebook: {p}" for p in ours if p not in theirs]
+    kept = [p for p in ours if p in theirs]
+    problems += [f"written by no notebook (left over): {p}" for p in kept if (copy / p).stat().st_mtime_ns == 0]
+    problems += [
+        f"differs from what the notebook writes now: {p}"
+        for p in kept
+        if (copy / p).stat().st_mtime_ns != 0 and (results / p).read_bytes() != (copy / p).read_bytes()
+    ]
+    problems += [f"written by a notebook, not in results/: {p}" for p in sorted(theirs - set(ours))]
     if problems:
-        print("results/ are not current (run `make figures` and commit results/):", *problems, sep="\n  ")
+        print(f"results/ are not current (run `make figures` and commit results/; nbval's files: {copy}):")
+        print("\n".join(f"  {line}" for line in problems))
         return 1
-    print(f"results current: the notebooks wrote all {len(after)} result files again, byte for byte")
+    print(f"results current: the notebooks wrote all {len(ours)} result files again, byte for byte")
     return 0
 
 

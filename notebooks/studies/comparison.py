@@ -30,12 +30,12 @@ from .paths import DATA
 
 
 def at_rate(rec, fs: float):
-    """A CWRU record's signal at ``fs`` [Hz] and its rate: decimated by the integer ratio where the
-    file is sampled faster (97.mat and the 48 kHz fan-end files; docs/data.md, CWRU quirks)."""
-    from scipy.signal import resample_poly
+    """A CWRU record's signal at ``fs`` [Hz] and its rate: decimated by the whole ratio where the file
+    is sampled faster (97.mat and the 48 kHz fan-end files; docs/data.md, CWRU quirks); any other
+    rate is refused (:func:`~bearingmodel.analysis.classifier.to_rate`)."""
+    from bearingmodel.analysis.classifier import to_rate
 
-    q = max(1, round(rec.fs / fs))
-    return (rec.signal, rec.fs) if q == 1 else (resample_poly(rec.signal, 1, q), rec.fs / q)
+    return to_rate(rec.signal, rec.fs, (fs,))
 
 
 def shaft_rate(x, fs: float, rec, speed_search: float) -> float:
