@@ -43,7 +43,8 @@ export OPENBLAS_CORETYPE := Haswell
 endif
 
 # Where figures, tables and executed notebooks go: results/ (committed). `make reproducible` and the
-# interruption test rebuild into other folders with RESULTS=... .
+# interruption test rebuild into other folders with RESULTS=... , and make test's nbval writes the
+# notebooks' figures, tables and models into a copy of results/ with it.
 RESULTS ?= results
 export BEARINGMODEL_RESULTS := $(abspath $(RESULTS))
 WORK := build/work/$(subst /,_,$(abspath $(RESULTS)))
@@ -171,8 +172,9 @@ test: $(STAMP) lint ## Lint, doctests of the docstrings' Examples, unit tests (t
 
 # nbval re-executes each executed notebook in a pytest of its own, JOBS at a time, the slowest first
 # (one pytest over all of them ran them one by one); each prints one line, or its log if it fails.
-# Each notebook writes its figures, tables and models into $(RESULTS): make test points it at a copy
-# of results/, and tools/results_current.py then requires the copy to equal results/ byte for byte.
+# Each notebook writes its figures, tables and models into $(RESULTS): results/ under a plain make
+# nbval; make test points it at a copy of results/, and tools/results_current.py then requires the
+# copy to equal results/ byte for byte.
 # Its kernels start in results/notebooks/: the notebooks' studies package is put on their path.
 NBVAL_RUNS := $(patsubst results/notebooks/%.ipynb,nbval-%,$(wildcard results/notebooks/*.ipynb))
 .PHONY: nbval $(NBVAL_RUNS)

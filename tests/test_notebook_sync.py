@@ -47,6 +47,12 @@ def test_every_cell_that_prints_is_compared_by_nbval(source):
     check (tools/results_current.py) every figure and table: the whole of results/ but the figures'
     inline copies in the executed notebooks."""
 
+    def shows_text(o):  # printed, a cell's value, or a display that is not a figure (an image and its repr)
+        kind = o.get("output_type")
+        return kind in ("stream", "execute_result") or (
+            kind == "display_data" and not any(m.startswith("image/") for m in o.get("data", {}))
+        )
+
     def marked(cell):  # nbval reads its markers from any line of the cell
         return "# NBVAL_CHECK_OUTPUT" in (line.strip() for line in cell.source.splitlines())
 
@@ -54,9 +60,7 @@ def test_every_cell_that_prints_is_compared_by_nbval(source):
     printed = [  # in the committed copy: the cells that printed
         c.source.splitlines()[0]
         for c in run.cells
-        if c.cell_type == "code"
-        and any(o.get("output_type") in ("stream", "execute_result") for o in c.get("outputs", []))
-        and not marked(c)
+        if c.cell_type == "code" and any(shows_text(o) for o in c.get("outputs", [])) and not marked(c)
     ]
     assert not printed, f"{source.name}: cells that print but are not marked # NBVAL_CHECK_OUTPUT: {printed}"
     calls = [  # in the source: the cells that call print or display (a cell may print only in new code)

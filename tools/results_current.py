@@ -6,12 +6,12 @@
 nbval re-executes every notebook from the current code, and each notebook writes its figures,
 tables and models where ``$BEARINGMODEL_RESULTS`` points, as under `make figures`. `make test`
 points it at COPY, a copy of results/ (its executed notebooks aside) whose files are all dated
-1970, so that results/ itself is never written and a stale file keeps failing until `make figures`
-is run and its output committed. Afterwards every file of results/ must be in COPY with the same
+1970, so that results/ itself is left as it is and a stale file keeps failing until `make figures`
+rewrites it (and, for CI's clean checkout, until that is committed). Afterwards every file of results/ must be in COPY with the same
 bytes and a new date (written again: no notebook leaves behind a file it no longer makes), and
 COPY may hold no file results/ does not (a result not committed). Notebooks that read another's
-tables (18 reads 14's, 10 reads every other's) read COPY's, which are the committed bytes, or the
-same bytes written again when the results are current. Hidden files (the temporary files of a
+tables (18 reads 14's; 10 those of 04-09 and 11-13), and under nbval do not wait for it, read
+COPY's: the committed bytes, or the same bytes written again when the results are current. Hidden files (the temporary files of a
 save) are not results. The executed notebooks themselves are checked by nbval (every cell that
 prints), by tests/test_notebook_sync.py (their cells equal their sources) and, for the notebooks it
 rebuilds, by tests/test_rebuild.py; `make reproducible` compares the whole of results/.
