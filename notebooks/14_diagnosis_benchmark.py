@@ -111,9 +111,9 @@ def load_12k(name):
 # * a location is opened only by its fundamental: harmonics looked for without one (in windows h
 #   times as wide) pick up unrelated lines on the records, 3 × 2 × BSF in most ball records;
 # * the cage line was added after looking at the 0.014 in ball records (185-188), most of which show
-#   a clear line at FTF where the one at 2 × BSF stays near the threshold. Its physical reason (the load zone's modulation of a ball's strikes,
-#   Randall & Antoni 2011, Fig. 1) and Smith & Randall's "partly" for these records hold apart from
-#   our counts, but its effect on the ball counts below is in-sample. The line is not specific to
+#   a clear line at FTF where the one at 2 × BSF stays near the threshold. Its physical reason (the
+#   load zone's modulation of a ball's strikes, Randall & Antoni 2011, Fig. 1) and Smith & Randall's
+#   "partly" for these records hold apart from our counts, but its effect on the ball counts below is in-sample. The line is not specific to
 #   a ball: outer- and inner-race records show it too, which is why it only grades P, only where no
 #   fault line is read, and ranks last. Its false rate on noise is printed below; its floor is the
 #   median of few bins, so it can be higher than a fundamental's.
@@ -483,8 +483,8 @@ for r in graded[~graded.agree].itertuples():
 #
 # * **Y where they say P or N**: the 0.014 in outer-race records 197-199 with method 1, and 198 and
 #   199 with method 3. The fundamental passes the threshold and its harmonics stand well above
-#   their floors, so the rule grades Y. Smith & Randall, grading by eye, asked for the classic picture of harmonics that stand
-#   clearly above everything else. These records are the benchmark's well-known hard group
+#   their floors, so the rule grades Y. Smith & Randall, grading by eye, asked for the classic
+#   picture of harmonics that stand clearly above everything else. These records are the benchmark's well-known hard group
 #   (Smith & Randall, Tables 5 and B2; docs/data.md, CWRU quirks).
 # * **171 by method 1**: every feature stands far above the threshold, yet the transcription says
 #   P1. This is the one disagreement the rule cannot account for. The transcribed grade should be
@@ -959,8 +959,7 @@ plt.show()
 #   outer-race defect at 90°, outside the zone, needs more signal. Where a ball curve starts above
 #   zero at the lowest SNRs, one draw's noise carries a cage line of its own, a false feature
 #   (printed under the table: each draw's noise diagnosed alone, with the feature it showed). A
-#   draw's noise
-#   is scaled, not drawn again, between SNRs, so its false feature repeats across them; the
+#   draw's noise is scaled, not drawn again, between SNRs, so its false feature repeats across them; the
 #   limits, which need half the draws, do not rest on it. Methods 2 and 4, both
 #   prewhitened by the cepstrum, find the model's ball faults only above the noise (method 2) or
 #   not at all at these SNRs (method 4). The prewhitening flattens the spectrum, so the one

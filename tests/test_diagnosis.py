@@ -373,3 +373,15 @@ def test_bad_input_to_diagnose_is_refused_by_name():
         dg.diagnose(np.array([]), FS, bearing, w)
     with pytest.raises(ValueError, match="real"):
         dg.diagnose(x + 0j, FS, bearing, w)
+
+
+@pytest.mark.parametrize("seconds, floor_bins, window_bins", [(10.0, 55, 5), (2.0, 9, 3)])
+def test_the_cage_lines_floor_has_the_bins_the_module_docstring_gives(seconds, floor_bins, window_bins):
+    # FTF +- FTF/4 with the line's own window left out (diagnosis._read's floor), of a record of
+    # ``seconds`` at 12 kHz and 1797 rpm: the numbers the module docstring quotes
+    f = bm.defect_frequencies(bm.load_bearing("SKF6205"), 2 * math.pi * 1797 / 60)
+    env = bm.envelope_spectrum(np.zeros(int(seconds * FS)), FS, band=(2000.0, 5000.0))
+    half = dg.line_window(f.ftf, env.resolution)
+    offset = np.abs(env.freq - f.ftf)
+    assert int(np.sum(offset <= half)) == window_bins
+    assert int(np.sum((offset <= 0.25 * f.ftf) & (offset > half))) == floor_bins

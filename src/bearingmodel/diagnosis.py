@@ -52,8 +52,8 @@ rate FTF):
   balls, carried through the load zone at FTF, modulate a race fault's impacts). So it never adds
   to a ball whose fundamental is read, it ranks below every location read by its own fault line,
   and it names the ball only where no fault line is read; it is not in a race's family, so a race
-  record's ball may still grade P by it while the location found is the race's. The shaft rate, an inner race's modulation,
-  is the machine's own line and no feature;
+  record's ball may still grade P by it while the location found is the race's. The shaft rate, an
+  inner race's modulation, is the machine's own line and no feature;
 * a line is explained once: the best-graded location is taken first and its family of lines
   (harmonics and their f_s and FTF sidebands; for a ball named by its cage line, that line's
   window) is left out of the others' (:func:`~bearingmodel.diagnosis.grade`); locations are ranked
@@ -66,8 +66,8 @@ The threshold is set on noise, not on the benchmark: the envelope spectrum of Ga
 Rayleigh-distributed bins, ``P(A > t median) = 2^(-t^2)``. One diagnosis of a 10 s record searches
 about 800 bins (three locations, up to three harmonics in 2 % windows, 0.1 Hz bins), so t = 4
 (2^-16 per bin) gives a false feature in about 1 % of diagnoses of pure noise. The cage line's
-window is a few bins over a floor of few bins (FTF/4 each side: 60 bins for 10 s, 12 for 2 s),
-whose median is itself noisy, so its false rate per diagnosis is higher than its bins' share;
+window is a few bins over a floor of few bins (FTF/4 each side, the window left out: 55 bins of a
+10 s record at 1797 rpm, 9 of a 2 s one; tests/test_diagnosis.py), whose median is itself noisy, so its false rate per diagnosis is higher than its bins' share;
 notebook 14 (section 1) measures both on noise.
 """
 
@@ -688,7 +688,7 @@ def grade_location(
     shaft = np.arange(1, int(freq[-1] / freqs.shaft) + 1) * freqs.shaft
     without_shaft = _mask_near(freq, amp, shaft, lock)
     found = {}
-    f1, r1, ok = _read(freq, without_shaft, f0, max(slip * f0, 1.6 * env.resolution), floor_half, threshold)
+    f1, r1, ok = _read(freq, without_shaft, f0, line_window(f0, env.resolution, slip), floor_half, threshold)
     if ok:
         found[name] = r1
     for h in (2, 3):
@@ -705,17 +705,40 @@ def grade_location(
             found[f"{name}+-{'f_s' if sb == 'shaft' else 'FTF'}"] = min(r_lo, r_hi)
     if not ok and LOCATIONS[location].modulation_line:  # a ball's cage line FTF, in its own window
         fm = getattr(freqs, sb)
-        _, r, c = _read(freq, amp, fm, _cage_half(fm, slip, env.resolution), 0.25 * fm, threshold)
+        _, r, c = _read(freq, amp, fm, line_window(fm, env.resolution, slip), 0.25 * fm, threshold)
         if c:
             found[sb.upper()] = r
     g = "Y" if len(found) >= 2 else ("P" if found else "N")
     return LocationGrade(location, g, f1, r1, found)
 
 
-def _cage_half(f_cage: float, slip: float, resolution: float) -> float:
-    """The half-width [Hz] of the cage line's window: ``slip`` of FTF, at least 1.6 bins (as a
-    fundamental's)."""
-    return max(slip * f_cage, 1.6 * resolution)
+def line_window(f: float, resolution: float, slip: float = SLIP) -> float:
+    """The half-width [Hz] of the window a fundamental (or a ball's cage line) at ``f`` is read in.
+
+    ``slip`` of ``f``, as the rolling elements' slip moves the line (module docstring), and at least
+    1.6 bins, so that a line between two bins is still inside.
+
+    Parameters
+    ----------
+    f : float
+        The line's kinematic frequency [Hz].
+    resolution : float
+        The spectrum's bin spacing [Hz].
+    slip : float, optional
+        The window's half-width as a fraction of ``f`` [-] (default :data:`~bearingmodel.diagnosis.SLIP`).
+
+    Returns
+    -------
+    float
+        The half-width [Hz].
+
+    Examples
+    --------
+    >>> from bearingmodel.diagnosis import line_window
+    >>> print(round(line_window(107.4, 0.1), 3), round(line_window(11.93, 0.1), 3))  # BPFO, FTF; 10 s, 1797 rpm
+    2.148 0.239
+    """
+    return max(slip * f, 1.6 * resolution)
 
 
 #: Sideband orders of a location's family taken out of the others' search once it is found.
@@ -820,7 +843,7 @@ def grade(env: Spectrum, freqs, threshold: float = THRESHOLD, slip: float = SLIP
         found = found or best.location
         if not best.fault_line_read:  # a ball by its cage line alone
             fm = getattr(freqs, LOCATIONS[best.location].modulation)
-            explained |= np.abs(env.freq - fm) <= _cage_half(fm, slip, env.resolution)
+            explained |= np.abs(env.freq - fm) <= line_window(fm, env.resolution, slip)
             continue
         f1 = best.fundamental_hz
         for h in (1, 2, 3):

@@ -35,9 +35,9 @@ import numpy as np
 
 from .._checks import check_positive, check_signal
 from ..diagnosis import (
-    SLIP,
     envelope_method,
     kurtogram_envelope,
+    line_window,
     linear_prediction_residual,
     local_line_ratio,
     narrowest_band,
@@ -134,8 +134,7 @@ def to_rate(signal, fs: float, rates):
 
 
 def _ratio(env, f, res):
-    half = max(SLIP * f, 1.6 * res)
-    return math.log10(max(local_line_ratio(env, f, half, 0.25 * f), FLOOR_RATIO))
+    return math.log10(max(local_line_ratio(env, f, line_window(f, res), 0.25 * f), FLOOR_RATIO))
 
 
 def fault_features(signal, fs: float, bearing: Bearing, shaft_speed: float) -> dict:
