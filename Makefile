@@ -26,7 +26,12 @@ export OPENBLAS_NUM_THREADS := 1
 export MKL_NUM_THREADS := 1
 export NUMEXPR_NUM_THREADS := 1
 export MPLCONFIGDIR := $(CURDIR)/build/mpl
-export NUMBA_CACHE_DIR := $(CURDIR)/build/numba
+# numba checks a cached kernel against its own file's date only, not the files of the functions it
+# inlines (numba's "Notes on Caching", cache invalidation): a kernel of model/dynamics.py would
+# outlive an edit of defects/pulses.py. The cache is therefore kept per checksum of the package's
+# sources, and an edit anywhere compiles afresh.
+SRC_SUM := $(shell cat $(sort $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel/*/*/*.py)) | cksum | cut -d' ' -f1)
+export NUMBA_CACHE_DIR := $(CURDIR)/build/numba/$(SRC_SUM)
 # Downloaded records (when no mirror is set) go to the clone's ignored data/cache/
 export BEARINGMODEL_DATA_CACHE ?= $(CURDIR)/data/cache
 export SOURCE_DATE_EPOCH := 0
