@@ -58,6 +58,41 @@ def test_other_shapes():
     assert pulse_shape("hermite", np.array([-0.1, 1.0, 1.5])) == pytest.approx([0, 0, 0], abs=tol)  # outside
 
 
+def test_ball_path_is_a_finite_ball_over_a_gap():
+    """``ball_path`` against the geometry of a ball of radius r rolled over a flat gap [0, w]: at each
+    place x of its centre, the lowest centre height at which the ball touches none of the surface's
+    points outside the gap (sampled, both edges included), found by brute force."""
+    r, w = 7.94e-3 / 2, 0.021 * 0.0254  # CWRU's ball, its largest outer-race slot
+    u = np.linspace(0.0, 1.0, 73)  # u = 1 is outside (S = 0), where the ball is back on the surface
+    x = u * w
+    surface = np.concatenate((np.linspace(-r, 0.0, 2001), np.linspace(w, w + r, 2001)))
+    gap = np.abs(x[:, None] - surface[None, :])
+    height = np.sqrt(np.clip(r * r - gap**2, 0.0, None)).max(axis=1)
+    exact = r - height
+    model = geometric_depth(2 * r, w) * pulse_shape("ball_path", u)
+    # the parabola s^2 / (2 r) for r - sqrt(r^2 - s^2), scaled to the exact drop at the middle: its
+    # relative error is at most w^2 / (16 r^2) (1.1e-3 here) to leading order; the edges are
+    # sampled points, so the brute force is exact but for rounding (~1e-18 m, eps r, on ~9e-6 m)
+    bound = w * w / (16 * r * r)
+    assert bound < 1.2e-3
+    assert model == pytest.approx(exact, rel=1.05 * bound, abs=1e-18)
+    assert model[36] == pytest.approx(exact[36], rel=1e-12)  # the middle, where both edges hold the ball
+    assert np.all(pulse_shape("ball_path", u) >= 0.0)  # never pressed
+
+
+def test_ball_path_opens_smoothly_and_turns_at_the_exit_edge():
+    s = lambda v: pulse_shape("ball_path", np.array(v, float))  # noqa: E731
+    slope_entry = (s([EPS]) - s([0.0])) / EPS
+    slope_exit = (s([1.0 - EPS]) - s([1.0 - 2 * EPS])) / EPS
+    # S = 4 u^2 near the entry, 4 (1 - u)^2 near the exit: the one-sided differences are 4 EPS and
+    # -12 EPS (4e-6 and -1.2e-5), where a slope of order one would give about 1
+    assert abs(slope_entry[0]) < 2e-5 and abs(slope_exit[0]) < 2e-5
+    left = (s([0.5]) - s([0.5 - EPS])) / EPS
+    right = (s([0.5 + EPS]) - s([0.5])) / EPS
+    # S' = 8 u before the middle and -8 (1 - u) after: +-4 at it, to O(EPS) of the one-sided differences
+    assert left[0] == pytest.approx(4.0, abs=1e-5) and right[0] == pytest.approx(-4.0, abs=1e-5)
+
+
 @pytest.mark.parametrize("width_mm,drop_um", [(0.5, 7.9), (1.0, 31.6), (1.5, 71.5)])
 def test_geometric_depth(width_mm, drop_um):
     # docs/model_notes.md: r - sqrt(r^2 - L^2/4) for r = 3.97 mm, given to 0.1 um

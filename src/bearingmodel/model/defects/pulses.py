@@ -11,6 +11,20 @@ directly and :func:`pulse_shape` is the same function vectorised for numpy array
   argues against (Section 2.3, after Patil et al. 2010 and Tandon & Choudhury 1997).
 * ``hermite_flipped``: -S(u), the same blend from +1 to -1: the ball is unloaded at entry ("loss of
   contact", Section 2.3's narrative) and pressed at exit. The sign variant of notebook 04.
+* ``ball_path``: ``(1 - |2u - 1|)^2``, the path of a ball of finite size over a gap deeper than its
+  drop (an EDM slot, a spall), not the paper's. The ball rolls in pivoting on the entry edge, its
+  centre sinking by r - sqrt(r^2 - s^2) ~ s^2 / (2 r) after a run s, until it meets the exit edge
+  halfway, and climbs out pivoting on that edge (Sawalhi & Randall 2008, MSSP 22, 1924-1951;
+  Moazen-Ahmadi & Howard 2016, JSV 366: the finite size of the ball sets the path): the gap opens
+  smoothly (zero slope at entry and exit), the path turns abruptly where the ball strikes the exit
+  edge, and the ball is never pressed. The parabola stands for the circle to a relative error
+  of about w^2 / (16 r^2) at most (0.11 % for a 0.53 mm slot under a 7.94 mm ball). On a curved
+  race the path is still a parabola to second order and only its depth changes; the depth is the
+  location's geometric drop (:func:`~bearingmodel.model.defects.base.geometric_depth`: the outer
+  race taken as flat, which puts the drop of a 0.53 mm gap some 20 % above the concave race's, the
+  inner race's convexity included). The picture is two-dimensional: a slot across the whole track,
+  or a pit wider than the ball's contact; a round pit narrower than the contact ellipse holds the
+  ball on both sides, which no pulse shape describes.
 """
 
 from __future__ import annotations
@@ -23,7 +37,7 @@ import numpy as np
 from ..._checks import check_choice
 
 #: Shape name -> the integer code :func:`~bearingmodel.model.defects.pulses.shape_value` and the kernel use. The order is fixed.
-SHAPES = {"hermite": 0, "rectangular": 1, "triangular": 2, "half_sine": 3, "hermite_flipped": 4}
+SHAPES = {"hermite": 0, "rectangular": 1, "triangular": 2, "half_sine": 3, "hermite_flipped": 4, "ball_path": 5}
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -58,7 +72,10 @@ def shape_value(code, u):
         return 1.0 - abs(2.0 * u - 1.0)
     if code == 3:
         return math.sin(math.pi * u)
-    return 4.0 * u * u * u - 6.0 * u * u + 1.0
+    if code == 4:
+        return 4.0 * u * u * u - 6.0 * u * u + 1.0
+    v = 1.0 - abs(2.0 * u - 1.0)
+    return v * v
 
 
 @numba.vectorize(["float64(int64, float64)"], cache=True)
