@@ -117,6 +117,47 @@ def test_the_fit_reads_only_fit_set_records(monkeypatch):
     assert table.kept.dtype == bool
 
 
+def test_a_member_case_takes_the_pulse_shape_and_turns_only_an_outer_race_defect():
+    member = pr.draw_members("CWRU", 1, seed=2).iloc[0]
+    angle = math.radians(member.load_angle)
+    assert angle > 0.0
+    for name, location in (("cwru_145", "outer"), ("cwru_106", "inner"), ("cwru_119", "ball")):
+        base = pr.cmp.record_case(name)
+        (paper,) = pr.member_case(name, member).defects
+        (path,) = pr.member_case(name, member, shape="ball_path").defects
+        assert paper.shape == "hermite" and path.shape == "ball_path" and path.location == location
+        # the load's direction turns a fixed (outer-race) defect only: position - angle, else unchanged
+        expected = base.defects[0].position - (angle if location == "outer" else 0.0)
+        assert path.position == paper.position == expected
+        assert (path.width, path.depth) == (base.defects[0].width, base.defects[0].depth)
+
+
+class _Ran(Exception):
+    pass
+
+
+@needs_mirror
+def test_the_fit_and_the_prediction_run_the_shape_they_are_given(monkeypatch):
+    monkeypatch.setenv(bmdata.MIRROR_ENV, str(MIRROR))
+    seen = []
+
+    def run(rig, cases, **kwargs):
+        seen.append({d.shape for c in cases for d in c.defects})
+        raise _Ran
+
+    monkeypatch.setattr(pr, "simulate", run)
+    members = pr.draw_members("CWRU", 2, seed=3)
+    rig = bm.load_rig("cwru_de")
+    for call in (
+        lambda: pr.fit_members(rig, "CWRU", members, shape="ball_path"),
+        lambda: pr.predict(rig, "CWRU", ["cwru_131", "cwru_106"], members, [None, None], shape="ball_path"),
+        lambda: pr.predict(rig, "CWRU", ["cwru_131"], members, [None, None]),
+    ):
+        with pytest.raises(_Ran):
+            call()
+    assert seen == [{"ball_path"}, {"ball_path"}, {"hermite"}]
+
+
 def test_the_committed_predictions_keep_the_fit_set_apart():
     path = ROOT / "results" / "tables" / "x17_predictions.csv"
     if not path.exists():
@@ -149,16 +190,17 @@ def test_one_path_per_case_is_each_case_through_its_own_path(rig):
 
 
 def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
-    """README: "the 0.007 in outer-race faults at 6:00 and 3:00 within 2x, every larger fault far
-    too strong". Within 2x: the median factor of RMS and envelope line of those cells
-    (x17_summary.csv); far too strong: every larger CWRU fault's predicted RMS and envelope line
-    above the 3x line (x17_predictions.csv)."""
+    """README: "the 0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults too
+    strong (too weak at 12:00), most by more than 3x". Within 2x: the median factor of RMS and
+    envelope line of those cells (x17_summary.csv); the rest on every larger CWRU fault's predicted
+    RMS and envelope line (x17_predictions.csv): above 1 but at 12:00, below 1 there, and more than
+    half of them beyond the 3x lines."""
     summary, pred = ROOT / "results" / "tables" / "x17_summary.csv", ROOT / "results" / "tables" / "x17_predictions.csv"
     if not summary.exists():
         pytest.skip("notebook 17 has not been run")
     assert (
-        "0.007 in outer-race faults at 6:00 and 3:00 within 2x, every larger fault far too strong"
-        in (ROOT / "README.md").read_text()
+        "0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults too strong (too weak at 12:00), "
+        "most by more than 3x" in (ROOT / "README.md").read_text()
     )
     s = pd.read_csv(summary)
     small = s[
@@ -169,4 +211,6 @@ def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
     large = t[
         (t.role == "predict") & (t.dataset == "CWRU") & (t.size_in > 0.007) & t.quantity.isin(["rms", "env_line"])
     ]
-    assert len(large) > 0 and (large.ratio > 3.0).all()
+    top = large.position == "12:00"
+    assert len(large) > 0 and (large.ratio[~top] > 1.0).all() and (large.ratio[top] < 1.0).all()
+    assert (np.maximum(large.ratio, 1.0 / large.ratio) > 3.0).mean() > 0.5

@@ -136,14 +136,17 @@ def draw_members(dataset: str, n: int, seed: int = 0, ranges: dict | None = None
     return pd.DataFrame(out)
 
 
-def member_case(name: str, member, width: float | None = None) -> Case:
+def member_case(name: str, member, width: float | None = None, shape: str = "hermite") -> Case:
     """Record ``name``'s model case (:func:`~.comparison.record_case`) under ``member``'s parameters:
-    its load, clearance and slip, an outer-race defect moved to its angle from the load, and a seed
-    of its own for each (record, member) pair: the record's (:func:`~.comparison.record_seed`) plus
-    the member's, so that no two records of one member share their slip and noise draws."""
+    its load, clearance and slip, an outer-race defect moved to its angle from the load, the defect's
+    pulse ``shape`` (:data:`bearingmodel.SHAPES`; the paper's by default), and a seed of its own for
+    each (record, member) pair: the record's (:func:`~.comparison.record_seed`) plus the member's, so
+    that no two records of one member share their slip and noise draws."""
     base = cmp.record_case(name, width=width)
     angle = math.radians(float(member.get("load_angle", 0.0)))
-    defects = tuple(d if d.location != "outer" else replace(d, position=d.position - angle) for d in base.defects)
+    defects = tuple(
+        replace(d, shape=shape, position=d.position - (angle if d.location == "outer" else 0.0)) for d in base.defects
+    )
     load = float(member["load"]) if "load" in member else None
     return Case(
         load=base.load if base.load is not None else load,
@@ -163,18 +166,19 @@ def sensor_axis(member) -> float:
     return math.radians(float(member.get("mode_axis", 0.0)) - float(member.get("load_angle", 0.0)))
 
 
-def _run(rig, names, members, fs, t_end, width):
-    cases = [member_case(n, m, width) for n in names for _, m in members.iterrows()]
+def _run(rig, names, members, fs, t_end, width, shape):
+    cases = [member_case(n, m, width, shape) for n in names for _, m in members.iterrows()]
     outputs = ("ax", "ay") if {"load_angle", "mode_axis"} & set(members) else ("ax",)
     return simulate(rig, cases, t_end=t_end, dt=sensor_dt(fs), outputs=outputs)
 
 
-def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discard=0.5, width=None):
+def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discard=0.5, width=None, shape="hermite"):
     """Each member's transfer path fitted on ``dataset``'s path record under its parameters, and
     which members :data:`KEEP_FACTOR` keeps.
 
     The path's form and band are those of :data:`~.comparison.SENSOR_FITS`; the records are read
-    through :func:`bearingmodel.io.records.load_record`, and only those of :func:`fit_records`.
+    through :func:`bearingmodel.io.records.load_record`, and only those of :func:`fit_records`. The
+    defects take the pulse ``shape`` (:func:`member_case`); :func:`predict` must be given the same.
     Returns ``(paths, table, fit_rows)``: one :class:`~bearingmodel.measurement.TransferPath` per
     member; one row per member with its parameters, its fitted path, its model of each faulty fit
     record (``env_line_<record>``, ``factor_<record>``) and ``kept``; and, as :func:`predict` gives
@@ -190,7 +194,7 @@ def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discar
         raise ValueError(
             f"{dataset}'s faulty fit records {faulty} must share the path record's rate; got {sorted(rates)} Hz"
         )
-    run = _run(rig.with_(sensor=None), faulty, members, rec.fs, t_end, width)  # the path record's cases first
+    run = _run(rig.with_(sensor=None), faulty, members, rec.fs, t_end, width, shape)  # the path record's first
     k = len(members)
     force = housing_force(run.after(t_discard), [sensor_axis(m) for _, m in members.iterrows()] * len(faulty))[:k]
     paths = []
@@ -250,11 +254,12 @@ def _measure_run(run, names, members, paths, fs, t_discard, band) -> pd.DataFram
     return out
 
 
-def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, width=None, chunk=4):
-    """Every record of ``names`` run by every member (its parameters, its path, its noise): one row
-    per (record, member) with :func:`measures` of the model's sensor signal; ``chunk`` records per
-    batch (memory: records x members x samples). A record of the fit set is refused. The model
-    signals' lengths are in ``attrs["samples"]``."""
+def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, width=None, shape="hermite", chunk=4):
+    """Every record of ``names`` run by every member (its parameters, its path, its noise, the
+    defects' pulse ``shape`` the paths were fitted with): one row per (record, member) with
+    :func:`measures` of the model's sensor signal; ``chunk`` records per batch (memory: records x
+    members x samples). A record of the fit set is refused. The model signals' lengths are in
+    ``attrs["samples"]``."""
     inside = sorted(set(names) & set(fit_records(dataset)))
     if inside:
         raise ValueError(f"records {inside} are in {dataset}'s fit set (FIT_SET): they are fitted, not predicted")
@@ -267,7 +272,7 @@ def predict(rig, dataset, names, members, paths, *, t_end=1.5, t_discard=0.5, wi
     for fs, group in by_rate.items():
         for i in range(0, len(group), chunk):
             part = group[i : i + chunk]
-            run = _run(rig.with_(sensor=None), part, members, fs, t_end, width)
+            run = _run(rig.with_(sensor=None), part, members, fs, t_end, width, shape)
             parts.append(_measure_run(run, part, members, paths, fs, t_discard, band))
     out = pd.concat(parts, ignore_index=True)
     out.attrs["samples"] = {n: v for p in parts for n, v in p.attrs["samples"].items()}
