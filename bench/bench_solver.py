@@ -8,8 +8,8 @@ of the rounds' ratios) and, separately, its scaling to every core: (a) one case 
 seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops are plain.c's
 (-O2), tuned.c's (-O3 -march=native) and tuned.c's limit build (also -fno-math-errno, which lets
 gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
-the number of cases and the simulated time; (d) the cost of each defect location and speed profile
-against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
+the number of cases and the simulated time; (d) the cost of each defect location, speed profile
+and pulse shape (the finite ball's path of notebook 17) against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
 each with its own slip seed, defect position, load and speed, or all of these as in the data set,
 and a preloaded batch) against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
 also for a seeded and a mixed batch.
@@ -169,7 +169,7 @@ def per_core(rep, t_single):
     print(f"{'(b) with all six outputs':26s} {tb_all:11.3f}")
 
     print(
-        "\n(d) cost of each defect location and speed profile, 64 cases x 1 s on 1 thread, against the outer race "
+        "\n(d) cost of each defect location, speed profile and pulse shape, 64 cases x 1 s on 1 thread, against the outer race "
         f"({rep} rounds: median times, and the median of the rounds' ratios)"
     )
     ramp = bm.LinearRamp(start=bm.rpm_to_rad_s(1200), end=bm.rpm_to_rad_s(2400), duration=1.0)
@@ -179,12 +179,17 @@ def per_core(rep, t_single):
         "inner race, constant speed": dict(loc="inner", speed=None, same=True),
         "ball, constant speed": dict(loc="ball", speed=None, same=True),
         "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
+        "outer race, finite ball path": dict(loc="outer", speed=None, same=True, shape="ball_path"),
     }
     batches = {
         name: [
             bm.Case(
                 load=w,
-                defects=(bm.Defect.from_mm_deg(1.0, 0.0 if v["same"] else 5.0 * k, location=v["loc"]),),
+                defects=(
+                    bm.Defect.from_mm_deg(
+                        1.0, 0.0 if v["same"] else 5.0 * k, location=v["loc"], shape=v.get("shape", "hermite")
+                    ),
+                ),
                 speed=v["speed"],
                 slip=v.get("slip", 0.0),
                 seed=k,
