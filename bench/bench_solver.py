@@ -88,15 +88,16 @@ def check(result, checksum, what):
     return rel
 
 
-def jit_compile_time():
-    """Seconds of the first call in a fresh process with an empty numba cache, minus a warm call."""
+def jit_compile_time(empty=True):
+    """Seconds of the first call in a fresh process with an empty numba cache, minus a warm call
+    (``empty=False``: with the cache as it is, which times loading it; the smoke test's shortcut)."""
     code = (
         "import time, bearingmodel as bm; r = bm.load_rig(); c = [bm.Case(defects=(bm.Defect.from_mm_deg(1.0, 0.0),))];"
         "t0 = time.perf_counter(); bm.simulate(r, c, t_end=0.01); t1 = time.perf_counter();"
         "bm.simulate(r, c, t_end=0.01); t2 = time.perf_counter(); print(t1 - t0 - (t2 - t1))"
     )
     with tempfile.TemporaryDirectory() as cache:
-        env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        env = dict(os.environ, NUMBA_CACHE_DIR=cache) if empty else dict(os.environ)
         out = subprocess.run([sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True).stdout
     return float(out.strip().splitlines()[-1])
 
@@ -291,7 +292,10 @@ def main(argv=None):
         f"numpy {np.__version__}, numba {__import__('numba').__version__}"
     )
     print(f"model: shared/bench (semi-implicit Euler, dt = {bm.PAPER_DT} s, 9 balls, 1 mm Hermite defect at 0 deg)")
-    print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
+    if args.quick:  # compiling from an empty cache takes most of a quick run: the cache as it is instead
+        print(f"numba first call (--quick: the cache as it is, not the compile time): {jit_compile_time(False):.2f} s")
+    else:
+        print(f"numba compile time (first call, empty cache): {jit_compile_time():.2f} s")
     child = [sys.executable, str(Path(__file__).resolve()), "--per-core", "--repeats", str(args.repeats)]
     child += ["--quick"] if args.quick else []
     out = subprocess.run(
