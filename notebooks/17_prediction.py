@@ -34,7 +34,7 @@
 # Three mechanisms of the model are used here that the paper's figures do not: a negative clearance
 # (a preload, `Case(clearance=...)`), which lets the load zone span the whole race; the direction of
 # the housing mode (`measurement.housing_force(result, axis)`); and the path of a ball of finite size
-# over the defect (`Defect(shape="ball_path")`) in place of the paper's Hermite pulse (section 1).
+# over the defect (`Defect(shape="ball_path")`) in place of the paper's Hermite pulse on CWRU (section 1).
 # All are off by default, so every other notebook is unchanged.
 
 # %% [markdown]
@@ -55,7 +55,8 @@ shows_sidebands = 0.3  # an inner-race record "shows sidebands" if its measured 
 targets = {"median_factor": 2.0, "worst_factor_Y": 5.0, "coverage": 0.8, "sideband_factor": 2.0, "sideband_share": 1.0}
 ablation_candidates = 64  # members drawn for each variant of section 6 (what each mechanism buys)
 # the defect's pulse per data set (bearingmodel.SHAPES): a finite ball's path over a pit known to be
-# deeper than the drop (CWRU), the paper's Hermite pulse where the fault's geometry is not published (section 1)
+# deeper than the drop (CWRU), the paper's Hermite pulse where the fault's geometry is not published, a
+# choice made after seeing the results (MFPT; section 1)
 pulse_shape = {"CWRU": "ball_path", "MFPT": "hermite"}
 shape_candidates = 32  # members drawn per data set and pulse shape in section 7 (what the pulse changes)
 
@@ -95,7 +96,9 @@ WIDTH = {"CWRU": None, "MFPT": cmp.MFPT_ASSUMED_WIDTH}
 # path is two-dimensional, a slot across the track; a round pit narrower than the ball's contact
 # ellipse is not that (section 7 comes back to it). MFPT publishes neither the size nor the depth of
 # its fault, so the premise cannot be checked there, and MFPT keeps the paper's pulse. The CWRU
-# choice rests on the published geometry; the MFPT one does not: it was made after seeing that the
+# choice rests on the published depth of the 0.007-0.021 in pits (the 0.028 in records, whose depth
+# is not given, take the same path), and the slot picture is not checked against the contact's size;
+# the MFPT one rests on no geometry at all: it was made after seeing that the
 # finite ball's path lowers MFPT's lines. Section 7 runs both pulses on both data sets and prints
 # what each changes.
 
@@ -132,15 +135,15 @@ print(
 # Every member runs the path record with its own load, clearance, directions and slip, and its
 # housing mode's resonance, damping and gain are fitted there
 # (`measurement.fit_transfer_path`, as `tools/fit_transfer_path.py` fits the stored path). The gain
-# makes the band's power equal to the record's, whatever the member's parameters; the envelope line
+# makes the frequency band's power equal to the record's, whatever the member's parameters; the envelope line
 # at the fault frequency, and on CWRU the line of the 3:00 record, are left for the rule to judge.
 # For the fitted path the kept members' spread is its uncertainty. For a drawn parameter the kept
 # members against the drawn ones say how much the fit set narrows it: little for the load and the
 # slip, whose 90 % ranges stay close to the drawn ones, more for the two directions, which
 # the 3:00 record ties together (the mode axis splits into two groups, printed below; their joint
 # median sits between them). Every member, with its factor on each faulty fit record, is in
-# `results/tables/x17_members.csv`. On MFPT the rule cannot reject: the path is fitted on the only
-# faulty fit record, so every member keeps its line there.
+# `results/tables/x17_members.csv`. On MFPT the rule judges only the record the path is fitted on (its
+# one faulty fit record), and rejects few members there.
 
 # %%
 fits = {}
@@ -564,7 +567,8 @@ for name, g in ablation.groupby("variant", sort=False):
 
 # %% [markdown]
 # Each variant draws its own members, so the printed ratios also carry the draw's luck (at 12:00,
-# where the bands are widest, most). The preload is what lets the 12:00 records be loaded at all.
+# where the bands are widest, most): at 12:00 the draw's luck is as large as what any one mechanism
+# changes.
 
 # %% [markdown]
 # ## 7. What the model cannot do yet
@@ -687,27 +691,29 @@ for (ds, sh), v in by_shape.items():
         )
 
 # %% [markdown]
-# Read together:
+# ### Read together
 #
 # * **The fit set's size (0.007 in), outer race.** At 6:00 and 3:00 the median member lands within
-#   the factors printed in the summary, but these records are the fit records' own bearings at other
+#   the factors of section 3's table, but these records are the fit records' own bearings at other
 #   motor loads, which in the model change only the speed: a weak test, and the narrow bands at 6:00
 #   still miss the measured values. At 12:00 the model gives a fraction of the measured line, inside
 #   its band only because that band reaches from the noise floor to the 3:00 level.
-# * **What the mechanisms buy** (section 6): the 12:00 records get little in every variant, least
-#   without the preload, since the load zone then cannot reach them; the housing mode's direction and
-#   the load's direction both set how the 3:00 and 12:00 records share the signal (pinning either
-#   raises the 12:00 ratio manyfold). Each variant draws its own members, so these ratios carry the draw's
-#   luck.
-# * **The inner race at 0.007 in** is predicted about three times too strong; its sideband ratio is
-#   right on a little over half of the records that show sidebands.
+# * **What the mechanisms buy** (section 6): with every mechanism on, and least without the preload,
+#   the 12:00 records get a small fraction of their line; pinning the housing mode vertical or the
+#   load at 6:00 raises the 12:00 ratio manyfold, to the measured value or past it, and moves the 3:00
+#   one: the two directions set how the 3:00 and 12:00 records share the signal. Each variant draws
+#   its own members, so these ratios carry the draw's luck.
+# * **The inner race at 0.007 in** is predicted about three times too strong, and three of its four
+#   records show no sidebands (section 5's left-out list). Over the inner-race records of every size
+#   that show them, the sideband ratio is right on a little over half.
 # * **MFPT**: the median factor meets the target, but the model is low on every record, its band never
 #   holds the measured value, and its line grows with the load far less than the measured one.
 # * **Every fault larger than the fit set's** is predicted too strong, most by one to three orders of
 #   magnitude, and every ball fault too; only the 0.021 in records at 12:00 come out too weak, with a
 #   fraction of their line, like the 0.007 in ones there. The finite ball's path takes out of the
-#   paper's pulse its jumps at the edges and its press, and with them about half of the growth with
-#   size on the outer race and more on the inner race (the comparison above); but its drop still
+#   paper's pulse its jumps at the edges and its press, and, likely with them, about half of the
+#   growth with size on the outer race and more on the inner race (the comparison above, from the few
+#   members each pulse keeps there); but its drop still
 #   grows with the square of the diameter, and so does the force a ball loses in the pit, while the
 #   measured records do not grow systematically and are not even monotonic in the size (the 0.014 in
 #   outer-race records at 6:00 show almost no line). Smith & Randall (2015) conclude from the same
@@ -719,7 +725,8 @@ for (ds, sh), v in by_shape.items():
 #   its sensor's band far above CWRU's, the path's smooth opening puts little into that band but its
 #   turn at the exit edge.
 # * **The band**: most bands are narrow (the members agree, being fitted on the same record), so the
-#   coverage is far below the target; the wide ones, at 12:00, cover because they say little. The
+#   coverage is far below the target; the wide bands at 12:00 cover because they say little, and the
+#   other wide bands mostly do not. The
 #   records' own variation does not explain the misses: a band meets the record's range over its
 #   segments hardly more often than it holds its first segment (section 5).
 #
@@ -738,8 +745,9 @@ for (ds, sh), v in by_shape.items():
 # * The kept members' parameters, with their 90 % ranges, are in `results/tables/x17_fitted_parameters.csv`;
 #   every prediction with its band in `results/tables/x17_predictions.csv`; the targets in
 #   `results/tables/x17_targets.csv`.
-# * Met: the MFPT median factors, with the paper's pulse kept on MFPT after the finite ball's path
-#   had broken the envelope line's (section 7), and the CWRU fit set's size. Not met: every CWRU
+# * Met: the MFPT median factors and the CWRU fit set's size. The MFPT envelope line's is met only
+#   with the paper's pulse, kept on MFPT after the finite ball's path had broken it (section 7), so it
+#   is not an independent test; the RMS median is met with either pulse. Not met: every CWRU
 #   factor, the sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
 # * What each mechanism changes, on the 0.007 in outer-race records: `results/tables/x17_ablation.csv`;
 #   what the pulse changes, on both data sets: section 7.
