@@ -127,13 +127,24 @@ save_table(
 # (Patil et al. 2010, Tandon & Choudhury 1997): all unload the ball ($\Delta \ge 0$) throughout.
 # The Hermite pulse instead *presses* the ball by the depth at entry ($S = -1$) and unloads it
 # by the depth at exit ($S = +1$), with a jump at both edges: taken literally, Eq. (9c) with
-# Eq. (5b)'s sign. What the sign changes in the response is shown in notebook 04.
+# Eq. (5b)'s sign. What the sign changes in the response is shown in notebook 04. Beside them, not
+# the paper's: the path of a ball of finite size over a gap deeper than its drop (`ball_path`,
+# $(1 - |2u - 1|)^2$; Sawalhi & Randall 2008), which opens smoothly and turns where the ball meets the
+# exit edge; notebook 17 predicts the CWRU records with it.
 
 # %%
 u = np.linspace(-0.25, 1.25, 601)
 fig, ax = plt.subplots(figsize=(6.0, 3.6))
-for shape, c in zip(bm.SHAPES, ("C3", "C0", "C2", "C4")):
-    ax.plot(u, bm.pulse_shape(shape, u), color=c, label=shape.replace("_", "-"), lw=2 if shape == "hermite" else 1.2)
+shown = {"hermite": "C3", "rectangular": "C0", "triangular": "C2", "half_sine": "C4", "ball_path": "C1"}
+for shape, c in shown.items():
+    ax.plot(
+        u,
+        bm.pulse_shape(shape, u),
+        color=c,
+        label=shape.replace("_", " ") if shape == "ball_path" else shape.replace("_", "-"),
+        lw=2 if shape == "hermite" else 1.2,
+        ls="--" if shape == "ball_path" else "-",
+    )
 ax.set_xlabel("position in the defect $u$ (0 = entry, 1 = exit) [–]")
 ax.set_ylabel("pulse shape $\\Delta/h$ [–]")
 ax.set_title("Defect pulse shapes of the same depth $h$")
