@@ -30,7 +30,8 @@ export MPLCONFIGDIR := $(CURDIR)/build/mpl
 # inlines (numba's "Notes on Caching", cache invalidation): a kernel of model/dynamics.py would
 # outlive an edit of defects/pulses.py. The cache is therefore kept per checksum of the package's
 # sources, and an edit anywhere compiles afresh.
-SRC_SUM := $(shell cat $(sort $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel/*/*/*.py)) | cksum | cut -d' ' -f1)
+PACKAGE_PY := $(sort $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel/*/*/*.py))
+SRC_SUM := $(shell cat $(PACKAGE_PY) | cksum | cut -d' ' -f1)
 export NUMBA_CACHE_DIR := $(CURDIR)/build/numba/$(SRC_SUM)
 # Downloaded records (when no mirror is set) go to the clone's ignored data/cache/
 export BEARINGMODEL_DATA_CACHE ?= $(CURDIR)/data/cache
@@ -55,7 +56,7 @@ export BEARINGMODEL_RESULTS := $(abspath $(RESULTS))
 WORK := build/work/$(subst /,_,$(abspath $(RESULTS)))
 NOTEBOOKS := $(sort $(wildcard notebooks/[0-9][0-9]_*.py))
 EXECUTED := $(patsubst notebooks/%.py,$(RESULTS)/notebooks/%.ipynb,$(NOTEBOOKS))
-SRC := $(wildcard src/bearingmodel/*.py src/bearingmodel/*/*.py src/bearingmodel/*/*/*.py src/bearingmodel/tables/*.csv) \
+SRC := $(PACKAGE_PY) $(wildcard src/bearingmodel/tables/*.csv) \
   $(wildcard notebooks/studies/*.py data/*.csv) tools/coalesce_streams.py tools/run_notebook.py
 STRIP_KEYS := metadata.papermill cell.metadata.papermill metadata.language_info.version cell.metadata.execution metadata.widgets
 

@@ -122,11 +122,11 @@ _bearing = bm.load_rig(cmp.DATASET_RIG["CWRU"]).bearing
 print(
     f"defect pulse: {', '.join(f'{ds} {sh}' for ds, sh in pulse_shape.items())}; a ball's drop into CWRU's pits, "
     + ", ".join(
-        f"{s:g} in: outer race {bm.Defect(0.0, s * 0.0254).amplitude(_bearing) * 1e6:.3g} um (flat), inner race "
-        f"{bm.Defect(0.0, s * 0.0254, location='inner').amplitude(_bearing) * 1e6:.3g} um"
+        f"{s:g} in: outer race {bm.Defect(0.0, s * cmp.INCH).amplitude(_bearing) * 1e6:.3g} um (flat), inner race "
+        f"{bm.Defect(0.0, s * cmp.INCH, location='inner').amplitude(_bearing) * 1e6:.3g} um"
         for s in (0.007, 0.014, 0.021)
     )
-    + f"; their depth {0.011 * 25.4:.3g} mm (docs/data.md)"
+    + f"; their depth {cmp.CWRU_PIT_DEPTH * 1e3:.3g} mm (docs/data.md)"
 )
 
 # %% [markdown]
@@ -237,9 +237,7 @@ plt.show()
 # %%
 member_rows, model_samples = [], {}
 for ds, f in fits.items():
-    kept = f["table"].kept.to_numpy()
-    members = f["members"][kept]
-    paths = [p for p, k in zip(f["paths"], kept) if k]
+    members, paths = pr.kept(f["members"], f["paths"], f["table"])
     names = [
         n
         for n, e in reg.items()
@@ -535,16 +533,16 @@ for name, ranges in variants.items():
     paths_v, table_v, _ = pr.fit_members(
         cwru_rig, "CWRU", mem, t_end=t_end, t_discard=t_discard, shape=pulse_shape["CWRU"]
     )
-    keep = table_v.kept.to_numpy()
-    if not keep.any():
+    mem_k, paths_k = pr.kept(mem, paths_v, table_v)
+    if not len(mem_k):
         print(f"{name:14s}: no member of {len(mem)} keeps the fit set's lines within x{pr.KEEP_FACTOR:g}")
         continue
     m_v = pr.predict(
         cwru_rig,
         "CWRU",
         small_outer,
-        mem[keep],
-        [q for q, k in zip(paths_v, keep) if k],
+        mem_k,
+        paths_k,
         t_end=t_end,
         t_discard=t_discard,
         shape=pulse_shape["CWRU"],
@@ -554,7 +552,7 @@ for name, ranges in variants.items():
     ratio = line / meas_v.env_line.reindex(line.index)
     for n, r in ratio.items():
         abl_rows.append(
-            {"variant": name, "record": n, "position": reg[n]["fault_position"], "kept": int(keep.sum()), "ratio": r}
+            {"variant": name, "record": n, "position": reg[n]["fault_position"], "kept": len(mem_k), "ratio": r}
         )
 ablation = pd.DataFrame(abl_rows)
 save_table(ablation, "x17_ablation")
@@ -651,22 +649,23 @@ for ds, names in compared.items():
         paths_s, table_s, _ = pr.fit_members(
             fits[ds]["rig"], ds, mem, t_end=t_end, t_discard=t_discard, width=WIDTH[ds], shape=sh
         )
-        keep = table_s.kept.to_numpy()
-        print(f"{ds} {sh}: {int(keep.sum())} of {len(mem)} members kept")
-        if keep.any():
+        mem_k, paths_k = pr.kept(mem, paths_s, table_s)
+        print(f"{ds} {sh}: {len(mem_k)} of {len(mem)} members kept")
+        if len(mem_k):
             m_s = pr.predict(
                 fits[ds]["rig"],
                 ds,
                 names,
-                mem[keep],
-                [q for q, k in zip(paths_s, keep) if k],
+                mem_k,
+                paths_k,
                 t_end=t_end,
                 t_discard=t_discard,
                 width=WIDTH[ds],
                 shape=sh,
             )
             by_shape[ds, sh] = m_s.groupby("record")[["env_line", "rms"]].median()
-            meas_s[ds] = pr.measured_rows(names, m_s.attrs["samples"]).set_index("record")
+            if ds not in meas_s:  # the records, read once per data set
+                meas_s[ds] = pr.measured_rows(names, m_s.attrs["samples"]).set_index("record")
 cwru_shapes = {sh: v.env_line for (ds, sh), v in by_shape.items() if ds == "CWRU"}
 for fault, ns in series.items():
     for n in ns:

@@ -158,6 +158,13 @@ def test_the_fit_and_the_prediction_run_the_shape_they_are_given(monkeypatch):
     assert seen == [{"ball_path"}, {"ball_path"}, {"hermite"}]
 
 
+def test_kept_takes_the_kept_members_with_their_own_paths():
+    members = pr.draw_members("CWRU", 4, seed=1)
+    table = members.assign(kept=[True, False, True, False])
+    got, paths = pr.kept(members, ["p0", "p1", "p2", "p3"], table)
+    assert list(got.member) == [0, 2] and paths == ["p0", "p2"]
+
+
 def test_the_committed_predictions_keep_the_fit_set_apart():
     path = ROOT / "results" / "tables" / "x17_predictions.csv"
     if not path.exists():

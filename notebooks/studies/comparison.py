@@ -296,6 +296,8 @@ def fit_rig_sensor(
     return path.with_(noise_density=noise_density_of(quiet.signal, quiet.fs)), f, h2
 
 
+#: The depth of CWRU's EDM pits of 0.007-0.021 in [m]: 0.011 in (CWRU's description; docs/data.md).
+CWRU_PIT_DEPTH = 0.011 * INCH
 #: MFPT does not publish its fault size: the model's defect there is 1 mm wide (notebook 09's assumption).
 MFPT_ASSUMED_WIDTH = 1e-3  # m
 #: How each rig's transfer path is fitted (tools/fit_transfer_path.py writes bearingmodel/tables/rigs.csv from it):

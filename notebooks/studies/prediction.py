@@ -138,14 +138,15 @@ def draw_members(dataset: str, n: int, seed: int = 0, ranges: dict | None = None
 
 def member_case(name: str, member, width: float | None = None, shape: str = "hermite") -> Case:
     """Record ``name``'s model case (:func:`~.comparison.record_case`) under ``member``'s parameters:
-    its load, clearance and slip, an outer-race defect moved to its angle from the load, the defect's
+    its load, clearance and slip, a defect fixed in space (the outer race's) moved to its angle from
+    the load (one that turns, with the shaft or its ball, meets every direction anyway), the defect's
     pulse ``shape`` (:data:`bearingmodel.SHAPES`; the paper's by default), and a seed of its own for
     each (record, member) pair: the record's (:func:`~.comparison.record_seed`) plus the member's, so
     that no two records of one member share their slip and noise draws."""
     base = cmp.record_case(name, width=width)
     angle = math.radians(float(member.get("load_angle", 0.0)))
     defects = tuple(
-        replace(d, shape=shape, position=d.position - (angle if d.location == "outer" else 0.0)) for d in base.defects
+        replace(d, shape=shape, position=d.position - (angle if d.site.frame == "fixed" else 0.0)) for d in base.defects
     )
     load = float(member["load"]) if "load" in member else None
     return Case(
@@ -157,6 +158,12 @@ def member_case(name: str, member, width: float | None = None, shape: str = "her
         slip=float(member["slip"]),
         seed=(cmp.record_seed(name) + int(member["seed"])) % 2**32,
     )
+
+
+def kept(members: pd.DataFrame, paths: list, table: pd.DataFrame):
+    """The members :func:`fit_members`'s ``table`` keeps, with their paths: ``(members, paths)``."""
+    keep = table.kept.to_numpy()
+    return members[keep], [p for p, k in zip(paths, keep) if k]
 
 
 def sensor_axis(member) -> float:
