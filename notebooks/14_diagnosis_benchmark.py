@@ -113,10 +113,11 @@ def load_12k(name):
 # * the cage line was added after looking at the 0.014 in ball records (185-188), most of which show
 #   a clear line at FTF where the one at 2 × BSF stays near the threshold. Its physical reason (the
 #   load zone's modulation of a ball's strikes, Randall & Antoni 2011, Fig. 1) and Smith & Randall's
-#   "partly" for these records hold apart from our counts, but its effect on the ball counts below is in-sample. The line is not specific to
-#   a ball: outer- and inner-race records show it too, which is why it only grades P, only where no
-#   fault line is read, and ranks last. Its false rate on noise is printed below; its floor is the
-#   median of few bins, so it can be higher than a fundamental's.
+#   "partly" for these records hold apart from our counts, but its effect on the ball counts below
+#   is in-sample. The line is not specific to a ball: outer- and inner-race records show it too,
+#   which is why it only grades P, only where no fault line is read, and ranks last. Its false rate
+#   on noise is printed below; its floor is the median of few bins, so it can be higher than a
+#   fundamental's.
 #
 # The agreement printed below is therefore that of a rule its authors saw perform; read it as such.
 
@@ -484,8 +485,8 @@ for r in graded[~graded.agree].itertuples():
 # * **Y where they say P or N**: the 0.014 in outer-race records 197-199 with method 1, and 198 and
 #   199 with method 3. The fundamental passes the threshold and its harmonics stand well above
 #   their floors, so the rule grades Y. Smith & Randall, grading by eye, asked for the classic
-#   picture of harmonics that stand clearly above everything else. These records are the benchmark's well-known hard group
-#   (Smith & Randall, Tables 5 and B2; docs/data.md, CWRU quirks).
+#   picture of harmonics that stand clearly above everything else. These records are the
+#   benchmark's well-known hard group (Smith & Randall, Tables 5 and B2; docs/data.md, CWRU quirks).
 # * **171 by method 1**: every feature stands far above the threshold, yet the transcription says
 #   P1. This is the one disagreement the rule cannot account for. The transcribed grade should be
 #   checked against the paper's Table B2.
@@ -959,8 +960,8 @@ plt.show()
 #   outer-race defect at 90°, outside the zone, needs more signal. Where a ball curve starts above
 #   zero at the lowest SNRs, one draw's noise carries a cage line of its own, a false feature
 #   (printed under the table: each draw's noise diagnosed alone, with the feature it showed). A
-#   draw's noise is scaled, not drawn again, between SNRs, so its false feature repeats across them; the
-#   limits, which need half the draws, do not rest on it. Methods 2 and 4, both
+#   draw's noise is scaled, not drawn again, between SNRs, so its false feature repeats across
+#   them; the limits, which need half the draws, do not rest on it. Methods 2 and 4, both
 #   prewhitened by the cepstrum, find the model's ball faults only above the noise (method 2) or
 #   not at all at these SNRs (method 4). The prewhitening flattens the spectrum, so the one
 #   resonance that carries the model's impacts weighs no more than the noise elsewhere.

@@ -80,6 +80,22 @@ def test_ball_path_is_a_finite_ball_over_a_gap():
     assert np.all(pulse_shape("ball_path", u) >= 0.0)  # never pressed
 
 
+def test_the_flat_outer_race_puts_the_drop_of_a_cwru_slot_some_20_percent_high():
+    """pulses.py and docs/model_notes.md: with the outer race taken as flat, the drop of a 0.021 in
+    (0.53 mm) gap is some 20 % above the concave race's, whose own sag across the gap it leaves in."""
+    from bearingmodel import load_bearing
+    from bearingmodel.model.defects.base import chord_sag
+
+    b = load_bearing("SKF6205")
+    w = 0.021 * 0.0254
+    flat = Defect(0.0, w).amplitude(b)
+    assert flat == pytest.approx(
+        geometric_depth(b.ball_diameter, w), rel=1e-12
+    )  # the outer race's drop is the flat one
+    concave = flat - chord_sag((b.pitch_diameter + b.ball_diameter) / 2, w)  # R_o = (d_m + D) / 2, contact angle 0
+    assert 1.15 < flat / concave < 1.25  # "some 20 %": 1.20
+
+
 def test_ball_path_opens_smoothly_and_turns_at_the_exit_edge():
     s = lambda v: pulse_shape("ball_path", np.array(v, float))  # noqa: E731
     slope_entry = (s([EPS]) - s([0.0])) / EPS

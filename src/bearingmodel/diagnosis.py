@@ -67,8 +67,9 @@ Rayleigh-distributed bins, ``P(A > t median) = 2^(-t^2)``. One diagnosis of a 10
 about 800 bins (three locations, up to three harmonics in 2 % windows, 0.1 Hz bins), so t = 4
 (2^-16 per bin) gives a false feature in about 1 % of diagnoses of pure noise. The cage line's
 window is a few bins over a floor of few bins (FTF/4 each side, the window left out: 55 bins of a
-10 s record at 1797 rpm, 9 of a 2 s one; tests/test_diagnosis.py), whose median is itself noisy, so its false rate per diagnosis is higher than its bins' share;
-notebook 14 (section 1) measures both on noise.
+10 s record at 1797 rpm, 9 of a 2 s one; tests/test_diagnosis.py), whose median is itself noisy,
+so its false rate per diagnosis is higher than its bins' share; notebook 14 (section 1) measures
+both on noise.
 """
 
 from __future__ import annotations
