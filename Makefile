@@ -103,7 +103,7 @@ figures: $(STAMP) ## Execute every notebook (papermill), regenerating results/fi
 
 # The slowest first, so that the last to finish are short ones: $(call slowest_first,PATTERN,LIST)
 # orders LIST by FIRST, PATTERN naming a notebook's item with @ for its stem (the rest after them).
-FIRST := 14_diagnosis_benchmark 18_sim2real 13_sensor_signal 11_inner_race 12_rolling_element 16_synthetic_dataset 17_prediction 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
+FIRST := 14_diagnosis_benchmark 18_sim2real 13_sensor_signal 11_inner_race 12_rolling_element 17_prediction 16_synthetic_dataset 15_sensitivity 09_experimental_comparison 06_radial_load 07_defect_size 04_time_response 05_defect_position 08_two_defects
 slowest_first = $(foreach n,$(FIRST),$(filter $(subst @,$(n),$(1)),$(2))) $(filter-out $(foreach n,$(FIRST),$(subst @,$(n),$(1))),$(2))
 # Seconds since the shell variable start=$${EPOCHREALTIME} was set, in a recipe.
 ELAPSED = $$(echo "$${EPOCHREALTIME} $$start" | awk '{print $$1 - $$2}')
@@ -119,8 +119,10 @@ $(RESULTS)/notebooks/%.ipynb: notebooks/%.py $(SRC) $(STAMP)
 	mv $(WORK)/$*.run.ipynb $@; \
 	printf "ok      %-28s %6.1f s\n" "$*" "$(ELAPSED)"
 
-# Notebook 18 reads notebook 14's diagnosis of every CWRU record.
+# Notebook 18 reads notebook 14's diagnosis of every CWRU record; notebook 16 (and make dataset)
+# draws its cases from notebook 17's ensemble members.
 $(RESULTS)/notebooks/18_sim2real.ipynb: $(RESULTS)/notebooks/14_diagnosis_benchmark.ipynb
+$(RESULTS)/notebooks/16_synthetic_dataset.ipynb: $(RESULTS)/notebooks/17_prediction.ipynb
 
 # The claims table reads the tables of every other notebook: it runs last.
 $(RESULTS)/notebooks/10_paper_claims.ipynb: $(filter-out %/10_paper_claims.ipynb,$(EXECUTED))

@@ -228,7 +228,8 @@ PRELOAD = -5e-6
 def heterogeneous_cases(kind, n):
     """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own in every kind; the data
     set's mix is notebooks/studies/dataset.py's draw in kind (location, width, position, load, speed,
-    a slip seed of its own), with ranges of its order."""
+    clearance from notebook 17's range, a preload on a third of the cases, slip 1-2 % with a seed of
+    its own, the finite ball's path), with ranges of its order."""
     rng = np.random.default_rng(n)
     loads = 212.0 + (848.0 - 212.0) * np.arange(n) / max(n - 1, 1)
     out = []
@@ -245,10 +246,12 @@ def heterogeneous_cases(kind, n):
         elif kind == "the data set's mix":
             location = ("outer", "inner", "ball", "none")[k % 4]
             width, position = float(rng.uniform(0.2, 1.5)), float(rng.uniform(0.0, 360.0))
+            shaped = dict(location=location, shape="ball_path")
             kw.update(
-                defects=() if location == "none" else (bm.Defect.from_mm_deg(width, position, location=location),),
+                defects=() if location == "none" else (bm.Defect.from_mm_deg(width, position, **shaped),),
                 speed=bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0))),
-                slip=0.01,
+                clearance=float(rng.uniform(-10e-6, 20e-6)),
+                slip=float(rng.uniform(0.01, 0.02)),
                 seed=k,
             )
         out.append(bm.Case(**kw))

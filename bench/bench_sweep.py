@@ -186,8 +186,8 @@ def dataset_time(n: int) -> None:
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     print(
-        f"(f4) make dataset, {n} cases (the data set's mix: its own location, width, position, load, speed and "
-        f"slip seed each) on a 2-worker LocalCluster: {seconds:.1f} s"
+        f"(f4) make dataset, {n} cases (the data set's mix: its own location, width, position, speed, slip seed "
+        f"and notebook 17 member each) on a 2-worker LocalCluster: {seconds:.1f} s"
     )
 
 

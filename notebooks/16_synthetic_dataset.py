@@ -16,9 +16,8 @@
 # 4. whether the labels are in the signals: the envelope-line ratios of each location, and what a
 #    fixed rule that nobody fitted makes of them.
 #
-# The labels come from the model: everything the model leaves out (notebook 13's single housing
-# mode, notebook 09's and 13's distance from the measured levels, the chaotic cases of notebook 15)
-# is in these signals too. A method that works here works on the model; the CWRU benchmark of
+# The labels come from the model: everything the model leaves out (one housing mode, notebook 17's
+# distance from the measured levels, the chaotic cases of notebook 15) is in these signals too. A method that works here works on the model; the CWRU benchmark of
 # notebook 14 says how far that carries.
 
 # %% [markdown]
@@ -57,11 +56,15 @@ rig = bm.load_rig(dataset.RIG)
 # ## 1. The design
 #
 # Each case draws its labels independently: a location (a quarter of the cases each, in a shuffled
-# order), then uniformly a defect width, a position, a load and a speed, a slip seed of its own
-# (from the design's seed and the case's number, so that data sets of other design seeds share no
-# random stream), and a noise density log-uniformly around that of CWRU's fault-free record, so that
-# the data hold signals buried in noise as well as clear ones. The ranges and their reasons, as the
-# package states them:
+# order), then uniformly a defect width, a position and a speed, a slip seed of its own (from the
+# design's seed and the case's number, so that data sets of other design seeds share no random
+# stream), and a noise density log-uniformly around that of CWRU's fault-free record, so that the
+# data hold signals buried in noise as well as clear ones. What CWRU's rig does not publish (the
+# load, the clearance, the slip, the directions of the load and of the sensor's housing mode) and the
+# transfer path each case takes from one of notebook 17's ensemble members, drawn uniformly among
+# those its fit set keeps: the physics notebook 17 predicts CWRU's records with, the finite ball's
+# path over the pit (`ball_path`) among it. The ranges and their reasons, as the package states them,
+# then the members' spread:
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -70,21 +73,25 @@ ranges = pd.DataFrame(
     columns=["drawn", "from", "to", "unit", "why"],
 )
 print(ranges.to_string(index=False, float_format=lambda v: f"{v:.4g}"))
-print(
-    f"\nslip {dataset.SLIP:g} ball spacings for every case, a seed of its own; rig {dataset.RIG}, fs {dataset.FS:g} Hz"
-)
+print(f"\nrig {dataset.RIG}, fs {dataset.FS:g} Hz, pulse shape {dataset.SHAPE!r}")
 print(f"{dataset.T_END:g} s simulated per case, the first {dataset.T_DISCARD:g} s dropped")
 print(f"CWRU's noise density: {rig.sensor.noise_density:.4g} (m/s^2)/sqrt(Hz)")
+ensemble = dataset.members()
+spread = ensemble[list(dataset.MEMBER_FIELDS)].quantile([0.05, 0.5, 0.95]).T
+spread.columns = ["5 %", "median", "95 %"]
+print(f"\nnotebook 17's kept CWRU members: {len(ensemble)}")
+print(spread.to_string(float_format=lambda v: f"{v:.4g}"))
 
 # %% [markdown]
 # ## 2. The sample, run into a store
 #
-# `dataset.generate` is `bm.sweep` over the zipped design with `sensor=True` and `store=`: the
-# store's template (every label of every case, no values) is written first, then each chunk of
-# cases writes its own region of `signals.zarr` and its own Parquet part, then a record that it is
-# done. Here it runs in this process into a temporary folder; `make dataset` runs the default size
-# on a Dask LocalCluster into `build/dataset/synthetic`. The data card below is the one `make dataset`
-# writes, for this sample; its command reproduces the checksum.
+# `dataset.generate` is `bm.sweep` over the zipped design with one transfer path and sensor axis per
+# case (`sensor=`, `sensor_axis=`) and `store=`: the store's template (every label of every case, no
+# values) is written first, then each chunk of cases writes its own region of `signals.zarr` and its
+# own Parquet part, then a record that it is done. Here it runs in this process into a temporary
+# folder; `make dataset` runs the default size on a Dask LocalCluster into
+# `build/dataset/synthetic`. The data card below is the one `make dataset` writes, for this sample;
+# its command reproduces the checksum.
 
 # %%
 folder = Path(tempfile.mkdtemp(prefix="nb16-"))
@@ -121,13 +128,14 @@ print("features:", [c for c in parts.columns if c not in ds.coords and c not in 
 # ## 3. One signal per location
 #
 # The first case of each location in the sample, except for the outer race: the first outer-race
-# case whose defect lies in the load zone at its load (section 4 shows why the others can be blank).
-# For each, the acceleration at the sensor and the envelope spectrum of the band where the impacts
-# ring (`features.envelope_band`, around the sensor's resonance). Each location's fault frequency is
-# marked with its harmonics: BPFO for the outer race, BPFI for the inner race, twice the ball-spin
-# frequency (and its multiples) for a ball, at the case's own speed. The fault-free case's panel
-# marks BPFO. The largest lines of the inner-race and ball spectra are the shaft and cage
-# frequencies, at which their defects pass through the load zone (the modulation seen in the traces).
+# case whose defect lies in the static load zone at its load and clearance (section 4 shows why the
+# others can be weaker). For each, the acceleration at the sensor and the envelope spectrum of the
+# band where the impacts ring (`features.envelope_band`, 0.6-1.6 times the case's own path's
+# resonance). Each location's fault frequency is marked with its harmonics: BPFO for the outer race,
+# BPFI for the inner race, twice the ball-spin frequency (and its multiples) for a ball, at the
+# case's own speed. The fault-free case's panel marks BPFO. The largest lines of the inner-race and
+# ball spectra are the shaft and cage frequencies, at which their defects pass through the load zone
+# (the modulation seen in the traces).
 
 # %%
 # each location's line: (DefectFrequencies field, label, the harmonics marked, the feature's name)
@@ -144,16 +152,24 @@ def from_load_deg(position):
     return np.degrees(np.angle(np.exp(1j * np.asarray(position, float))))
 
 
-def zone_deg(load):
-    """The static load zone's half-angle [deg] at ``load`` [N] (Eq. 4, bearingmodel.static_equilibrium)."""
-    return np.degrees(bm.static_equilibrium(rig.bearing, float(load)).zone_half_angle)
+def zone_deg(load, clearance):
+    """The static load zone's half-angle [deg] at ``load`` [N] and ``clearance`` [m] (Eq. 4,
+    bearingmodel.static_equilibrium; 180 deg under a preload)."""
+    return np.degrees(bm.static_equilibrium(rig.bearing, float(load), clearance=float(clearance)).zone_half_angle)
 
 
 table["from_load_deg"] = from_load_deg(table["position"])
-table["zone_deg"] = [zone_deg(w) for w in table["load"]]
+table["zone_deg"] = [zone_deg(w, c) for w, c in zip(table["load"], table["clearance"])]
 table["in_zone"] = np.abs(table["from_load_deg"]) < table["zone_deg"]
-band = features.envelope_band(ds)
 fs = float(ds.attrs["sample_rate_Hz"])
+
+
+def band_of(case):
+    """The envelope band of one case: 0.6-1.6 x its own path's resonance (features.envelope_band), as
+    the features were computed."""
+    return features.envelope_band(ds.attrs | {"resonance_Hz": float(case["resonance"])})
+
+
 fig, axes = plt.subplots(len(dataset.LOCATIONS), 2, figsize=(7.2, 7.0), gridspec_kw={"width_ratios": [1.0, 1.3]})
 picked = []
 for row, loc in zip(axes, dataset.LOCATIONS):
@@ -168,6 +184,7 @@ for row, loc in zip(axes, dataset.LOCATIONS):
     color = COLORS["healthy"] if loc == "none" else COLORS["defect"]
     row[0].plot(t[keep] * 1e3, x[keep], color=color, lw=0.5)
     row[0].set_ylabel("accel. [m/s²]")
+    band = band_of(case)
     env = bm.envelope_spectrum(x, fs, band=band)
     sel = env.freq <= env_fmax
     row[1].plot(env.freq[sel], env.amplitude[sel], color=color, lw=0.7)
@@ -195,6 +212,7 @@ for row, loc in zip(axes, dataset.LOCATIONS):
             "kurtosis": float(table.loc[i, "kurtosis"]),
             "line": feature,
             "env_ratio": float(table.loc[i, f"env_ratio_{feature}"]),
+            "band_hz": f"{band[0]:.0f}-{band[1]:.0f}",
         }
     )
 axes[-1, 0].set_xlabel("time from the first kept sample [ms]")
@@ -207,7 +225,6 @@ plt.show()
 # %%
 # NBVAL_CHECK_OUTPUT
 print(pd.DataFrame(picked).to_string(index=False, float_format=lambda v: f"{v:.3g}"))
-print(f"envelope band: {band[0]:.0f}-{band[1]:.0f} Hz")
 
 # %% [markdown]
 # ## 4. Are the labels in the signals?
@@ -287,32 +304,53 @@ for loc in dataset.LOCATIONS:
     print(f"  {loc:6s}: {np.mean(call[sub] == loc):.0%}")
 
 # %% [markdown]
-# Two of the misses are physics, not noise. An outer-race defect is fixed in space: outside the load
-# zone the balls pass it nearly unloaded and strike little (the paper's Fig. 11, notebook 05), so its
-# hits depend on where the design put it. Below, each outer-race case's BPFO ratio against the angle
-# of its leading edge from the load direction, with the static load zone's half-angle at the sample's
-# lightest and heaviest loads (Eq. 4). And a fault-free bearing is not silent: as the balls pass the
-# load line its stiffness varies at BPFO (the varying compliance of the healthy spectra of notebooks
-# 04 and 09), which the rule reads as an outer-race line where the noise is low. Both, counted:
+# Two of the misses are physics, not noise. An outer-race defect is fixed in space: outside the
+# static load zone the balls pass it less loaded, held only by the rotor's motion, and strike less
+# (the paper's Fig. 11, notebook 05), so its hits depend on where the design put it and on its
+# member's load and clearance. Below, each outer-race case's BPFO ratio against the angle of its
+# leading edge from the load direction, coloured by the half-angle of the static load zone at its
+# member's load and clearance (Eq. 4; 180 deg where a preload loads every ball), the cases whose
+# edge lies outside their zone as crosses. And a fault-free bearing is not silent: as the balls pass
+# the load line its stiffness varies at BPFO (the varying compliance of the healthy spectra of
+# notebooks 04 and 09), which the rule reads as an outer-race line where the noise is low. Both,
+# counted:
 
 # %%
 outer = table[table["location"] == "outer"]
 fig, ax = plt.subplots(figsize=(7.2, 3.0))
-points = ax.scatter(outer["from_load_deg"], outer["env_ratio_bpfo"], c=outer["load"], cmap="viridis", s=14, zorder=3)
-lo, hi = zone_deg(outer["load"].min()), zone_deg(outer["load"].max())
-for sign in (-1, 1):
-    ax.axvspan(sign * lo, sign * hi, color="0.85", zorder=0)
-ax.axvspan(-lo, lo, color="0.94", zorder=0)
+inner_pts, outer_pts = outer[outer["in_zone"]], outer[~outer["in_zone"]]
+points = ax.scatter(
+    inner_pts["from_load_deg"],
+    inner_pts["env_ratio_bpfo"],
+    c=inner_pts["zone_deg"],
+    cmap="viridis",
+    vmin=0.0,
+    vmax=180.0,
+    s=14,
+    zorder=3,
+    label="leading edge inside its load zone",
+)
+ax.scatter(
+    outer_pts["from_load_deg"],
+    outer_pts["env_ratio_bpfo"],
+    marker="x",
+    color="0.45",
+    s=14,
+    lw=0.8,
+    zorder=3,
+    label="outside it",
+)
 ax.axhline(diagnosis.THRESHOLD, color=COLORS["reference"], lw=0.8, ls="--")
 ax.set_yscale("log")
 ax.set_xlim(-180, 180)
 ax.set_xticks(range(-180, 181, 45))
-ax.set_xlabel(
-    "leading edge from the load direction [deg] (shaded: the static load zone; darker: its edge over the loads)"
-)
+ax.set_xlabel("leading edge from the load direction [deg]")
 ax.set_ylabel("BPFO envelope line / median")
-fig.colorbar(points, ax=ax, label="load [N]", pad=0.01)
-ax.set_title(f"Outer-race cases of the sample: visible inside the load zone ({len(outer)} cases)", fontsize=9)
+fig.colorbar(points, ax=ax, label="load zone half-angle [deg]", pad=0.01)
+ax.legend(loc="upper left", bbox_to_anchor=(0.0, -0.28), ncol=2, fontsize=7, frameon=False)
+ax.set_title(
+    f"Outer-race cases of the sample: the BPFO line against the defect's place ({len(outer)} cases)", fontsize=9
+)
 fig.tight_layout()
 save_figure(fig, "x16_outer_position")
 plt.show()
@@ -321,8 +359,10 @@ plt.show()
 # NBVAL_CHECK_OUTPUT
 hit = outer["env_ratio_bpfo"] >= diagnosis.THRESHOLD
 inside = outer["in_zone"]
+zone = outer["zone_deg"]
 print(
-    f"static load zone half-angle: {lo:.1f} deg at {outer['load'].min():.0f} N to {hi:.1f} deg at {outer['load'].max():.0f} N"
+    f"static load zone half-angle of the outer-race cases: {zone.min():.1f} to {zone.max():.1f} deg, "
+    f"median {zone.median():.1f} deg; 180 deg (preloaded) on {np.mean(zone >= 179.999):.0%} of them"
 )
 print(f"outer race, leading edge inside the zone at its load: {hit[inside].mean():.0%} called outer of {inside.sum()}")
 print(
@@ -348,6 +388,11 @@ shutil.rmtree(folder)
 #   reproduces with the command it prints.
 # * The store is resumable and refuses another grid (`bearingmodel.analysis.sweeps`, tested in
 #   `tests/test_scale.py`); `make bench` prints its throughput and memory in process and on a cluster.
+# * Every case runs the physics notebook 17 predicts CWRU with: one of its kept ensemble members
+#   (load, clearance, slip, the load's and the sensor's directions, the transfer path fitted on record
+#   130) and the finite ball's path over the pit. The data card's "Fitted on measured records" says
+#   which record fitted what and how far notebook 17's predictions of CWRU's other records are from
+#   the measured levels: the signals' levels carry those factors.
 # * The confusion table above is what a fixed envelope rule makes of the labels; the printed rates
 #   are the model's, not a measurement's.
 #

@@ -750,6 +750,9 @@ for (ds, sh), v in by_shape.items():
 #   factor, the sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
 # * What each mechanism changes, on the 0.007 in outer-race records: `results/tables/x17_ablation.csv`;
 #   what the pulse changes, on both data sets: section 7.
+# * `make dataset` and notebook 16 draw each case from the kept CWRU members
+#   (`results/tables/x17_members.csv`: parameters and fitted path) with CWRU's pulse; their data card
+#   sums up this notebook's factors and bands, which the data set's levels carry.
 #
 # ## References
 #

@@ -221,3 +221,107 @@ def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
     top = large.position == "12:00"
     assert len(large) > 0 and (large.ratio[~top] > 1.0).all() and (large.ratio[top] < 1.0).all()
     assert (np.maximum(large.ratio, 1.0 / large.ratio) > 3.0).mean() > 0.5
+
+
+def test_a_sweep_turns_each_case_s_sensor_axis_as_the_force_s_projection(rig, tmp_path):
+    # Three cases with the same seed make the same motion; the sensor chain is linear, so the
+    # signal along theta is cos(theta) x the signal along the load line + sin(theta) x the one across
+    # it: a second method, to rounding (the path's recursion and resample_poly: 1e-12 of the peak).
+    from bearingmodel.measurement import TransferPath
+
+    theta = 0.7
+    path = TransferPath(3000.0, 0.05, 0.25)
+    angles = [0.0, math.pi / 2, theta]
+    grid = dict(
+        t_end=0.05,
+        t_discard=0.01,
+        defect=bm.Defect(position=0.0, width=1e-3),
+        zipped=True,
+        sensor=[path] * 3,
+        sensor_axis=angles,
+        fs=12000.0,
+        seed=[5, 5, 5],
+        noise_density=[0.0, 0.0, 0.0],
+    )
+    ds = bm.sweep(rig, **grid)
+    a = ds.acceleration.values
+    assert ds["sensor_axis"].values.tolist() == angles
+    assert ds.acceleration.attrs["long_name"] == "sensor acceleration along the sensor's axis"
+    assert np.abs(a[1]).max() > 1e-3 * np.abs(a[0]).max()  # the force across the load line is there
+    np.testing.assert_allclose(a[2], math.cos(theta) * a[0] + math.sin(theta) * a[1], atol=1e-12 * np.abs(a).max())
+    # into a store, a case per chunk: each chunk its own slice of the axes, the template's attributes right
+    stored = bm.sweep(rig, **grid, store=tmp_path / "store", chunk=1, progress=False)
+    assert np.array_equal(stored.acceleration.values, a) and stored["sensor_axis"].values.tolist() == angles
+    assert stored.acceleration.attrs["long_name"] == ds.acceleration.attrs["long_name"]
+    with pytest.raises(ValueError, match="sensor_axis is the direction"):
+        bm.sweep(rig, t_end=0.01, seed=[1], sensor_axis=0.5)
+    with pytest.raises(ValueError, match="sensor_axis: a list of 1 angles for 2 cases"):
+        bm.sweep(rig, t_end=0.01, seed=[1, 2], sensor=path, fs=12000.0, sensor_axis=[0.5])
+    with pytest.raises(ValueError, match="sensor_axis"):
+        bm.sweep(rig, t_end=0.01, seed=[1], sensor=path, fs=12000.0, sensor_axis=7.0)
+
+
+def test_the_data_set_takes_each_case_from_a_kept_cwru_member(tmp_path):
+    from studies import dataset
+
+    table = pd.DataFrame(
+        {
+            "member": [0, 1, 2, 0],
+            "load": [100.0, 200.0, 300.0, 400.0],
+            "clearance": [1e-6, -2e-6, 3e-6, 4e-6],
+            "load_angle": [10.0, 20.0, 30.0, 0.0],
+            "mode_axis": [-5.0, 40.0, 0.0, 0.0],
+            "slip": [0.011, 0.012, 0.013, 0.014],
+            "seed": [1000, 1001, 1002, 1000],
+            "resonance_hz": [3400.0, 3401.0, 3402.0, 9000.0],
+            "damping_ratio": [0.04, 0.041, 0.042, 0.03],
+            "gain_per_kg": [7.0, 8.0, 9.0, 0.01],
+            "kept": [True, False, True, True],
+            "dataset": ["CWRU", "CWRU", "CWRU", "MFPT"],
+        }
+    )
+    table.to_csv(tmp_path / "m.csv", index=False)
+    ensemble = dataset.members(tmp_path / "m.csv")
+    assert list(ensemble.member) == [0, 2]  # kept, and CWRU's
+    drawn = dataset.design(64, 3, ensemble=ensemble)
+    by_member = ensemble.set_index("member")
+    assert set(drawn["member"]) == {0, 2}
+    for k, m in enumerate(drawn["member"]):
+        row = by_member.loc[m]
+        for axis in ("load", "clearance", "slip"):
+            assert drawn["axes"][axis][k] == row[axis]
+        path = drawn["sensor"][k]
+        assert (path.gain, path.frequency, path.damping) == (row.gain_per_kg, row.resonance_hz, row.damping_ratio)
+        assert drawn["sensor_axis"][k] == pytest.approx(math.radians(row.mode_axis - row.load_angle), abs=1e-15)
+    with pytest.raises(FileNotFoundError, match="notebook 17"):
+        dataset.members(tmp_path / "missing.csv")
+    table.assign(kept=False).to_csv(tmp_path / "none.csv", index=False)
+    with pytest.raises(ValueError, match="no CWRU member is kept"):
+        dataset.members(tmp_path / "none.csv")
+    table.drop(columns="gain_per_kg").to_csv(tmp_path / "short.csv", index=False)
+    with pytest.raises(ValueError, match="lacks the columns \\['gain_per_kg'\\]"):
+        dataset.members(tmp_path / "short.csv")
+    table.assign(kept=[True, None, True, False]).to_csv(tmp_path / "unset.csv", index=False)
+    with pytest.raises(ValueError, match="'kept' must be True or False"):
+        dataset.members(tmp_path / "unset.csv")
+
+
+def test_a_small_data_set_runs_each_case_as_its_member_and_its_card_says_so(tmp_path):
+    """A store of 8 cases (0.1 s each) from the committed members: each case's path and sensor axis
+    are its drawn member's, every defect takes the finite ball's path, the features' envelope band is
+    each case's own and the card names the fit records and the band's range."""
+    from studies import dataset
+
+    if not (ROOT / "results" / "tables" / dataset.MEMBERS_TABLE).exists():
+        pytest.skip("notebook 17 has not been run")
+    drawn = dataset.design(8, 0)
+    ds = dataset.generate(tmp_path / "s", 8, 0, chunk=4, t_end=0.1, t_discard=0.05)
+    assert ds["sensor_axis"].values.tolist() == drawn["sensor_axis"]
+    assert ds["gain"].values.tolist() == [p.gain for p in drawn["sensor"]]
+    assert ds["load"].values.tolist() == drawn["axes"]["load"]
+    shapes = ds["defect_shape"].values[:, 0][ds["n_defects"].values > 0]
+    assert set(shapes) == {dataset.SHAPE}
+    card = dataset.data_card(tmp_path / "s", "cmd")
+    res = ds["resonance"].values
+    assert f"{0.6 * res.min():.0f}-{min(1.6 * res.max(), 0.45 * dataset.FS):.0f} Hz over the cases" in card
+    assert "record cwru_130 (its band power)" in card and "(cwru_130, cwru_144)" in card

@@ -275,6 +275,6 @@ def test_sweep_axes_for_data_sets(cwru):
 def test_data_set_designs_of_other_seeds_share_no_random_stream():
     from studies import dataset
 
-    a, b = dataset.design(64, 0), dataset.design(64, 1)
+    a, b = dataset.design(64, 0)["axes"], dataset.design(64, 1)["axes"]
     assert not set(a["seed"]) & set(b["seed"])
     assert [a["location"].count(k) for k in dataset.LOCATIONS] == [16] * 4

@@ -64,7 +64,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .._checks import check_int, check_positive
+from .._checks import check_int, check_positive, check_real
 from ..io.records import sha256
 from ..measurement import TransferPath, path_variables, sensor_dt, sensor_signal
 from ..model.bearing import Rig
@@ -75,8 +75,9 @@ from .features import case_features
 #: Version of the store's layout; a store of another version is refused. Version 2 added the
 #: checksums (the crc32c codec and the SHA-256 of every file in sweep.json and the done records).
 STORE_VERSION = 2
-#: The labels of a sweep whose cases each have their own transfer path (``sensor=`` a list).
-PATH_COORDS = ("resonance", "damping_ratio", "gain")
+#: The labels of a sweep whose cases each have their own transfer path (``sensor=`` a list) and
+#: sensor axis (``sensor_axis=`` a list).
+PATH_COORDS = ("resonance", "damping_ratio", "gain", "sensor_axis")
 #: The names of a store's parts (module docstring).
 SIGNALS, FEATURES, DONE, SPEC = "signals.zarr", "features", "done", "sweep.json"
 #: Write the checksums (codec and hashes). Switched off only by ``make bench`` (f3), which measures
@@ -111,6 +112,10 @@ class Job:
         The axes whose index values are written as strings.
     dtype : str, optional
         The stored signals' type, ``"float64"`` (default) or ``"float32"``.
+    sensor_axis : float or tuple of float, optional
+        The angle [rad] from the load line of the direction in which the bearing force drives the
+        sensor's mode (:func:`~bearingmodel.measurement.housing_force`'s ``axis``), one for every
+        case or one per case (default 0: the load line), with ``sensor`` only.
 
     See Also
     --------
@@ -134,6 +139,7 @@ class Job:
     dict_axes: tuple = ()
     label_axes: tuple = ()
     dtype: str = "float64"
+    sensor_axis: float | tuple = 0.0
 
     @property
     def kwargs(self) -> dict:
@@ -141,12 +147,24 @@ class Job:
         return dict(self.simulate_kwargs)
 
     @classmethod
-    def make(cls, rig, *, t_end, t_discard=0.0, simulate_kwargs=None, sensor=None, fs=None, dtype="float64", **kw):
+    def make(
+        cls,
+        rig,
+        *,
+        t_end,
+        t_discard=0.0,
+        simulate_kwargs=None,
+        sensor=None,
+        fs=None,
+        dtype="float64",
+        sensor_axis=0.0,
+        **kw,
+    ):
         """A Job with its inputs checked.
 
         ``sensor`` True means the rig's transfer path; with a sensor, ``fs`` is required, dt defaults to
-        :func:`~bearingmodel.measurement.sensor_dt` (fs) and the acceleration ``ax`` is the only output
-        kept (the sensor's input).
+        :func:`~bearingmodel.measurement.sensor_dt` (fs) and the accelerations are the only outputs
+        kept (the sensor's input): ``ax``, and ``ay`` where a ``sensor_axis`` is off the load line.
 
         Parameters
         ----------
@@ -165,6 +183,9 @@ class Job:
             The sensor's sample rate [Hz], required with ``sensor`` and refused without.
         dtype : str, optional
             The stored signals' type, ``"float64"`` (default) or ``"float32"``.
+        sensor_axis : float or sequence of float, optional
+            The direction [rad] from the load line in which the bearing force drives the sensor's
+            mode, one value or one per case (a list), each in [-2 pi, 2 pi]; default 0 (the load line).
         **kw
             ``dict_axes`` and ``label_axes``, stored as given.
 
@@ -177,8 +198,8 @@ class Job:
         ------
         ValueError
             If ``sensor`` is True and the rig has none, ``sensor`` is not a transfer path, ``fs`` is
-            missing with a sensor or given without one, ``outputs`` other than ``ax`` are asked with a
-            sensor, or ``dtype`` is not allowed.
+            missing with a sensor or given without one, ``outputs`` are asked with a sensor, a
+            ``sensor_axis`` is out of range or given without a sensor, or ``dtype`` is not allowed.
 
         Examples
         --------
@@ -211,18 +232,34 @@ class Job:
             for p in (sensor,) if isinstance(sensor, TransferPath) else sensor:
                 p.check_rate(fs, "fs")
             kwargs.setdefault("dt", sensor_dt(fs))
-            asked = kwargs.get("outputs", ("ax",))
-            if tuple((asked,) if isinstance(asked, str) else asked) != ("ax",):
-                raise ValueError(
-                    f"simulate_kwargs outputs = {asked!r}: with sensor= the run keeps the acceleration 'ax' "
-                    "only (the sensor's input); leave outputs out"
+            if isinstance(sensor_axis, (list, tuple, np.ndarray)):
+                sensor_axis = tuple(
+                    check_real("sensor_axis", a, lo=-2.0 * np.pi, hi=2.0 * np.pi, unit=" rad") for a in sensor_axis
                 )
-            kwargs["outputs"] = ("ax",)
+                if isinstance(sensor, tuple) and len(sensor_axis) != len(sensor):
+                    raise ValueError(
+                        f"sensor_axis: {len(sensor_axis)} angles for {len(sensor)} transfer paths; give one per case"
+                    )
+            else:
+                sensor_axis = check_real("sensor_axis", sensor_axis, lo=-2.0 * np.pi, hi=2.0 * np.pi, unit=" rad")
+            needed = ("ax", "ay") if np.any(np.asarray(sensor_axis) != 0.0) else ("ax",)
+            asked = kwargs.get("outputs", needed)
+            if tuple((asked,) if isinstance(asked, str) else asked) != needed:
+                raise ValueError(
+                    f"simulate_kwargs outputs = {asked!r}: with sensor= the run keeps the accelerations "
+                    f"{needed} only (the sensor's input); leave outputs out"
+                )
+            kwargs["outputs"] = needed
         elif fs is not None:
             raise ValueError("fs is the sensor's sample rate: give it with sensor=")
+        elif np.any(np.asarray(sensor_axis) != 0.0):
+            raise ValueError("sensor_axis is the direction the sensor's mode is driven in: give it with sensor=")
+        else:
+            sensor_axis = 0.0
         if dtype not in ("float64", "float32"):
             raise ValueError(f"dtype = {dtype!r}: allowed 'float64' or 'float32'")
-        return cls(rig, float(t_end), float(t_discard), tuple(sorted(kwargs.items())), sensor, fs, dtype=dtype, **kw)
+        kwargs = tuple(sorted(kwargs.items()))
+        return cls(rig, float(t_end), float(t_discard), kwargs, sensor, fs, dtype=dtype, sensor_axis=sensor_axis, **kw)
 
     def paths(self, start: int, n: int):
         """The transfer path of cases ``start`` .. ``start + n - 1``: the job's one, or their own (a list).
@@ -239,9 +276,11 @@ class Job:
         TransferPath or list of TransferPath
             The shared path, or one per case.
         """
-        if isinstance(self.sensor, TransferPath):
-            return self.sensor
-        return list(self.sensor[start : start + n])
+        return list(self.sensor[start : start + n]) if isinstance(self.sensor, tuple) else self.sensor
+
+    def axes(self, start: int, n: int):
+        """The sensor axis [rad] of the same cases (as :meth:`paths`): the job's one, or theirs (a list)."""
+        return list(self.sensor_axis[start : start + n]) if isinstance(self.sensor_axis, tuple) else self.sensor_axis
 
     @property
     def variables(self) -> tuple:
@@ -250,6 +289,19 @@ class Job:
             return ("acceleration", "noise_rms")
 
         return tuple(o for o in OUTPUTS if o in tuple(self.kwargs.get("outputs", OUTPUTS)))
+
+
+def _acceleration_name(job) -> str:
+    """The long name of a sensor sweep's acceleration: along the load line, or the sensor's axis
+    where any case's axis is off it (one name for the whole sweep, whatever its chunks hold)."""
+    return "sensor acceleration along the " + (
+        "load line" if np.all(np.asarray(job.sensor_axis) == 0.0) else "sensor's axis"
+    )
+
+
+def axis_variable(angles) -> tuple:
+    """The per-case sensor axes as a Dataset variable on ``case``: ``("case", values, attrs)``."""
+    return ("case", np.asarray(angles, float), {"units": "rad", "long_name": "the sensor's axis from the load line"})
 
 
 def chunk_bounds(n: int, chunk: int) -> list[tuple[int, int]]:
@@ -327,7 +379,11 @@ def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: i
             noise_density=noise,
             t_discard=job.t_discard,
             defect_slots=defect_slots,
+            axis=job.axes(start, len(cases)),
         )
+        if isinstance(job.sensor_axis, tuple):
+            ds = ds.assign(sensor_axis=axis_variable(job.axes(start, len(cases))))
+        ds["acceleration"].attrs["long_name"] = _acceleration_name(job)  # the sweep's, not the chunk's
         ds = ds.set_coords([v for v in PATH_COORDS if v in ds.data_vars])  # a path per case: labels
     ds = ds.drop_vars([v for v in ds.data_vars if v not in job.variables])
     ds = ds.assign_coords(case_number=("case", start + np.arange(len(cases)), ds["case_number"].attrs))
@@ -382,16 +438,24 @@ def template(job: Job, cases, index, defect_slots: int, chunk: int):
         attrs, time = coords.attrs, coords["time"]
         var_attrs = {v: {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]} for v in job.variables}
     else:  # the sensor's time axis and attributes: those of one silent case through the same chain
-        probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))))
+        probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))), ay=np.zeros((1, len(desc.t))))
         shared = isinstance(job.sensor, TransferPath)
         probe = sensor_signal(
-            probe, job.sensor if shared else job.paths(0, 1), job.fs, noise_density=0.0, t_discard=job.t_discard
+            probe,
+            job.sensor if shared else job.paths(0, 1),
+            job.fs,
+            noise_density=0.0,
+            t_discard=job.t_discard,
+            axis=job.axes(0, 1),
         )
         coords = desc.to_xarray(defect_slots).drop_vars("time")
         if not shared:  # each case's path, as the chunks label them
             coords = coords.assign_coords(path_variables(job.sensor))
+        if isinstance(job.sensor_axis, tuple):
+            coords = coords.assign_coords(sensor_axis=axis_variable(job.sensor_axis))
         attrs, time = probe.attrs, probe["time"]
         var_attrs = {v: probe[v].attrs for v in job.variables}
+        var_attrs["acceleration"] = var_attrs["acceleration"] | {"long_name": _acceleration_name(job)}
     coords = label_cases(coords, index, job.dict_axes, job.label_axes)
     B, n_t = len(cases), len(time)
     data = {
@@ -533,7 +597,10 @@ def _spec(job, cases, index, noise, chunk, fp) -> dict:
         "simulate": {k: repr(v) for k, v in job.kwargs.items()},
         "sensor": repr(job.sensor)
         if isinstance(job.sensor, TransferPath) or job.sensor is None
-        else f"a path per case ({len(job.sensor)}): the coordinates {', '.join(PATH_COORDS)}",
+        else f"a path per case ({len(job.sensor)}): the coordinates {', '.join(PATH_COORDS[:3])}",
+        "sensor_axis_rad": job.sensor_axis
+        if not isinstance(job.sensor_axis, tuple)
+        else f"one per case ({len(job.sensor_axis)}): the coordinate sensor_axis",
         "fs_Hz": job.fs,
         "dtype": job.dtype,
     }
@@ -1279,6 +1346,7 @@ def sweep(
     chunk: int = 256,
     progress=None,
     dtype: str = "float64",
+    sensor_axis=0.0,
     **axes,
 ):
     """Simulate a grid of parameters and return the labelled ``xarray.Dataset``.
@@ -1295,7 +1363,8 @@ def sweep(
 
     With ``sensor`` the Dataset is the accelerometer's signal at ``fs``
     (:func:`~bearingmodel.measurement.sensor_signal`; dt defaults to
-    :func:`~bearingmodel.measurement.sensor_dt` (fs)), and ``noise_density`` may be an axis.
+    :func:`~bearingmodel.measurement.sensor_dt` (fs)), ``noise_density`` may be an axis, and
+    ``sensor_axis`` turns the direction in which the bearing force drives the sensor's mode.
 
     At scale (module docstring): ``executor`` runs the cases in chunks of ``chunk``; ``store``
     receives the time series as Zarr and the per-case features and labels as Parquet as they are
@@ -1336,6 +1405,10 @@ def sweep(
     dtype : str, optional
         The stored signals' type, ``"float64"`` (default) or ``"float32"`` (the in-memory Dataset is
         float64).
+    sensor_axis : float or list of float, optional
+        With ``sensor``: the angle [rad] from the load line of the direction in which the bearing
+        force drives the sensor's mode (:func:`~bearingmodel.measurement.housing_force`), one value or
+        a list of one per case (labelled by the coordinate ``sensor_axis``); default 0, the load line.
     **axes
         The swept axes: each a sequence of values or a ``{label: value}`` dict.
 
@@ -1369,6 +1442,8 @@ def sweep(
     cases, index, noise = sweep_cases(axes, defect, zipped, healthy, sensor=sensor is not None)
     if isinstance(sensor, (list, tuple)) and len(sensor) != len(cases):
         raise ValueError(f"sensor: a list of {len(sensor)} transfer paths for {len(cases)} cases; give one per case")
+    if isinstance(sensor_axis, (list, tuple, np.ndarray)) and len(sensor_axis) != len(cases):
+        raise ValueError(f"sensor_axis: a list of {len(sensor_axis)} angles for {len(cases)} cases; give one per case")
     job = Job.make(
         rig,
         t_end=t_end,
@@ -1377,6 +1452,7 @@ def sweep(
         sensor=sensor,
         fs=fs,
         dtype=dtype,
+        sensor_axis=sensor_axis,
         dict_axes=tuple(k for k in axes if isinstance(axes[k], dict)),
         label_axes=label_axes_of(index),
     )
