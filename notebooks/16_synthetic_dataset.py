@@ -90,8 +90,8 @@ print(spread.to_string(float_format=lambda v: f"{v:.4g}"))
 # values) is written first, then each chunk of cases writes its own region of `signals.zarr` and its
 # own Parquet part, then a record that it is done. Here it runs in this process into a temporary
 # folder; `make dataset` runs the default size on a Dask LocalCluster into
-# `build/dataset/synthetic`. The data card below is the one `make dataset` writes, for this sample;
-# its command reproduces the checksum.
+# `build/dataset/synthetic`. The data card (`results/tables/x16_datacard.md`) is the one `make
+# dataset` writes, for this sample; its command reproduces the checksum.
 
 # %%
 folder = Path(tempfile.mkdtemp(prefix="nb16-"))
@@ -133,9 +133,9 @@ print("features:", [c for c in parts.columns if c not in ds.coords and c not in 
 # band where the impacts ring (`features.envelope_band`, 0.6-1.6 times the case's own path's
 # resonance). Each location's fault frequency is marked with its harmonics: BPFO for the outer race,
 # BPFI for the inner race, twice the ball-spin frequency (and its multiples) for a ball, at the
-# case's own speed. The fault-free case's panel marks BPFO. The largest lines of the inner-race and
-# ball spectra are the shaft and cage frequencies, at which their defects pass through the load zone
-# (the modulation seen in the traces).
+# case's own speed. The fault-free case's panel marks BPFO. Beside their fault lines, the inner-race
+# and ball spectra carry lines at the shaft and cage frequencies, at which their defects pass through
+# the load zone (the modulation seen in the traces).
 
 # %%
 # each location's line: (DefectFrequencies field, label, the harmonics marked, the feature's name)
@@ -154,7 +154,7 @@ def from_load_deg(position):
 
 def zone_deg(load, clearance):
     """The static load zone's half-angle [deg] at ``load`` [N] and ``clearance`` [m] (Eq. 4,
-    bearingmodel.static_equilibrium; 180 deg under a preload)."""
+    bearingmodel.static_equilibrium; 180 deg where a preload loads every ball)."""
     return np.degrees(bm.static_equilibrium(rig.bearing, float(load), clearance=float(clearance)).zone_half_angle)
 
 
@@ -362,11 +362,13 @@ inside = outer["in_zone"]
 zone = outer["zone_deg"]
 print(
     f"static load zone half-angle of the outer-race cases: {zone.min():.1f} to {zone.max():.1f} deg, "
-    f"median {zone.median():.1f} deg; 180 deg (preloaded) on {np.mean(zone >= 179.999):.0%} of them"
+    f"median {zone.median():.1f} deg; 180 deg (every ball loaded) on {np.mean(zone >= 179.999):.0%} of them"
 )
-print(f"outer race, leading edge inside the zone at its load: {hit[inside].mean():.0%} called outer of {inside.sum()}")
 print(
-    f"outer race, leading edge outside it:                  {hit[~inside].mean():.0%} called outer of {(~inside).sum()}"
+    f"outer race, leading edge inside the zone at its load: {hit[inside].mean():.0%} over the threshold of {inside.sum()}"
+)
+print(
+    f"outer race, leading edge outside it:                  {hit[~inside].mean():.0%} over the threshold of {(~inside).sum()}"
 )
 none = table[table["location"] == "none"]
 quiet = none["noise_density"] < np.median(none["noise_density"])

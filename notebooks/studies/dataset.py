@@ -221,9 +221,10 @@ LABELS = {
 }
 
 
-def _fit_lines(tables: Path) -> list:
-    """The data card's account of what was fitted on which record, and how far notebook 17's
-    predictions of CWRU's other records are from the measured ones (its tables in ``tables``)."""
+def _fit_lines(tables: Path, noise_density: float) -> list:
+    """The data card's account of what was fitted on which record (``noise_density``: the rig's, of
+    the noise record), and how far notebook 17's predictions of CWRU's other records are from the
+    measured ones (its tables in ``tables``)."""
     ensemble = pd.read_csv(tables / MEMBERS_TABLE)
     cwru = ensemble[ensemble["dataset"] == "CWRU"]
     kept = cwru[cwru["kept"].astype(bool)]
@@ -234,7 +235,8 @@ def _fit_lines(tables: Path) -> list:
         f"Each case takes one of the {len(kept)} members of notebook 17's CWRU ensemble that its fit set keeps "
         f"(of {len(cwru)} drawn): the unpublished parameters drawn over studies.prediction.RANGES, the transfer "
         f"path fitted for each member on record {fit['path']} (its band power), the noise level of record "
-        f"{fit['noise']} (which the design scales by `noise_factor`), and a member kept where its model of the fit set's faulty records "
+        f"{fit['noise']} ({noise_density:.4g} (m/s^2)/sqrt(Hz), which the design scales by "
+        "`noise_factor`), and a member kept where its model of the fit set's faulty records "
         f"({', '.join((fit['path'], *fit['check']))}) gives their envelope line within "
         f"x{prediction.KEEP_FACTOR:g}. No other measured record enters. Over the kept members (5 %, 50 %, 95 %):",
         "",
@@ -306,7 +308,10 @@ def data_card(store, command: str) -> str:
         f"(from t = {float(ds['time'].values[0]):g} s to {float(ds['time'].values[-1]):g} s of the run, both "
         "ends included), the sensor's acceleration in m/s^2. Cases per location: "
         + ", ".join(f"{k} {v}" for k, v in counts.items())
-        + ".",
+        + ". The levels are the model's: on CWRU's records notebook 17 finds them off by the factors of "
+        'the section "Fitted on measured records" (inner-race and ball faults by ten and more); the '
+        "members' transfer gains span a factor of about twenty, so keep a member's cases (one path: "
+        "`resonance`, `damping_ratio`, `gain`) on one side of a split.",
         "",
         "## Files",
         "",
@@ -350,8 +355,8 @@ def data_card(store, command: str) -> str:
         "",
         "* An outer-race defect is fixed in space, and its position is drawn over the whole circle. Outside "
         f"the static load zone (a half-angle of {zone.min():.0f} to {zone.max():.0f} deg either side of the load "
-        f"direction over the members' loads and clearances, median {np.median(zone):.0f} deg, "
-        "bearingmodel.static_equilibrium; 180 deg under a preload) the balls pass it less loaded and strike "
+        f"direction over the members' loads and clearances, median over the members {np.median(zone):.0f} deg, "
+        "bearingmodel.static_equilibrium; 180 deg where a preload loads every ball) the balls pass it less loaded and strike "
         "less, so how visible an outer-race fault is depends on its `position` together with the case's "
         "`load` and `clearance` (notebook 16 plots the ratio against the angle, the cases outside their zone "
         "marked). Inner-race and ball defects turn through the load zone every shaft or cage turn.",
@@ -387,7 +392,7 @@ def data_card(store, command: str) -> str:
         "section): `load`, `clearance`, `slip`, `sensor_axis` and the path's coordinates are its; `seed` = "
         "design seed x 2^32 + `case`.",
         "",
-        *_fit_lines(tables),
+        *_fit_lines(tables, rig.sensor.noise_density),
         "## Reproduce",
         "",
         "```",
