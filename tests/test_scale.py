@@ -278,3 +278,31 @@ def test_data_set_designs_of_other_seeds_share_no_random_stream():
     a, b = dataset.design(64, 0)["axes"], dataset.design(64, 1)["axes"]
     assert not set(a["seed"]) & set(b["seed"])
     assert [a["location"].count(k) for k in dataset.LOCATIONS] == [16] * 4
+
+
+def test_labels_go_with_their_cases_into_the_index_the_store_and_its_features(cwru, tmp_path):
+    """labels= puts a per-case value beside the axes: an index level to select on, the same in memory
+    and in a store of chunks that split the cases (so every chunk takes its own cases' values), a
+    feature column, and part of the fingerprint (another labelling is another sweep); bad labels are
+    refused by name."""
+    grid = dict(t_end=0.05, zipped=True, load=[300.0, 600.0, 900.0], simulate_kwargs=dict(outputs=("x",)))
+    member = [4, 7, 4]
+    ds = bm.sweep(cwru, labels={"member": member}, **grid)
+    assert ds["member"].values.tolist() == member and ds["member"].attrs["long_name"] == "label member"
+    assert ds.sel(member=4)["load"].values.tolist() == [300.0, 900.0]
+    np.testing.assert_array_equal(ds["x"].values, bm.sweep(cwru, **grid)["x"].values)  # a label simulates nothing
+    store = tmp_path / "s"
+    stored = bm.sweep(cwru, labels={"member": member}, store=store, chunk=2, progress=False, **grid)
+    assert stored["member"].values.tolist() == member
+    assert sweeps.read_features(store)["member"].tolist() == member
+    with pytest.raises(ValueError, match="holds another sweep"):
+        bm.sweep(cwru, labels={"member": [4, 7, 5]}, store=store, chunk=2, progress=False, **grid)
+    for labels, match in [
+        ({"load": [1, 2, 3]}, "the name 'load' is not allowed"),
+        ({"defect_kind": [1, 2, 3]}, "the name 'defect_kind' is not allowed"),
+        ({"member": [1, 2]}, r"labels\['member'\]: 2 values for 3 cases"),
+        ({"member": [1, None, 2]}, "a number or a string"),
+        (["member"], "labels must be a dict"),
+    ]:
+        with pytest.raises(ValueError, match=match):
+            bm.sweep(cwru, labels=labels, **grid)

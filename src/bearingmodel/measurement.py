@@ -511,6 +511,19 @@ def path_variables(paths) -> dict:
     }
 
 
+def acceleration_name(axis) -> str:
+    """The long name of the sensor's acceleration for sensor axes ``axis`` [rad] (one or one per
+    case): along the load line where every axis is 0, else along the sensor's axis.
+
+    Examples
+    --------
+    >>> from bearingmodel.measurement import acceleration_name
+    >>> acceleration_name(0.0), acceleration_name([0.0, 0.5])
+    ('sensor acceleration along the load line', "sensor acceleration along the sensor's axis")
+    """
+    return "sensor acceleration along the " + ("load line" if np.all(np.asarray(axis) == 0.0) else "sensor's axis")
+
+
 def sensor_signal(
     result,
     path,
@@ -649,8 +662,7 @@ def sensor_signal(
                 out,
                 {
                     "units": "m/s^2",
-                    "long_name": "sensor acceleration along the "
-                    + ("load line" if np.all(np.asarray(axis) == 0.0) else "sensor's axis"),
+                    "long_name": acceleration_name(axis),
                 },
             ),
             "acceleration_g": (("case", "time"), out / G, {"units": "g", "long_name": "the same in g (9.80665 m/s^2)"}),

@@ -66,10 +66,19 @@ import numpy as np
 
 from .._checks import check_int, check_positive, check_real
 from ..io.records import sha256
-from ..measurement import TransferPath, path_variables, sensor_dt, sensor_signal
+from ..measurement import TransferPath, acceleration_name, path_variables, sensor_dt, sensor_signal
 from ..model.bearing import Rig
 from ..model.dynamics import describe, simulate
-from ..model.results import OUTPUT_ATTRS, OUTPUTS, label_axes_of, label_cases, sweep_cases
+from ..model.results import (
+    CASE_AXES,
+    DEFECT_AXES,
+    OUTPUT_ATTRS,
+    OUTPUTS,
+    SIGNAL_AXES,
+    label_axes_of,
+    label_cases,
+    sweep_cases,
+)
 from .features import case_features
 
 #: Version of the store's layout; a store of another version is refused. Version 2 added the
@@ -291,14 +300,6 @@ class Job:
         return tuple(o for o in OUTPUTS if o in tuple(self.kwargs.get("outputs", OUTPUTS)))
 
 
-def _acceleration_name(job) -> str:
-    """The long name of a sensor sweep's acceleration: along the load line, or the sensor's axis
-    where any case's axis is off it (one name for the whole sweep, whatever its chunks hold)."""
-    return "sensor acceleration along the " + (
-        "load line" if np.all(np.asarray(job.sensor_axis) == 0.0) else "sensor's axis"
-    )
-
-
 def axis_variable(angles) -> tuple:
     """The per-case sensor axes as a Dataset variable on ``case``: ``("case", values, attrs)``."""
     return ("case", np.asarray(angles, float), {"units": "rad", "long_name": "the sensor's axis from the load line"})
@@ -383,7 +384,7 @@ def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: i
         )
         if isinstance(job.sensor_axis, tuple):
             ds = ds.assign(sensor_axis=axis_variable(job.axes(start, len(cases))))
-        ds["acceleration"].attrs["long_name"] = _acceleration_name(job)  # the sweep's, not the chunk's
+        ds["acceleration"].attrs["long_name"] = acceleration_name(job.sensor_axis)  # the sweep's, not the chunk's
         ds = ds.set_coords([v for v in PATH_COORDS if v in ds.data_vars])  # a path per case: labels
     ds = ds.drop_vars([v for v in ds.data_vars if v not in job.variables])
     ds = ds.assign_coords(case_number=("case", start + np.arange(len(cases)), ds["case_number"].attrs))
@@ -438,15 +439,10 @@ def template(job: Job, cases, index, defect_slots: int, chunk: int):
         attrs, time = coords.attrs, coords["time"]
         var_attrs = {v: {"units": OUTPUT_ATTRS[v][0], "long_name": OUTPUT_ATTRS[v][1]} for v in job.variables}
     else:  # the sensor's time axis and attributes: those of one silent case through the same chain
-        probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))), ay=np.zeros((1, len(desc.t))))
+        probe = replace(desc.case(0), ax=np.zeros((1, len(desc.t))))
         shared = isinstance(job.sensor, TransferPath)
         probe = sensor_signal(
-            probe,
-            job.sensor if shared else job.paths(0, 1),
-            job.fs,
-            noise_density=0.0,
-            t_discard=job.t_discard,
-            axis=job.axes(0, 1),
+            probe, job.sensor if shared else job.paths(0, 1), job.fs, noise_density=0.0, t_discard=job.t_discard
         )
         coords = desc.to_xarray(defect_slots).drop_vars("time")
         if not shared:  # each case's path, as the chunks label them
@@ -455,7 +451,7 @@ def template(job: Job, cases, index, defect_slots: int, chunk: int):
             coords = coords.assign_coords(sensor_axis=axis_variable(job.sensor_axis))
         attrs, time = probe.attrs, probe["time"]
         var_attrs = {v: probe[v].attrs for v in job.variables}
-        var_attrs["acceleration"] = var_attrs["acceleration"] | {"long_name": _acceleration_name(job)}
+        var_attrs["acceleration"] = var_attrs["acceleration"] | {"long_name": acceleration_name(job.sensor_axis)}
     coords = label_cases(coords, index, job.dict_axes, job.label_axes)
     B, n_t = len(cases), len(time)
     data = {
@@ -1330,6 +1326,71 @@ def checksum(store) -> str:
     return h.hexdigest()
 
 
+#: Names a label of :func:`sweep`'s ``labels`` cannot take: the axes, the coordinates every
+#: sweep's Dataset has (a case's resolved parameters, its defects', its path's), and the index's own.
+RESERVED_LABELS = (
+    CASE_AXES
+    + DEFECT_AXES
+    + SIGNAL_AXES
+    + PATH_COORDS
+    + ("case", "time", "defect", "defective", "case_number", "n_defects", "speed_profile")
+)
+
+
+def with_labels(index: list, labels) -> list:
+    """The index rows of a sweep's cases with the further per-case ``labels`` added.
+
+    Parameters
+    ----------
+    index : list of dict
+        One index row per case (:func:`~bearingmodel.model.results.sweep_cases`).
+    labels : dict or None
+        ``{name: one value per case}``: numbers or strings the simulation does not use (an ensemble
+        member's number, a split's group), in the order of the cases.
+
+    Returns
+    -------
+    list of dict
+        The rows, each with the labels after the axes.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` is not a dict, a name is reserved (:data:`RESERVED_LABELS`, ``<axis>_value``,
+        ``defect_*``) or not an identifier, or a label has not one number or string per case.
+
+    Examples
+    --------
+    >>> from bearingmodel.analysis.sweeps import with_labels
+    >>> with_labels([{"load": 300.0}, {"load": 600.0}], {"member": [4, 7]})
+    [{'load': 300.0, 'member': 4}, {'load': 600.0, 'member': 7}]
+    """
+    if labels is None:
+        return index
+    if not isinstance(labels, dict):
+        raise ValueError(f"labels must be a dict of {{name: one value per case}}; got {type(labels).__name__}")
+    number = (int, float, bool, str, np.integer, np.floating, np.bool_, np.str_)
+    for name, values in labels.items():
+        if (
+            not isinstance(name, str)
+            or not name.isidentifier()
+            or name in RESERVED_LABELS
+            or name.endswith("_value")
+            or name.startswith("defect_")
+        ):
+            raise ValueError(
+                f"labels: the name {name!r} is not allowed: an identifier that is not an axis or a "
+                f"coordinate of the sweep ({', '.join(RESERVED_LABELS)}, <axis>_value, defect_*)"
+            )
+        values = list(values) if isinstance(values, (list, tuple, np.ndarray)) else None
+        if values is None or len(values) != len(index):
+            got = "not a list" if values is None else f"{len(values)} values"
+            raise ValueError(f"labels[{name!r}]: {got} for {len(index)} cases; give one per case")
+        if not all(isinstance(v, number) for v in values):
+            raise ValueError(f"labels[{name!r}]: every value must be a number or a string")
+    return [row | {k: v[i] for k, v in labels.items()} for i, row in enumerate(index)]
+
+
 def sweep(
     rig,
     *,
@@ -1347,6 +1408,7 @@ def sweep(
     progress=None,
     dtype: str = "float64",
     sensor_axis=0.0,
+    labels=None,
     **axes,
 ):
     """Simulate a grid of parameters and return the labelled ``xarray.Dataset``.
@@ -1409,6 +1471,11 @@ def sweep(
         With ``sensor``: the angle [rad] from the load line of the direction in which the bearing
         force drives the sensor's mode (:func:`~bearingmodel.measurement.housing_force`), one value or
         a list of one per case (labelled by the coordinate ``sensor_axis``); default 0, the load line.
+    labels : dict, optional
+        Further labels of the cases that the simulation does not use, ``{name: one number or string
+        per case}`` in the order of the cases (an ensemble member's number, a group to split on);
+        coordinates on ``case`` and levels of its index like the axes', feature columns in the store,
+        part of the store's fingerprint (:func:`~bearingmodel.analysis.sweeps.with_labels`).
     **axes
         The swept axes: each a sequence of values or a ``{label: value}`` dict.
 
@@ -1440,6 +1507,7 @@ def sweep(
     47.264
     """
     cases, index, noise = sweep_cases(axes, defect, zipped, healthy, sensor=sensor is not None)
+    index = with_labels(index, labels)
     if isinstance(sensor, (list, tuple)) and len(sensor) != len(cases):
         raise ValueError(f"sensor: a list of {len(sensor)} transfer paths for {len(cases)} cases; give one per case")
     if isinstance(sensor_axis, (list, tuple, np.ndarray)) and len(sensor_axis) != len(cases):

@@ -706,7 +706,8 @@ def label_cases(ds, index: list, dict_axes=(), label_axes=()):
         if labels:
             col = [str(v) for v in col]
         units = "" if labels else AXIS_UNITS.get(k, "")  # labels carry none; their numbers keep them
-        ds = ds.assign_coords({k: ("case", np.array(col), {"units": units, "long_name": f"swept {k}"})})
+        kind = "swept" if k in CASE_AXES + DEFECT_AXES + SIGNAL_AXES + ("defective",) else "label"  # sweep's labels=
+        ds = ds.assign_coords({k: ("case", np.array(col), {"units": units, "long_name": f"{kind} {k}"})})
     return ds
 
 
