@@ -107,6 +107,11 @@ save_table(table, "x16_features")
 # NBVAL_CHECK_OUTPUT
 print(f"{ds.sizes['case']} cases x {ds.sizes['time']} samples; chunks done: {len(sweeps.done_chunks(store))}")
 print("cases per location:", table["location"].value_counts().reindex(list(dataset.LOCATIONS)).to_dict())
+per_member = table.groupby("member").size()
+print(
+    f"ensemble members: {per_member.size} of {len(ensemble)}, {per_member.min()}-{per_member.max()} cases each "
+    "(labelled `member`: a train/test split keeps a member's cases on one side)"
+)
 print(command)
 print(f"checksum of the values (bearingmodel.analysis.sweeps.checksum): {sweeps.checksum(store)}")
 

@@ -319,9 +319,12 @@ def test_a_small_data_set_runs_each_case_as_its_member_and_its_card_says_so(tmp_
     assert ds["sensor_axis"].values.tolist() == drawn["sensor_axis"]
     assert ds["gain"].values.tolist() == [p.gain for p in drawn["sensor"]]
     assert ds["load"].values.tolist() == drawn["axes"]["load"]
+    assert ds["member"].values.tolist() == drawn["member"].tolist()  # a split can group on it
     shapes = ds["defect_shape"].values[:, 0][ds["n_defects"].values > 0]
     assert set(shapes) == {dataset.SHAPE}
     card = dataset.data_card(tmp_path / "s", "cmd")
     res = ds["resonance"].values
     assert f"{0.6 * res.min():.0f}-{min(1.6 * res.max(), 0.45 * dataset.FS):.0f} Hz over the cases" in card
     assert "record cwru_130 (its band power)" in card and "(cwru_130, cwru_144)" in card
+    gains = dataset.members()["gain_per_kg"]  # the members' gains, as the card's opening states their span
+    assert f"span a factor of {gains.max() / gains.min():.0f} ({gains.min():.3g} to {gains.max():.3g}" in card

@@ -96,10 +96,8 @@ def tables_dir() -> Path:
     return RESULTS / "tables"
 
 
-def members(table=None) -> pd.DataFrame:
-    """Notebook 17's CWRU ensemble members that its fit set keeps, one row each, from ``table``
-    (default: :data:`MEMBERS_TABLE` in :func:`tables_dir`)."""
-    path = tables_dir() / MEMBERS_TABLE if table is None else Path(table)
+def _members_table(path: Path) -> pd.DataFrame:
+    """Notebook 17's whole members table at ``path`` (every dataset, kept or not), checked."""
     if not path.is_file():
         raise FileNotFoundError(
             f"{path}: notebook 17's ensemble members are not there; make figures (notebook 17) writes them"
@@ -110,10 +108,33 @@ def members(table=None) -> pd.DataFrame:
         raise ValueError(f"{path}: the members table lacks the columns {missing}")
     if t["kept"].dtype != bool:
         raise ValueError(f"{path}: the column 'kept' must be True or False on every row; got {t['kept'].unique()!r}")
-    t = t[(t["dataset"] == "CWRU") & t["kept"]].reset_index(drop=True)
-    if t.empty:
+    if not (t["dataset"].eq("CWRU") & t["kept"]).any():
         raise ValueError(f"{path}: no CWRU member is kept; the data set draws from the kept ones")
     return t
+
+
+def _kept(table: pd.DataFrame) -> pd.DataFrame:
+    """The kept CWRU members of a members table, one row each."""
+    return table[(table["dataset"] == "CWRU") & table["kept"]].reset_index(drop=True)
+
+
+def members(table=None) -> pd.DataFrame:
+    """Notebook 17's CWRU ensemble members that its fit set keeps, one row each, from ``table``
+    (default: :data:`MEMBERS_TABLE` in :func:`tables_dir`)."""
+    return _kept(_members_table(tables_dir() / MEMBERS_TABLE if table is None else Path(table)))
+
+
+def _predictions(tables: Path) -> pd.DataFrame:
+    """Notebook 17's predicted CWRU rows of RMS and the envelope line, with each row's factor
+    max(m/x, x/m) and band width (upper over lower end)."""
+    path = tables / PREDICTIONS_TABLE
+    if not path.is_file():
+        raise FileNotFoundError(
+            f"{path}: notebook 17's predictions are not there; make figures (notebook 17) writes them"
+        )
+    pred = pd.read_csv(path)
+    pred = pred[(pred["dataset"] == "CWRU") & (pred["role"] == "predict") & pred["quantity"].isin(["rms", "env_line"])]
+    return pred.assign(factor=np.maximum(pred["ratio"], 1.0 / pred["ratio"]), width=pred["band_hi"] / pred["band_lo"])
 
 
 def design(n_cases: int, seed: int = 0, rig=None, ensemble=None) -> dict:
@@ -188,6 +209,7 @@ def generate(
         chunk=chunk,
         progress=progress,
         dtype="float32",
+        labels={"member": drawn["member"].tolist()},
         **drawn["axes"],
     )
 
@@ -213,21 +235,21 @@ LABELS = {
     "noise_rms": "RMS of the noise added, noise_density x sqrt(fs / 2)",
     "resonance": f"the transfer path's resonance (the case's member's, fitted on {_PATH_RECORD})",
     "damping_ratio": f"the transfer path's damping ratio (the case's member's, fitted on {_PATH_RECORD})",
-    "gain": f"the transfer path's gain, (m/s^2)/N (the case's member's, fitted on {_PATH_RECORD}); the cases of one "
-    "member share its resonance, damping ratio and gain, distinct for each member: group on them to keep a "
-    "member's cases on one side of a split",
+    "gain": f"the transfer path's gain, (m/s^2)/N (the case's member's, fitted on {_PATH_RECORD})",
     "sensor_axis": "the direction, from the load line, in which the bearing force drives the sensor's "
     "housing mode (the case's member's mode_axis - load_angle)",
+    "member": f"the case's member of notebook 17's ensemble (the `member` column of {MEMBERS_TABLE}): the cases "
+    "of one member share its load, clearance, slip, sensor axis and transfer path; group on it to keep a "
+    "member's cases on one side of a train/test split",
 }
 
 
-def _fit_lines(tables: Path, noise_density: float) -> list:
-    """The data card's account of what was fitted on which record (``noise_density``: the rig's, of
-    the noise record), and how far notebook 17's predictions of CWRU's other records are from the
-    measured ones (its tables in ``tables``)."""
-    ensemble = pd.read_csv(tables / MEMBERS_TABLE)
+def _fit_lines(ensemble: pd.DataFrame, pred: pd.DataFrame, noise_density: float) -> list:
+    """The data card's account of what was fitted on which record (``ensemble``: notebook 17's whole
+    members table; ``noise_density``: the rig's, of the noise record), and how far notebook 17's
+    predictions of CWRU's other records (``pred``, :func:`_predictions`) are from the measured ones."""
     cwru = ensemble[ensemble["dataset"] == "CWRU"]
-    kept = cwru[cwru["kept"].astype(bool)]
+    kept = _kept(ensemble)
     fit = prediction.FIT_SET["CWRU"]
     lines = [
         "## Fitted on measured records (notebook 17)",
@@ -246,14 +268,7 @@ def _fit_lines(tables: Path, noise_density: float) -> list:
     for k, meaning in MEMBER_FIELDS.items():
         q = kept[k].quantile([0.05, 0.5, 0.95]).to_numpy()
         lines.append(f"| `{k}` | {q[0]:.4g} | {q[1]:.4g} | {q[2]:.4g} | {meaning} |")
-    if not (tables / PREDICTIONS_TABLE).is_file():
-        raise FileNotFoundError(
-            f"{tables / PREDICTIONS_TABLE}: notebook 17's predictions are not there; make figures (notebook 17) writes them"
-        )
-    pred = pd.read_csv(tables / PREDICTIONS_TABLE)
-    pred = pred[(pred["dataset"] == "CWRU") & (pred["role"] == "predict") & pred["quantity"].isin(["rms", "env_line"])]
     caveated = sorted(set(pred["record"]) & set(prediction.CAVEATS))
-    pred = pred.assign(factor=np.maximum(pred["ratio"], 1.0 / pred["ratio"]), width=pred["band_hi"] / pred["band_lo"])
     lines += [
         "",
         "How far these signals are from measured ones: notebook 17 runs the same members on every other CWRU "
@@ -297,7 +312,13 @@ def data_card(store, command: str) -> str:
     b = rig.bearing
     orders = defect_frequencies(b, 2.0 * math.pi).orders()
     tables = tables_dir()
-    ensemble = members(tables / MEMBERS_TABLE)
+    table17 = _members_table(tables / MEMBERS_TABLE)
+    ensemble = _kept(table17)
+    pred = _predictions(tables)
+    factors = (
+        pred.groupby(["fault", "quantity"])["factor"].median().groupby("fault").agg(["min", "max"]).sort_values("min")
+    )
+    gains = ensemble["gain_per_kg"]
     zone = np.degrees(
         [static_equilibrium(b, m.load, clearance=m.clearance).zone_half_angle for m in ensemble.itertuples()]
     )
@@ -309,9 +330,11 @@ def data_card(store, command: str) -> str:
         "ends included), the sensor's acceleration in m/s^2. Cases per location: "
         + ", ".join(f"{k} {v}" for k, v in counts.items())
         + ". The levels are the model's: on CWRU's records notebook 17 finds them off by the factors of "
-        'the section "Fitted on measured records" (inner-race and ball faults by ten and more); the '
-        "members' transfer gains span a factor of about twenty, so keep a member's cases (one path: "
-        "`resonance`, `damping_ratio`, `gain`) on one side of a split.",
+        'the section "Fitted on measured records" (median factors of the RMS and the envelope line: '
+        + ", ".join(f"{f} x{r['min']:.3g}-{r['max']:.3g}" for f, r in factors.iterrows())
+        + f"); the members' transfer gains span a factor of {gains.max() / gains.min():.0f} "
+        f"({gains.min():.3g} to {gains.max():.3g} (m/s^2)/N), so keep a member's cases (`member`) on one "
+        "side of a split.",
         "",
         "## Files",
         "",
@@ -392,7 +415,7 @@ def data_card(store, command: str) -> str:
         "section): `load`, `clearance`, `slip`, `sensor_axis` and the path's coordinates are its; `seed` = "
         "design seed x 2^32 + `case`.",
         "",
-        *_fit_lines(tables, rig.sensor.noise_density),
+        *_fit_lines(table17, pred, rig.sensor.noise_density),
         "## Reproduce",
         "",
         "```",
