@@ -110,7 +110,7 @@ print("cases per location:", table["location"].value_counts().reindex(list(datas
 per_member = table.groupby("member").size()
 print(
     f"ensemble members: {per_member.size} of {len(ensemble)}, {per_member.min()}-{per_member.max()} cases each "
-    "(labelled `member`: a train/test split keeps a member's cases on one side)"
+    "(labelled `member`: group a train/test split on it to keep a member's cases on one side)"
 )
 print(command)
 print(f"checksum of the values (bearingmodel.analysis.sweeps.checksum): {sweeps.checksum(store)}")

@@ -297,11 +297,38 @@ def test_labels_go_with_their_cases_into_the_index_the_store_and_its_features(cw
     assert sweeps.read_features(store)["member"].tolist() == member
     with pytest.raises(ValueError, match="holds another sweep"):
         bm.sweep(cwru, labels={"member": [4, 7, 5]}, store=store, chunk=2, progress=False, **grid)
+    # the same values as a numpy array or a pandas Series are the same sweep: the store resumes
+    for same in (np.array(member), pd.Series(member)):
+        bm.sweep(cwru, labels={"member": same}, store=store, chunk=2, progress=False, **grid)
+    # strings through a store; with healthy=True the healthy cases come last, as sweep_cases orders them
+    healthy = bm.sweep(
+        cwru,
+        t_end=0.05,
+        defect=bm.Defect.from_mm_deg(1.0, 0.0),
+        healthy=True,
+        load=[300.0, 600.0],
+        labels={"group": ["a", "b", "a", "b"]},
+        simulate_kwargs=dict(outputs=("x",)),
+        store=tmp_path / "h",
+        chunk=3,
+        progress=False,
+    )
+    assert healthy["defective"].values.tolist() == [True, True, False, False]
+    assert [str(v) for v in healthy["group"].values] == ["a", "b", "a", "b"]  # StringDType from the store
+    assert sweeps.read_features(tmp_path / "h")["group"].tolist() == ["a", "b", "a", "b"]
     for labels, match in [
         ({"load": [1, 2, 3]}, "the name 'load' is not allowed"),
         ({"defect_kind": [1, 2, 3]}, "the name 'defect_kind' is not allowed"),
+        ({"label": [1, 2, 3]}, "the name 'label' is not allowed"),  # each case's own label coordinate
+        ({"x": [1, 2, 3]}, "the name 'x' is not allowed"),  # an output
+        ({"noise_rms": [1, 2, 3]}, "the name 'noise_rms' is not allowed"),  # a sensor sweep's variable
+        ({"kurtosis": [1, 2, 3]}, "the name 'kurtosis' is not allowed"),  # a feature column
+        ({"env_line_x": [1, 2, 3]}, "the name 'env_line_x' is not allowed"),
         ({"member": [1, 2]}, r"labels\['member'\]: 2 values for 3 cases"),
+        ({"member": 4}, "a int, not a sequence"),
         ({"member": [1, None, 2]}, "a number or a string"),
+        ({"member": [1, "a", 2]}, "numbers and strings mixed"),
+        ({"member": [1.0, np.nan, 2.0]}, "NaN or infinite"),
         (["member"], "labels must be a dict"),
     ]:
         with pytest.raises(ValueError, match=match):

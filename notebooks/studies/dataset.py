@@ -238,7 +238,7 @@ LABELS = {
     "gain": f"the transfer path's gain, (m/s^2)/N (the case's member's, fitted on {_PATH_RECORD})",
     "sensor_axis": "the direction, from the load line, in which the bearing force drives the sensor's "
     "housing mode (the case's member's mode_axis - load_angle)",
-    "member": f"the case's member of notebook 17's ensemble (the `member` column of {MEMBERS_TABLE}): the cases "
+    "member": f"the case's member of notebook 17's CWRU ensemble (the `member` column of {MEMBERS_TABLE}'s CWRU rows): the cases "
     "of one member share its load, clearance, slip, sensor axis and transfer path; group on it to keep a "
     "member's cases on one side of a train/test split",
 }

@@ -1326,15 +1326,21 @@ def checksum(store) -> str:
     return h.hexdigest()
 
 
-#: Names a label of :func:`sweep`'s ``labels`` cannot take: the axes, the coordinates every
-#: sweep's Dataset has (a case's resolved parameters, its defects', its path's), and the index's own.
+#: Names a label of :func:`sweep`'s ``labels`` cannot take: the axes, the variables and coordinates
+#: a sweep's Dataset has (a case's resolved parameters, its defects', its path's, the signals) and the
+#: index's own; with :data:`RESERVED_PREFIXES`, the features' columns too.
 RESERVED_LABELS = (
     CASE_AXES
     + DEFECT_AXES
     + SIGNAL_AXES
     + PATH_COORDS
-    + ("case", "time", "defect", "defective", "case_number", "n_defects", "speed_profile")
+    + OUTPUTS
+    + ("case", "time", "defect", "defective", "case_number", "n_defects", "speed_profile", "label")
+    + ("acceleration", "acceleration_g", "noiseless", "noise_rms", "kurtosis", "crest_factor")
 )
+#: The starts and the end of the other names a label cannot take: the defects' coordinates, the
+#: features' lines and RMS (:mod:`~bearingmodel.analysis.features`), a dict axis's numbers.
+RESERVED_PREFIXES, RESERVED_SUFFIX = ("defect_", "line_", "env_", "rms_"), "_value"
 
 
 def with_labels(index: list, labels) -> list:
@@ -1343,10 +1349,12 @@ def with_labels(index: list, labels) -> list:
     Parameters
     ----------
     index : list of dict
-        One index row per case (:func:`~bearingmodel.model.results.sweep_cases`).
+        One index row per case (:func:`~bearingmodel.model.results.sweep_cases`, in its order: the
+        grid's, the healthy cases last).
     labels : dict or None
-        ``{name: one value per case}``: numbers or strings the simulation does not use (an ensemble
-        member's number, a split's group), in the order of the cases.
+        ``{name: one value per case}``: numbers (finite) or strings, not both in one label, that the
+        simulation does not use (an ensemble member's number, a group to split on), in the order of
+        the cases; a sequence, a numpy array or a pandas Series. numpy values are stored as Python's.
 
     Returns
     -------
@@ -1356,39 +1364,52 @@ def with_labels(index: list, labels) -> list:
     Raises
     ------
     ValueError
-        If ``labels`` is not a dict, a name is reserved (:data:`RESERVED_LABELS`, ``<axis>_value``,
-        ``defect_*``) or not an identifier, or a label has not one number or string per case.
+        If ``labels`` is not a dict; a name is not an identifier, is reserved (:data:`RESERVED_LABELS`)
+        or starts or ends as one (:data:`RESERVED_PREFIXES`, ``_value``); or a label has not one value
+        per case, or a value that is not a finite number or a string, or both.
 
     Examples
     --------
+    >>> import numpy as np
     >>> from bearingmodel.analysis.sweeps import with_labels
-    >>> with_labels([{"load": 300.0}, {"load": 600.0}], {"member": [4, 7]})
+    >>> with_labels([{"load": 300.0}, {"load": 600.0}], {"member": np.array([4, 7])})
     [{'load': 300.0, 'member': 4}, {'load': 600.0, 'member': 7}]
     """
     if labels is None:
         return index
     if not isinstance(labels, dict):
         raise ValueError(f"labels must be a dict of {{name: one value per case}}; got {type(labels).__name__}")
-    number = (int, float, bool, str, np.integer, np.floating, np.bool_, np.str_)
+    allowed = (int, float, bool, str, np.integer, np.floating, np.bool_, np.str_)
+    columns = {}
     for name, values in labels.items():
         if (
             not isinstance(name, str)
             or not name.isidentifier()
             or name in RESERVED_LABELS
-            or name.endswith("_value")
-            or name.startswith("defect_")
+            or name.startswith(RESERVED_PREFIXES)
+            or name.endswith(RESERVED_SUFFIX)
         ):
             raise ValueError(
-                f"labels: the name {name!r} is not allowed: an identifier that is not an axis or a "
-                f"coordinate of the sweep ({', '.join(RESERVED_LABELS)}, <axis>_value, defect_*)"
+                f"labels: the name {name!r} is not allowed: an identifier that is not an axis, a variable or "
+                f"a coordinate of the sweep ({', '.join(RESERVED_LABELS)}), nor starts with "
+                f"{', '.join(RESERVED_PREFIXES)} or ends with {RESERVED_SUFFIX}"
             )
-        values = list(values) if isinstance(values, (list, tuple, np.ndarray)) else None
-        if values is None or len(values) != len(index):
-            got = "not a list" if values is None else f"{len(values)} values"
+        sized = hasattr(values, "__len__") and not isinstance(values, (str, bytes, dict))
+        if not sized or len(values) != len(index):
+            got = f"a {type(values).__name__}, not a sequence" if not sized else f"{len(values)} values"
             raise ValueError(f"labels[{name!r}]: {got} for {len(index)} cases; give one per case")
-        if not all(isinstance(v, number) for v in values):
+        col = [v.item() if isinstance(v, np.generic) else v for v in list(values)]  # a fingerprint of Python's
+        if not all(isinstance(v, allowed) for v in col):
             raise ValueError(f"labels[{name!r}]: every value must be a number or a string")
-    return [row | {k: v[i] for k, v in labels.items()} for i, row in enumerate(index)]
+        strings = [isinstance(v, str) for v in col]
+        if any(strings) and not all(strings):
+            raise ValueError(f"labels[{name!r}]: numbers and strings mixed; give one kind")
+        if not any(strings) and not np.all(np.isfinite(np.asarray(col, dtype=float))):
+            raise ValueError(
+                f"labels[{name!r}]: NaN or infinite values (a group of them would be dropped); give finite ones"
+            )
+        columns[name] = col
+    return [row | {k: v[i] for k, v in columns.items()} for i, row in enumerate(index)]
 
 
 def sweep(
@@ -1473,7 +1494,9 @@ def sweep(
         a list of one per case (labelled by the coordinate ``sensor_axis``); default 0, the load line.
     labels : dict, optional
         Further labels of the cases that the simulation does not use, ``{name: one number or string
-        per case}`` in the order of the cases (an ensemble member's number, a group to split on);
+        per case}`` in the order of the cases (the grid's, with ``healthy`` the healthy cases last:
+        ``sweep_cases(...)[1]`` of :mod:`bearingmodel.model.results` lists them), an ensemble
+        member's number or a group to split on;
         coordinates on ``case`` and levels of its index like the axes', feature columns in the store,
         part of the store's fingerprint (:func:`~bearingmodel.analysis.sweeps.with_labels`).
     **axes
