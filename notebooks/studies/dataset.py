@@ -34,7 +34,6 @@ from bearingmodel.analysis import features as feats
 from bearingmodel.analysis import sweeps
 from bearingmodel.analysis.sweeps import sweep
 from bearingmodel.io.records import sha256
-from bearingmodel.measurement import TransferPath
 from bearingmodel.model.bearing import load_rig, rpm_to_rad_s
 from bearingmodel.model.defects import Defect
 from bearingmodel.model.kinematics import defect_frequencies
@@ -157,10 +156,6 @@ def design(n_cases: int, seed: int = 0, rig=None, ensemble=None) -> dict:
     lo, hi = (math.log(v) for v in RANGES["noise_factor"][:2])
     noise = rig.sensor.noise_density * np.exp(rng.uniform(lo, hi, n))
     pick = ensemble.iloc[rng.integers(len(ensemble), size=n)].reset_index(drop=True)
-    paths = [
-        TransferPath(frequency=float(m.resonance_hz), damping=float(m.damping_ratio), gain=float(m.gain_per_kg))
-        for m in pick.itertuples()
-    ]
     return {
         "axes": {
             "location": location.tolist(),
@@ -174,7 +169,7 @@ def design(n_cases: int, seed: int = 0, rig=None, ensemble=None) -> dict:
             "noise_density": noise.tolist(),
         },
         "member": pick["member"].to_numpy(),
-        "sensor": paths,
+        "sensor": [prediction.member_path(m) for _, m in pick.iterrows()],
         "sensor_axis": [prediction.sensor_axis(m) for _, m in pick.iterrows()],
     }
 
@@ -307,7 +302,11 @@ def data_card(store, command: str) -> str:
     table = sweeps.read_features(store)
     counts = table["location"].value_counts().reindex(list(LOCATIONS), fill_value=0)
     fs = float(ds.attrs["sample_rate_Hz"])
-    resonance = ds["resonance"].values
+    resonance = ds["resonance"].values  # each case's envelope band (features.envelope_band), its lowest and highest
+    band = [
+        feats.envelope_band(ds.attrs | {"resonance_Hz": float(f)})[k]
+        for k, f in enumerate((resonance.min(), resonance.max()))
+    ]
     rig = load_rig(spec["rig"])
     b = rig.bearing
     orders = defect_frequencies(b, 2.0 * math.pi).orders()
@@ -370,7 +369,7 @@ def data_card(store, command: str) -> str:
         f"`crest_factor`; `line_<f>_<k>_m_s2`, the line at k x f (k = 1..{feats.N_HARMONICS}) of the flat-top spectrum "
         f"within +-{feats.SLIP:.0%} for f = BPFO, BPFI, 2xBSF at the case's speed; `env_line_<f>_m_s2` and "
         f"`env_ratio_<f>`, the line in the envelope spectrum of the band 0.6-1.6 x the case's `resonance` "
-        f"(at most 0.45 x the rate; {0.6 * resonance.min():.0f}-{min(1.6 * resonance.max(), 0.45 * fs):.0f} Hz "
+        f"(at most 0.45 x the rate; {band[0]:.0f}-{band[1]:.0f} Hz "
         "over the cases) and its ratio to the median level "
         "from 5 Hz to 4 f.",
         "",

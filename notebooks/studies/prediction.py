@@ -28,7 +28,14 @@ import numpy as np
 import pandas as pd
 
 from bearingmodel.io.records import load_record, registry
-from bearingmodel.measurement import fit_transfer_path, housing_force, noise_density_of, sensor_dt, sensor_signal
+from bearingmodel.measurement import (
+    TransferPath,
+    fit_transfer_path,
+    housing_force,
+    noise_density_of,
+    sensor_dt,
+    sensor_signal,
+)
 from bearingmodel.model.dynamics import Case, simulate
 from bearingmodel.signal.spectra import envelope_spectrum, sidebands
 
@@ -171,6 +178,16 @@ def sensor_axis(member) -> float:
     housing mode the sensor reads (:func:`~bearingmodel.measurement.housing_force`'s ``axis``):
     ``mode_axis - load_angle``, both clock angles from 6:00 (0 where not drawn)."""
     return math.radians(float(member.get("mode_axis", 0.0)) - float(member.get("load_angle", 0.0)))
+
+
+def member_path(member) -> TransferPath:
+    """The transfer path :func:`fit_members` fitted for ``member``, from its table's row (columns
+    ``resonance_hz``, ``damping_ratio``, ``gain_per_kg``), without noise."""
+    return TransferPath(
+        frequency=float(member["resonance_hz"]),
+        damping=float(member["damping_ratio"]),
+        gain=float(member["gain_per_kg"]),
+    )
 
 
 def _run(rig, names, members, fs, t_end, width, shape):

@@ -84,9 +84,10 @@ from .features import case_features
 #: Version of the store's layout; a store of another version is refused. Version 2 added the
 #: checksums (the crc32c codec and the SHA-256 of every file in sweep.json and the done records).
 STORE_VERSION = 2
-#: The labels of a sweep whose cases each have their own transfer path (``sensor=`` a list) and
-#: sensor axis (``sensor_axis=`` a list).
-PATH_COORDS = ("resonance", "damping_ratio", "gain", "sensor_axis")
+#: The labels of a sweep whose cases each have their own transfer path (``sensor=`` a list:
+#: :func:`~bearingmodel.measurement.path_variables`) and sensor axis (``sensor_axis=`` a list).
+PATH_COORDS = ("resonance", "damping_ratio", "gain")
+PER_CASE_COORDS = PATH_COORDS + ("sensor_axis",)
 #: The names of a store's parts (module docstring).
 SIGNALS, FEATURES, DONE, SPEC = "signals.zarr", "features", "done", "sweep.json"
 #: Write the checksums (codec and hashes). Switched off only by ``make bench`` (f3), which measures
@@ -385,7 +386,7 @@ def compute_chunk(job: Job, cases, index, noise, start: int = 0, defect_slots: i
         if isinstance(job.sensor_axis, tuple):
             ds = ds.assign(sensor_axis=axis_variable(job.axes(start, len(cases))))
         ds["acceleration"].attrs["long_name"] = acceleration_name(job.sensor_axis)  # the sweep's, not the chunk's
-        ds = ds.set_coords([v for v in PATH_COORDS if v in ds.data_vars])  # a path per case: labels
+        ds = ds.set_coords([v for v in PER_CASE_COORDS if v in ds.data_vars])  # a path per case: labels
     ds = ds.drop_vars([v for v in ds.data_vars if v not in job.variables])
     ds = ds.assign_coords(case_number=("case", start + np.arange(len(cases)), ds["case_number"].attrs))
     return label_cases(ds, index, job.dict_axes, job.label_axes)
@@ -593,7 +594,7 @@ def _spec(job, cases, index, noise, chunk, fp) -> dict:
         "simulate": {k: repr(v) for k, v in job.kwargs.items()},
         "sensor": repr(job.sensor)
         if isinstance(job.sensor, TransferPath) or job.sensor is None
-        else f"a path per case ({len(job.sensor)}): the coordinates {', '.join(PATH_COORDS[:3])}",
+        else f"a path per case ({len(job.sensor)}): the coordinates {', '.join(PATH_COORDS)}",
         "sensor_axis_rad": job.sensor_axis
         if not isinstance(job.sensor_axis, tuple)
         else f"one per case ({len(job.sensor_axis)}): the coordinate sensor_axis",
@@ -1333,7 +1334,7 @@ RESERVED_LABELS = (
     CASE_AXES
     + DEFECT_AXES
     + SIGNAL_AXES
-    + PATH_COORDS
+    + PER_CASE_COORDS
     + OUTPUTS
     + ("case", "time", "defect", "defective", "case_number", "n_defects", "speed_profile", "label")
     + ("acceleration", "acceleration_g", "noiseless", "noise_rms", "kurtosis", "crest_factor")
