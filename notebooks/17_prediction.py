@@ -69,6 +69,8 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel.io import records as bmdata
+from bearingmodel.model.contact import contact_ellipse
+from bearingmodel.model.defects.base import pit_load_loss
 from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
 from studies import comparison as cmp
 from studies import prediction as pr
@@ -729,8 +731,63 @@ for (ds, sh), v in by_shape.items():
 #   records' own variation does not explain the misses: a band meets the record's range over its
 #   segments hardly more often than it holds its first segment (section 5).
 #
+# ### The next candidate, estimated: a pit narrower than the contact
+#
+# A static estimate, not a simulation, of the candidate below: the share of a ball's load lost as it
+# passes the defect's centre at a fixed approach (before the contact redistributes its pressure),
+# on the outer race, for the kept CWRU members' median Eq. (4) ball load (the ball on the load line;
+# at the 6:00 defect, off that line by the member's load angle, the ball's load is smaller).
+# The model's groove loses the load its drop takes off the ball's deflection (Eq. 6a,
+# 1 - (1 - h/delta)^1.5, h capped at delta), with the deflection of the rig's stiffness (the paper's
+# K) and, beside it, of the Hertz stiffness of the same contact; the round pit takes the Hertz
+# pressure its disc carries (`pit_load_loss` on `contact_ellipse`, Johnson 1985).
+
+# %%
+# NBVAL_CHECK_OUTPUT
+bearing = fits["CWRU"]["rig"].bearing
+k_members = fits["CWRU"]["table"][fits["CWRU"]["table"].kept]
+eq_members = [
+    bm.static_equilibrium(bearing, float(w), clearance=float(c)) for w, c in zip(k_members.load, k_members.clearance)
+]
+q_ball = float(np.median([e.q_max_eq4 for e in eq_members]))
+delta_rig = float(np.median([e.delta_max for e in eq_members]))
+ell = contact_ellipse(bearing, "outer", q_ball)
+print(
+    f"{len(k_members)} kept members: median Eq. (4) ball load {q_ball:.3g} N; its deflection {delta_rig * 1e6:.3g} um "
+    f"with the rig's K, {ell.deflection * 1e6:.3g} um with Hertz's; its outer-race contact "
+    f"2a = {2e3 * ell.semi_major:.3g} mm across the track, 2b = {2e3 * ell.semi_minor:.3g} mm along it"
+)
+loss = {}
+for size in (0.007, 0.014, 0.021):
+    d = size * 0.0254
+    groove = {
+        name: 1.0 - (1.0 - min(geo[size], dl) / dl) ** 1.5
+        for name, dl in (("rig K", delta_rig), ("Hertz K", ell.deflection))
+    }
+    loss[size] = dict(groove, pit=pit_load_loss(d, ell.semi_major, ell.semi_minor))
+    print(
+        f"{size:g} in (d/2a = {d / (2.0 * ell.semi_major):.2f}, drop {geo[size] * 1e6:.3g} um): the groove's ball loses "
+        f"{groove['rig K']:.0%} of its load with the rig's K, {groove['Hertz K']:.0%} with Hertz's; the pit takes "
+        f"{loss[size]['pit']:.0%} (the strip across the track {pit_load_loss(d, ell.semi_major):.0%})"
+    )
+print(
+    "0.007 to 0.021 in, the load lost grows: "
+    + ", ".join(f"{name} x{loss[0.021][name] / loss[0.007][name]:.3g}" for name in loss[0.007])
+    + f"; the model's line x{m6[0.021] / m6[0.007]:.3g}, the measured line x{o6[0.021] / o6[0.007]:.3g} (outer race at 6:00)"
+)
+
+# %% [markdown]
+# Read from the lines above: the pit's share grows about as the diameter, the groove's loss with the
+# rig's K about as the drop until the drop nears the deflection. Put in place of the drop, the pit
+# would take out of the model's growth with size about the ratio of the two growths printed, less
+# than the distance between the model's growth and the measured one: a part of the answer, not all
+# of it. It also loses more load than the groove at 0.007 in, where the fit is made, so the fitted
+# path would move with it. The Hertz stiffness alone would flatten the groove's growth further,
+# since its smaller deflection is passed by the drop already at the smaller sizes; the rig keeps
+# the paper's K (notebook 02).
+#
 # What remains to build: an excitation whose size in the frequency band the sensor reads does not
-# follow the drop. A candidate for CWRU's round pits: narrower across the track than a loaded ball's
+# follow the drop. A candidate for CWRU's round pits (estimated above): narrower across the track than a loaded ball's
 # contact ellipse is long, a pit leaves the ball held on both sides, so the ball loses part of its
 # contact rather than sinking by the drop (Eq. 6a's load, set by the deflection alone, cannot say so);
 # on MFPT, a spall's real depth and edges, where the ball may reach the floor. Beside it: a band for
@@ -750,6 +807,8 @@ for (ds, sh), v in by_shape.items():
 #   factor, the sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
 # * What each mechanism changes, on the 0.007 in outer-race records: `results/tables/x17_ablation.csv`;
 #   what the pulse changes, on both data sets: section 7.
+# * The next candidate, a round pit narrower than the ball's contact ellipse, estimated statically
+#   (section 7): it would take a part of the model's growth with size out, not all of it.
 # * `make dataset` and notebook 16 draw each case from the kept CWRU members
 #   (`results/tables/x17_members.csv`: parameters and fitted path) with CWRU's pulse; their data card
 #   sums up this notebook's factors and bands, which the data set's levels carry.

@@ -4,25 +4,39 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import dblquad
 
+import bearingmodel as bm
 from bearingmodel import PAPER_K, bearing_stiffness, combine_stiffness, contact_geometry, race_stiffness
-from bearingmodel.model.contact import dimensionless_deflection, ellipticity
+from bearingmodel.model.contact import contact_ellipse, dimensionless_deflection, ellipticity
+from bearingmodel.model.defects.base import pit_load_loss
+
+
+def _hamrock_brewe(bearing, race, Q):
+    """a, b, delta of the ball-race contact under Q from Hamrock & Brewe's simplified formulas (J.
+    Lubr. Technol. 105 (1983) 171-177), independent of the elliptic-integral route: kappa = 1.0339
+    (Ry/Rx)^0.636, E = 1.0003 + 0.5968 Rx/Ry, F = 1.5277 + 0.6023 ln(Ry/Rx), a = (6 kappa^2 E Q R /
+    (pi E'))^(1/3), b = (6 E Q R / (pi kappa E'))^(1/3), delta = F [9/(2 E R) (Q/(pi kappa E'))^2]^(1/3),
+    from the principal radii of the contact (x along the rolling, y across: the groove f D)."""
+    D, dm = bearing.ball_diameter, bearing.pitch_diameter
+    ring = (dm + D) / 2 if race == "outer" else (dm - D) / 2
+    f = bearing.conformity_outer if race == "outer" else bearing.conformity_inner
+    Rx = 1.0 / (2.0 / D + (-1.0 if race == "outer" else 1.0) / ring)
+    Ry = 1.0 / (2.0 / D - 1.0 / (f * D))
+    R = 1.0 / (1.0 / Rx + 1.0 / Ry)
+    E1 = bearing.youngs_modulus / (1.0 - bearing.poisson_ratio**2)
+    k = 1.0339 * (Ry / Rx) ** 0.6360
+    e = 1.0003 + 0.5968 * Rx / Ry
+    F = 1.5277 + 0.6023 * math.log(Ry / Rx)
+    a = (6.0 * k * k * e * Q * R / (math.pi * E1)) ** (1.0 / 3.0)
+    b = (6.0 * e * Q * R / (math.pi * k * E1)) ** (1.0 / 3.0)
+    d = F * ((9.0 / (2.0 * e * R)) * (Q / (math.pi * k * E1)) ** 2) ** (1.0 / 3.0)
+    return a, b, d
 
 
 def hamrock_brewe_k(bearing, race):
-    """K = Q / delta^1.5 from Hamrock & Brewe's simplified formulas (ASME J. Lubr. Tech. 1983):
-    kappa = 1.0339 (Ry/Rx)^0.636, E = 1.0003 + 0.5968 Rx/Ry, F = 1.5277 + 0.6023 ln(Ry/Rx),
-    delta = F [9/(2 E R) (Q/(pi kappa E'))^2]^(1/3), independent of the elliptic-integral route."""
-    D, dm, f = bearing.ball_diameter, bearing.pitch_diameter, getattr(bearing, f"conformity_{race}")
-    sign = 1.0 if race == "inner" else -1.0
-    rx = 1.0 / (2.0 / D + sign * 2.0 / (dm - sign * D))  # rolling direction: ball and race radii
-    ry = 1.0 / (2.0 / D - 1.0 / (f * D))  # transverse: ball and groove radius f D
-    R = 1.0 / (1.0 / rx + 1.0 / ry)
-    kappa = 1.0339 * (ry / rx) ** 0.636
-    Ebar = 1.0003 + 0.5968 * rx / ry
-    Fbar = 1.5277 + 0.6023 * math.log(ry / rx)
-    Eprime = bearing.youngs_modulus / (1.0 - bearing.poisson_ratio**2)
-    return math.pi * kappa * Eprime / (Fbar**1.5 * math.sqrt(9.0 / (2.0 * Ebar * R)))
+    """K = Q / delta^1.5 of :func:`_hamrock_brewe` (Hertz: independent of Q)."""
+    return 1.0 / _hamrock_brewe(bearing, race, 1.0)[2] ** 1.5
 
 
 def test_curvature_values_of_model_notes(bearing):
@@ -84,3 +98,63 @@ def test_series_combination_closed_form():
 def test_paper_k_units():
     # 49582 N/mm^1.5 in N/m^1.5 is 1.5679e9; the notes print 1.568e9, to half a unit of its 4th figure
     assert PAPER_K == pytest.approx(1.568e9, rel=0, abs=0.0005e9)
+
+
+# --- The contact ellipse and the load a round pit takes out of it --------------------------------
+
+
+@pytest.mark.parametrize("race", ["inner", "outer"])
+@pytest.mark.parametrize("Q", [50.0, 250.0, 1000.0])
+def test_contact_ellipse_agrees_with_hamrock_brewe_and_the_stiffness(race, Q):
+    """The semi-axes and approach from the elliptic integrals agree with Hamrock & Brewe's curve
+    fits to within their stated accuracy of a few per cent (3 %), and the approach is the one
+    race_stiffness's Q = K delta^1.5 gives (the same theory: to rounding)."""
+    b = bm.load_bearing()
+    e = contact_ellipse(b, race, Q)
+    a_hb, b_hb, d_hb = _hamrock_brewe(b, race, Q)
+    assert e.semi_major == pytest.approx(a_hb, rel=0.03)
+    assert e.semi_minor == pytest.approx(b_hb, rel=0.03)
+    assert e.deflection == pytest.approx(d_hb, rel=0.03)
+    assert bm.race_stiffness(b, race) * e.deflection**1.5 == pytest.approx(Q, rel=1e-12)
+    assert 2.0 / 3.0 * math.pi * e.semi_major * e.semi_minor * e.max_pressure == pytest.approx(Q, rel=1e-12)
+    e8 = contact_ellipse(b, race, 8.0 * Q)  # Hertz: lengths as Q^(1/3), the approach as Q^(2/3)
+    assert e8.semi_major / e.semi_major == pytest.approx(2.0, rel=1e-12)
+    assert e8.deflection / e.deflection == pytest.approx(4.0, rel=1e-12)
+    assert e.semi_major > e.semi_minor
+
+
+def test_contact_ellipse_refuses_a_load_that_is_not_positive():
+    with pytest.raises(ValueError, match="load"):
+        contact_ellipse(bm.load_bearing(), "outer", 0.0)
+
+
+@pytest.mark.parametrize("d_over_a", [0.05, 0.3, 0.8, 1.0])
+def test_pit_load_loss_strip_is_the_pressure_integral(d_over_a):
+    """(3u - u^3)/2 against a two-dimensional quadrature of the Hertz pressure over the strip
+    |x| < d/2 (an independent integration; 1e-8, far above quadrature error)."""
+    a, b = 1e-3, 0.1e-3
+    c = 0.5 * d_over_a * a
+
+    def p(y, x):
+        return math.sqrt(max(1.0 - (x / a) ** 2 - (y / b) ** 2, 0.0))
+
+    part, _ = dblquad(p, -c, c, lambda x: -b * math.sqrt(1 - (x / a) ** 2), lambda x: b * math.sqrt(1 - (x / a) ** 2))
+    assert pit_load_loss(d_over_a * a, a) == pytest.approx(part / (2.0 * math.pi * a * b / 3.0), abs=1e-8)
+
+
+def test_pit_load_loss_disc_closed_forms_and_limits():
+    """The disc: on a circular contact the centred disc of radius c carries 1 - (1 - c^2/a^2)^(3/2)
+    (closed form); on a contact much shorter along the track than the pit it is the strip; it never
+    exceeds the strip that holds it; a pit larger than the contact takes all of it."""
+    a = 1e-3
+    for c in (0.05e-3, 0.3e-3, 0.9e-3):
+        assert pit_load_loss(2 * c, a, a) == pytest.approx(1.0 - (1.0 - (c / a) ** 2) ** 1.5, rel=1e-9)
+    assert pit_load_loss(0.5e-3, a, 1e-8) == pytest.approx(pit_load_loss(0.5e-3, a), rel=1e-6)
+    for d, b in ((0.18e-3, 0.1e-3), (0.36e-3, 0.1e-3), (0.53e-3, 0.08e-3)):
+        assert pit_load_loss(d, a, b) <= pit_load_loss(d, a) + 1e-12
+    assert pit_load_loss(2.5e-3, a, 0.1e-3) == 1.0
+    assert pit_load_loss(2.5e-3, a) == 1.0
+    with pytest.raises(ValueError, match="semi_minor"):
+        pit_load_loss(0.5e-3, a, -1.0)
+    with pytest.raises(ValueError, match="diameter"):
+        pit_load_loss(0.0, a)

@@ -227,6 +227,82 @@ def race_stiffness(bearing: Bearing, race: str) -> float:
     return (2.0 / dstar) ** 1.5 * (2.0 / 3.0) / (eta * math.sqrt(geo.curvature_sum))
 
 
+@dataclass(frozen=True)
+class ContactEllipse:
+    """The Hertz contact of one ball with one race under a load Q (:func:`contact_ellipse`).
+
+    Parameters
+    ----------
+    semi_major : float
+        a [m]: the half-length across the rolling direction, along the groove.
+    semi_minor : float
+        b [m]: the half-length along the rolling direction.
+    deflection : float
+        delta [m]: the contact's approach, as :func:`race_stiffness`'s Q = K delta^(3/2) gives it.
+    max_pressure : float
+        p0 = 3 Q / (2 pi a b) [Pa], the pressure at the centre; p = p0 sqrt(1 - x^2/a^2 - y^2/b^2).
+    """
+
+    semi_major: float
+    semi_minor: float
+    deflection: float
+    max_pressure: float
+
+
+def contact_ellipse(bearing: Bearing, race: str, load: float) -> ContactEllipse:
+    """The Hertz contact ellipse of a ball pressed on one race with the load Q [N].
+
+    Hertz theory as in Harris, *Rolling Bearing Analysis*, ch. 6, beside the deflection of
+    :func:`dimensionless_deflection`: with c = (3 Q eta / (2 sum_rho))^(1/3),
+
+        a = a* c,  a* = (2 kappa^2 E(m) / pi)^(1/3);   b = b* c,  b* = (2 E(m) / (pi kappa))^(1/3),
+
+    kappa = a/b from :func:`ellipticity`, m = 1 - 1/kappa^2, E the complete elliptic integral of the
+    second kind, and delta = (delta*/2) sum_rho^(1/3) (3 Q eta / 2)^(2/3) as in the module docstring.
+    For a 6205 at 100-250 N the outer-race contact is 1.2-1.6 mm long across the track (2a) and
+    a seventh of that along it: wider than CWRU's 0.18 mm pit, so that pit cannot take the whole
+    contact away (:func:`~bearingmodel.model.defects.base.pit_load_loss`).
+
+    Parameters
+    ----------
+    bearing : bearingmodel.model.bearing.Bearing
+        The bearing (D, d_m, alpha, the conformities, E, nu).
+    race : {"inner", "outer"}
+        The race.
+    load : float
+        The ball's load Q [N], > 0.
+
+    Returns
+    -------
+    ContactEllipse
+        a, b, delta and p0.
+
+    Raises
+    ------
+    ValueError
+        If ``race`` is neither "inner" nor "outer", or ``load`` is not > 0.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.model.contact import contact_ellipse
+    >>> e = contact_ellipse(bm.load_bearing(), "outer", 200.0)
+    >>> print(f"a {e.semi_major * 1e3:.3f} mm, b {e.semi_minor * 1e3:.3f} mm, delta {e.deflection * 1e6:.2f} um")
+    a 0.746 mm, b 0.103 mm, delta 3.80 um
+    """
+    Q = check_real("load", load, lo=0.0, lo_open=True)
+    geo = contact_geometry(bearing, race)
+    kappa = ellipticity(geo.curvature_difference)
+    E = ellipe(1.0 - 1.0 / (kappa * kappa))
+    eta = 2.0 * (1.0 - bearing.poisson_ratio**2) / bearing.youngs_modulus  # same material both sides
+    c = (3.0 * Q * eta / (2.0 * geo.curvature_sum)) ** (1.0 / 3.0)
+    a = (2.0 * kappa * kappa * E / math.pi) ** (1.0 / 3.0) * c
+    b = (2.0 * E / (math.pi * kappa)) ** (1.0 / 3.0) * c
+    dstar = dimensionless_deflection(geo.curvature_difference)
+    delta = 0.5 * dstar * geo.curvature_sum ** (1.0 / 3.0) * (1.5 * Q * eta) ** (2.0 / 3.0)
+    return ContactEllipse(float(a), float(b), float(delta), float(3.0 * Q / (2.0 * math.pi * a * b)))
+
+
 def combine_stiffness(k_inner: float, k_outer: float, n: float = EXPONENT) -> float:
     """Combine the two race contacts in series, Eq. (7a).
 

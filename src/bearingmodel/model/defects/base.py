@@ -57,6 +57,80 @@ def chord_sag(radius: float, chord: float) -> float:
     return radius - math.sqrt(radius * radius - 0.25 * chord * chord)
 
 
+def pit_load_loss(diameter: float, semi_major: float, semi_minor: float | None = None) -> float:
+    """Share of a ball's Hertz load that stands on a round pit centred under the contact.
+
+    A pit narrower than the contact ellipse does not let the ball drop: the ball stays held by the
+    rest of the contact, on both sides of the pit across the track, and loses only the pressure the
+    pit's area carried. At a fixed approach (before the contact redistributes its pressure, which
+    makes the loss smaller) that share is the integral of the Hertz pressure
+    p0 sqrt(1 - x^2/a^2 - y^2/b^2) (Johnson, *Contact Mechanics*, 1985, Section 4.2) over the
+    pit's disc x^2 + y^2 < (d/2)^2, x across the track, y along it, divided by the load 2 pi a b p0/3.
+
+    * ``semi_minor`` None: the pit is taken to span the contact along the track (d/2 >= b), so the
+      disc becomes the strip |x| < d/2, whose line load (1 - x^2/a^2) integrates in closed form to
+      (3u - u^3)/2, u = d/(2a) <= 1 (1 beyond): linear in d for a small pit, where the groove's drop
+      of :func:`geometric_depth` grows as d^2.
+    * ``semi_minor`` = b: the disc itself, by one quadrature over x of the closed-form integral
+      over y: for |x| < min(d/2, a), with B = b sqrt(1 - x^2/a^2) and Y = min(sqrt(d^2/4 - x^2), B),
+      (1/b) int_{-Y}^{Y} sqrt(B^2 - y^2) dy = (Y sqrt(B^2 - Y^2) + B^2 asin(Y/B)) / b.
+
+    Parameters
+    ----------
+    diameter : float
+        The pit's diameter d [m], > 0.
+    semi_major, semi_minor : float
+        The contact's half-lengths a across the track and b along it [m], > 0
+        (:func:`~bearingmodel.model.contact.contact_ellipse`).
+
+    Returns
+    -------
+    float
+        The share of the load lost [-], in (0, 1].
+
+    Raises
+    ------
+    ValueError
+        If a length is not > 0.
+
+    Examples
+    --------
+    >>> from bearingmodel.model.defects.base import pit_load_loss
+    >>> round(pit_load_loss(0.5e-3, 1e-3), 4), pit_load_loss(3e-3, 1e-3)
+    (0.3672, 1.0)
+    >>> round(pit_load_loss(0.5e-3, 1e-3, 0.1e-3), 4)
+    0.3604
+    """
+    d = check_positive("diameter", diameter)
+    a = check_positive("semi_major", semi_major)
+    c = 0.5 * d
+    if semi_minor is None:
+        u = min(c / a, 1.0)
+        return 0.5 * (3.0 * u - u**3)
+    b = check_positive("semi_minor", semi_minor)
+    from scipy.integrate import quad  # (scipy only here)
+
+    def over_y(x):
+        B = b * math.sqrt(max(1.0 - (x / a) ** 2, 0.0))
+        if B == 0.0:
+            return 0.0
+        Y = min(math.sqrt(max(c * c - x * x, 0.0)), B)
+        return (Y * math.sqrt(max(B * B - Y * Y, 0.0)) + B * B * math.asin(min(Y / B, 1.0))) / b
+
+    x_end = min(c, a)
+    kinks = [k for k in (_disc_meets_ellipse(c, a, b),) if 0.0 < k < x_end]
+    part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-12, limit=200)
+    return min(2.0 * part / (2.0 * math.pi * a * b / 3.0), 1.0)
+
+
+def _disc_meets_ellipse(c: float, a: float, b: float) -> float:
+    """|x| where the circle x^2 + y^2 = c^2 crosses the ellipse x^2/a^2 + y^2/b^2 = 1 (nan if not)."""
+    if a == b:
+        return math.nan
+    x2 = (c * c - b * b) / (1.0 - (b / a) ** 2)
+    return math.sqrt(x2) if 0.0 < x2 < a * a else math.nan
+
+
 def geometric_depth(ball_diameter: float, width: float, race_radius: float = math.inf) -> float:
     """Drop [m] of a ball of diameter D into a defect of width L on a race of radius R (chord L).
 
