@@ -9,7 +9,7 @@ seconds; (b) 64 cases with loads over 212-848 N, 1 s each; the compiled loops ar
 (-O2), tuned.c's (-O3 -march=native) and tuned.c's limit build (also -fno-math-errno, which lets
 gcc vectorise the square root; its header calls it the limit to aim at). Then (c) the cost against
 the number of cases and the simulated time; (d) the cost of each defect location, speed profile
-and pulse shape (the finite ball's path of notebook 17) against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
+and pulse shape (the finite ball's path, and the pit of notebook 17) against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
 each with its own slip seed, defect position, load and speed, or all of these as in the data set,
 and a preloaded batch) against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
 also for a seeded and a mixed batch.
@@ -181,6 +181,7 @@ def per_core(rep, t_single):
         "ball, constant speed": dict(loc="ball", speed=None, same=True),
         "outer race, linear ramp": dict(loc="outer", speed=ramp, same=True),
         "outer race, finite ball path": dict(loc="outer", speed=None, same=True, shape="ball_path"),
+        "outer race, pit": dict(loc="outer", speed=None, same=True, shape="pit"),
     }
     batches = {
         name: [
@@ -229,7 +230,7 @@ def heterogeneous_cases(kind, n):
     """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own in every kind; the data
     set's mix is notebooks/studies/dataset.py's draw in kind (location, width, position, load, speed,
     clearance from notebook 17's range, a preload on a third of the cases, slip 1-2 % with a seed of
-    its own, the finite ball's path), with ranges of its order."""
+    its own, the pit's pulse), with ranges of its order."""
     rng = np.random.default_rng(n)
     loads = 212.0 + (848.0 - 212.0) * np.arange(n) / max(n - 1, 1)
     out = []
@@ -246,7 +247,7 @@ def heterogeneous_cases(kind, n):
         elif kind == "the data set's mix":
             location = ("outer", "inner", "ball", "none")[k % 4]
             width, position = float(rng.uniform(0.2, 1.5)), float(rng.uniform(0.0, 360.0))
-            shaped = dict(location=location, shape="ball_path")
+            shaped = dict(location=location, shape="pit")  # studies.dataset.SHAPE
             kw.update(
                 defects=() if location == "none" else (bm.Defect.from_mm_deg(width, position, **shaped),),
                 speed=bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0))),

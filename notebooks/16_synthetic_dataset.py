@@ -62,8 +62,8 @@ rig = bm.load_rig(dataset.RIG)
 # data hold signals buried in noise as well as clear ones. What CWRU's rig does not publish (the
 # load, the clearance, the slip, the directions of the load and of the sensor's housing mode) and the
 # transfer path each case takes from one of notebook 17's ensemble members, drawn uniformly among
-# those its fit set keeps: the physics notebook 17 predicts CWRU's records with, the finite ball's
-# path over the pit (`ball_path`) among it. The ranges and their reasons, as the package states them,
+# those its fit set keeps: the physics notebook 17 predicts CWRU's records with, the pit narrower
+# than the ball's contact (`pit`) among it. The ranges and their reasons, as the package states them,
 # then the members' spread:
 
 # %%
@@ -397,7 +397,7 @@ shutil.rmtree(folder)
 #   `tests/test_scale.py`); `make bench` prints its throughput and memory in process and on a cluster.
 # * Every case runs the physics notebook 17 predicts CWRU with: one of its kept ensemble members
 #   (load, clearance, slip, the load's and the sensor's directions, the transfer path fitted on record
-#   130) and the finite ball's path over the pit. The data card's "Fitted on measured records" says
+#   130) and the pit narrower than the ball's contact. The data card's "Fitted on measured records" says
 #   which record fitted what and how far notebook 17's predictions of CWRU's other records are from
 #   the measured levels: the signals' levels carry those factors.
 # * The confusion table above is what a fixed envelope rule makes of the labels; the printed rates

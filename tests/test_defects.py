@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+import bearingmodel as bm
 from bearingmodel import (
     PAPER_DT,
     SHAPES,
@@ -15,7 +16,10 @@ from bearingmodel import (
     hermite_pulse,
     pulse_shape,
 )
+from bearingmodel.model.contact import contact_ellipse
 from bearingmodel.model.defects import hermite_basis_derivative, hermite_curve
+from bearingmodel.model.defects.base import pit_depth, pit_load_loss
+from bearingmodel.model.dynamics import describe
 
 EPS = 1e-6  # central-difference step; the error of the difference is O(EPS^2) ~ 1e-12
 
@@ -144,3 +148,52 @@ def test_the_numpy_pulse_is_the_kernels_function(shape):
 
     u = np.linspace(0.0, 0.999, 37)
     assert np.array_equal(pulse_shape(shape, u), np.array([shape_value(SHAPES[shape], v) for v in u]))
+
+
+def test_pit_shape_is_the_chord_of_the_disc_under_the_contact():
+    """S(u) of ``pit`` against the geometry: the chord of a disc of diameter d at the place u d
+    along it, 2 sqrt(c^2 - y^2) with c = d/2 and y = (u - 1/2) d, divided by d (to rounding)."""
+    u = np.linspace(0.0, 1.0, 1001, endpoint=False)
+    d = 0.5e-3
+    y = (u - 0.5) * d
+    chord = 2.0 * np.sqrt(np.maximum((d / 2) ** 2 - y**2, 0.0))
+    assert np.allclose(pulse_shape("pit", u), chord / d, rtol=0.0, atol=1e-12)
+    assert pulse_shape("pit", np.array([0.5]))[0] == 1.0
+
+
+def test_pit_depth_takes_the_pits_share_off_the_ball():
+    """Eq. (6a) at the pit's depth: K (delta - Delta)^1.5 = (1 - L) K delta^1.5 with L the disc's
+    share on the Hertz ellipse of that load (to rounding); a smaller share for a longer contact."""
+    b = bm.load_bearing()
+    for race, d, Q, delta in (("outer", 0.1778e-3, 86.6, 14.5e-6), ("inner", 0.5334e-3, 250.0, 4e-6)):
+        ell = contact_ellipse(b, race, Q)
+        share = pit_load_loss(d, ell.semi_major, ell.semi_minor)
+        h = pit_depth(b, race, d, Q, delta)
+        assert (delta - h) ** 1.5 == pytest.approx((1.0 - share) * delta**1.5, rel=1e-12)
+        assert 0.0 < h < delta
+    assert pit_depth(b, "outer", 0.3e-3, 400.0, 1e-5) < pit_depth(b, "outer", 0.3e-3, 50.0, 1e-5)
+
+
+def test_pit_depth_comes_from_each_cases_static_equilibrium():
+    """simulate gives a depthless pit the depth of its case's most loaded ball (Eq. 4's Q_max and
+    delta_max at that case's load, stiffness and clearance); a given depth and other shapes stay as
+    they are; without a case the pit has no depth to report."""
+    rig = bm.load_rig()
+    pit = Defect.from_mm_deg(0.2, 0.0, shape="pit")
+    cases = [
+        bm.Case(load=200.0, clearance=-5e-6, defects=(pit,)),
+        bm.Case(load=600.0, defects=(pit, Defect.from_mm_deg(0.3, 90.0, shape="pit", location="inner"))),
+        bm.Case(defects=(Defect.from_mm_deg(0.2, 0.0, shape="pit", depth_um=1.0),)),
+        bm.Case(defects=(Defect.from_mm_deg(0.2, 0.0, shape="ball_path"),)),
+    ]
+    got = describe(rig, cases, t_end=0.05).cases
+    for c_in, c_out, race in zip(cases[:2], got[:2], ("outer", "outer")):
+        load = c_in.load
+        clearance = rig.bearing.clearance if c_in.clearance is None else c_in.clearance
+        eq = bm.static_equilibrium(rig.bearing, load, clearance=clearance)
+        assert c_out.defects[0].depth == pit_depth(rig.bearing, race, 0.2e-3, eq.q_max_eq4, eq.delta_max)
+    eq = bm.static_equilibrium(rig.bearing, 600.0)
+    assert got[1].defects[1].depth == pit_depth(rig.bearing, "inner", 0.3e-3, eq.q_max_eq4, eq.delta_max)
+    assert got[2].defects[0].depth == pytest.approx(1e-6) and got[3].defects[0] == cases[3].defects[0]
+    with pytest.raises(ValueError, match="pit"):
+        pit.contacts(rig.bearing)

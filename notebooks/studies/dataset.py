@@ -6,7 +6,7 @@ a quarter each), its size (width) and position, the shaft speed, the level of th
 and one of notebook 17's ensemble members (:func:`members`): the CWRU drive-end rig's unpublished
 load, clearance, slip, load direction and sensor direction as that notebook draws them, with the
 transfer path fitted for that member on CWRU's path record, among the members its fit set keeps.
-The defects take the finite ball's path over a pit deeper than its drop (``ball_path``), as notebook
+The defects take the pulse of a round pit narrower than the ball's contact (``pit``), as notebook
 17 predicts CWRU with. Each case is simulated on the CWRU drive-end rig (``cwru_de``: the paper's
 6205 at CWRU's rotor, ``bearingmodel/tables/rigs.csv``) through the sensor chain of
 :mod:`bearingmodel.measurement` at 12 kHz, and written by :func:`~bearingmodel.analysis.sweeps.sweep`
@@ -64,9 +64,9 @@ RANGES = {
     ),
     "noise_factor": (0.25, 4.0, "", "noise density as a multiple of CWRU's fault-free record's (log-uniform)"),
 }
-#: The pulse shape of every defect: the finite ball's path over a gap deeper than its drop (CWRU's
-#: EDM pits are 0.28 mm deep, docs/data.md), notebook 17's for CWRU.
-SHAPE = "ball_path"
+#: The pulse shape of every defect: a round pit narrower than the ball's contact and deeper than its
+#: drop (CWRU's EDM pits are 0.28 mm deep, docs/data.md), notebook 17's for CWRU.
+SHAPE = "pit"
 #: Notebook 17's ensemble: every member's parameters, fitted path and whether the fit set keeps it.
 MEMBERS_TABLE = "x17_members.csv"
 #: Notebook 17's predictions of every other record, which the data card sums up.
@@ -398,8 +398,8 @@ def data_card(store, command: str) -> str:
         "## How it was generated",
         "",
         f"* Model: Kulkarni & Sahasrabudhe (2014), Eqs. 10-11, with the outer, inner and rolling-element "
-        f"defects of bearingmodel.model.defects, each with the pulse shape `{SHAPE}` (the finite ball's path "
-        f"over a pit deeper than its drop); rig `{spec['rig']}` (bearingmodel/tables/rigs.csv); semi-implicit Euler at "
+        f"defects of bearingmodel.model.defects, each with the pulse shape `{SHAPE}` (a round pit narrower than "
+        f"the ball's contact, its depth from each case's static equilibrium); rig `{spec['rig']}` (bearingmodel/tables/rigs.csv); semi-implicit Euler at "
         f"dt = {ds.attrs['dt']:.6g} s; {spec['t_end_s']:g} s simulated per case, the first "
         f"{spec['t_discard_s']:g} s dropped.",
         "* Sensor: the bearing force along `sensor_axis`, -M (x'' cos + y'' sin), through the case's member's "

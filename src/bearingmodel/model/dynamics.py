@@ -31,6 +31,8 @@ the same bits in any batch and on any number of threads.
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
 from collections import namedtuple
 
@@ -52,7 +54,7 @@ from .kinematics import (
     defect_frequencies,
     slip_coefficients,
 )
-from .load_distribution import linearised_rotor
+from .load_distribution import linearised_rotor, static_equilibrium
 from .results import OUTPUTS, Result, case_parameters
 
 #: The integrators of :func:`~bearingmodel.model.dynamics.simulate` by name, with the kernel's code for each.
@@ -1574,6 +1576,31 @@ def _run(rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, ever
     return rec.out, status.bad, cs
 
 
+@functools.lru_cache(maxsize=4096)
+def _most_loaded_ball(bearing, load, stiffness, clearance):
+    """(Q_max, delta_max) of Eq. (4) at the static equilibrium of one case's load, K and clearance."""
+    eq = static_equilibrium(bearing, load, stiffness=stiffness, clearance=clearance)
+    return eq.q_max_eq4, eq.delta_max
+
+
+def _with_pit_depths(rig, cases, K0):
+    """The cases with the depth of each ``pit`` defect that has none
+    (:meth:`~bearingmodel.model.defects.Defect.with_pit_depth`), for the most loaded ball of the
+    case's static equilibrium (its load, stiffness and clearance as the kernel takes them)."""
+    if not any(d.shape == "pit" and d.depth is None for c in cases for d in c.defects):
+        return cases
+    p = case_parameters(rig, cases, K0)
+    out = []
+    for b, c in enumerate(cases):
+        if any(d.shape == "pit" and d.depth is None for d in c.defects):
+            q, delta = _most_loaded_ball(
+                rig.bearing, float(p["load"][b]), float(p["stiffness"][b]), float(p["clearance"][b])
+            )
+            c = dataclasses.replace(c, defects=tuple(d.with_pit_depth(rig.bearing, q, delta) for d in c.defects))
+        out.append(c)
+    return tuple(out)
+
+
 def _prepare(rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0, y0, v0, outputs, every):
     """Every input of :func:`simulate` checked, and what the run is: (cases, integrator, dt, outputs
     kept, info, sample times); ``info`` holds the rest of the settings, as the Result carries them."""
@@ -1587,6 +1614,7 @@ def _prepare(rig, cases, t_end, dt, integrator, stiffness, speed, cage_angle, x0
         raise ValueError(f"t_end = {t_end!r} s must cover at least two steps of dt = {dt!r} s")
     bearing = rig.bearing
     K0 = bearing.load_deflection_constant if stiffness is None else check_positive("stiffness", stiffness, " N/m^1.5")
+    cases = _with_pit_depths(rig, cases, K0)
     default_speed = as_profile(rig.shaft_speed if speed is None else speed)
     profiles = [default_speed if c.speed is None else as_profile(c.speed) for c in cases]
     for p in dict.fromkeys(profiles):

@@ -28,14 +28,14 @@ Choices where the paper is silent (shown in notebook 03):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..._checks import check_choice, check_int, check_positive, check_real
 from ..bearing import Bearing
 from .ball import RollingElement
-from .base import Location, geometric_depth
+from .base import Location, geometric_depth, pit_depth
 from .inner import InnerRace
 from .outer import OuterRace
 from .pulses import (
@@ -222,8 +222,48 @@ class Defect:
         >>> [(round(offset, 4), round(depth * 1e6, 1)) for offset, depth in contacts]
         [(0.0, 31.6), (3.1416, 39.7)]
         """
+        if self.shape == "pit" and self.depth is None:
+            raise ValueError(
+                "a defect of shape 'pit' without a depth has none until a case's load gives it one: "
+                "bearingmodel.simulate gives it from the case's static equilibrium (Defect.with_pit_depth)"
+            )
         found = self.site.contacts(bearing, self.width)
         return found if self.depth is None else tuple((offset, self.depth) for offset, _ in found)
+
+    def with_pit_depth(self, bearing: Bearing, ball_load: float, deflection: float) -> "Defect":
+        """This defect with its ``pit`` depth for a ball of load Q and deflection delta; itself otherwise.
+
+        A defect of shape ``pit`` whose depth is None takes
+        :func:`~bearingmodel.model.defects.base.pit_depth` of its width (the pit's diameter) on its
+        race (a ball's pit: on the outer race, for both its contacts); any other defect, or a pit
+        whose depth is given, is returned as it is. :func:`~bearingmodel.simulate` calls it with the
+        most loaded ball of each case's static equilibrium (Eq. 4's Q_max and delta_max).
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing.
+        ball_load : float
+            Q [N], > 0.
+        deflection : float
+            delta [m], > 0.
+
+        Returns
+        -------
+        Defect
+            The defect with its depth.
+
+        Examples
+        --------
+        >>> import bearingmodel as bm
+        >>> d = bm.Defect.from_mm_deg(0.1778, 0.0, shape="pit").with_pit_depth(bm.load_bearing(), 86.6, 14.5e-6)
+        >>> round(d.depth * 1e6, 2)
+        2.11
+        """
+        if self.shape != "pit" or self.depth is not None:
+            return self
+        race = "inner" if self.location == "inner" else "outer"
+        return replace(self, depth=pit_depth(bearing, race, self.width, ball_load, deflection))
 
     def amplitude(self, bearing: Bearing) -> float:
         """Depth [m] at the first contact: the pulse amplitude the results report.

@@ -30,6 +30,7 @@ from abc import ABC, abstractmethod
 
 from ..._checks import check_positive, check_real
 from ..bearing import Bearing
+from ..contact import contact_ellipse
 from ..kinematics import FRAMES, DefectFrequencies
 
 
@@ -121,6 +122,51 @@ def pit_load_loss(diameter: float, semi_major: float, semi_minor: float | None =
     kinks = [k for k in (_disc_meets_ellipse(c, a, b),) if 0.0 < k < x_end]
     part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-12, limit=200)
     return min(2.0 * part / (2.0 * math.pi * a * b / 3.0), 1.0)
+
+
+def pit_depth(bearing: Bearing, race: str, diameter: float, ball_load: float, deflection: float) -> float:
+    """The drop [m] that takes off a ball the share of its load a round pit takes (shape ``pit``).
+
+    Eq. (6a)'s ball at deflection delta carrying Q = K delta^(3/2) loses the share L of its load
+    when its deflection falls by Delta = delta (1 - (1 - L)^(2/3)), since K (delta - Delta)^(3/2) =
+    (1 - L) Q. L is :func:`pit_load_loss` of the pit's disc on the Hertz contact ellipse of the ball
+    under Q on ``race`` (:func:`~bearingmodel.model.contact.contact_ellipse`): the contact's size
+    is Hertz's even where the model's K is not, and delta is the model's.
+
+    Parameters
+    ----------
+    bearing : bearingmodel.model.bearing.Bearing
+        The bearing (its Hertz contact geometry).
+    race : {"inner", "outer"}
+        The race the ball meets the pit on (a ball's pit: the race it meets).
+    diameter : float
+        The pit's diameter d [m], > 0.
+    ball_load : float
+        The ball's load Q [N], > 0.
+    deflection : float
+        The ball's contact deflection delta in the model [m], > 0.
+
+    Returns
+    -------
+    float
+        Delta [m], in (0, delta].
+
+    Raises
+    ------
+    ValueError
+        If a value is out of range.
+
+    Examples
+    --------
+    >>> import bearingmodel as bm
+    >>> from bearingmodel.model.defects.base import pit_depth
+    >>> round(pit_depth(bm.load_bearing(), "outer", 0.1778e-3, 86.6, 14.5e-6) * 1e6, 2)
+    2.11
+    """
+    check_positive("deflection", deflection, " m")
+    ell = contact_ellipse(bearing, race, ball_load)
+    share = pit_load_loss(diameter, ell.semi_major, ell.semi_minor)
+    return deflection * (1.0 - (1.0 - share) ** (2.0 / 3.0))
 
 
 def _disc_meets_ellipse(c: float, a: float, b: float) -> float:

@@ -24,7 +24,19 @@ directly and :func:`pulse_shape` is the same function vectorised for numpy array
   race taken as flat, which puts the drop of a 0.53 mm gap some 20 % above the concave race's, the
   inner race's convexity included). The picture is two-dimensional: a slot across the whole track,
   or a pit wider than the ball's contact; a round pit narrower than the contact ellipse holds the
-  ball on both sides, which no pulse shape describes.
+  ball on both sides, which ``ball_path`` does not describe.
+* ``pit``: ``2 sqrt(u (1 - u))``, a round pit narrower across the track than the ball's contact
+  ellipse (CWRU's EDM pits; not the paper's). The ball does not drop: it stays held by the contact
+  on both sides of the pit and loses the Hertz pressure the pit's area carried
+  (:func:`~bearingmodel.model.defects.base.pit_load_loss`). As the contact's centre crosses the pit,
+  the chord of the disc under it is 2 sqrt(c^2 - y^2) = 2 c S(u), and for a pit small against the
+  contact's length across the track the share lost grows as that chord (the strip's
+  (3w - w^3)/2 to first order in w), so S(u) is the share relative to the centre's. Its depth is
+  the drop that takes that share off the ball's load at its deflection
+  (:func:`~bearingmodel.model.defects.base.pit_depth`, given by ``simulate`` from each case's static
+  equilibrium). Left out: the contact's own length along the track, comparable to the smallest
+  pit's diameter, which makes the real course longer and smoother; the cubic term of the strip's
+  share (3 % of it at w = 0.3); and the share's nonlinear map to the drop away from the centre.
 """
 
 from __future__ import annotations
@@ -37,7 +49,15 @@ import numpy as np
 from ..._checks import check_choice
 
 #: Shape name -> the integer code :func:`~bearingmodel.model.defects.pulses.shape_value` and the kernel use. The order is fixed.
-SHAPES = {"hermite": 0, "rectangular": 1, "triangular": 2, "half_sine": 3, "hermite_flipped": 4, "ball_path": 5}
+SHAPES = {
+    "hermite": 0,
+    "rectangular": 1,
+    "triangular": 2,
+    "half_sine": 3,
+    "hermite_flipped": 4,
+    "ball_path": 5,
+    "pit": 6,
+}
 
 
 @numba.njit(cache=True, error_model="numpy", inline="always")
@@ -74,6 +94,8 @@ def shape_value(code, u):
         return math.sin(math.pi * u)
     if code == 4:
         return 4.0 * u * u * u - 6.0 * u * u + 1.0
+    if code == 6:
+        return 2.0 * math.sqrt(max(u * (1.0 - u), 0.0))
     v = 1.0 - abs(2.0 * u - 1.0)
     return v * v
 
