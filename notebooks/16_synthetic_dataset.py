@@ -63,7 +63,7 @@ rig = bm.load_rig(dataset.RIG)
 # load, the clearance, the slip, the directions of the load and of the sensor's housing mode) and the
 # transfer path each case takes from one of notebook 17's ensemble members, drawn uniformly among
 # those its fit set keeps: the physics notebook 17 predicts CWRU's records with, the pit narrower
-# than the ball's contact (`pit`) among it. The ranges and their reasons, as the package states them,
+# than the ball's contact (`pit`, which notebook 17 chose after seeing results) among it. The ranges and their reasons, as the package states them,
 # then the members' spread:
 
 # %%

@@ -101,7 +101,9 @@ WIDTH = {"CWRU": None, "MFPT": cmp.MFPT_ASSUMED_WIDTH}
 # Johnson 1985 for the Hertz pressure). The finite ball's path over a slot across the track
 # (`"ball_path"`; Sawalhi & Randall 2008, Moazen-Ahmadi & Howard 2016) is the pulse such a pit would
 # give if it were wider than the contact. MFPT publishes neither the size nor the depth of its
-# fault, so no pit can be assumed there, and MFPT keeps the paper's pulse.
+# fault, so no pit can be assumed there, and MFPT keeps the paper's pulse. The pit's premise rests on
+# the published depth of the 0.007-0.021 in pits; the 0.028 in records, whose depth is not given,
+# take the same pulse.
 #
 # Both choices were made after seeing results, and are said to be: CWRU took the finite ball's path
 # first, then the pit, which the notebook had named as the next candidate before it was simulated
@@ -511,7 +513,7 @@ print(
 # %% [markdown]
 # ## 6. What each mechanism buys
 #
-# The same protocol on the 0.007 in outer-race records, the only size it predicts, with one
+# The same protocol on the 0.007 in outer-race records, the fit set's size, with one
 # mechanism pinned at a time: no preload (the clearance drawn from 0 only), the housing mode
 # vertical (`mode_axis` 0), the load at 6:00 (`load_angle` 0). Each variant draws
 # `ablation_candidates` members, keeps them by the same rule on the same fit set, and predicts the
@@ -650,7 +652,7 @@ compared = {
     "CWRU": [n for ns in series.values() for n in ns],
     "MFPT": [n for n, e in reg.items() if e["dataset"] == "MFPT" and n not in pr.fit_records("MFPT")],
 }
-by_shape, meas_s = {}, {}
+by_shape, meas_s, gain_s = {}, {}, {}
 for ds, names in compared.items():
     for sh in ("hermite", "ball_path", "pit"):
         mem = pr.draw_members(ds, shape_candidates, seed=seed)
@@ -658,6 +660,7 @@ for ds, names in compared.items():
             fits[ds]["rig"], ds, mem, t_end=t_end, t_discard=t_discard, width=WIDTH[ds], shape=sh
         )
         mem_k, paths_k = pr.kept(mem, paths_s, table_s)
+        gain_s[ds, sh] = float(np.median([p.gain for p in paths_k])) if paths_k else float("nan")
         print(f"{ds} {sh}: {len(mem_k)} of {len(mem)} members kept")
         if len(mem_k):
             m_s = pr.predict(
@@ -702,8 +705,8 @@ for (ds, sh), v in by_shape.items():
 #
 # The rig keeps the paper's K, about six times below the Hertz value of the same contact (notebook
 # 02). The same `shape_candidates` members once more, fitted and predicted with the Hertz K, on the
-# size series above; printed, how many the fit set keeps, their path's gain, and each record's line
-# beside the rig's.
+# size series above; printed, how many the fit set keeps, their path's gain and each record's line,
+# beside those of the same members with the rig's K (the pulse comparison).
 
 # %%
 # NBVAL_CHECK_OUTPUT
@@ -713,11 +716,10 @@ paths_h, table_h, _ = pr.fit_members(
     hertz_rig, "CWRU", mem, t_end=t_end, t_discard=t_discard, shape=pulse_shape["CWRU"]
 )
 mem_h, paths_hk = pr.kept(mem, paths_h, table_h)
-gain_rig = fits["CWRU"]["table"][fits["CWRU"]["table"].kept].gain_per_kg.median()
 print(
     f"Hertz K {hertz_rig.bearing.load_deflection_constant:.3g} N/m^1.5 (the rig's "
     f"{cwru_rig.bearing.load_deflection_constant:.3g}): {len(mem_h)} of {len(mem)} members kept, median path gain "
-    f"{table_h[table_h.kept].gain_per_kg.median():.3g} (m/s^2)/N against section 2's {gain_rig:.3g}"
+    f"{table_h[table_h.kept].gain_per_kg.median():.3g} (m/s^2)/N against {gain_s['CWRU', pulse_shape['CWRU']]:.3g} with the rig's"
 )
 if len(mem_h):
     m_h = pr.predict(
@@ -740,12 +742,12 @@ if len(mem_h):
         )
 
 # %% [markdown]
-# ### The next candidate, estimated: a pit narrower than the contact
+# ### The pit's static share against the groove's
 #
-# A static estimate, not a simulation, of the candidate below: the share of a ball's load lost as it
-# passes the defect's centre at a fixed approach (before the contact redistributes its pressure),
-# on the outer race, for the kept CWRU members' median Eq. (4) ball load (the ball on the load line;
-# at the 6:00 defect, off that line by the member's load angle, the ball's load is smaller).
+# A static estimate beside the simulations: the share of a ball's load lost as it passes the
+# defect's centre at a fixed approach (before the contact redistributes its pressure), on the outer
+# race, for the kept CWRU members' median Eq. (4) ball load (the ball on the load line; the
+# simulation takes, for each member, the ball at the pit's own place, whose load is smaller).
 # The model's groove loses the load its drop takes off the ball's deflection (Eq. 6a,
 # 1 - (1 - h/delta)^1.5, h capped at delta), with the deflection of the rig's stiffness (the paper's
 # K) and, beside it, of the Hertz stiffness of the same contact; the round pit takes the Hertz
@@ -816,8 +818,8 @@ print(
 #   that the two pulses of a drop give (the pulse comparison: they grow manyfold from 0.007 to
 #   0.021 in, the pit about as little as the measured lines), and the RMS medians of both races meet
 #   their target (section 5). The 0.021 in records at 6:00 come within a few times on the envelope
-#   line. Still too strong: the 0.014 in records, whose measured lines are the weakest of their series
-#   (the outer race's at 6:00 show almost no line; Smith & Randall (2015) conclude from the same
+#   line. Still too strong: the 0.014 in records, whose measured lines are the weakest of 0.007-0.021
+#   in (the outer race's at 6:00 show almost no line; Smith & Randall (2015) conclude from the same
 #   records that the assembly, remade for each bearing, changes the signals more than the fault size
 #   does), the 0.021 in record at 3:00 on the envelope line, the 0.028 in inner-race records and every
 #   ball fault but the 0.028 in ones. Still too weak: the 12:00 records, at every size.
@@ -850,9 +852,9 @@ print(
 # * The kept members' parameters, with their 90 % ranges, are in `results/tables/x17_fitted_parameters.csv`;
 #   every prediction with its band in `results/tables/x17_predictions.csv`; the targets in
 #   `results/tables/x17_targets.csv`.
-# * Met: the CWRU RMS medians of the outer and the inner race (with the pit, chosen after seeing
-#   it lower the large faults' lines: section 1), the MFPT median factors and the CWRU fit set's
-#   size. The MFPT envelope line's is met only with the paper's pulse, kept on MFPT after the finite
+# * Met: the CWRU RMS medians of the outer and the inner race, with the pit, chosen after seeing it
+#   lower the large faults' lines on four of the predicted records (section 1), so not an
+#   independent test either; the MFPT median factors and the CWRU fit set's size. The MFPT envelope line's is met only with the paper's pulse, kept on MFPT after the finite
 #   ball's path had broken it (section 7), so it is not an independent test; the RMS median is met
 #   with every pulse. Not met: the CWRU envelope lines' medians and every worst factor, the sideband
 #   ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
@@ -874,3 +876,7 @@ print(
 # * Harris, T.A. & Kotzalas, M.N. (2007), *Rolling Bearing Analysis*: load distribution with negative
 #   clearance.
 # * SKF, radial internal clearance of deep groove ball bearings (CN group for 25 mm bore).
+# * Johnson, K.L. (1985), *Contact Mechanics*, Cambridge University Press, Section 4.2: the Hertz
+#   pressure over an elliptical contact, which the pit's share integrates.
+# * Hamrock, B.J. & Brewe, D.E. (1983), J. Lubr. Technol. 105, 171-177: the simplified formulas the
+#   contact ellipse is tested against.

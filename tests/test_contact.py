@@ -142,6 +142,23 @@ def test_pit_load_loss_strip_is_the_pressure_integral(d_over_a):
     assert pit_load_loss(d_over_a * a, a) == pytest.approx(part / (2.0 * math.pi * a * b / 3.0), abs=1e-8)
 
 
+@pytest.mark.parametrize("d,b", [(0.18e-3, 0.075e-3), (0.36e-3, 0.08e-3), (0.53e-3, 0.1e-3), (0.3e-3, 0.2e-3)])
+def test_pit_load_loss_disc_is_the_pressure_integral(d, b):
+    """The disc's share against a two-dimensional quadrature of the Hertz pressure over the disc
+    within the ellipse, where the disc reaches past the contact along the track and not across it
+    (b < d/2 < a: CWRU's pits) and where it does not (d/2 < b); 1e-7, far above quadrature error."""
+    a, c = 1e-3, 0.5 * d
+
+    def p(y, x):
+        return math.sqrt(max(1.0 - (x / a) ** 2 - (y / b) ** 2, 0.0))
+
+    def y_end(x):
+        return min(math.sqrt(max(c * c - x * x, 0.0)), b * math.sqrt(max(1.0 - (x / a) ** 2, 0.0)))
+
+    part, _ = dblquad(p, -c, c, lambda x: -y_end(x), y_end, epsabs=1e-14, epsrel=1e-10)
+    assert pit_load_loss(d, a, b) == pytest.approx(part / (2.0 * math.pi * a * b / 3.0), abs=1e-7)
+
+
 def test_pit_load_loss_disc_closed_forms_and_limits():
     """The disc: on a circular contact the centred disc of radius c carries 1 - (1 - c^2/a^2)^(3/2)
     (closed form); on a contact much shorter along the track than the pit it is the strip; it never

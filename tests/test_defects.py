@@ -175,25 +175,43 @@ def test_pit_depth_takes_the_pits_share_off_the_ball():
 
 
 def test_pit_depth_comes_from_each_cases_static_equilibrium():
-    """simulate gives a depthless pit the depth of its case's most loaded ball (Eq. 4's Q_max and
-    delta_max at that case's load, stiffness and clearance); a given depth and other shapes stay as
-    they are; without a case the pit has no depth to report."""
+    """simulate gives a depthless pit the depth of the ball it meets at rest: on the load line the
+    ball of Eq. (6a) at the ring's static displacement (its load, its own stiffness, its clearance);
+    none at 12:00 without a preload, -gamma's ball with a preload and no load; for an inner-race pit
+    Eq. (4)'s most loaded ball. A given depth and other shapes stay as they are; without a case the
+    pit has no depth to report."""
     rig = bm.load_rig()
-    pit = Defect.from_mm_deg(0.2, 0.0, shape="pit")
+    b = rig.bearing
+    w = 0.2e-3
+    on_line = -0.5 * w / (b.pitch_diameter / 2 + b.ball_diameter / 2)  # the pit's centre on the load line
+
+    def pit(position=on_line, **kw):
+        return Defect(position=position, width=w, shape="pit", **kw)
+
+    K2 = 2.0 * b.load_deflection_constant
     cases = [
-        bm.Case(load=200.0, clearance=-5e-6, defects=(pit,)),
-        bm.Case(load=600.0, defects=(pit, Defect.from_mm_deg(0.3, 90.0, shape="pit", location="inner"))),
+        bm.Case(load=200.0, clearance=-5e-6, defects=(pit(),)),
+        bm.Case(load=600.0, stiffness=K2, defects=(pit(), pit(location="inner", position=1.0))),
+        bm.Case(load=300.0, defects=(pit(position=math.pi),)),
+        bm.Case(load=0.0, clearance=-3e-6, defects=(pit(position=math.pi),)),
         bm.Case(defects=(Defect.from_mm_deg(0.2, 0.0, shape="pit", depth_um=1.0),)),
         bm.Case(defects=(Defect.from_mm_deg(0.2, 0.0, shape="ball_path"),)),
     ]
     got = describe(rig, cases, t_end=0.05).cases
-    for c_in, c_out, race in zip(cases[:2], got[:2], ("outer", "outer")):
-        load = c_in.load
-        clearance = rig.bearing.clearance if c_in.clearance is None else c_in.clearance
-        eq = bm.static_equilibrium(rig.bearing, load, clearance=clearance)
-        assert c_out.defects[0].depth == pit_depth(rig.bearing, race, 0.2e-3, eq.q_max_eq4, eq.delta_max)
-    eq = bm.static_equilibrium(rig.bearing, 600.0)
-    assert got[1].defects[1].depth == pit_depth(rig.bearing, "inner", 0.3e-3, eq.q_max_eq4, eq.delta_max)
-    assert got[2].defects[0].depth == pytest.approx(1e-6) and got[3].defects[0] == cases[3].defects[0]
+    for c_in, c_out in zip(cases[:2], got[:2]):
+        K = b.load_deflection_constant if c_in.stiffness is None else c_in.stiffness
+        gamma = b.clearance if c_in.clearance is None else c_in.clearance
+        eq = bm.static_equilibrium(b, c_in.load, stiffness=K, clearance=gamma)
+        delta = eq.x - gamma  # the ball on the load line (the ring moves along the load: y ~ 0)
+        assert c_out.defects[0].depth == pytest.approx(pit_depth(b, "outer", w, K * delta**1.5, delta), rel=1e-9)
+        assert delta == pytest.approx(eq.delta_max, rel=1e-6)
+    eq = bm.static_equilibrium(b, 600.0, stiffness=K2)
+    assert got[1].defects[1].depth == pit_depth(b, "inner", w, eq.q_max_eq4, eq.delta_max)
+    assert got[2].defects[0].depth == 0.0  # no ball is pressed at 12:00 with 20 um of clearance
+    d3 = 3e-6
+    assert got[3].defects[0].depth == pytest.approx(pit_depth(b, "outer", w, b.load_deflection_constant * d3**1.5, d3))
+    assert got[4].defects[0].depth == pytest.approx(1e-6) and got[5].defects[0] == cases[5].defects[0]
     with pytest.raises(ValueError, match="pit"):
-        pit.contacts(rig.bearing)
+        pit().contacts(b)
+    with pytest.raises(ValueError, match="ball_load"):
+        pit_depth(b, "outer", w, 0.0, 1e-6)

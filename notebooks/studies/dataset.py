@@ -354,7 +354,7 @@ def data_card(store, command: str) -> str:
         "",
         "Also, as coordinates and columns: the resolved case parameters (`stiffness` "
         "[N/m^1.5], `speed_profile`, `n_defects`) and the defect's (`defect_location`, `defect_position` [rad], "
-        "`defect_width` [m], `defect_depth` [m, NaN: the geometric drop], `defect_amplitude` [m], `defect_shape`, "
+        "`defect_width` [m], `defect_depth` [m, NaN: the geometric drop; a pit's from the case's static equilibrium], `defect_amplitude` [m], `defect_shape`, "
         "`defect_ball`).",
         "",
         f"Bearing {b.name}: {b.n_balls} balls of {b.ball_diameter * 1e3:.2f} mm on a {b.pitch_diameter * 1e3:.2f} mm "
@@ -399,7 +399,8 @@ def data_card(store, command: str) -> str:
         "",
         f"* Model: Kulkarni & Sahasrabudhe (2014), Eqs. 10-11, with the outer, inner and rolling-element "
         f"defects of bearingmodel.model.defects, each with the pulse shape `{SHAPE}` (a round pit narrower than "
-        f"the ball's contact, its depth from each case's static equilibrium); rig `{spec['rig']}` (bearingmodel/tables/rigs.csv); semi-implicit Euler at "
+        f"the ball's contact, its depth from each case's static equilibrium; notebook 17 chose it for CWRU after "
+        f"seeing it lower the large faults' lines); rig `{spec['rig']}` (bearingmodel/tables/rigs.csv); semi-implicit Euler at "
         f"dt = {ds.attrs['dt']:.6g} s; {spec['t_end_s']:g} s simulated per case, the first "
         f"{spec['t_discard_s']:g} s dropped.",
         "* Sensor: the bearing force along `sensor_axis`, -M (x'' cos + y'' sin), through the case's member's "

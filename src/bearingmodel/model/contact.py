@@ -234,7 +234,7 @@ class ContactEllipse:
     Parameters
     ----------
     semi_major : float
-        a [m]: the half-length across the rolling direction, along the groove.
+        a [m]: the axial half-length, across the track, in the groove's cross-section.
     semi_minor : float
         b [m]: the half-length along the rolling direction.
     deflection : float

@@ -1577,26 +1577,42 @@ def _run(rig, cases, profiles, K0, method, n_steps, dt, theta0, x0, y0, v0, ever
 
 
 @functools.lru_cache(maxsize=4096)
-def _most_loaded_ball(bearing, load, stiffness, clearance):
-    """(Q_max, delta_max) of Eq. (4) at the static equilibrium of one case's load, K and clearance."""
-    eq = static_equilibrium(bearing, load, stiffness=stiffness, clearance=clearance)
-    return eq.q_max_eq4, eq.delta_max
+def _equilibrium(bearing, load, stiffness, clearance):
+    """The static equilibrium of one case's load, K and clearance (None without a load)."""
+    return static_equilibrium(bearing, load, stiffness=stiffness, clearance=clearance) if load > 0.0 else None
+
+
+def _pit_ball(bearing, defect, eq, K, clearance):
+    """(Q, delta) of the ball a pit meets at rest: at the centre of an outer-race pit, the ball of
+    Eq. (6a) at the ring's static displacement, delta = x cos psi + y sin psi - gamma (zero outside the
+    load zone); for a pit that turns (inner race, ball), the most loaded ball (Eq. 4's Q_max and
+    delta_max), which it meets as it passes the load line. Without a load, every ball at -gamma."""
+    if eq is None:
+        delta = max(-clearance, 0.0)
+    elif defect.location == "outer":
+        psi = defect.position + 0.5 * defect.site.direction * defect.angular_width(bearing)
+        delta = max(eq.x * math.cos(psi) + eq.y * math.sin(psi) - clearance, 0.0)
+    else:
+        return eq.q_max_eq4, eq.delta_max
+    return K * delta**1.5, delta
 
 
 def _with_pit_depths(rig, cases, K0):
     """The cases with the depth of each ``pit`` defect that has none
-    (:meth:`~bearingmodel.model.defects.Defect.with_pit_depth`), for the most loaded ball of the
-    case's static equilibrium (its load, stiffness and clearance as the kernel takes them)."""
+    (:meth:`~bearingmodel.model.defects.Defect.with_pit_depth`), for the ball it meets at the case's
+    static equilibrium (:func:`_pit_ball`; its load, stiffness and clearance as the kernel takes them)."""
     if not any(d.shape == "pit" and d.depth is None for c in cases for d in c.defects):
         return cases
     p = case_parameters(rig, cases, K0)
+    bearing = rig.bearing
     out = []
     for b, c in enumerate(cases):
         if any(d.shape == "pit" and d.depth is None for d in c.defects):
-            q, delta = _most_loaded_ball(
-                rig.bearing, float(p["load"][b]), float(p["stiffness"][b]), float(p["clearance"][b])
+            load, K, gamma = float(p["load"][b]), float(p["stiffness"][b]), float(p["clearance"][b])
+            eq = _equilibrium(bearing, load, K, gamma)
+            c = dataclasses.replace(
+                c, defects=tuple(d.with_pit_depth(bearing, *_pit_ball(bearing, d, eq, K, gamma)) for d in c.defects)
             )
-            c = dataclasses.replace(c, defects=tuple(d.with_pit_depth(rig.bearing, q, delta) for d in c.defects))
         out.append(c)
     return tuple(out)
 

@@ -76,7 +76,7 @@ DEFECT_COORDS = {
     "defect_location": ("", "outer, inner or ball ('' for an empty slot)"),
     "defect_position": ("rad", "leading edge of the defect (NaN for an empty slot)"),
     "defect_width": ("m", "width L along the surface"),
-    "defect_depth": ("m", "depth as given (NaN: the geometric drop)"),
+    "defect_depth": ("m", "depth as given (NaN: the geometric drop; a pit's, from the case's static equilibrium)"),
     "defect_amplitude": ("m", "pulse amplitude used: the depth, or the geometric drop"),
     "defect_shape": ("", "pulse shape"),
     "defect_ball": ("", "ball carrying a rolling-element defect (-1 otherwise)"),

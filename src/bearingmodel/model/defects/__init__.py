@@ -235,18 +235,20 @@ class Defect:
 
         A defect of shape ``pit`` whose depth is None takes
         :func:`~bearingmodel.model.defects.base.pit_depth` of its width (the pit's diameter) on its
-        race (a ball's pit: on the outer race, for both its contacts); any other defect, or a pit
-        whose depth is given, is returned as it is. :func:`~bearingmodel.simulate` calls it with the
-        most loaded ball of each case's static equilibrium (Eq. 4's Q_max and delta_max).
+        race (a ball's pit: on the outer race, for both its contacts), or 0 where the ball carries no
+        load; any other defect, or a pit whose depth is given, is returned as it is.
+        :func:`~bearingmodel.simulate` calls it with the ball each pit meets at the case's static
+        equilibrium: at an outer-race pit's centre, the ball there; for a pit that turns, the most
+        loaded ball (Eq. 4's Q_max and delta_max).
 
         Parameters
         ----------
         bearing : bearingmodel.model.bearing.Bearing
             The bearing.
         ball_load : float
-            Q [N], > 0.
+            Q [N], >= 0.
         deflection : float
-            delta [m], > 0.
+            delta [m], >= 0 (0: an unloaded ball, depth 0).
 
         Returns
         -------
@@ -262,6 +264,10 @@ class Defect:
         """
         if self.shape != "pit" or self.depth is not None:
             return self
+        check_real("ball_load", ball_load, lo=0.0, unit=" N")
+        check_real("deflection", deflection, lo=0.0, unit=" m")
+        if ball_load == 0.0 or deflection == 0.0:
+            return replace(self, depth=0.0)
         race = "inner" if self.location == "inner" else "outer"
         return replace(self, depth=pit_depth(bearing, race, self.width, ball_load, deflection))
 

@@ -138,7 +138,8 @@ def pit_depth(bearing: Bearing, race: str, diameter: float, ball_load: float, de
     bearing : bearingmodel.model.bearing.Bearing
         The bearing (its Hertz contact geometry).
     race : {"inner", "outer"}
-        The race the ball meets the pit on (a ball's pit: the race it meets).
+        The race whose contact the pit cuts (a ball's pit: :meth:`~bearingmodel.model.defects.Defect.with_pit_depth`
+        takes the outer race's for both its contacts).
     diameter : float
         The pit's diameter d [m], > 0.
     ball_load : float
@@ -163,6 +164,7 @@ def pit_depth(bearing: Bearing, race: str, diameter: float, ball_load: float, de
     >>> round(pit_depth(bm.load_bearing(), "outer", 0.1778e-3, 86.6, 14.5e-6) * 1e6, 2)
     2.11
     """
+    check_positive("ball_load", ball_load, " N")
     check_positive("deflection", deflection, " m")
     ell = contact_ellipse(bearing, race, ball_load)
     share = pit_load_loss(diameter, ell.semi_major, ell.semi_minor)

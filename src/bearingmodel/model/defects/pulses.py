@@ -34,9 +34,11 @@ directly and :func:`pulse_shape` is the same function vectorised for numpy array
   (3w - w^3)/2 to first order in w), so S(u) is the share relative to the centre's. Its depth is
   the drop that takes that share off the ball's load at its deflection
   (:func:`~bearingmodel.model.defects.base.pit_depth`, given by ``simulate`` from each case's static
-  equilibrium). Left out: the contact's own length along the track, comparable to the smallest
-  pit's diameter, which makes the real course longer and smoother; the cubic term of the strip's
-  share (3 % of it at w = 0.3); and the share's nonlinear map to the drop away from the centre.
+  equilibrium: the ball at an outer-race pit, the most loaded ball for a pit that turns). Left out:
+  the contact's own length along the track, comparable to the smallest pit's diameter, which makes
+  the real course longer and smoother; the cubic term of the strip's share (3 % of it at w = 0.3,
+  8 % at 0.5, 14 % at 0.65); the share's nonlinear map to the drop away from the centre; the
+  load a turning pit meets away from the load line; the inner race's own contact for a ball's pit.
 """
 
 from __future__ import annotations
