@@ -792,7 +792,7 @@ print(
 # rig's K about as the drop until the drop nears the deflection, and with Hertz's K it saturates past
 # the smallest size. The simulated lines follow no static share one for one: the pit's simulated line
 # grows with size less than its share does (the pulse comparison above), and the Hertz K moves the
-# pit's lines little, the fit taking the stiffer contact into the path's gain (the stiffness
+# pit's lines by less than half, the fit taking the stiffer contact into the path's gain (the stiffness
 # comparison). What the sensor's band sees is the share's course in time through the path, not its
 # static size alone.
 
@@ -806,31 +806,33 @@ print(
 #   its band only because that band reaches from the noise floor to the 3:00 level.
 # * **What the mechanisms buy** (section 6): with every mechanism on, and least without the preload,
 #   the 12:00 records get a small fraction of their line; pinning the housing mode vertical or the
-#   load at 6:00 raises the 12:00 ratio manyfold, to the measured value or past it, and moves the 3:00
-#   one: the two directions set how the 3:00 and 12:00 records share the signal. Each variant draws
-#   its own members, so these ratios carry the draw's luck.
-# * **The inner race at 0.007 in** is predicted two to three times too strong, and three of its four
+#   load at 6:00 raises the 12:00 ratio manyfold, past the measured value or toward it, and moves
+#   the 3:00 one: the two directions set how the 3:00 and 12:00 records share the signal. Each
+#   variant draws its own members, so these ratios carry the draw's luck.
+# * **The inner race at 0.007 in** is predicted about three times too strong, and three of its four
 #   records show no sidebands (section 5's left-out list). Over the inner-race records of every size
 #   that show them, the sideband ratio is right on a little over half.
-# * **MFPT**: the median factor meets the target, but the model is low on every record, its band never
-#   holds the measured value, and its line grows with the load far less than the measured one.
+# * **MFPT**: the median factor meets the target, but the model is low on every record, its band
+#   never holds the measured value, and its line grows with the load far less than the measured one.
 # * **The sizes, with the pit.** On the race faults the pit takes out most of the growth with size
-#   that the two pulses of a drop give (the pulse comparison: they grow manyfold from 0.007 to
-#   0.021 in, the pit about as little as the measured lines), and the RMS medians of both races meet
-#   their target (section 5). The 0.021 in records at 6:00 come within a few times on the envelope
-#   line. Still too strong: the 0.014 in records, whose measured lines are the weakest of 0.007-0.021
-#   in (the outer race's at 6:00 show almost no line; Smith & Randall (2015) conclude from the same
-#   records that the assembly, remade for each bearing, changes the signals more than the fault size
-#   does), the 0.021 in record at 3:00 on the envelope line, the 0.028 in inner-race records and every
-#   ball fault but the 0.028 in ones. Still too weak: the 12:00 records, at every size.
+#   that the two pulses of a drop give (the pulse comparison: they grow manyfold from 0.007 to 0.021
+#   in, the pit about as little as the measured lines), and the RMS medians reach the target's
+#   factor (the outer race's within it, the inner race's just past it: section 5). The 0.021 in
+#   records at 6:00 come within a few times on the envelope line. Still too strong: the 0.014 in
+#   records, whose measured lines are the weakest of 0.007-0.021 in (the outer race's at 6:00 show
+#   almost no line; Smith & Randall (2015) conclude from the same records that the assembly, remade
+#   for each bearing, changes the signals more than the fault size does), the 0.021 in record at
+#   3:00 on the envelope line, the 0.028 in inner-race records and every ball fault but the 0.028 in
+#   ones. Still too weak: the 12:00 records, at every size.
 # * **The pulse on MFPT** (the comparison above): the finite ball's path, and the pit less so, move
 #   the range of MFPT's lines further below the measured ones and break its median target, which is
-#   why MFPT keeps the paper's pulse (section 1). A likely reason, not tested here: with MFPT's assumed defect width and
-#   its sensor's band far above CWRU's, the path's smooth opening puts little into that band but its
-#   turn at the exit edge.
+#   why MFPT keeps the paper's pulse (section 1). A likely reason, not tested here: with MFPT's
+#   assumed defect width and its sensor's band far above CWRU's, the path's smooth opening puts
+#   little into that band but its turn at the exit edge.
 # * **The stiffness and the static estimate** (the two comparisons above): the Hertz K moves the
-#   pit's lines little, the fit taking it into the gain; the pit's static share grows with size more
-#   than its simulated line, so no static share predicts a line: each pulse has to be simulated.
+#   pit's lines by less than half, the fit taking it into the gain; the pit's static share grows
+#   with size more than its simulated line, so no static share predicts a line: each pulse has to be
+#   simulated.
 # * **The band**: most bands are narrow (the members agree, being fitted on the same record), so the
 #   coverage is far below the target; the wide bands at 12:00 cover because they say little, and the
 #   other wide bands mostly do not. The
@@ -849,22 +851,23 @@ print(
 #
 # * The fit set is three CWRU records (path, noise, and the 3:00 record that checks the members) and
 #   two MFPT records (path and noise: one more than the target).
-# * The kept members' parameters, with their 90 % ranges, are in `results/tables/x17_fitted_parameters.csv`;
-#   every prediction with its band in `results/tables/x17_predictions.csv`; the targets in
-#   `results/tables/x17_targets.csv`.
-# * Met: the CWRU RMS medians of the outer and the inner race, with the pit, chosen after seeing it
-#   lower the large faults' lines on four of the predicted records (section 1), so not an
-#   independent test either; the MFPT median factors and the CWRU fit set's size. The MFPT envelope line's is met only with the paper's pulse, kept on MFPT after the finite
-#   ball's path had broken it (section 7), so it is not an independent test; the RMS median is met
-#   with every pulse. Not met: the CWRU envelope lines' medians and every worst factor, the sideband
-#   ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
-# * What each mechanism changes, on the 0.007 in outer-race records: `results/tables/x17_ablation.csv`;
-#   what the pulse changes, on both data sets: section 7.
-# * The pit against the other pulses, the rig's stiffness against Hertz's, and the pit's static share
-#   against its simulated line: section 7.
+# * The kept members' parameters, with their 90 % ranges, are in
+#   `results/tables/x17_fitted_parameters.csv`; every prediction with its band in
+#   `results/tables/x17_predictions.csv`; the targets in `results/tables/x17_targets.csv`.
+# * Met: the CWRU outer race's RMS median (the inner race's just misses), with the pit, chosen after
+#   seeing it lower the large faults' lines on four of the predicted records (section 1), so not an
+#   independent test either; the MFPT median factors and the CWRU fit set's size. The MFPT envelope
+#   line's is met only with the paper's pulse, kept on MFPT after the finite ball's path had broken
+#   it (section 7), so it is not an independent test; the RMS median is met with every pulse. Not
+#   met: the CWRU envelope lines' medians, the inner race's RMS median and every worst factor, the
+#   sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
+# * What each mechanism changes, on the 0.007 in outer-race records:
+#   `results/tables/x17_ablation.csv`; what the pulse changes, on both data sets: section 7.
+# * The pit against the other pulses, the rig's stiffness against Hertz's, and the pit's static
+#   share against its simulated line: section 7.
 # * `make dataset` and notebook 16 draw each case from the kept CWRU members
-#   (`results/tables/x17_members.csv`: parameters and fitted path) with CWRU's pulse; their data card
-#   sums up this notebook's factors and bands, which the data set's levels carry.
+#   (`results/tables/x17_members.csv`: parameters and fitted path) with CWRU's pulse; their data
+#   card sums up this notebook's factors and bands, which the data set's levels carry.
 #
 # ## References
 #
@@ -873,8 +876,8 @@ print(
 #   observation on assemblies.
 # * Sawalhi, N. & Randall, R.B. (2008), MSSP 22, 1924-1951; Moazen-Ahmadi, A. & Howard, C.Q. (2016),
 #   JSV 366: entry and exit of a ball at a defect, and the path a ball of finite size takes over it.
-# * Harris, T.A. & Kotzalas, M.N. (2007), *Rolling Bearing Analysis*: load distribution with negative
-#   clearance.
+# * Harris, T.A. & Kotzalas, M.N. (2007), *Rolling Bearing Analysis*: load distribution with
+#   negative clearance.
 # * SKF, radial internal clearance of deep groove ball bearings (CN group for 25 mm bore).
 # * Johnson, K.L. (1985), *Contact Mechanics*, Cambridge University Press, Section 4.2: the Hertz
 #   pressure over an elliptical contact, which the pit's share integrates.
