@@ -69,11 +69,11 @@ def pit_load_loss(diameter: float, semi_major: float, semi_minor: float | None =
     pit's disc x^2 + y^2 < (d/2)^2, x across the track, y along it, divided by the load 2 pi a b p0/3.
 
     * ``semi_minor`` None: the pit is taken to span the contact along the track (d/2 >= b), so the
-      disc becomes the strip |x| < d/2, whose line load (1 - x^2/a^2) integrates in closed form to
+      disc becomes the strip ``|x| < d/2``, whose line load (1 - x^2/a^2) integrates in closed form to
       (3u - u^3)/2, u = d/(2a) <= 1 (1 beyond): linear in d for a small pit, where the groove's drop
       of :func:`geometric_depth` grows as d^2.
     * ``semi_minor`` = b: the disc itself, by one quadrature over x of the closed-form integral
-      over y: for |x| < min(d/2, a), with B = b sqrt(1 - x^2/a^2) and Y = min(sqrt(d^2/4 - x^2), B),
+      over y: for ``|x| < min(d/2, a)``, with B = b sqrt(1 - x^2/a^2) and Y = min(sqrt(d^2/4 - x^2), B),
       (1/b) int_{-Y}^{Y} sqrt(B^2 - y^2) dy = (Y sqrt(B^2 - Y^2) + B^2 asin(Y/B)) / b.
 
     Parameters
@@ -172,7 +172,7 @@ def pit_depth(bearing: Bearing, race: str, diameter: float, ball_load: float, de
 
 
 def _disc_meets_ellipse(c: float, a: float, b: float) -> float:
-    """|x| where the circle x^2 + y^2 = c^2 crosses the ellipse x^2/a^2 + y^2/b^2 = 1 (nan if not)."""
+    """abs(x) where the circle x^2 + y^2 = c^2 crosses the ellipse x^2/a^2 + y^2/b^2 = 1 (nan if not)."""
     if a == b:
         return math.nan
     x2 = (c * c - b * b) / (1.0 - (b / a) ** 2)
