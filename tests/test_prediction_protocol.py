@@ -197,16 +197,16 @@ def test_one_path_per_case_is_each_case_through_its_own_path(rig):
 
 
 def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
-    """README: "the 0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults too
-    strong (too weak at 12:00), most by more than 3x". Within 2x: the median factor of RMS and
+    """README: "the 0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults mostly
+    too strong (too weak at 12:00), most by more than 3x". Within 2x: the median factor of RMS and
     envelope line of those cells (x17_summary.csv); the rest on every larger CWRU fault's predicted
-    RMS and envelope line (x17_predictions.csv): above 1 but at 12:00, below 1 there, and more than
-    half of them beyond the 3x lines."""
+    RMS and envelope line (x17_predictions.csv): above 1 on nine in ten but at 12:00 ("mostly"),
+    below 1 there, and more than half of them beyond the 3x lines."""
     summary, pred = ROOT / "results" / "tables" / "x17_summary.csv", ROOT / "results" / "tables" / "x17_predictions.csv"
     if not summary.exists():
         pytest.skip("notebook 17 has not been run")
     assert (
-        "0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults too strong (too weak at 12:00), "
+        "0.007 in outer-race faults at 6:00 and 3:00 within 2x, the larger faults mostly too strong (too weak at 12:00), "
         "most by more than 3x" in (ROOT / "README.md").read_text()
     )
     s = pd.read_csv(summary)
@@ -219,7 +219,7 @@ def test_the_readme_row_of_notebook_17_says_what_its_tables_say():
         (t.role == "predict") & (t.dataset == "CWRU") & (t.size_in > 0.007) & t.quantity.isin(["rms", "env_line"])
     ]
     top = large.position == "12:00"
-    assert len(large) > 0 and (large.ratio[~top] > 1.0).all() and (large.ratio[top] < 1.0).all()
+    assert len(large) > 0 and (large.ratio[~top] > 1.0).mean() >= 0.9 and (large.ratio[top] < 1.0).all()
     assert (np.maximum(large.ratio, 1.0 / large.ratio) > 3.0).mean() > 0.5
 
 
