@@ -175,3 +175,17 @@ def test_pit_load_loss_disc_closed_forms_and_limits():
         pit_load_loss(0.5e-3, a, -1.0)
     with pytest.raises(ValueError, match="diameter"):
         pit_load_loss(0.0, a)
+
+
+def test_the_numbers_the_pit_docstrings_state():
+    """contact_ellipse's docstring: at 100-250 N the 6205's outer-race contact is 1.2-1.6 mm long
+    across the track (2a, to the 0.05 mm its one decimal gives) and about a seventh of that along it
+    (kappa between 6.5 and 7.5). The pulses module's docstring: the strip's cubic term, u^3/2 against
+    its share (3u - u^3)/2, is 3 %, 9 % and 16 % of it at w = 0.3, 0.5 and 0.65 (to half a point)."""
+    b = bm.load_bearing()
+    lo, hi = contact_ellipse(b, "outer", 100.0), contact_ellipse(b, "outer", 250.0)
+    assert 2e3 * lo.semi_major == pytest.approx(1.2, abs=0.05) and 2e3 * hi.semi_major == pytest.approx(1.6, abs=0.05)
+    for e in (lo, hi):
+        assert 6.5 < e.semi_major / e.semi_minor < 7.5
+    for w, share in ((0.3, 0.03), (0.5, 0.09), (0.65, 0.16)):
+        assert (0.5 * w**3) / pit_load_loss(2 * w * 1e-3, 1e-3) == pytest.approx(share, abs=0.005)

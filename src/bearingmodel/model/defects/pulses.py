@@ -37,7 +37,7 @@ directly and :func:`pulse_shape` is the same function vectorised for numpy array
   equilibrium: the ball at an outer-race pit, the most loaded ball for a pit that turns). Left out:
   the contact's own length along the track, comparable to the smallest pit's diameter, which makes
   the real course longer and smoother; the cubic term of the strip's share (3 % of it at w = 0.3,
-  8 % at 0.5, 14 % at 0.65); the share's nonlinear map to the drop away from the centre; the
+  9 % at 0.5, 16 % at 0.65); the share's nonlinear map to the drop away from the centre; the
   load a turning pit meets away from the load line; the inner race's own contact for a ball's pit.
 """
 
