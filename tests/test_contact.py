@@ -159,6 +159,36 @@ def test_pit_load_loss_disc_is_the_pressure_integral(d, b):
     assert pit_load_loss(d, a, b) == pytest.approx(part / (2.0 * math.pi * a * b / 3.0), abs=1e-7)
 
 
+def test_pit_load_loss_disc_agrees_with_an_adaptive_quadrature():
+    """The disc's fixed 48-node rule against scipy's adaptive quad of the same closed-form inner
+    integral, split at the kink, to 1e-12 relative (a second method of the same integral), over d/a
+    0.01-3 and b/a 0.001-2 on a log grid: the pits of every fault size on every contact the model
+    meets. 1e-13 absolute: both rules' rounding, far below any share the model uses."""
+    from scipy.integrate import quad
+
+    from bearingmodel.model.defects.base import _disc_meets_ellipse
+
+    def adaptive(d, a, b):
+        c = 0.5 * d
+
+        def over_y(x):
+            B = b * math.sqrt(max(1.0 - (x / a) ** 2, 0.0))
+            if B == 0.0:
+                return 0.0
+            Y = min(math.sqrt(max(c * c - x * x, 0.0)), B)
+            return (Y * math.sqrt(max(B * B - Y * Y, 0.0)) + B * B * math.asin(min(Y / B, 1.0))) / b
+
+        x_end = min(c, a)
+        kinks = [k for k in (_disc_meets_ellipse(c, a, b),) if 0.0 < k < x_end]
+        part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-12, limit=200)
+        return min(2.0 * part / (2.0 * math.pi * a * b / 3.0), 1.0)
+
+    a = 1e-3
+    for d in np.geomspace(0.01 * a, 3 * a, 13):
+        for b in np.geomspace(0.001 * a, 2 * a, 13):
+            assert pit_load_loss(d, a, b) == pytest.approx(adaptive(d, a, b), rel=1e-12, abs=1e-13)
+
+
 def test_pit_load_loss_disc_closed_forms_and_limits():
     """The disc: on a circular contact the centred disc of radius c carries 1 - (1 - c^2/a^2)^(3/2)
     (closed form); on a contact much shorter along the track than the pit it is the strip; it never

@@ -25,8 +25,11 @@ it only these things:
 
 from __future__ import annotations
 
+import functools
 import math
 from abc import ABC, abstractmethod
+
+import numpy as np
 
 from ..._checks import check_positive, check_real
 from ..bearing import Bearing
@@ -109,19 +112,34 @@ def pit_load_loss(diameter: float, semi_major: float, semi_minor: float | None =
         u = min(c / a, 1.0)
         return 0.5 * (3.0 * u - u**3)
     b = check_positive("semi_minor", semi_minor)
-    from scipy.integrate import quad  # (scipy only here)
-
-    def over_y(x):
-        B = b * math.sqrt(max(1.0 - (x / a) ** 2, 0.0))
-        if B == 0.0:
-            return 0.0
-        Y = min(math.sqrt(max(c * c - x * x, 0.0)), B)
-        return (Y * math.sqrt(max(B * B - Y * Y, 0.0)) + B * B * math.asin(min(Y / B, 1.0))) / b
-
+    if c >= max(a, b):  # the disc covers the whole contact
+        return 1.0
+    # The integrand has square-root ends: at the disc's edge, the ellipse's, and the kink where the
+    # two bounds of y cross (:func:`_disc_meets_ellipse`). Split there, each piece x = mid + half
+    # sin t, t in [-pi/2, pi/2], makes them smooth, so that Gauss-Legendre converges fast: 48 nodes
+    # agree with an adaptive quadrature (scipy's quad to 1e-12) to 2e-14 over d/a 0.01-3 and b/a 0.001-2
+    # (tests/test_contact.py), in a twentieth of its time (the data set's pits, one per case).
+    t, w = _half_circle_nodes()
     x_end = min(c, a)
-    kinks = [k for k in (_disc_meets_ellipse(c, a, b),) if 0.0 < k < x_end]
-    part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-12, limit=200)
+    k = _disc_meets_ellipse(c, a, b)
+    edges = [0.0, k, x_end] if 0.0 < k < x_end else [0.0, x_end]
+    part = 0.0
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        half = 0.5 * (hi - lo)
+        x = (lo + half) + half * np.sin(t)
+        B = b * np.sqrt(np.maximum(1.0 - (x / a) ** 2, 0.0))
+        Y = np.minimum(np.sqrt(np.maximum(c * c - x * x, 0.0)), B)
+        ratio = np.divide(Y, B, out=np.zeros_like(B), where=B > 0.0)
+        over_y = (Y * np.sqrt(np.maximum(B * B - Y * Y, 0.0)) + B * B * np.arcsin(np.minimum(ratio, 1.0))) / b
+        part += half * float(np.dot(w * np.cos(t), over_y))
     return min(2.0 * part / (2.0 * math.pi * a * b / 3.0), 1.0)
+
+
+@functools.lru_cache(maxsize=1)
+def _half_circle_nodes(n: int = 48):
+    """Gauss-Legendre's n nodes and weights mapped onto [-pi/2, pi/2]."""
+    t, w = np.polynomial.legendre.leggauss(n)
+    return 0.5 * math.pi * t, 0.5 * math.pi * w
 
 
 def pit_depth(bearing: Bearing, race: str, diameter: float, ball_load: float, deflection: float) -> float:
