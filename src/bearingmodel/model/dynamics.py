@@ -1583,18 +1583,14 @@ def _equilibrium(bearing, load, stiffness, clearance):
 
 
 def _pit_ball(bearing, defect, eq, K, clearance):
-    """(Q, delta) of the ball a pit meets at rest: at the centre of an outer-race pit, the ball of
-    Eq. (6a) at the ring's static displacement, delta = x cos psi + y sin psi - gamma (zero outside the
-    load zone); for a pit that turns (inner race, ball), the most loaded ball (Eq. 4's Q_max and
-    delta_max), which it meets as it passes the load line. Without a load, every ball at -gamma."""
+    """(Q, delta) of the ball a pit meets at the case's static equilibrium ``eq``: its location's
+    :meth:`~bearingmodel.model.defects.base.Location.pit_ball` at the pit's centre. Without a load
+    (``eq`` None), every ball at -gamma."""
     if eq is None:
         delta = max(-clearance, 0.0)
-    elif defect.location == "outer":
-        psi = defect.position + 0.5 * defect.site.direction * defect.angular_width(bearing)
-        delta = max(eq.x * math.cos(psi) + eq.y * math.sin(psi) - clearance, 0.0)
-    else:
-        return eq.q_max_eq4, eq.delta_max
-    return K * delta**1.5, delta
+        return K * delta**1.5, delta
+    site = defect.site
+    return site.pit_ball(eq, defect.position + 0.5 * site.direction * defect.angular_width(bearing), K, clearance)
 
 
 def _with_pit_depths(rig, cases, K0):

@@ -268,8 +268,7 @@ class Defect:
         check_real("deflection", deflection, lo=0.0, unit=" m")
         if ball_load == 0.0 or deflection == 0.0:
             return replace(self, depth=0.0)
-        race = "inner" if self.location == "inner" else "outer"
-        return replace(self, depth=pit_depth(bearing, race, self.width, ball_load, deflection))
+        return replace(self, depth=pit_depth(bearing, self.site.pit_race, self.width, ball_load, deflection))
 
     def amplitude(self, bearing: Bearing) -> float:
         """Depth [m] at the first contact: the pulse amplitude the results report.

@@ -281,6 +281,9 @@ class Location(ABC):
         Whether the defect rides on one ball.
     direction : float
         +1 or -1: the sense in which balls run through the defect, in its frame.
+    pit_race : str
+        The race whose Hertz contact a pit here cuts (:func:`pit_depth`): a race's pit its own; a
+        ball's pit meets both races and takes the outer race's contact for both.
 
     Examples
     --------
@@ -297,6 +300,7 @@ class Location(ABC):
     frame: str = "fixed"
     on_ball: bool = False
     direction: float = 1.0
+    pit_race: str = "outer"
 
     def __init_subclass__(cls, **kwargs):
         super().__init_subclass__(**kwargs)
@@ -343,6 +347,31 @@ class Location(ABC):
         tuple of tuple of float
             One (offset [rad], drop [m]) per contact.
         """
+
+    def pit_ball(self, equilibrium, centre: float, stiffness: float, clearance: float) -> tuple[float, float]:
+        """The load Q [N] and deflection delta [m] of the ball a pit meets at rest, which sets its depth.
+
+        By default, for a pit that turns (inner race, ball): the most loaded ball, Eq. (4)'s Q_max
+        and delta_max, which the pit meets each time it passes the load line. A location fixed in
+        space (the outer race) overrides it with the ball at the pit's centre.
+
+        Parameters
+        ----------
+        equilibrium : bearingmodel.model.load_distribution.StaticEquilibrium
+            The case's static equilibrium (its load, stiffness and clearance).
+        centre : float
+            The pit's centre [rad]: its position plus half its angular width in ``direction``.
+        stiffness : float
+            The case's load-deflection constant K [N/m^1.5].
+        clearance : float
+            The case's radial clearance gamma [m] (negative: a preload).
+
+        Returns
+        -------
+        tuple of float
+            (Q, delta), both >= 0.
+        """
+        return equilibrium.q_max_eq4, equilibrium.delta_max
 
     @abstractmethod
     def width_limit(self, bearing: Bearing) -> tuple[float, str]:

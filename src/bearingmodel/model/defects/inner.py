@@ -37,6 +37,7 @@ class InnerRace(Location):
     """
 
     name = "inner"
+    pit_race = "inner"
     label = "inner race"
     line_name = "BPFI"
     modulation = "shaft"

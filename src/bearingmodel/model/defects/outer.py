@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from ..bearing import Bearing
 from ..kinematics import DefectFrequencies, cage_speed
 from .base import Location, geometric_depth
@@ -46,6 +48,13 @@ class OuterRace(Location):
             The radius [m].
         """
         return bearing.outer_raceway_radius
+
+    def pit_ball(self, equilibrium, centre: float, stiffness: float, clearance: float) -> tuple[float, float]:
+        """The ball at the pit's centre psi, Eq. (6a) at the ring's static displacement:
+        delta = x cos psi + y sin psi - gamma, Q = K delta^1.5 (both 0 outside the load zone).
+        Parameters and returns: :meth:`Location.pit_ball <bearingmodel.model.defects.base.Location.pit_ball>`."""
+        delta = max(equilibrium.x * math.cos(centre) + equilibrium.y * math.sin(centre) - clearance, 0.0)
+        return stiffness * delta**1.5, delta
 
     def contacts(self, bearing: Bearing, width: float) -> tuple[tuple[float, float], ...]:
         """One contact, with the ball's drop into a gap on a flat race.
