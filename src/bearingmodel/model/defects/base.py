@@ -19,6 +19,8 @@ it only these things:
 * :meth:`Location.contacts`: where on its path the defect meets a race and how deep the ball drops there,
   the default pulse amplitudes (one contact for a race defect, two for a ball's).
 * :meth:`Location.width_limit`: the widest defect the one-ball-in-a-defect model can take.
+* :meth:`Location.pit_ball` and ``pit_race``: the ball a round pit meets at rest and the contact it
+  cuts, which set the pit's depth (:func:`pit_depth`).
 * :meth:`Location.relative_speed` and :meth:`Location.characteristic_frequency`: how fast balls meet it and at which
   frequency (Eqs. 1-3).
 """
