@@ -735,25 +735,27 @@ def _live_balls(x, y, e, dep, near, one, c_nom, s_nom, LF, cbase, sbase, st, ei,
     """
     n = x.shape[0]
     for i in range(live.shape[0]):
-        for b in range(n):
-            ei[b] = e[b]
+        first = True  # ei = e plus the near slots' depths; e itself while no slot is near
         for j in range(dep.shape[0]):
             if near[j, i]:
+                src = e if first else ei
                 for b in range(n):
-                    ei[b] += abs(dep[j, b])
+                    ei[b] = src[b] + abs(dep[j, b])
+                first = False
+        eb = e if first else ei
         count = 0
         if one:
             c0 = c_nom[i]
             s0 = s_nom[i]
             for b in range(n):
-                count += 1 if x[b] * c0 + y[b] * s0 + ei[b] > 0.0 else 0
+                count += 1 if x[b] * c0 + y[b] * s0 + eb[b] > 0.0 else 0
         else:
             cb = cbase[i]
             sb = sbase[i]
             for b in range(n):
                 c0 = LF[st, 2, b] * cb - LF[st, 1, b] * sb
                 s0 = LF[st, 1, b] * cb + LF[st, 2, b] * sb
-                count += 1 if x[b] * c0 + y[b] * s0 + ei[b] > 0.0 else 0
+                count += 1 if x[b] * c0 + y[b] * s0 + eb[b] > 0.0 else 0
         live[i] = count > 0
 
 
