@@ -11,7 +11,8 @@ gcc vectorise the square root; its header calls it the limit to aim at). Then (c
 the number of cases and the simulated time; (d) the cost of each defect location, speed profile
 and pulse shape (the finite ball's path, and the pit of notebook 17) against the outer-race constant-speed case, and (d2) of heterogeneous batches (64 and 256 cases,
 each with its own slip seed, defect position, load and speed, or all of these as in the data set,
-and a preloaded batch) against the uniform batch, per case on one thread; (e) the peak memory against the arrays returned,
+and a preloaded batch) against the uniform batch, per case on one thread, and (d3) the mix with one of its
+traits made the same for every case, to show where its time goes; (e) the peak memory against the arrays returned,
 also for a seeded and a mixed batch.
 Before any time is reported, each workload's mean displacement is checked against the compiled
 loop's checksum (1e-6 relative).
@@ -20,6 +21,7 @@ loop's checksum (1e-6 relative).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import os
 import platform
 import re
@@ -207,6 +209,7 @@ def per_core(rep, t_single):
     for name in batches:
         print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio(times, name, base):5.2f}")
     heterogeneous(rep, 0.2 if t_single < 10.0 else 1.0)
+    mix_parts(rep, 0.2 if t_single < 10.0 else 1.0)
     print(f"per-core (b) {tb!r}")
 
 
@@ -257,6 +260,42 @@ def heterogeneous_cases(kind, n):
             )
         out.append(bm.Case(**kw))
     return out
+
+
+#: (d3): the 64-case mix with one of its traits made the same for every case (the first case's),
+#: each against the uniform batch in the same rounds: what each trait costs on top of the others.
+MIX_PARTS = {
+    "the mix": {},
+    "without its defects": {"defects": ()},
+    "at one speed": {"speed": None},
+    "at one clearance": {"clearance": None},
+    "without slip": {"slip": 0.0},
+}
+
+
+def mix_part(kind, n):
+    """The data set's mix of n cases (heterogeneous_cases) with the trait MIX_PARTS[kind] made the
+    same for every case: the given value, or None for the first case's."""
+    mix = heterogeneous_cases("the data set's mix", n)
+    same = {k: (getattr(mix[0], k) if v is None else v) for k, v in MIX_PARTS[kind].items()}
+    return [dataclasses.replace(c, **same) for c in mix]
+
+
+def mix_parts(rep, t_end, n=64):
+    """(d3): where the mix's time goes (MIX_PARTS), per case on one thread."""
+    print(
+        f"\n(d3) where the mix's time goes: {n} cases of the data set's mix with one trait made the same for every "
+        f"case, {t_end:g} s simulated on 1 thread, each against the uniform batch in the same rounds ({rep} rounds)"
+    )
+    batches = {"uniform (own load)": heterogeneous_cases("uniform (own load)", n)}
+    batches.update({kind: mix_part(kind, n) for kind in MIX_PARTS})
+    times, _ = rounds(
+        {k: (lambda cs=cs: bm.simulate(RIG, cs, t_end=t_end, outputs=("x",))) for k, cs in batches.items()}, rep
+    )
+    base = next(iter(batches))
+    for kind in MIX_PARTS:
+        t = statistics.median(times[kind])
+        print(f"    {kind:22s} {t:7.3f} s  {t / n * 1e3:6.2f} ms per case  x{ratio(times, kind, base):5.2f}")
 
 
 def heterogeneous(rep, t_end):

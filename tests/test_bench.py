@@ -19,6 +19,7 @@ def test_benchmark_quick_run(capsys):
     out = quick_output("bench_solver", capsys)
     assert "(a) 1 case" in out and "(b) 64 cases" in out and "(e) peak memory" in out and "scaling:" in out
     assert "(d2) heterogeneous batches" in out and "the data set's mix" in out
+    assert "(d3) where the mix's time goes" in out and "without slip" in out
     memory = out[out.index("(e) peak memory") :]
     # the memory target (2 x returned + 150 MB) holds: a bound on what a run holds, not a timing
     assert memory.count(": ok") == 5 and "OVER" not in memory
