@@ -262,22 +262,26 @@ def heterogeneous_cases(kind, n):
     return out
 
 
-#: (d3): the 64-case mix with one of its traits made the same for every case (the first case's),
-#: each against the uniform batch in the same rounds: what each trait costs on top of the others.
+#: Stands for the first case's value of a trait in MIX_PARTS.
+FIRST = object()
+
+#: (d3): the 64-case mix with one of its traits made the same for every case, each against the
+#: uniform batch in the same rounds: what each trait costs on top of the others. The clearance is
+#: the rig's (20 um, no case preloaded), so that its row does not become (d2)'s preloaded batch.
 MIX_PARTS = {
     "the mix": {},
     "without its defects": {"defects": ()},
-    "at one speed": {"speed": None},
-    "at one clearance": {"clearance": None},
+    "at one speed": {"speed": FIRST},
+    "at the rig's clearance": {"clearance": None},
     "without slip": {"slip": 0.0},
 }
 
 
 def mix_part(kind, n):
     """The data set's mix of n cases (heterogeneous_cases) with the trait MIX_PARTS[kind] made the
-    same for every case: the given value, or None for the first case's."""
+    same for every case: the value given (None: the rig's), or FIRST for the first case's."""
     mix = heterogeneous_cases("the data set's mix", n)
-    same = {k: (getattr(mix[0], k) if v is None else v) for k, v in MIX_PARTS[kind].items()}
+    same = {k: (getattr(mix[0], k) if v is FIRST else v) for k, v in MIX_PARTS[kind].items()}
     return [dataclasses.replace(c, **same) for c in mix]
 
 
