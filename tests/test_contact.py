@@ -159,11 +159,15 @@ def test_pit_load_loss_disc_is_the_pressure_integral(d, b):
     assert pit_load_loss(d, a, b) == pytest.approx(part / (2.0 * math.pi * a * b / 3.0), abs=1e-7)
 
 
+# (quad asked for 1e-13 warns of its own roundoff near the worst corner; the assertion is the check)
+@pytest.mark.filterwarnings("ignore::scipy.integrate.IntegrationWarning")
 def test_pit_load_loss_disc_agrees_with_an_adaptive_quadrature():
     """The disc's fixed 48-node rule against scipy's adaptive quad of the same closed-form inner
     integral, split at the kink, to 1e-12 relative (a second method of the same integral), over d/a
     0.01-3 and b/a 0.001-2 on a log grid: the pits of every fault size on every contact the model
-    meets. 1e-13 absolute: both rules' rounding, far below any share the model uses."""
+    meets; and at the corner where the disc's edge nearly meets the ellipse's. 1e-13 absolute: both
+    rules' rounding, far below any share the model uses. quad is asked for 1e-13 relative with up to
+    500 subintervals: at that corner, asked for 1e-12 with 200, it is itself 3e-11 off."""
     from scipy.integrate import quad
 
     from bearingmodel.model.defects.base import _disc_meets_ellipse
@@ -180,13 +184,17 @@ def test_pit_load_loss_disc_agrees_with_an_adaptive_quadrature():
 
         x_end = min(c, a)
         kinks = [k for k in (_disc_meets_ellipse(c, a, b),) if 0.0 < k < x_end]
-        part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-12, limit=200)
+        part, _ = quad(over_y, 0.0, x_end, points=kinks or None, epsabs=0.0, epsrel=1e-13, limit=500)
         return min(2.0 * part / (2.0 * math.pi * a * b / 3.0), 1.0)
 
     a = 1e-3
     for d in np.geomspace(0.01 * a, 3 * a, 13):
         for b in np.geomspace(0.001 * a, 2 * a, 13):
             assert pit_load_loss(d, a, b) == pytest.approx(adaptive(d, a, b), rel=1e-12, abs=1e-13)
+    # the rule's worst corner inside that range (where its code comment places it): the disc's edge
+    # within 1e-6 of the ellipse's across the track, b close to a
+    for d, b in ((2 * 0.999999 * a, 1.001 * a), (2 * 0.999999 * a, 0.999 * a), (2 * 1.000001 * 0.5 * a, 0.5 * a)):
+        assert pit_load_loss(d, a, b) == pytest.approx(adaptive(d, a, b), rel=1e-12, abs=1e-13)
 
 
 def test_pit_load_loss_disc_closed_forms_and_limits():
