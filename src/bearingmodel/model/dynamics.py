@@ -1591,8 +1591,7 @@ def _pit_ball(bearing, defect, eq, K, clearance):
     if eq is None:
         delta = max(-clearance, 0.0)
         return K * delta**1.5, delta
-    site = defect.site
-    return site.pit_ball(eq, defect.position + 0.5 * site.direction * defect.angular_width(bearing), K, clearance)
+    return defect.site.pit_ball(eq, defect.centre(bearing), K, clearance)
 
 
 def _with_pit_depths(rig, cases, K0):

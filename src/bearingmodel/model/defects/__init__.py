@@ -199,6 +199,30 @@ class Defect:
         """
         return self.width / self.site.radius(bearing)
 
+    def centre(self, bearing: Bearing) -> float:
+        """The defect's centre [rad]: its leading edge ``position`` plus half its angular width, in
+        the direction the balls run through it (:attr:`site`'s ``direction``).
+
+        Parameters
+        ----------
+        bearing : bearingmodel.model.bearing.Bearing
+            The bearing (the radius of the defect's surface).
+
+        Returns
+        -------
+        float
+            The centre's angle [rad], in :attr:`position`'s frame.
+
+        Examples
+        --------
+        >>> import bearingmodel as bm
+        >>> b = bm.load_bearing()
+        >>> d = bm.Defect(0.1, 1e-3)
+        >>> round(d.centre(b) - (0.1 + d.angular_width(b) / 2), 12)
+        0.0
+        """
+        return self.position + 0.5 * self.site.direction * self.angular_width(bearing)
+
     def contacts(self, bearing: Bearing) -> tuple[tuple[float, float], ...]:
         """Offset and depth of each race contact the defect meets.
 
