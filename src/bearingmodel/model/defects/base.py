@@ -121,8 +121,8 @@ def pit_load_loss(diameter: float, semi_major: float, semi_minor: float | None =
     # sin t, t in [-pi/2, pi/2], makes them smooth, so that Gauss-Legendre converges fast: 48 nodes
     # agree with an adaptive quadrature (scipy's quad to 1e-12) to within 1e-12 over d/a 0.01-3 and
     # b/a 0.001-2: 2e-14 on the grid of tests/test_contact.py, about 4e-13 at worst where the disc's
-    # edge nearly meets the ellipse's with b close to a. In a twentieth of quad's time (the data
-    # set's pits, one per case).
+    # edge nearly meets the ellipse's with b close to a. A fixed rule rather than quad because the
+    # data set draws a pit per case, each with its own depth (make bench (d), the pit's row).
     t, w = _half_circle_nodes()
     x_end = min(c, a)
     k = _disc_meets_ellipse(c, a, b)
