@@ -39,6 +39,9 @@ import numpy as np
 
 import bearingmodel as bm
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "notebooks"))
+from studies import dataset  # noqa: E402  (make dataset's draw: the mix of (d2))
+
 ROOT = Path(__file__).resolve().parents[1]
 
 BENCH_SRC = Path(os.environ.get("BEARINGMODEL_BENCH", ROOT.parent / "shared" / "bench"))
@@ -209,7 +212,6 @@ def per_core(rep, t_single):
     for name in batches:
         print(f"    {name:28s} {statistics.median(times[name]):7.3f} s   x{ratio(times, name, base):5.2f}")
     heterogeneous(rep, 0.2 if t_single < 10.0 else 1.0)
-    mix_parts(rep, 0.2 if t_single < 10.0 else 1.0)
     print(f"per-core (b) {tb!r}")
 
 
@@ -230,10 +232,13 @@ PRELOAD = -5e-6
 
 
 def heterogeneous_cases(kind, n):
-    """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own in every kind; the data
-    set's mix is notebooks/studies/dataset.py's draw in kind (location, width, position, load, speed,
-    clearance from notebook 17's range, a preload on a third of the cases, slip 1-2 % with a seed of
-    its own, the pit's pulse), with ranges of its order."""
+    """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own, in every kind but the
+    data set's mix, which is ``make dataset``'s own draw of its first n cases
+    (notebooks/studies/dataset.py's ``cases``: location, width, position and speed drawn per case;
+    load, clearance and slip from one of notebook 17's kept members; a slip seed each; the pit's
+    pulse)."""
+    if kind == "the data set's mix":
+        return list(dataset.cases(n))
     rng = np.random.default_rng(n)
     loads = 212.0 + (848.0 - 212.0) * np.arange(n) / max(n - 1, 1)
     out = []
@@ -247,17 +252,6 @@ def heterogeneous_cases(kind, n):
             kw["speed"] = bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0)))
         elif kind == "own load, preloaded":
             kw["clearance"] = PRELOAD
-        elif kind == "the data set's mix":
-            location = ("outer", "inner", "ball", "none")[k % 4]
-            width, position = float(rng.uniform(0.2, 1.5)), float(rng.uniform(0.0, 360.0))
-            shaped = dict(location=location, shape="pit")  # studies.dataset.SHAPE
-            kw.update(
-                defects=() if location == "none" else (bm.Defect.from_mm_deg(width, position, **shaped),),
-                speed=bm.rpm_to_rad_s(float(rng.uniform(1500.0, 2100.0))),
-                clearance=float(rng.uniform(-10e-6, 20e-6)),
-                slip=float(rng.uniform(0.01, 0.02)),
-                seed=k,
-            )
         out.append(bm.Case(**kw))
     return out
 
@@ -266,10 +260,10 @@ def heterogeneous_cases(kind, n):
 FIRST = object()
 
 #: (d3): the 64-case mix with one of its traits made the same for every case, each against the
-#: uniform batch in the same rounds: what each trait costs on top of the others. The clearance is
-#: the rig's (20 um, no case preloaded), so that its row does not become (d2)'s preloaded batch.
+#: uniform batch in the same rounds as (d2)'s 64 cases: what each trait costs on top of the others.
+#: The clearance is the rig's (20 um, no case preloaded), so that its row does not become (d2)'s
+#: preloaded batch.
 MIX_PARTS = {
-    "the mix": {},
     "without its defects": {"defects": ()},
     "at one speed": {"speed": FIRST},
     "at the rig's clearance": {"clearance": None},
@@ -285,32 +279,19 @@ def mix_part(kind, n):
     return [dataclasses.replace(c, **same) for c in mix]
 
 
-def mix_parts(rep, t_end, n=64):
-    """(d3): where the mix's time goes (MIX_PARTS), per case on one thread."""
-    print(
-        f"\n(d3) where the mix's time goes: {n} cases of the data set's mix with one trait made the same for every "
-        f"case, {t_end:g} s simulated on 1 thread, each against the uniform batch in the same rounds ({rep} rounds)"
-    )
-    batches = {"uniform (own load)": heterogeneous_cases("uniform (own load)", n)}
-    batches.update({kind: mix_part(kind, n) for kind in MIX_PARTS})
-    times, _ = rounds(
-        {k: (lambda cs=cs: bm.simulate(RIG, cs, t_end=t_end, outputs=("x",))) for k, cs in batches.items()}, rep
-    )
-    base = next(iter(batches))
-    for kind in MIX_PARTS:
-        t = statistics.median(times[kind])
-        print(f"    {kind:22s} {t:7.3f} s  {t / n * 1e3:6.2f} ms per case  x{ratio(times, kind, base):5.2f}")
-
-
 def heterogeneous(rep, t_end):
     """(d2): batches whose cases each carry their own slip seed, defect, load and speed, against the
-    uniform batch in the same rounds, per case, on one thread."""
+    uniform batch in the same rounds, per case, on one thread; and (d3), where the mix's time goes
+    (MIX_PARTS), from the same rounds as (d2)'s 64 cases, so that the mix is timed once."""
     print(
         f"\n(d2) heterogeneous batches, {t_end:g} s simulated per case on 1 thread, each against the uniform batch "
         f"in the same rounds ({rep} rounds: median times, the median of the rounds' ratios)"
     )
+    parts = {}
     for n in (64, 256):
         batches = {kind: heterogeneous_cases(kind, n) for kind in HETEROGENEOUS}
+        if n == 64:
+            batches.update({kind: mix_part(kind, n) for kind in MIX_PARTS})
         times, _ = rounds(
             {k: (lambda cs=cs: bm.simulate(RIG, cs, t_end=t_end, outputs=("x",))) for k, cs in batches.items()}, rep
         )
@@ -320,6 +301,14 @@ def heterogeneous(rep, t_end):
             verdict = "" if target is None else f"  (target <= {target:g}: {'ok' if r <= target else 'OVER'})"
             t = statistics.median(times[kind])
             print(f"    {n:3d} cases, {kind:22s} {t:7.3f} s  {t / n * 1e3:6.2f} ms per case  x{r:5.2f}{verdict}")
+        if n == 64:
+            parts = {kind: (statistics.median(times[kind]), ratio(times, kind, base)) for kind in MIX_PARTS}
+    print(
+        "\n(d3) where the mix's time goes: (d2)'s 64 cases of the data set's mix with one trait made the same for "
+        "every case, from (d2)'s 64-case rounds, each against the uniform batch"
+    )
+    for kind, (t, r) in parts.items():
+        print(f"    {kind:22s} {t:7.3f} s  {t / 64 * 1e3:6.2f} ms per case  x{r:5.2f}")
 
 
 def main(argv=None):

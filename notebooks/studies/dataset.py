@@ -38,6 +38,7 @@ from bearingmodel.model.bearing import load_rig, rpm_to_rad_s
 from bearingmodel.model.defects import Defect
 from bearingmodel.model.kinematics import defect_frequencies
 from bearingmodel.model.load_distribution import static_equilibrium
+from bearingmodel.model.results import sweep_cases
 
 from . import prediction
 from .paths import RESULTS
@@ -67,6 +68,8 @@ RANGES = {
 #: The pulse shape of every defect: a round pit narrower than the ball's contact and deeper than its
 #: drop (CWRU's EDM pits are 0.28 mm deep, docs/data.md), notebook 17's for CWRU.
 SHAPE = "pit"
+#: The defect the design's location, width and position change (sweep's template).
+TEMPLATE = Defect(position=0.0, width=RANGES["width"][0], shape=SHAPE)
 #: Notebook 17's ensemble: every member's parameters, fitted path and whether the fit set keeps it.
 MEMBERS_TABLE = "x17_members.csv"
 #: Notebook 17's predictions of every other record, which the data card sums up.
@@ -174,6 +177,12 @@ def design(n_cases: int, seed: int = 0, rig=None, ensemble=None) -> dict:
     }
 
 
+def cases(n_cases: int, seed: int = 0, rig=None, ensemble=None) -> tuple:
+    """The cases :func:`generate` simulates for :func:`design`'s draw (the same arguments), without
+    their sensor paths: what ``make bench`` times as the data set's mix."""
+    return sweep_cases(design(n_cases, seed, rig, ensemble)["axes"], TEMPLATE, zipped=True, sensor=True)[0]
+
+
 def generate(
     store,
     n_cases: int = DEFAULT_CASES,
@@ -194,7 +203,7 @@ def generate(
         rig,
         t_end=t_end,
         t_discard=t_discard,
-        defect=Defect(position=0.0, width=RANGES["width"][0], shape=SHAPE),
+        defect=TEMPLATE,
         zipped=True,
         sensor=drawn["sensor"],
         sensor_axis=drawn["sensor_axis"],
