@@ -215,3 +215,16 @@ def test_pit_depth_comes_from_each_cases_static_equilibrium():
         pit().contacts(b)
     with pytest.raises(ValueError, match="ball_load"):
         pit_depth(b, "outer", w, 0.0, 1e-6)
+
+
+@pytest.mark.parametrize("location", ["outer", "inner"])
+def test_a_defects_centre_is_the_middle_of_the_arc_its_deflection_covers(bearing, location):
+    # Second method: the arc where additional_deflection (the kernel's arithmetic) is non-zero, on a
+    # grid of 1e-6 rad; its middle must be Defect.centre to within two grid steps. The inner race's
+    # balls run through it backwards, so its centre lies below its position, the outer race's above.
+    d = bm.Defect(1.0, 1e-3, location=location, shape="pit", depth=1e-5)
+    angle = np.arange(0.8, 1.2, 1e-6)
+    inside = angle[d.additional_deflection(bearing, angle) != 0.0]
+    middle = 0.5 * (inside.min() + inside.max())
+    assert abs(middle - d.centre(bearing)) < 2e-6
+    assert (d.centre(bearing) - d.position) * d.site.direction > 0.0
