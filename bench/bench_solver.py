@@ -233,10 +233,10 @@ PRELOAD = -5e-6
 
 def heterogeneous_cases(kind, n):
     """n cases of ``kind`` (HETEROGENEOUS): loads 212-848 N, each its own, in every kind but the
-    data set's mix, which is ``make dataset``'s own draw of its first n cases
-    (notebooks/studies/dataset.py's ``cases``: location, width, position and speed drawn per case;
-    load, clearance and slip from one of notebook 17's kept members; a slip seed each; the pit's
-    pulse)."""
+    data set's mix, which is ``make dataset``'s draw for n cases (notebooks/studies/dataset.py's
+    ``cases``, design seed 0: location, width, position and speed drawn per case; load, clearance
+    and slip from one of notebook 17's kept members; a slip seed each; the pit's pulse), its cases
+    only: they run here on the bench's model and step, with x kept, not at the sensor's rate."""
     if kind == "the data set's mix":
         return list(dataset.cases(n))
     rng = np.random.default_rng(n)

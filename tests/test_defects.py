@@ -220,11 +220,12 @@ def test_pit_depth_comes_from_each_cases_static_equilibrium():
 @pytest.mark.parametrize("location", ["outer", "inner"])
 def test_a_defects_centre_is_the_middle_of_the_arc_its_deflection_covers(bearing, location):
     # Second method: the arc where additional_deflection (the kernel's arithmetic) is non-zero, on a
-    # grid of 1e-6 rad; its middle must be Defect.centre to within two grid steps. The inner race's
-    # balls run through it backwards, so its centre lies below its position, the outer race's above.
+    # grid of 1e-6 rad; each end is found to within one step, so its middle is Defect.centre to
+    # within half a step. The inner race's balls run through it backwards, so its centre lies below
+    # its position, the outer race's above.
     d = bm.Defect(1.0, 1e-3, location=location, shape="pit", depth=1e-5)
     angle = np.arange(0.8, 1.2, 1e-6)
     inside = angle[d.additional_deflection(bearing, angle) != 0.0]
     middle = 0.5 * (inside.min() + inside.max())
-    assert abs(middle - d.centre(bearing)) < 2e-6
+    assert abs(middle - d.centre(bearing)) < 0.5e-6
     assert (d.centre(bearing) - d.position) * d.site.direction > 0.0
