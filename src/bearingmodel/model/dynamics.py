@@ -832,7 +832,7 @@ def _large_slip(D, st, i, TH, CC, SS):
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _batch_angles(
-    ang, slp, lo, st, r, live, one, hasA, uq, loc, thA, cA, sA, pcB, wB, LF, span, all_slip, D, TH, CC, SS
+    ang, slp, lo, st, r, live, one, hasA, uq, loc, thA, cA, sA, pcB, wB, LF, span, all_slip, small, D, TH, CC, SS
 ):
     """Every case's ball angles at stage st and step r for the live balls, case innermost: TH, CC,
     SS (S, Z, n); the arithmetic of :func:`_case_angles`.
@@ -841,7 +841,8 @@ def _batch_angles(
     slip the Taylor rotation by delta of its cage turned by base_i: with one profile (``one``) from
     :func:`_slip_frame` (pcB, wB), else from each case's :func:`_lane_frames` (LF) and the
     coefficients of its span (``span``, :func:`_span_coefficients`). Then libm for the few cases
-    whose |delta| exceeds SMALL_ANGLE.
+    whose |delta| exceeds SMALL_ANGLE, unless ``small``: the chunk's slip reach bounds every |delta|
+    below it, so there are none to look for.
     """
     Z = ang.base.shape[0]
     n = D.shape[0]
@@ -862,6 +863,14 @@ def _batch_angles(
             ta, ca, sa = thA[0, st, i], cA[0, st, i], sA[0, st, i]
             if all_slip:
                 a0, a1, a2, a3 = coef[m, i, lo:], coef[m + 1, i, lo:], coef[m + 2, i, lo:], coef[m + 3, i, lo:]
+                if small:  # the loop below without the test for libm's cases (and D, which only it reads)
+                    for b in range(n):
+                        d = a0[b] * w1 + a1[b] * w2 + a2[b] * w3 + a3[b] * w4
+                        cb, sb = _rotate_small(c0, s0, d)
+                        TH[st, i, b] = th0 + d
+                        CC[st, i, b] = cb
+                        SS[st, i, b] = sb
+                    continue
                 big = 0
                 for b in range(n):
                     d = a0[b] * w1 + a1[b] * w2 + a2[b] * w3 + a3[b] * w4
@@ -909,7 +918,8 @@ def _batch_angles(
                     TH[st, i, b] = (LF[st, 0, b] + bi) + d if slipping else thA[q, st, i]
                     CC[st, i, b] = cb if slipping else cA[q, st, i]
                     SS[st, i, b] = sb if slipping else sA[q, st, i]
-        _large_slip(D, st, i, TH, CC, SS)
+        if not small:
+            _large_slip(D, st, i, TH, CC, SS)
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -1054,6 +1064,9 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     span = np.zeros((S, 4, Z, 0 if one else n))
     m_span = np.full((S, 0 if one else n), -1, dtype=np.int64)
     all_slip = not hasA.any()
+    # every |delta| of the chunk within SMALL_ANGLE: a case's delta is a B-spline of its coefficients,
+    # weights >= 0 summing to 1, so |delta| <= its reach (largest |coefficient|) times 1 + a few ulps
+    small = slp.reach[lo:hi].max() * (1.0 + 1e-12) <= SMALL_ANGLE if n > 0 else True
     CC[:] = 0.0  # a ball no case can press keeps finite values here (its load is +0.0 whatever they are)
     SS[:] = 0.0
     slots = _case_slots(df, grp if not shared_gaps else grp[:0])
@@ -1123,7 +1136,7 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
         rec,
         state,
         status,
-        (shared_angles, shared_gaps, one, skip, all_slip, reach),
+        (shared_angles, shared_gaps, one, skip, all_slip, small, reach),
         (prof, uq, loc, hasA, grp, slots, window, common, dmax, balldep, slack, W, K, gap),
         (th, c, s, G, scratch, dr, bacc, phis, th_nom, e, ei, live, near),
         (TH, CC, SS, thA, cA, sA, pcB, wB, D, LF, span, m_span),
@@ -1140,7 +1153,7 @@ def _batch_steps(
     """The step loop of :func:`_integrate_batch` over the steps k0..k1-1, with the chunk's arrays
     it made: its flags and fixed arrays (``flags``, ``chunk``), the passes' work arrays (``work``,
     ``lanes``), the rotor's state and forces (``motion``) and the Runge-Kutta stages (``rk``)."""
-    shared_angles, shared_gaps, one, skip, all_slip, reach = flags
+    shared_angles, shared_gaps, one, skip, all_slip, small, reach = flags
     prof, uq, loc, hasA, grp, slots, window, common, dmax, balldep, slack, W, K, gap = chunk
     th, c, s, G, scratch, dr, bacc, phis, th_nom, e, ei, live, near = work
     TH, CC, SS, thA, cA, sA, pcB, wB, D, LF, span, m_span = lanes
@@ -1225,6 +1238,7 @@ def _batch_steps(
                         LF,
                         span,
                         all_slip,
+                        small,
                         D,
                         TH,
                         CC,
