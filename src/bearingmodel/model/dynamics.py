@@ -1064,9 +1064,6 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     span = np.zeros((S, 4, Z, 0 if one else n))
     m_span = np.full((S, 0 if one else n), -1, dtype=np.int64)
     all_slip = not hasA.any()
-    # every |delta| of the chunk within SMALL_ANGLE: a case's delta is a B-spline of its coefficients,
-    # weights >= 0 summing to 1, so |delta| <= its reach (largest |coefficient|) times 1 + a few ulps
-    small = slp.reach[lo:hi].max() * (1.0 + 1e-12) <= SMALL_ANGLE if n > 0 else True
     CC[:] = 0.0  # a ball no case can press keeps finite values here (its load is +0.0 whatever they are)
     SS[:] = 0.0
     slots = _case_slots(df, grp if not shared_gaps else grp[:0])
@@ -1094,6 +1091,9 @@ def _integrate_batch(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, cs, d
     for b in range(n):
         for j in range(R):
             slack[b] += abs(slots[2][j, b])
+    # every |delta| of the chunk within SMALL_ANGLE: a case's delta is a B-spline of its coefficients,
+    # weights >= 0 summing to 1, so |delta| <= its reach (largest |coefficient|) times 1 + a few ulps
+    small = reach * (1.0 + 1e-12) <= SMALL_ANGLE
     reach += 1e-9  # rad: far above the rounding of an angle of a few thousand radians
     common = np.zeros(R, dtype=np.bool_)  # race slot j the same for every case (and one profile)
     if one and ng > 0:
