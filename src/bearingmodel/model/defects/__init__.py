@@ -215,11 +215,13 @@ class Defect:
 
         Examples
         --------
+        A 1 mm defect at 0.1 rad: the outer race's balls run through it forwards, the inner race's
+        (of smaller radius, so a wider angle) backwards.
+
         >>> import bearingmodel as bm
         >>> b = bm.load_bearing()
-        >>> d = bm.Defect(0.1, 1e-3)
-        >>> round(d.centre(b) - (0.1 + d.angular_width(b) / 2), 12)
-        0.0
+        >>> [round(bm.Defect(0.1, 1e-3, location=loc).centre(b), 5) for loc in ("outer", "inner")]
+        [0.12129, 0.06785]
         """
         return self.position + 0.5 * self.site.direction * self.angular_width(bearing)
 
