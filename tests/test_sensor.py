@@ -13,7 +13,7 @@ from scipy.optimize import curve_fit
 
 import bearingmodel as bm
 from bearingmodel import Case, Defect, simulate
-from bearingmodel.measurement import TransferPath, housing_force, sensor_dt, sensor_signal
+from bearingmodel.measurement import TransferPath, housing_force, noise_density_of, sensor_dt, sensor_signal
 from bearingmodel.model.kinematics import slip_deviations
 
 
@@ -155,6 +155,38 @@ def test_the_sensor_signal_carries_the_stated_noise_reproducibly(rig):
 def test_the_housing_force_is_the_rotor_inertia(rig):
     res = simulate(rig, Case(), t_end=0.05, outputs=("ax",))
     assert np.array_equal(housing_force(res), -rig.mass * res.ax)
+
+
+def test_a_noise_floor_read_in_a_band_is_the_white_density_and_ignores_a_tone_outside_it():
+    fs, sigma = 48000.0, 0.3
+    x = sigma * np.random.default_rng(3).standard_normal(480000)
+    exact = sigma / math.sqrt(0.5 * fs)  # the density of white noise of RMS sigma at rate fs
+    # Welch over ~230 segments of 4096 samples: each bin's power scatters by about 1/sqrt(230)
+    # (7 %); the mean over the 340 bins of 20-24 kHz (neighbours correlated by the window) by about
+    # 0.5 %, its square root by half that: 1 % is several of its standard deviations
+    assert noise_density_of(x, fs) == pytest.approx(exact, rel=0.01)
+    assert noise_density_of(x, fs, band=(20000.0, None)) == pytest.approx(exact, rel=0.01)
+    # a tone of 30 times the noise's RMS at 5 kHz, 15 kHz from the band: the whole RMS sees it, the
+    # band does not (the Hann window's leakage 1280 bins away is below 1e-8 of the tone's power)
+    t = np.arange(x.size) / fs
+    y = x + 30 * sigma * math.sqrt(2.0) * np.sin(2 * math.pi * 5000.0 * t)
+    assert noise_density_of(y, fs) == pytest.approx(exact * math.sqrt(1 + 30**2), rel=0.01)
+    assert noise_density_of(y, fs, band=(20000.0, None)) == pytest.approx(exact, rel=0.01)
+    assert noise_density_of(y, fs, band=(2000.0, 8000.0)) > 10 * exact
+
+
+@pytest.mark.parametrize(
+    "band, match",
+    [
+        ((20000.0, 10000.0), r"band\[1\]"),
+        ((-1.0, None), r"band\[0\]"),
+        ((0.0, 30000.0), r"band\[1\]"),
+        ((1.0,), "band"),
+    ],
+)
+def test_a_bad_noise_band_is_refused_by_name(band, match):
+    with pytest.raises(ValueError, match=match):
+        noise_density_of(np.ones(1000), 48000.0, band=band)
 
 
 @pytest.mark.parametrize(

@@ -776,31 +776,59 @@ def fit_transfer_path(
     return TransferPath(fr, z, g, kind=kind), f_b, h2
 
 
-def noise_density_of(signal_, fs: float) -> float:
-    """The white-noise density [(m/s^2)/sqrt(Hz)] of a fault-free record.
+def noise_density_of(signal_, fs: float, band=None) -> float:
+    """The white-noise density [(m/s^2)/sqrt(Hz)] of a record's background.
 
-    Its RMS (the mean removed) spread evenly over 0..fs/2, ``RMS / sqrt(fs / 2)``, so that noise of
-    this density has the record's RMS at its rate.
+    Without ``band``, a fault-free record's RMS (the mean removed) spread evenly over 0..fs/2,
+    ``RMS / sqrt(fs / 2)``, so that noise of this density has the record's RMS at its rate. With
+    ``band``, the square root of the record's mean one-sided power spectral density over the band
+    (scipy.signal.welch, Hann window, segments of up to 4096 samples): the density of a white floor
+    read where the record holds nothing else, so that a faulty record can give it from a band its
+    fault does not reach. For white noise the two agree (to the estimate's scatter).
 
     Parameters
     ----------
     signal_ : array_like
-        The fault-free record [m/s^2].
+        The record [m/s^2].
     fs : float
         Its sample rate [Hz].
+    band : (float, float or None), optional
+        The band [Hz] read, ``0 <= lo < hi <= fs/2``; ``hi`` None: up to fs/2.
 
     Returns
     -------
     float
         The density [(m/s^2)/sqrt(Hz)].
 
+    Raises
+    ------
+    ValueError
+        If ``fs`` is not positive or the band is not within 0..fs/2 with at least one of the
+        spectrum's bins in it.
+
     Examples
     --------
+    Ten seconds of white noise of RMS 0.5 at 12 kHz: the density 0.5 / sqrt(6000) = 0.006455, read
+    from its whole RMS and from its upper half-band:
+
     >>> import numpy as np
     >>> from bearingmodel.measurement import noise_density_of
-    >>> x = 0.5 * np.random.default_rng(0).standard_normal(12000)
-    >>> print(f"{noise_density_of(x, 12000.0):.5f}")
-    0.00645
+    >>> x = 0.5 * np.random.default_rng(0).standard_normal(120000)
+    >>> print(f"{noise_density_of(x, 12000.0):.5f}, {noise_density_of(x, 12000.0, band=(3000.0, None)):.5f}")
+    0.00646, 0.00647
     """
     x = np.asarray(signal_, float)
-    return float(np.sqrt(np.mean((x - x.mean()) ** 2)) / math.sqrt(0.5 * check_positive("fs", fs, " Hz")))
+    fs = check_positive("fs", fs, " Hz")
+    if band is None:
+        return float(np.sqrt(np.mean((x - x.mean()) ** 2)) / math.sqrt(0.5 * fs))
+    from scipy import signal as sps
+
+    if len(band) != 2:
+        raise ValueError(f"band must be (lo, hi) in Hz; got {band!r}")
+    lo = check_real("band[0]", band[0], lo=0.0, hi=0.5 * fs, hi_open=True, unit=" Hz")
+    hi = 0.5 * fs if band[1] is None else check_real("band[1]", band[1], lo=lo, hi=0.5 * fs, lo_open=True, unit=" Hz")
+    f, p = sps.welch(x, fs, nperseg=min(x.size, 4096))
+    sel = (f >= lo) & (f <= hi)
+    if not sel.any():
+        raise ValueError(f"band = ({lo:g}, {hi:g}) Hz holds none of the spectrum's bins (spacing {f[1]:g} Hz)")
+    return float(np.sqrt(np.mean(p[sel])))
