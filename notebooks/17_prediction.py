@@ -70,6 +70,7 @@ import pandas as pd
 
 import bearingmodel as bm
 from bearingmodel.io import records as bmdata
+from bearingmodel.measurement import noise_density_of
 from bearingmodel.model.contact import contact_ellipse
 from bearingmodel.model.defects.base import pit_load_loss
 from bearingmodel.plotting import COLORS, save_figure, save_table, use_style
@@ -111,13 +112,36 @@ WIDTH = {"CWRU": None, "MFPT": cmp.MFPT_ASSUMED_WIDTH}
 # faults' lines; MFPT's rests on no geometry at all: it was made after seeing that the finite ball's
 # path lowers MFPT's lines. Section 7 runs the three pulses on both data sets and prints what each
 # changes.
+#
+# **The noise floor.** Each member's signal gets white noise of one density per data set
+# (`studies.prediction.NOISE`). CWRU's is its fault-free record's whole RMS spread over 0..fs/2, as
+# the rig's stored path takes it: its 12 kHz fault records leave no band above the path's to read a
+# floor in. MFPT's is read from its path record itself, above 20 kHz, where the fault adds nothing:
+# the fault-free baseline, at the same load and speed, holds the same density there (printed below),
+# so MFPT's fit set is that one record. The baseline's whole RMS would not serve: in the path's band
+# it holds more than the faulty record does (printed below).
 
 # %%
 # NBVAL_CHECK_OUTPUT
 for ds, fit in pr.FIT_SET.items():
+    band = fit["noise_band"]
+    where = "its whole RMS" if band is None else f"above {band[0] / 1e3:g} kHz"
     print(
-        f"{ds} fit set ({len(pr.fit_records(ds))} records): path {fit['path']}, noise {fit['noise']}"
+        f"{ds} fit set ({len(pr.fit_records(ds))} record{'s' if len(pr.fit_records(ds)) > 1 else ''}): path {fit['path']}, noise floor {fit['noise']} ({where})"
         + (f", kept-member check {', '.join(fit['check'])}" if fit["check"] else "")
+        + f": {pr.NOISE[ds][2]}"
+    )
+# MFPT's floor read in the path record above 20 kHz, and the same band of the fault-free baseline
+# (mfpt_baseline_1, 270 lbf at 25 Hz as the path record; neither fitted nor predicted): if the
+# fault added to the band, the path record would hold more there than the baseline
+mfpt_fit, mfpt_path_band = pr.FIT_SET["MFPT"], cmp.SENSOR_FITS["mfpt_nice"]["band"]
+for name in (mfpt_fit["path"], "mfpt_baseline_1"):
+    rec = bmdata.load_record(name)
+    print(
+        f"{name}: density above 20 kHz {noise_density_of(rec.signal, rec.fs, band=mfpt_fit['noise_band']):.3g}, "
+        f"in the path's band {mfpt_path_band[0] / 1e3:g}-{mfpt_path_band[1] / 1e3:g} kHz "
+        f"{noise_density_of(rec.signal, rec.fs, band=mfpt_path_band):.3g}, its whole RMS over 0..fs/2 "
+        f"{noise_density_of(rec.signal, rec.fs):.3g} (m/s^2)/sqrt(Hz)"
     )
 for ds, ranges in pr.RANGES.items():
     for name, (law, lo, hi, source) in ranges.items():
@@ -232,10 +256,11 @@ plt.show()
 # ## 3. Every other record, predicted
 #
 # Each kept member runs every record of the grid at the record's speed, with the record's fault
-# (its EDM diameter and clock position on CWRU), through its own path and with the noise of the fit
-# set's fault-free record; the same measures are taken of the model's signal and of the record over
-# the same length (`studies.prediction.measures`: notebook 13's, and for the inner race the
-# sideband ratio (lower + upper envelope line at BPFI ∓ the shaft rate) / line). Each (record, member)
+# (its EDM diameter and clock position on CWRU), through its own path and with the fit set's noise
+# floor (section 1); a fault-free record, with no fault line to predict, is left out. The same
+# measures are taken of the model's signal and of the record over the same length
+# (`studies.prediction.measures`: notebook 13's, and for the inner race the sideband ratio (lower +
+# upper envelope line at BPFI ∓ the shaft rate) / line). Each (record, member)
 # pair has its own slip and noise seed. Notebook 15 finds some cases sensitive to their start (a
 # single run is then one draw of many); here each member already is another draw, so no ensemble of
 # twins is added. The `caveat` column carries what `docs/data.md` knows to be wrong with a record
@@ -253,7 +278,8 @@ for ds, f in fits.items():
         for n, e in reg.items()
         if e["dataset"] == ds
         and n not in pr.fit_records(ds)
-        and (ds == "MFPT" or (float(e["fs_hz"]) == 12000.0 and e["fault"] != "none"))
+        and e["fault"] != "none"
+        and (ds == "MFPT" or float(e["fs_hz"]) == 12000.0)
     ]
     m = pr.predict(
         f["rig"], ds, names, members, paths, t_end=t_end, t_discard=t_discard, width=WIDTH[ds], shape=pulse_shape[ds]
@@ -481,7 +507,7 @@ checks.append(
 )
 n_fit = {ds: len(pr.fit_records(ds)) for ds in pr.FIT_SET}
 checks.append(("CWRU fit-set records", n_fit["CWRU"], "<=", 3))
-checks.append(("MFPT fit-set records (the path's and the noise's)", n_fit["MFPT"], "<=", 1))
+checks.append(("MFPT fit-set records", n_fit["MFPT"], "<=", 1))
 verdicts = pd.DataFrame(
     [
         {"check": c, "value": v, "target": f"{op} {tgt:g}", "met": bool(v <= tgt if op == "<=" else v >= tgt)}
@@ -650,7 +676,9 @@ series = {
 }
 compared = {
     "CWRU": [n for ns in series.values() for n in ns],
-    "MFPT": [n for n, e in reg.items() if e["dataset"] == "MFPT" and n not in pr.fit_records("MFPT")],
+    "MFPT": [
+        n for n, e in reg.items() if e["dataset"] == "MFPT" and e["fault"] != "none" and n not in pr.fit_records("MFPT")
+    ],
 }
 by_shape, meas_s, gain_s = {}, {}, {}
 for ds, names in compared.items():
@@ -812,8 +840,9 @@ print(
 # * **The inner race at 0.007 in** is predicted about three times too strong, and three of its four
 #   records show no sidebands (section 5's left-out list). Over the inner-race records of every size
 #   that show them, the sideband ratio is right on a little over half.
-# * **MFPT**: the median factor meets the target, but the model is low on every record, its band
-#   never holds the measured value, and its line grows with the load far less than the measured one.
+# * **MFPT**: the median factors meet the target, but the model is low on every predicted record, in
+#   the RMS and the line; its band holds few of the measured lines (section 7's load series), and its
+#   line grows with the load far less than the measured one.
 # * **The sizes, with the pit.** On the race faults the pit takes out most of the growth with size
 #   that the two pulses of a drop give (the pulse comparison: they grow manyfold from 0.007 to 0.021
 #   in, the pit about as little as the measured lines), and the RMS medians reach the target's
@@ -850,17 +879,17 @@ print(
 # ## Summary
 #
 # * The fit set is three CWRU records (path, noise, and the 3:00 record that checks the members) and
-#   two MFPT records (path and noise: one more than the target).
+#   one MFPT record (its path, and its noise floor above 20 kHz).
 # * The kept members' parameters, with their 90 % ranges, are in
 #   `results/tables/x17_fitted_parameters.csv`; every prediction with its band in
 #   `results/tables/x17_predictions.csv`; the targets in `results/tables/x17_targets.csv`.
 # * Met: the CWRU outer race's RMS median (the inner race's just misses), with the pit, chosen after
 #   seeing it lower the large faults' lines on four of the predicted records (section 1), so not an
-#   independent test either; the MFPT median factors and the CWRU fit set's size. The MFPT envelope
+#   independent test either; the MFPT median factors and the size of both fit sets. The MFPT envelope
 #   line's is met only with the paper's pulse, kept on MFPT after the finite ball's path had broken
 #   it (section 7), so it is not an independent test; the RMS median is met with every pulse. Not
 #   met: the CWRU envelope lines' medians, the inner race's RMS median and every worst factor, the
-#   sideband ratio, the coverage and MFPT's one fit record (section 5; `x17_targets.csv`).
+#   sideband ratio and the coverage (section 5; `x17_targets.csv`).
 # * What each mechanism changes, on the 0.007 in outer-race records:
 #   `results/tables/x17_ablation.csv`; what the pulse changes, on both data sets: section 7.
 # * The pit against the other pulses, the rig's stiffness against Hertz's, and the pit's static

@@ -16,6 +16,7 @@ from bearingmodel.measurement import housing_force, sensor_dt
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "notebooks"))
+from studies import comparison as cmp  # noqa: E402
 from studies import prediction as pr  # noqa: E402
 
 MIRROR = Path(os.environ.get(bmdata.MIRROR_ENV) or ROOT.parent / "shared" / "data")
@@ -84,13 +85,13 @@ def test_the_housing_force_along_an_axis_is_the_projection_of_the_rotor_inertia(
 def test_the_fit_set_is_declared_once_and_within_the_limits():
     cwru, mfpt = pr.fit_records("CWRU"), pr.fit_records("MFPT")
     assert len(cwru) <= 3 and len(set(cwru)) == len(cwru)
-    # the stored paths (notebook 13, tools/fit_transfer_path.py) are fitted on fit-set records only
-    from studies import comparison as cmp
-
+    # MFPT's one record gives both its path and its noise floor (read above the path's band)
+    assert mfpt == (pr.FIT_SET["MFPT"]["path"],) == (pr.FIT_SET["MFPT"]["noise"],)
+    assert pr.FIT_SET["MFPT"]["noise_band"][0] >= 2 * cmp.SENSOR_FITS["mfpt_nice"]["band"][1]
+    # the paths are fitted on the stored paths' records, and the noise read from fit-set records only
     for ds, rig in cmp.DATASET_RIG.items():
-        spec = cmp.SENSOR_FITS[rig]
-        assert {spec["record"], spec["noise_record"]} <= set(pr.fit_records(ds))
-    assert mfpt == (pr.FIT_SET["MFPT"]["path"], pr.FIT_SET["MFPT"]["noise"])
+        assert {cmp.SENSOR_FITS[rig]["record"], pr.FIT_SET[ds]["noise"]} <= set(pr.fit_records(ds))
+    assert pr.FIT_SET["CWRU"]["noise"] == cmp.SENSOR_FITS["cwru_de"]["noise_record"]
 
 
 def test_predicting_a_fit_set_record_is_refused(rig):

@@ -1,8 +1,8 @@
 """Notebook 17's protocol: one declared fit set, every other record predicted, with a band.
 
-The fit set is :data:`FIT_SET`: the path and noise records of :data:`~.comparison.SENSOR_FITS`
-(where the records a rig's stored path is fitted on are named) and the check records of
-:data:`CHECKS`. Everything a rig does not publish is drawn per ensemble member from :data:`RANGES`
+The fit set is :data:`FIT_SET`: the path record of :data:`~.comparison.SENSOR_FITS` (where the
+record a rig's stored path is fitted on is named), the record its noise floor is read from
+(:data:`NOISE`) and the check records of :data:`CHECKS`. Everything a rig does not publish is drawn per ensemble member from :data:`RANGES`
 (each range with its source); each member's transfer path is then fitted on the path record under
 that member's parameters (:func:`fit_members`), so that every member agrees with that record's band
 power, and a member whose model of a faulty fit record does not show the fault as the record does
@@ -44,13 +44,32 @@ from . import comparison as cmp
 #: The records, beyond the path's, that decide which members are kept (:data:`KEEP_FACTOR`).
 CHECKS = {"CWRU": ("cwru_144",), "MFPT": ()}
 
-#: Every record a data set's model is fitted on: the transfer path's record and the fault-free
-#: record its noise is read from, as :data:`~.comparison.SENSOR_FITS` names them for the rig's stored
-#: path, and the :data:`CHECKS`. No other record enters a fit.
+#: Where each data set's white noise floor is read (:func:`~bearingmodel.measurement.noise_density_of`):
+#: (record, band [Hz] or None for the record's whole RMS, why). Notebook 17 prints the MFPT floor's
+#: check against the fault-free baseline, which is neither fitted nor predicted.
+NOISE = {
+    "CWRU": (
+        cmp.SENSOR_FITS["cwru_de"]["noise_record"],
+        None,
+        "the fault-free record's whole RMS, as the rig's stored path takes it (notebook 13): the fault "
+        "records at 12 kHz leave no band above the path's 2-5.5 kHz to read a floor in",
+    ),
+    "MFPT": (
+        cmp.SENSOR_FITS["mfpt_nice"]["record"],
+        (20000.0, None),
+        "the path record itself, from 20 kHz (twice the top of the path's band) to half its rate: that the "
+        "fault adds nothing there is checked against the fault-free baseline at the same load and speed",
+    ),
+}
+
+#: Every record a data set's model is fitted on: the transfer path's record (as
+#: :data:`~.comparison.SENSOR_FITS` names it for the rig's stored path), the record its noise floor
+#: is read from (:data:`NOISE`) and the :data:`CHECKS`. No other record enters a fit.
 FIT_SET = {
     ds: {
         "path": cmp.SENSOR_FITS[rig]["record"],
-        "noise": cmp.SENSOR_FITS[rig]["noise_record"],
+        "noise": NOISE[ds][0],
+        "noise_band": NOISE[ds][1],
         "check": CHECKS[ds],
     }
     for ds, rig in cmp.DATASET_RIG.items()
@@ -58,9 +77,10 @@ FIT_SET = {
 
 
 def fit_records(dataset: str) -> tuple[str, ...]:
-    """Every record of ``dataset``'s fit set (:data:`FIT_SET`)."""
+    """Every record of ``dataset``'s fit set (:data:`FIT_SET`), each once (MFPT's path record also
+    gives its noise floor)."""
     fit = FIT_SET[dataset]
-    return (fit["path"], fit["noise"], *fit["check"])
+    return tuple(dict.fromkeys((fit["path"], fit["noise"], *fit["check"])))
 
 
 #: What the rigs do not publish, drawn per member: (law, low, high, source). ``log``: uniform in
@@ -211,7 +231,7 @@ def fit_members(rig, dataset: str, members: pd.DataFrame, *, t_end=1.5, t_discar
     spec = cmp.SENSOR_FITS[cmp.DATASET_RIG[dataset]]
     fit = FIT_SET[dataset]
     rec, quiet = load_record(fit["path"]), load_record(fit["noise"])
-    density = noise_density_of(quiet.signal, quiet.fs)
+    density = noise_density_of(quiet.signal, quiet.fs, band=fit["noise_band"])
     faulty = (fit["path"], *fit["check"])
     rates = {float(registry()[n]["fs_hz"]) for n in faulty}
     if rates != {rec.fs}:
