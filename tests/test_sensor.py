@@ -181,12 +181,16 @@ def test_a_noise_floor_read_in_a_band_is_the_white_density_and_ignores_a_tone_ou
         ((20000.0, 10000.0), r"band\[1\]"),
         ((-1.0, None), r"band\[0\]"),
         ((0.0, 30000.0), r"band\[1\]"),
-        ((1.0,), "band"),
+        ((1.0,), "band must be"),
+        (5000.0, "band must be"),
+        ((100.0, 101.0), "none of the spectrum's bins"),  # 1000 samples at 48 kHz: bins 48 Hz apart
     ],
 )
 def test_a_bad_noise_band_is_refused_by_name(band, match):
     with pytest.raises(ValueError, match=match):
         noise_density_of(np.ones(1000), 48000.0, band=band)
+    with pytest.raises(ValueError, match="signal_"):
+        noise_density_of(np.ones(4), 48000.0, band=(1000.0, None))
 
 
 @pytest.mark.parametrize(

@@ -782,7 +782,8 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     Without ``band``, a fault-free record's RMS (the mean removed) spread evenly over 0..fs/2,
     ``RMS / sqrt(fs / 2)``, so that noise of this density has the record's RMS at its rate. With
     ``band``, the square root of the record's mean one-sided power spectral density over the band
-    (scipy.signal.welch, Hann window, segments of up to 4096 samples): the density of a white floor
+    (scipy.signal.welch, Hann window, segments of up to 4096 samples; the bins at 0 and fs/2, which a
+    one-sided spectrum does not double, left out): the density of a white floor
     read where the record holds nothing else, so that a faulty record can give it from a band its
     fault does not reach. For white noise the two agree (to the estimate's scatter).
 
@@ -803,8 +804,8 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     Raises
     ------
     ValueError
-        If ``fs`` is not positive or the band is not within 0..fs/2 with at least one of the
-        spectrum's bins in it.
+        If ``fs`` is not positive, or, with ``band``, the band is not within 0..fs/2 with at least
+        one of the spectrum's bins in it or the record is not one array of at least 8 samples.
 
     Examples
     --------
@@ -815,7 +816,7 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     >>> from bearingmodel.measurement import noise_density_of
     >>> x = 0.5 * np.random.default_rng(0).standard_normal(120000)
     >>> print(f"{noise_density_of(x, 12000.0):.5f}, {noise_density_of(x, 12000.0, band=(3000.0, None)):.5f}")
-    0.00646, 0.00647
+    0.00646, 0.00648
     """
     x = np.asarray(signal_, float)
     fs = check_positive("fs", fs, " Hz")
@@ -823,12 +824,17 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
         return float(np.sqrt(np.mean((x - x.mean()) ** 2)) / math.sqrt(0.5 * fs))
     from scipy import signal as sps
 
-    if len(band) != 2:
-        raise ValueError(f"band must be (lo, hi) in Hz; got {band!r}")
+    if np.ndim(band) != 1 or len(band) != 2:
+        raise ValueError(
+            f"band must be (lo, hi) in Hz with 0 <= lo < hi <= fs/2 = {0.5 * fs:g} Hz (hi None: fs/2); got {band!r}"
+        )
     lo = check_real("band[0]", band[0], lo=0.0, hi=0.5 * fs, hi_open=True, unit=" Hz")
     hi = 0.5 * fs if band[1] is None else check_real("band[1]", band[1], lo=lo, hi=0.5 * fs, lo_open=True, unit=" Hz")
+    if x.ndim != 1 or x.size < 8:
+        raise ValueError(f"signal_ must be one record of at least 8 samples to read a band of; got shape {x.shape}")
     f, p = sps.welch(x, fs, nperseg=min(x.size, 4096))
-    sel = (f >= lo) & (f <= hi)
+    # the bins at 0 and fs/2, which a one-sided spectrum does not double, are left out
+    sel = (f >= lo) & (f <= hi) & (f > 0.0) & (f < 0.5 * fs)
     if not sel.any():
         raise ValueError(f"band = ({lo:g}, {hi:g}) Hz holds none of the spectrum's bins (spacing {f[1]:g} Hz)")
     return float(np.sqrt(np.mean(p[sel])))
