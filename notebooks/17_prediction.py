@@ -20,8 +20,8 @@
 #    faulty fit record (`KEEP_FACTOR`);
 # 4. **every other record** of the CWRU 12 kHz drive-end fault grid in the registry (outer race at
 #    3:00, 6:00 and 12:00 for 0.007 and 0.021 in, at 6:00 for 0.014 in; inner race and ball,
-#    0.007-0.028 in; 0-3 hp) and of MFPT is predicted by the kept members: the median member and a
-#    90 % prediction band, beside the measured value (`results/tables/x17_predictions.csv`);
+#    0.007-0.028 in; 0-3 hp) and every other MFPT fault record is predicted by the kept members: the
+#    median member and a 90 % prediction band, beside the measured value (`results/tables/x17_predictions.csv`);
 # 5. **the distance**, per location and size, against the targets it is held to, what each
 #    mechanism buys, and what the model still cannot do.
 #
@@ -116,31 +116,39 @@ WIDTH = {"CWRU": None, "MFPT": cmp.MFPT_ASSUMED_WIDTH}
 # **The noise floor.** Each member's signal gets white noise of one density per data set
 # (`studies.prediction.NOISE`). CWRU's is its fault-free record's whole RMS spread over 0..fs/2, as
 # the rig's stored path takes it: its 12 kHz fault records leave no band above the path's to read a
-# floor in. MFPT's is read from its path record itself, above 20 kHz, where the fault adds nothing:
+# floor in. MFPT's is read from its path record itself, from 20 kHz to 24.4 kHz, the top of the band
+# that every MFPT record holds (half the lower of its two rates), where the fault adds nothing:
 # the fault-free baseline, at the same load and speed, holds the same density there (printed below),
-# so MFPT's fit set is that one record. The baseline's whole RMS would not serve: in the path's band
-# it holds more than the faulty record does (printed below).
+# so MFPT's fit set is that one record. The floor is not white: above 24.4 kHz, where only the path
+# record and the baseline reach, it is lower (printed below); the model's noise is white at the
+# density of the band every record shares. The baseline's whole RMS would not serve: in the path's
+# band it holds more than the faulty record does (printed below). This reading was chosen after
+# seeing MFPT's fit set miss its one-record target with the baseline as its second record, and the
+# MFPT rows that the baseline's floor gave; section 7 sets the two floors' predictions side by side.
 
 # %%
 # NBVAL_CHECK_OUTPUT
 for ds, fit in pr.FIT_SET.items():
     band = fit["noise_band"]
-    where = "its whole RMS" if band is None else f"above {band[0] / 1e3:g} kHz"
+    where = "its whole RMS" if band is None else f"{band[0] / 1e3:g}-{band[1] / 1e3:g} kHz"
     print(
         f"{ds} fit set ({len(pr.fit_records(ds))} record{'s' if len(pr.fit_records(ds)) > 1 else ''}): path {fit['path']}, noise floor {fit['noise']} ({where})"
         + (f", kept-member check {', '.join(fit['check'])}" if fit["check"] else "")
         + f": {pr.NOISE[ds][2]}"
     )
-# MFPT's floor read in the path record above 20 kHz, and the same band of the fault-free baseline
+# MFPT's floor read in the path record's band of NOISE, and the same band of the fault-free baseline
 # (mfpt_baseline_1, 270 lbf at 25 Hz as the path record; neither fitted nor predicted): if the
-# fault added to the band, the path record would hold more there than the baseline
+# fault added to the band, the path record would hold more there than the baseline; above it, up
+# to these two records' fs/2, how the floor goes on
 mfpt_fit, mfpt_path_band = pr.FIT_SET["MFPT"], cmp.SENSOR_FITS["mfpt_nice"]["band"]
+lo_n, hi_n = mfpt_fit["noise_band"]
 for name in (mfpt_fit["path"], "mfpt_baseline_1"):
     rec = bmdata.load_record(name)
     print(
-        f"{name}: density above 20 kHz {noise_density_of(rec.signal, rec.fs, band=mfpt_fit['noise_band']):.3g}, "
+        f"{name}: density {lo_n / 1e3:g}-{hi_n / 1e3:g} kHz {noise_density_of(rec.signal, rec.fs, band=(lo_n, hi_n)):.3g}, "
+        f"{hi_n / 1e3:g}-{rec.fs / 2e3:g} kHz {noise_density_of(rec.signal, rec.fs, band=(hi_n, None)):.3g}; "
         f"in the path's band {mfpt_path_band[0] / 1e3:g}-{mfpt_path_band[1] / 1e3:g} kHz "
-        f"{noise_density_of(rec.signal, rec.fs, band=mfpt_path_band):.3g}, its whole RMS over 0..fs/2 "
+        f"{noise_density_of(rec.signal, rec.fs, band=mfpt_path_band):.3g}; its whole RMS over 0..fs/2 "
         f"{noise_density_of(rec.signal, rec.fs):.3g} (m/s^2)/sqrt(Hz)"
     )
 for ds, ranges in pr.RANGES.items():
@@ -177,7 +185,8 @@ print(
 # the 3:00 record ties together (the mode axis splits into two groups, printed below; their joint
 # median sits between them). Every member, with its factor on each faulty fit record, is in
 # `results/tables/x17_members.csv`. On MFPT the rule judges only the record the path is fitted on (its
-# one faulty fit record), and rejects few members there.
+# one faulty fit record), on which every member's path is fitted, so it sets aside few members or none
+# (printed below).
 
 # %%
 fits = {}
@@ -825,6 +834,51 @@ print(
 # static size alone.
 
 # %% [markdown]
+# ### MFPT's noise floor against the baseline's
+#
+# The kept MFPT members predict MFPT's records again with one change: their noise floor is the
+# baseline's whole RMS spread over 0..fs/2 (the rule of the rig's stored path, notebook 13) in place
+# of the path record's band (section 1). The members, their paths and their seeds are the same, so
+# what moves is the floor's. Printed: for each quantity, the median factor over the predicted
+# records with each floor, and how many records each band holds.
+
+# %%
+# NBVAL_CHECK_OUTPUT
+mf_members, mf_paths = pr.kept(fits["MFPT"]["members"], fits["MFPT"]["paths"], fits["MFPT"]["table"])
+baseline = bmdata.load_record("mfpt_baseline_1")
+floor_baseline = noise_density_of(baseline.signal, baseline.fs)
+mf_rows = pred[(pred.dataset == "MFPT") & (pred.role == "predict")]
+mf_alt = pr.predict(
+    fits["MFPT"]["rig"],
+    "MFPT",
+    sorted(mf_rows.record.unique()),
+    mf_members,
+    [path.with_(noise_density=floor_baseline) for path in mf_paths],
+    t_end=t_end,
+    t_discard=t_discard,
+    width=WIDTH["MFPT"],
+    shape=pulse_shape["MFPT"],
+)
+print(
+    f"MFPT floor: the path record's {mf_paths[0].noise_density:.3g}, the baseline's whole RMS {floor_baseline:.3g} "
+    "(m/s^2)/sqrt(Hz)"
+)
+for q in ("rms", "kurtosis", "env_line"):
+    ours = mf_rows[mf_rows.quantity == q].set_index("record")
+    g = mf_alt.groupby("record")[q]
+    med = g.median()
+    lo_b, hi_b = g.quantile(band_quantiles[0]), g.quantile(band_quantiles[1])
+    x = ours.measured.reindex(med.index)
+    factor_alt = np.maximum(med / x, x / med)
+    inside_alt = int(((lo_b <= x) & (x <= hi_b)).sum())
+    print(
+        f"{q:9s}: median factor x{ours.factor.median():.3g} with the path record's floor (inside the band on "
+        f"{int(ours.inside_band.sum())} of {len(ours)}), x{factor_alt.median():.3g} with the baseline's "
+        f"(inside on {inside_alt}); model/measured x{(ours.model / ours.measured).min():.2g} to "
+        f"x{(ours.model / ours.measured).max():.2g} against x{(med / x).min():.2g} to x{(med / x).max():.2g}"
+    )
+
+# %% [markdown]
 # ### Read together
 #
 # * **The fit set's size (0.007 in), outer race.** At 6:00 and 3:00 the median member lands within
@@ -879,7 +933,7 @@ print(
 # ## Summary
 #
 # * The fit set is three CWRU records (path, noise, and the 3:00 record that checks the members) and
-#   one MFPT record (its path, and its noise floor above 20 kHz).
+#   one MFPT record (its path, and its noise floor from 20 to 24.4 kHz).
 # * The kept members' parameters, with their 90 % ranges, are in
 #   `results/tables/x17_fitted_parameters.csv`; every prediction with its band in
 #   `results/tables/x17_predictions.csv`; the targets in `results/tables/x17_targets.csv`.

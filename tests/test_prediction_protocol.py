@@ -87,7 +87,10 @@ def test_the_fit_set_is_declared_once_and_within_the_limits():
     assert len(cwru) <= 3 and len(set(cwru)) == len(cwru)
     # MFPT's one record gives both its path and its noise floor (read above the path's band)
     assert mfpt == (pr.FIT_SET["MFPT"]["path"],) == (pr.FIT_SET["MFPT"]["noise"],)
-    assert pr.FIT_SET["MFPT"]["noise_band"][0] >= 2 * cmp.SENSOR_FITS["mfpt_nice"]["band"][1]
+    lo, hi = pr.FIT_SET["MFPT"]["noise_band"]
+    assert lo >= 2 * cmp.SENSOR_FITS["mfpt_nice"]["band"][1]
+    # within the band every MFPT record holds: below half the lowest rate
+    assert hi <= 0.5 * min(float(e["fs_hz"]) for e in bmdata.registry().values() if e["dataset"] == "MFPT")
     # the paths are fitted on the stored paths' records, and the noise read from fit-set records only
     for ds, rig in cmp.DATASET_RIG.items():
         assert {cmp.SENSOR_FITS[rig]["record"], pr.FIT_SET[ds]["noise"]} <= set(pr.fit_records(ds))

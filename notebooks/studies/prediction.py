@@ -1,13 +1,14 @@
-"""Notebook 17's protocol: one declared fit set, every other record predicted, with a band.
+"""Notebook 17's protocol: one declared fit set, every other fault record predicted, with a band.
 
 The fit set is :data:`FIT_SET`: the path record of :data:`~.comparison.SENSOR_FITS` (where the
 record a rig's stored path is fitted on is named), the record its noise floor is read from
-(:data:`NOISE`) and the check records of :data:`CHECKS`. Everything a rig does not publish is drawn per ensemble member from :data:`RANGES`
-(each range with its source); each member's transfer path is then fitted on the path record under
-that member's parameters (:func:`fit_members`), so that every member agrees with that record's band
-power, and a member whose model of a faulty fit record does not show the fault as the record does
-is set aside by the rule :data:`KEEP_FACTOR` (decided on the fit set only). Every other record is
-predicted by the kept members (:func:`predict`); a quantity's band is the 5-95 % range over them.
+(:data:`NOISE`) and the check records of :data:`CHECKS`. Everything a rig does not publish is drawn
+per ensemble member from :data:`RANGES` (each range with its source); each member's transfer path
+is then fitted on the path record under that member's parameters (:func:`fit_members`), so that
+every member agrees with that record's band power, and a member whose model of a faulty fit record
+does not show the fault as the record does is set aside by the rule :data:`KEEP_FACTOR` (decided on
+the fit set only). Every other fault record is predicted by the kept members (:func:`predict`); a
+quantity's band is the 5-95 % range over them.
 
 The load's direction enters by the bearing's symmetry: the model's load is along its +X axis and
 its defect positions are angles from it, so a rig whose load points at the clock angle phi (from
@@ -56,9 +57,10 @@ NOISE = {
     ),
     "MFPT": (
         cmp.SENSOR_FITS["mfpt_nice"]["record"],
-        (20000.0, None),
-        "the path record itself, from 20 kHz (twice the top of the path's band) to half its rate: that the "
-        "fault adds nothing there is checked against the fault-free baseline at the same load and speed",
+        (20000.0, 24414.0),
+        "the path record itself, from 20 kHz (twice the top of the path's band) to 24.4 kHz (half the "
+        "lower of MFPT's two rates, so the band every MFPT record holds): that the fault adds nothing there "
+        "is checked against the fault-free baseline at the same load and speed",
     ),
 }
 
