@@ -393,6 +393,11 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
     every = rec.every
     W, K, gap = cs.load, cs.stiffness, cs.clearance
     bad, stop = status.bad, status.stop
+    # whether each case's set holds a ball defect, tested once: tested in the step loop, it made this
+    # path about 1.25 times slower (alternating one-thread runs of make bench (a)'s one case)
+    has_ball = np.empty(hi - lo, dtype=np.bool_)
+    for b in range(lo, hi):
+        has_ball[b - lo] = _has_ball_defect(df, df.group[b])
     for k in range(k0, k1):
         if stop[0]:
             return
@@ -415,7 +420,7 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
             g = df.group[b]
             R = df.races[g]
             _gaps(df, g, table, 0, r, th, gb, phis, gaps)
-            ball = _has_ball_defect(df, g)
+            ball = has_ball[b - lo]
             if ball:
                 _ball_defect_gaps(df, g, 0, R, phis, bacc, gaps)
             axk, ayk = _accel(x, y, vx, vy, c, s, gaps, 0, Wb, C, invM, Kb)
