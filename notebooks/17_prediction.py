@@ -142,8 +142,9 @@ for ds, fit in pr.FIT_SET.items():
 # to these two records' fs/2, how the floor goes on
 mfpt_fit, mfpt_path_band = pr.FIT_SET["MFPT"], cmp.SENSOR_FITS["mfpt_nice"]["band"]
 lo_n, hi_n = mfpt_fit["noise_band"]
-for name in (mfpt_fit["path"], "mfpt_baseline_1"):
-    rec = bmdata.load_record(name)
+mfpt_baseline = bmdata.load_record("mfpt_baseline_1")
+floor_baseline = noise_density_of(mfpt_baseline.signal, mfpt_baseline.fs)  # section 7 predicts with it
+for name, rec in ((mfpt_fit["path"], bmdata.load_record(mfpt_fit["path"])), ("mfpt_baseline_1", mfpt_baseline)):
     print(
         f"{name}: density {lo_n / 1e3:g}-{hi_n / 1e3:g} kHz {noise_density_of(rec.signal, rec.fs, band=(lo_n, hi_n)):.3g}, "
         f"{hi_n / 1e3:g}-{rec.fs / 2e3:g} kHz {noise_density_of(rec.signal, rec.fs, band=(hi_n, None)):.3g}; "
@@ -845,8 +846,6 @@ print(
 # %%
 # NBVAL_CHECK_OUTPUT
 mf_members, mf_paths = pr.kept(fits["MFPT"]["members"], fits["MFPT"]["paths"], fits["MFPT"]["table"])
-baseline = bmdata.load_record("mfpt_baseline_1")
-floor_baseline = noise_density_of(baseline.signal, baseline.fs)
 mf_rows = pred[(pred.dataset == "MFPT") & (pred.role == "predict")]
 mf_alt = pr.predict(
     fits["MFPT"]["rig"],

@@ -189,6 +189,9 @@ def test_a_noise_floor_read_in_a_band_is_the_white_density_and_ignores_a_tone_ou
 def test_a_bad_noise_band_is_refused_by_name(band, match):
     with pytest.raises(ValueError, match=match):
         noise_density_of(np.ones(1000), 48000.0, band=band)
+
+
+def test_a_record_too_short_for_a_band_is_refused_by_name():
     with pytest.raises(ValueError, match="signal_"):
         noise_density_of(np.ones(4), 48000.0, band=(1000.0, None))
 

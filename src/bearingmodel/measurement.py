@@ -783,9 +783,9 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     ``RMS / sqrt(fs / 2)``, so that noise of this density has the record's RMS at its rate. With
     ``band``, the square root of the record's mean one-sided power spectral density over the band
     (scipy.signal.welch, Hann window, segments of up to 4096 samples; the bins at 0 and fs/2, which a
-    one-sided spectrum does not double, left out): the density of a white floor
-    read where the record holds nothing else, so that a faulty record can give it from a band its
-    fault does not reach. For white noise the two agree (to the estimate's scatter).
+    one-sided spectrum does not double, left out): the density of a white floor read where the
+    record holds nothing else, so that a faulty record can give it from a band its fault does not
+    reach. For white noise the two agree (to the estimate's scatter).
 
     Parameters
     ----------
@@ -822,7 +822,7 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     fs = check_positive("fs", fs, " Hz")
     if band is None:
         return float(np.sqrt(np.mean((x - x.mean()) ** 2)) / math.sqrt(0.5 * fs))
-    from scipy import signal as sps
+    from scipy import signal
 
     if np.ndim(band) != 1 or len(band) != 2:
         raise ValueError(
@@ -832,7 +832,7 @@ def noise_density_of(signal_, fs: float, band=None) -> float:
     hi = 0.5 * fs if band[1] is None else check_real("band[1]", band[1], lo=lo, hi=0.5 * fs, lo_open=True, unit=" Hz")
     if x.ndim != 1 or x.size < 8:
         raise ValueError(f"signal_ must be one record of at least 8 samples to read a band of; got shape {x.shape}")
-    f, p = sps.welch(x, fs, nperseg=min(x.size, 4096))
+    f, p = signal.welch(x, fs, nperseg=min(x.size, 4096))
     # the bins at 0 and fs/2, which a one-sided spectrum does not double, are left out
     sel = (f >= lo) & (f <= hi) & (f > 0.0) & (f < 0.5 * fs)
     if not sel.any():

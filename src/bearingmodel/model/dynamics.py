@@ -393,8 +393,8 @@ def _integrate_one_by_one(lo, hi, method, k0, k1, n_steps, dt, ang, slp, rotor, 
     every = rec.every
     W, K, gap = cs.load, cs.stiffness, cs.clearance
     bad, stop = status.bad, status.stop
-    # whether each case's set holds a ball defect, tested once: tested in the step loop, it made this
-    # path about 1.25 times slower (alternating one-thread runs of make bench (a)'s one case)
+    # whether each case's set holds a ball defect, tested once per case and not in the step loop,
+    # where it slowed this path (make bench (a) times it against the plain loop)
     has_ball = np.empty(hi - lo, dtype=np.bool_)
     for b in range(lo, hi):
         has_ball[b - lo] = _has_ball_defect(df, df.group[b])
